@@ -1,0 +1,37 @@
+# hexdual::core — STL, OpenMesh, Eigen (and CGAL for geometry); no VTK, no Qt.
+add_library(hexdual_core
+  src/mesh.cpp
+  src/topology.cpp
+  src/validate.cpp
+  src/classify.cpp
+  src/dual.cpp
+  src/surface.cpp
+  src/quality.cpp
+  src/summary.cpp)
+add_library(hexdual::core ALIAS hexdual_core)
+set_target_properties(hexdual_core PROPERTIES OUTPUT_NAME hexdual EXPORT_NAME core
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(hexdual_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(hexdual_core PUBLIC OpenMeshCore PRIVATE hexdual_warnings Eigen3::Eigen)
+target_compile_definitions(hexdual_core PUBLIC _USE_MATH_DEFINES)
+target_compile_features(hexdual_core PUBLIC cxx_std_20)
+
+# hexdual::io — .vtu/.vtk (VTK), .msh (Gmsh API), .exo/.e (Exodus II); VTK stays private.
+add_library(hexdual_io src/io/io.cpp src/io/vtk_io.cpp src/io/gmsh_io.cpp src/io/exodus_io.cpp
+                       src/io/atomic_file.cpp)
+add_library(hexdual::io ALIAS hexdual_io)
+set_target_properties(hexdual_io PROPERTIES OUTPUT_NAME hexdual_io EXPORT_NAME io
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_link_libraries(hexdual_io PUBLIC hexdual_core
+  PRIVATE hexdual_warnings hexdual_gmsh VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+          VTK::IOLegacy VTK::exodusII)
+
+add_subdirectory(tools/hexmatch)
+
+install(TARGETS hexdual_core hexdual_io EXPORT hexdualTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/hexdual DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,35 @@
+// Reading and writing hex meshes, chosen by file extension: .vtu and .vtk (VTK), .msh (Gmsh 2.2
+// and 4.1, through the Gmsh API), .exo and .e (Exodus II: element blocks and side sets).
+// Every reader rejects what is not an all-hex mesh with InputError naming the file and the
+// problem; every writer writes a temporary file next to the target and renames it, so the
+// target holds either its old content or the complete new one.
+#pragma once
+
+#include "hexdual/mesh.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hexdual::io {
+
+enum class Format { vtu, vtk, msh, exodus };
+
+// InputError for an extension none of the formats uses.
+Format format_of(const std::filesystem::path& file);
+const char* supported_extensions(); // for messages and --help
+
+struct ReadReport {
+    std::vector<Index> reoriented_hexes; // mirrored hexes flipped to positive orientation
+    std::vector<std::string> warnings;   // e.g. lower-dimensional cells that were skipped
+};
+
+struct WriteOptions {
+    double msh_version = 4.1; // 2.2 or 4.1
+};
+
+HexMesh read(const std::filesystem::path& file, ReadReport* report = nullptr);
+void write(const HexMesh& mesh, const std::filesystem::path& file,
+           const WriteOptions& options = {});
+
+} // namespace hexdual::io

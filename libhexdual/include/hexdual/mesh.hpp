@@ -1,0 +1,87 @@
+// HexMesh: the plain data of an all-hex mesh — points, hexes in VTK/Exodus/Gmsh corner order, a
+// block id per hex and the boundary quads a file tagged with surface ids. No topology lives here.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hexdual {
+
+using Index = std::int32_t;
+
+struct Vec3 {
+    double x = 0, y = 0, z = 0;
+
+    friend Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+    friend Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+    friend Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
+    friend bool operator==(Vec3 a, Vec3 b) = default;
+};
+
+inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 cross(Vec3 a, Vec3 b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
+inline double determinant(Vec3 a, Vec3 b, Vec3 c) { return dot(a, cross(b, c)); }
+
+using Hex = std::array<Index, 8>;
+using Quad = std::array<Index, 4>;
+
+// A boundary quad that the file tagged with a surface (Exodus side set, Gmsh physical surface,
+// VTK quad cell with an entity id).
+struct SurfaceQuad {
+    Quad nodes;
+    std::int32_t surface = 0;
+};
+
+struct HexMesh {
+    std::vector<Vec3> points;
+    std::vector<Hex> hexes;
+    std::vector<std::int32_t> block;          // one per hex
+    std::vector<SurfaceQuad> surface_quads;   // may be empty: surfaces then come from classify()
+    std::map<std::int32_t, std::string> block_names;
+    std::map<std::int32_t, std::string> surface_names;
+
+    Index num_points() const { return static_cast<Index>(points.size()); }
+    Index num_hexes() const { return static_cast<Index>(hexes.size()); }
+
+    std::array<Vec3, 8> corners(Index h) const {
+        std::array<Vec3, 8> c;
+        for (int i = 0; i < 8; ++i)
+            c[i] = points[hexes[h][i]];
+        return c;
+    }
+
+    Index add_hex(const Hex& nodes, std::int32_t block_id = 1) {
+        hexes.push_back(nodes);
+        block.push_back(block_id);
+        return num_hexes() - 1;
+    }
+};
+
+// Raised for input that cannot be a valid hex mesh (bad node index, non-finite coordinate, ...).
+// The CLI maps it to exit code 2; the message names the element and what to change.
+class InputError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Throws InputError naming the first hex whose node index is out of range, the first non-finite
+// point, or a block array of the wrong size. Every other algorithm may assume this holds.
+void check_indices(const HexMesh& mesh);
+
+// Flips every hex whose eight corner Jacobians are all negative (a mirrored hex) to positive
+// orientation, and returns the ids of the flipped hexes.
+std::vector<Index> fix_mirrored_hexes(HexMesh& mesh);
+
+// An nx x ny x nz grid of unit-spaced (times `spacing`) hexes, node (i,j,k) at index
+// i + (nx+1)*(j + (ny+1)*k); the six faces are tagged as surfaces 1..6 (x-, x+, y-, y+, z-, z+).
+HexMesh make_grid(Index nx, Index ny, Index nz, Vec3 spacing = {1, 1, 1}, Vec3 origin = {0, 0, 0});
+
+} // namespace hexdual

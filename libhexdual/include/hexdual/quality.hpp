@@ -1,0 +1,32 @@
+// Hex quality: the scaled Jacobian exactly as Verdict defines it (Knupp 2000): the minimum over
+// the centre frame (the three principal axes) and the eight corner frames of det(a,b,c)/|a||b||c|.
+// A hex with a zero-length frame vector is *degenerate* and says so, instead of Verdict's 1e30.
+#pragma once
+
+#include "hexdual/mesh.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace hexdual {
+
+// nullopt when the hex is degenerate (a frame vector of squared length <= 1e-30).
+std::optional<double> scaled_jacobian(const std::array<Vec3, 8>& corners);
+
+// The smallest of the eight corner Jacobian determinants (unscaled); <= 0 means inverted.
+double min_corner_jacobian(const std::array<Vec3, 8>& corners);
+
+struct QualityStats {
+    double min = 0;          // over non-degenerate hexes; 0 when there is none
+    double mean = 0;
+    Index worst_hex = -1;    // a hex attaining `min`
+    Index measured = 0;      // non-degenerate hexes
+    std::vector<Index> degenerate;
+};
+
+QualityStats scaled_jacobian_stats(const HexMesh& mesh);
+
+// Scaled Jacobian of every hex, NaN for degenerate ones.
+std::vector<double> scaled_jacobians(const HexMesh& mesh);
+
+} // namespace hexdual

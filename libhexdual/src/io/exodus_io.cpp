@@ -1,0 +1,266 @@
+// Exodus II through the exodusII C library that ParaView's VTK ships. Element blocks hold the
+// hexes (type HEX/HEX8); side sets (element, side) tag the boundary surfaces. The element number
+// map records each hex's position in the HexMesh, so hex order survives a round trip even when
+// blocks interleave.
+#include "formats.hpp"
+
+#include "hexdual/hex_tables.hpp"
+#include "hexdual/topology.hpp"
+
+#include <vtk_exodusII.h>
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <map>
+#include <numeric>
+
+namespace hexdual::io::detail {
+
+namespace {
+
+// Exodus numbers a hex's sides 1..6; side_of_face[f] is the side of our face f.
+constexpr std::array<int, 6> side_of_face = {4, 2, 1, 3, 5, 6};
+
+int face_of_side(int side) {
+    for (int f = 0; f < 6; ++f)
+        if (side_of_face[f] == side)
+            return f;
+    return -1;
+}
+
+class ExodusFile {
+public:
+    ExodusFile(int id) : id_(id) {}
+    ~ExodusFile() {
+        if (id_ >= 0)
+            ex_close(id_);
+    }
+    ExodusFile(const ExodusFile&) = delete;
+    ExodusFile& operator=(const ExodusFile&) = delete;
+    int id() const { return id_; }
+
+private:
+    int id_;
+};
+
+void check(int status, const char* what) {
+    if (status < 0)
+        throw InputError(std::string("Exodus II error while ") + what);
+}
+
+std::string entity_name(int exo, ex_entity_type type, ex_entity_id id) {
+    char name[EX_MAX_NAME + 1] = {};
+    if (ex_get_name(exo, type, id, name) < 0)
+        return {};
+    return name;
+}
+
+bool is_hex8(std::string type, int nodes_per_elem) {
+    std::transform(type.begin(), type.end(), type.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+    return nodes_per_elem == 8 && type.rfind("HEX", 0) == 0;
+}
+
+// Exodus II files are netCDF (classic, 64-bit offset or CDF5) or netCDF-4/HDF5 files. The
+// library prints its own message for anything else, so look at the magic bytes first.
+bool looks_like_netcdf(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    char magic[8] = {};
+    in.read(magic, sizeof magic);
+    const std::string m(magic, static_cast<std::size_t>(in.gcount()));
+    return (m.size() >= 4 && m.compare(0, 3, "CDF") == 0 &&
+            (m[3] == 1 || m[3] == 2 || m[3] == 5)) ||
+           m == std::string("\x89HDF\r\n\x1a\n", 8);
+}
+
+} // namespace
+
+HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
+    if (!looks_like_netcdf(file))
+        throw InputError("not an Exodus II file (no netCDF or HDF5 signature)");
+    ex_opts(0); // no messages on stderr: every failure becomes an InputError
+    int cpu_ws = 8, io_ws = 0;
+    float version = 0;
+    ExodusFile exo(ex_open(file.c_str(), EX_READ, &cpu_ws, &io_ws, &version));
+    if (exo.id() < 0)
+        throw InputError("not a readable Exodus II file");
+    ex_init_params par{};
+    check(ex_get_init_ext(exo.id(), &par), "reading the header");
+    if (par.num_nodes < 0 || par.num_elem < 0 || par.num_elem_blk < 0 || par.num_side_sets < 0)
+        throw InputError("the Exodus II header holds negative counts");
+
+    HexMesh mesh;
+    const auto nn = static_cast<std::size_t>(par.num_nodes);
+    std::vector<double> x(nn), y(nn), z(nn);
+    if (nn > 0)
+        check(ex_get_coord(exo.id(), x.data(), y.data(), par.num_dim >= 3 ? z.data() : nullptr),
+              "reading node coordinates");
+    mesh.points.resize(nn);
+    for (std::size_t i = 0; i < nn; ++i)
+        mesh.points[i] = {x[i], y[i], z[i]};
+
+    std::vector<int> block_ids(static_cast<std::size_t>(par.num_elem_blk));
+    if (!block_ids.empty())
+        check(ex_get_ids(exo.id(), EX_ELEM_BLOCK, block_ids.data()), "reading element block ids");
+    std::map<std::string, long long> unsupported;
+    for (const ex_entity_id b : block_ids) {
+        char type[MAX_STR_LENGTH + 1] = {};
+        int num_el = 0, per_el = 0, ne = 0, nf = 0, na = 0;
+        check(ex_get_block(exo.id(), EX_ELEM_BLOCK, b, type, &num_el, &per_el, &ne, &nf, &na),
+              "reading an element block");
+        if (num_el <= 0)
+            continue;
+        if (!is_hex8(type, static_cast<int>(per_el))) {
+            unsupported[std::string(type) + " (" + std::to_string(per_el) + " nodes)"] += num_el;
+            continue;
+        }
+        if (num_el > par.num_elem)
+            throw InputError("element block " + std::to_string(b) + " claims more elements than "
+                             "the file header");
+        std::vector<int> conn(static_cast<std::size_t>(num_el * 8));
+        check(ex_get_conn(exo.id(), EX_ELEM_BLOCK, b, conn.data(), nullptr, nullptr),
+              "reading hex connectivity");
+        for (int e = 0; e < num_el; ++e) {
+            Hex h;
+            for (int k = 0; k < 8; ++k)
+                h[k] = conn[8 * e + k] - 1;
+            mesh.add_hex(h, static_cast<std::int32_t>(b));
+        }
+        if (auto name = entity_name(exo.id(), EX_ELEM_BLOCK, b); !name.empty())
+            mesh.block_names[static_cast<std::int32_t>(b)] = name;
+    }
+    if (!unsupported.empty()) {
+        std::string what;
+        for (const auto& [name, count] : unsupported)
+            what += (what.empty() ? "" : ", ") + std::to_string(count) + " " + name;
+        throw InputError("the mesh holds element blocks that are not linear hexahedra (" + what +
+                         "); hexmatch works on all-hex meshes only: convert or remove them");
+    }
+    check_indices(mesh);
+    const auto file_order_hexes = mesh.hexes; // in Exodus element order, for the side sets
+
+    std::vector<int> set_ids(static_cast<std::size_t>(par.num_side_sets));
+    if (!set_ids.empty())
+        check(ex_get_ids(exo.id(), EX_SIDE_SET, set_ids.data()), "reading side set ids");
+    for (const ex_entity_id s : set_ids) {
+        int num_sides = 0, num_df = 0;
+        check(ex_get_set_param(exo.id(), EX_SIDE_SET, s, &num_sides, &num_df),
+              "reading a side set");
+        if (num_sides <= 0)
+            continue;
+        std::vector<int> elems(static_cast<std::size_t>(num_sides)),
+            sides(static_cast<std::size_t>(num_sides));
+        check(ex_get_set(exo.id(), EX_SIDE_SET, s, elems.data(), sides.data()),
+              "reading side set members");
+        for (int i = 0; i < num_sides; ++i) {
+            const int e = elems[i] - 1, f = face_of_side(sides[i]);
+            if (e < 0 || e >= static_cast<int>(file_order_hexes.size()) || f < 0)
+                throw InputError("side set " + std::to_string(s) + " refers to element " +
+                                 std::to_string(elems[i]) + " side " + std::to_string(sides[i]) +
+                                 ", which is not a hex side in this file");
+            const auto& h = file_order_hexes[e];
+            const auto& fn = hex::faces[f];
+            mesh.surface_quads.push_back(
+                {{h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}, static_cast<std::int32_t>(s)});
+        }
+        if (auto name = entity_name(exo.id(), EX_SIDE_SET, s); !name.empty())
+            mesh.surface_names[static_cast<std::int32_t>(s)] = name;
+    }
+
+    // Restore the HexMesh order that write_exodus recorded in the element number map.
+    std::vector<int> map(mesh.hexes.size());
+    if (!map.empty() && ex_get_id_map(exo.id(), EX_ELEM_MAP, map.data()) >= 0) {
+        std::vector<char> seen(map.size(), 0);
+        bool permutation = true;
+        for (int m : map) {
+            permutation = permutation && m >= 1 && m <= static_cast<int>(map.size()) && !seen[m - 1];
+            if (permutation)
+                seen[m - 1] = 1;
+        }
+        if (permutation) {
+            auto hexes = mesh.hexes;
+            auto block = mesh.block;
+            for (std::size_t i = 0; i < map.size(); ++i) {
+                mesh.hexes[map[i] - 1] = hexes[i];
+                mesh.block[map[i] - 1] = block[i];
+            }
+        }
+    }
+    return mesh;
+}
+
+void write_exodus(const HexMesh& mesh, const std::filesystem::path& file) {
+    ex_opts(0);
+    int cpu_ws = 8, io_ws = 8;
+    ExodusFile exo(ex_create(file.c_str(), EX_CLOBBER, &cpu_ws, &io_ws));
+    if (exo.id() < 0)
+        throw InputError("cannot create the Exodus II file " + file.string());
+
+    std::map<std::int32_t, std::vector<Index>> blocks; // block id -> hexes in mesh order
+    for (Index h = 0; h < mesh.num_hexes(); ++h)
+        blocks[mesh.block[h]].push_back(h);
+    std::map<std::int32_t, std::vector<std::pair<int, int>>> sides; // surface -> (elem, side)
+    std::vector<int> exo_number(mesh.hexes.size()); // mesh hex -> 1-based Exodus element
+    int next = 1;
+    for (const auto& [b, hs] : blocks)
+        for (Index h : hs)
+            exo_number[h] = next++;
+    if (!mesh.surface_quads.empty()) {
+        const Topology topo(mesh);
+        for (const auto& sq : mesh.surface_quads) {
+            const Index q = topo.find_quad(sq.nodes);
+            if (q < 0 || !topo.is_boundary_quad(q))
+                continue; // not a boundary face of this mesh: Exodus cannot say it as a side
+            const HexSlot slot = topo.quad_hexes(q)[0];
+            sides[sq.surface].push_back({exo_number[slot.hex], side_of_face[slot.local]});
+        }
+    }
+
+    check(ex_put_init(exo.id(), "hexmatch", 3, mesh.num_points(), mesh.num_hexes(),
+                      static_cast<int64_t>(blocks.size()), 0,
+                      static_cast<int64_t>(sides.size())),
+          "writing the header");
+    std::vector<double> x, y, z;
+    for (const auto& p : mesh.points) {
+        x.push_back(p.x);
+        y.push_back(p.y);
+        z.push_back(p.z);
+    }
+    check(ex_put_coord(exo.id(), x.data(), y.data(), z.data()), "writing coordinates");
+    const char* coord_names[] = {"x", "y", "z"};
+    check(ex_put_coord_names(exo.id(), const_cast<char**>(coord_names)), "writing coord names");
+    for (const auto& [b, hs] : blocks) {
+        check(ex_put_block(exo.id(), EX_ELEM_BLOCK, b, "HEX8", static_cast<int64_t>(hs.size()), 8,
+                           0, 0, 0),
+              "writing an element block");
+        std::vector<int> conn;
+        conn.reserve(hs.size() * 8);
+        for (Index h : hs)
+            for (Index v : mesh.hexes[h])
+                conn.push_back(v + 1);
+        check(ex_put_conn(exo.id(), EX_ELEM_BLOCK, b, conn.data(), nullptr, nullptr),
+              "writing connectivity");
+        if (auto it = mesh.block_names.find(b); it != mesh.block_names.end())
+            check(ex_put_name(exo.id(), EX_ELEM_BLOCK, b, it->second.c_str()), "naming a block");
+    }
+    std::vector<int> map(mesh.hexes.size());
+    for (Index h = 0; h < mesh.num_hexes(); ++h)
+        map[exo_number[h] - 1] = h + 1;
+    if (!map.empty())
+        check(ex_put_id_map(exo.id(), EX_ELEM_MAP, map.data()), "writing the element map");
+    for (const auto& [s, list] : sides) {
+        check(ex_put_set_param(exo.id(), EX_SIDE_SET, s, static_cast<int64_t>(list.size()), 0),
+              "writing a side set");
+        std::vector<int> el, sd;
+        for (const auto& [e, side] : list) {
+            el.push_back(e);
+            sd.push_back(side);
+        }
+        check(ex_put_set(exo.id(), EX_SIDE_SET, s, el.data(), sd.data()), "writing side set");
+        if (auto it = mesh.surface_names.find(s); it != mesh.surface_names.end())
+            check(ex_put_name(exo.id(), EX_SIDE_SET, s, it->second.c_str()), "naming a side set");
+    }
+}
+
+} // namespace hexdual::io::detail

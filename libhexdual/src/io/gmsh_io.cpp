@@ -1,0 +1,248 @@
+// .msh (Gmsh 2.2 and 4.1) through the Gmsh API. A block is a physical volume (else a volume
+// entity), a surface a physical surface (else a surface entity) holding 4-node quads. Nodes and
+// hexes keep their file order: readers sort by tag, the writer numbers them 1..n.
+#include "formats.hpp"
+
+#include <gmsh.h>
+
+#include <algorithm>
+#include <map>
+#include <mutex>
+#include <numeric>
+
+namespace hexdual::io::detail {
+
+namespace {
+
+constexpr int gmsh_quad4 = 3, gmsh_hex8 = 5;
+
+// The Gmsh API is one global state: initialise it once, serialise every use.
+std::mutex& gmsh_mutex() {
+    static std::mutex m;
+    return m;
+}
+
+void ensure_gmsh() {
+    static bool initialised = false;
+    if (initialised)
+        return;
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.Verbosity", 0);
+    initialised = true;
+}
+
+std::string last_gmsh_error(const std::string& fallback) {
+    std::string err;
+    try {
+        gmsh::logger::getLastError(err);
+    } catch (...) {
+    }
+    return err.empty() ? fallback : err;
+}
+
+// The physical tag of an entity, or its own tag when it is in no physical group.
+int group_of(int dim, int tag, std::map<std::int32_t, std::string>& names) {
+    std::vector<int> groups;
+    gmsh::model::getPhysicalGroupsForEntity(dim, tag, groups);
+    if (groups.empty())
+        return tag;
+    std::string name;
+    gmsh::model::getPhysicalName(dim, groups.front(), name);
+    if (!name.empty())
+        names[groups.front()] = name;
+    return groups.front();
+}
+
+HexMesh read_model(ReadReport& report) {
+    HexMesh mesh;
+    std::vector<std::size_t> node_tags;
+    std::vector<double> coords, params;
+    gmsh::model::mesh::getNodes(node_tags, coords, params, -1, -1, false, false);
+    std::vector<std::size_t> order(node_tags.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return node_tags[a] < node_tags[b]; });
+    std::map<std::size_t, Index> index_of;
+    mesh.points.resize(node_tags.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const std::size_t k = order[i];
+        index_of[node_tags[k]] = static_cast<Index>(i);
+        mesh.points[i] = {coords[3 * k], coords[3 * k + 1], coords[3 * k + 2]};
+    }
+    auto node = [&](std::size_t tag) {
+        const auto it = index_of.find(tag);
+        if (it == index_of.end())
+            throw InputError("an element refers to node tag " + std::to_string(tag) +
+                             ", which the file does not define");
+        return it->second;
+    };
+
+    struct TaggedHex {
+        std::size_t tag;
+        Hex nodes;
+        std::int32_t block;
+    };
+    std::vector<TaggedHex> hexes;
+    std::map<std::string, std::size_t> unsupported;
+    gmsh::vectorpair volumes, surfaces;
+    gmsh::model::getEntities(volumes, 3);
+    for (const auto& [dim, tag] : volumes) {
+        const int block = group_of(dim, tag, mesh.block_names);
+        std::vector<int> types;
+        std::vector<std::vector<std::size_t>> etags, enodes;
+        gmsh::model::mesh::getElements(types, etags, enodes, dim, tag);
+        for (std::size_t t = 0; t < types.size(); ++t) {
+            if (types[t] != gmsh_hex8) {
+                std::string name;
+                int d, order_, nn, np;
+                std::vector<double> lc;
+                gmsh::model::mesh::getElementProperties(types[t], name, d, order_, nn, lc, np);
+                unsupported[name] += etags[t].size();
+                continue;
+            }
+            for (std::size_t e = 0; e < etags[t].size(); ++e) {
+                TaggedHex h{etags[t][e], {}, block};
+                for (int k = 0; k < 8; ++k)
+                    h.nodes[k] = node(enodes[t][8 * e + k]);
+                hexes.push_back(h);
+            }
+        }
+    }
+    if (!unsupported.empty()) {
+        std::string what;
+        for (const auto& [name, count] : unsupported)
+            what += (what.empty() ? "" : ", ") + std::to_string(count) + " " + name;
+        throw InputError("the mesh holds volume elements that are not linear hexahedra (" +
+                         what + "); hexmatch works on all-hex meshes only: convert or remove them");
+    }
+    std::sort(hexes.begin(), hexes.end(),
+              [](const TaggedHex& a, const TaggedHex& b) { return a.tag < b.tag; });
+    for (const auto& h : hexes)
+        mesh.add_hex(h.nodes, h.block);
+
+    gmsh::model::getEntities(surfaces, 2);
+    for (const auto& [dim, tag] : surfaces) {
+        const int surface = group_of(dim, tag, mesh.surface_names);
+        std::vector<int> types;
+        std::vector<std::vector<std::size_t>> etags, enodes;
+        gmsh::model::mesh::getElements(types, etags, enodes, dim, tag);
+        for (std::size_t t = 0; t < types.size(); ++t) {
+            if (types[t] != gmsh_quad4) {
+                report.warnings.push_back("skipped " + std::to_string(etags[t].size()) +
+                                          " non-quad elements on surface " +
+                                          std::to_string(surface));
+                continue;
+            }
+            for (std::size_t e = 0; e < etags[t].size(); ++e)
+                mesh.surface_quads.push_back({{node(enodes[t][4 * e]), node(enodes[t][4 * e + 1]),
+                                               node(enodes[t][4 * e + 2]),
+                                               node(enodes[t][4 * e + 3])},
+                                              surface});
+        }
+    }
+    return mesh;
+}
+
+} // namespace
+
+HexMesh read_msh(const std::filesystem::path& file, ReadReport& report) {
+    std::lock_guard lock(gmsh_mutex());
+    ensure_gmsh();
+    gmsh::clear();
+    try {
+        gmsh::open(file.string());
+    } catch (...) {
+        gmsh::clear();
+        throw InputError("not a readable Gmsh mesh (" + last_gmsh_error("parse error") + ")");
+    }
+    try {
+        HexMesh mesh = read_model(report);
+        gmsh::clear();
+        return mesh;
+    } catch (const InputError&) {
+        gmsh::clear();
+        throw;
+    } catch (...) {
+        gmsh::clear();
+        throw InputError("not a readable Gmsh mesh (" + last_gmsh_error("bad content") + ")");
+    }
+}
+
+void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double version) {
+    std::lock_guard lock(gmsh_mutex());
+    ensure_gmsh();
+    gmsh::clear();
+    try {
+        gmsh::model::add("hexmatch");
+        // Gmsh tags must be positive: blocks and surfaces map to 1..k, physical tags keep ids
+        // when they are positive.
+        std::map<std::int32_t, int> block_entity, surface_entity;
+        for (auto b : mesh.block)
+            block_entity.try_emplace(b, 0);
+        int next = 1;
+        for (auto& [b, ent] : block_entity)
+            ent = next++;
+        for (const auto& sq : mesh.surface_quads)
+            surface_entity.try_emplace(sq.surface, 0);
+        next = 1;
+        for (auto& [s, ent] : surface_entity)
+            ent = next++;
+        for (const auto& [b, ent] : block_entity)
+            gmsh::model::addDiscreteEntity(3, ent);
+        for (const auto& [s, ent] : surface_entity)
+            gmsh::model::addDiscreteEntity(2, ent);
+
+        std::vector<std::size_t> tags(mesh.points.size());
+        std::iota(tags.begin(), tags.end(), std::size_t{1});
+        std::vector<double> xyz;
+        xyz.reserve(3 * mesh.points.size());
+        for (const auto& p : mesh.points)
+            xyz.insert(xyz.end(), {p.x, p.y, p.z});
+        gmsh::model::mesh::addNodes(3, block_entity.begin()->second, tags, xyz);
+
+        std::size_t element_tag = 1;
+        for (const auto& [b, ent] : block_entity) {
+            std::vector<std::size_t> et, en;
+            for (Index h = 0; h < mesh.num_hexes(); ++h) {
+                if (mesh.block[h] != b)
+                    continue;
+                et.push_back(static_cast<std::size_t>(h) + 1);
+                for (Index v : mesh.hexes[h])
+                    en.push_back(static_cast<std::size_t>(v) + 1);
+            }
+            gmsh::model::mesh::addElementsByType(ent, gmsh_hex8, et, en);
+            const int phys = b > 0 ? b : ent;
+            gmsh::model::addPhysicalGroup(3, {ent}, phys);
+            if (auto it = mesh.block_names.find(b); it != mesh.block_names.end())
+                gmsh::model::setPhysicalName(3, phys, it->second);
+        }
+        element_tag = mesh.hexes.size() + 1;
+        for (const auto& [s, ent] : surface_entity) {
+            std::vector<std::size_t> et, en;
+            for (const auto& sq : mesh.surface_quads) {
+                if (sq.surface != s)
+                    continue;
+                et.push_back(element_tag++);
+                for (Index v : sq.nodes)
+                    en.push_back(static_cast<std::size_t>(v) + 1);
+            }
+            gmsh::model::mesh::addElementsByType(ent, gmsh_quad4, et, en);
+            const int phys = s > 0 ? s : ent;
+            gmsh::model::addPhysicalGroup(2, {ent}, phys);
+            if (auto it = mesh.surface_names.find(s); it != mesh.surface_names.end())
+                gmsh::model::setPhysicalName(2, phys, it->second);
+        }
+        gmsh::option::setNumber("Mesh.MshFileVersion", version);
+        gmsh::option::setNumber("Mesh.Binary", 1); // exact coordinates
+        gmsh::option::setNumber("Mesh.SaveAll", 0);
+        gmsh::write(file.string());
+    } catch (...) {
+        gmsh::clear();
+        throw InputError("Gmsh could not write " + file.string() + " (" +
+                         last_gmsh_error("write error") + ")");
+    }
+    gmsh::clear();
+}
+
+} // namespace hexdual::io::detail

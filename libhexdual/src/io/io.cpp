@@ -1,0 +1,78 @@
+#include "formats.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+
+namespace hexdual::io {
+
+namespace fs = std::filesystem;
+
+const char* supported_extensions() { return ".vtu, .vtk, .msh, .exo, .e"; }
+
+Format format_of(const fs::path& file) {
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    if (ext == ".vtu")
+        return Format::vtu;
+    if (ext == ".vtk")
+        return Format::vtk;
+    if (ext == ".msh")
+        return Format::msh;
+    if (ext == ".exo" || ext == ".e" || ext == ".ex2" || ext == ".g")
+        return Format::exodus;
+    throw InputError(file.string() + ": unknown file type '" + ext + "'; use one of " +
+                     supported_extensions());
+}
+
+HexMesh read(const fs::path& file, ReadReport* report) {
+    const Format format = format_of(file);
+    std::error_code ec;
+    if (!fs::exists(file, ec))
+        throw InputError(file.string() + ": no such file");
+    if (!fs::is_regular_file(file, ec))
+        throw InputError(file.string() + ": not a regular file");
+    if (std::ifstream probe(file, std::ios::binary); !probe)
+        throw InputError(file.string() + ": cannot be opened for reading (check permissions)");
+    if (fs::file_size(file, ec) == 0)
+        throw InputError(file.string() + ": the file is empty");
+    ReadReport local;
+    ReadReport& rep = report ? *report : local;
+    HexMesh mesh;
+    try {
+        switch (format) {
+        case Format::vtu:
+        case Format::vtk: mesh = detail::read_vtk(file, format, rep); break;
+        case Format::msh: mesh = detail::read_msh(file, rep); break;
+        case Format::exodus: mesh = detail::read_exodus(file, rep); break;
+        }
+        if (mesh.hexes.empty())
+            throw InputError("the file holds no hexahedra");
+        check_indices(mesh);
+    } catch (const InputError& e) {
+        throw InputError(file.string() + ": " + e.what());
+    }
+    rep.reoriented_hexes = fix_mirrored_hexes(mesh);
+    if (!rep.reoriented_hexes.empty())
+        rep.warnings.push_back(std::to_string(rep.reoriented_hexes.size()) +
+                               " mirrored hexes were re-oriented (corner order reversed)");
+    return mesh;
+}
+
+void write(const HexMesh& mesh, const fs::path& file, const WriteOptions& options) {
+    const Format format = format_of(file);
+    if (options.msh_version != 2.2 && options.msh_version != 4.1)
+        throw InputError("Gmsh format version must be 2.2 or 4.1");
+    check_indices(mesh);
+    detail::AtomicFile out(file);
+    switch (format) {
+    case Format::vtu:
+    case Format::vtk: detail::write_vtk(mesh, out.temp(), format); break;
+    case Format::msh: detail::write_msh(mesh, out.temp(), options.msh_version); break;
+    case Format::exodus: detail::write_exodus(mesh, out.temp()); break;
+    }
+    out.commit();
+}
+
+} // namespace hexdual::io

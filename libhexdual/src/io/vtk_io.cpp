@@ -1,0 +1,270 @@
+// .vtu and legacy .vtk through VTK. Hexes are VTK_HEXAHEDRON cells (VTK_VOXEL is converted);
+// VTK_QUAD cells tag boundary surfaces with their CellEntityIds value, as Gmsh writes them.
+// Block names and surface names travel as field-data string arrays "id:name".
+#include "formats.hpp"
+
+#include <vtkCellData.h>
+#include <vtkCellTypes.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
+#include <vtkLogger.h>
+#include <vtkObject.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkUnstructuredGridReader.h>
+#include <vtkUnstructuredGridWriter.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <map>
+
+namespace hexdual::io::detail {
+
+namespace {
+
+// Collects VTK's error events instead of letting it print them.
+class ErrorCollector : public vtkCommand {
+public:
+    static ErrorCollector* New() { return new ErrorCollector; }
+    void Execute(vtkObject*, unsigned long, void* data) override {
+        if (message.empty() && data)
+            message = static_cast<const char*>(data);
+    }
+    std::string message;
+};
+
+// VTK's error text is "ERROR: In file, line N\nvtkClass (0x...): what went wrong\n": keep the last.
+std::string first_line(const std::string& s) {
+    std::string line, last;
+    for (char ch : s + "\n") {
+        if (ch != '\n') {
+            line += ch;
+            continue;
+        }
+        if (!line.empty())
+            last = line;
+        line.clear();
+    }
+    if (const auto p = last.find("): "); p != std::string::npos)
+        last = last.substr(p + 3);
+    return last;
+}
+
+// Errors reach the user through InputError, never through VTK's own console output.
+class SilentOutputWindow : public vtkOutputWindow {
+public:
+    static SilentOutputWindow* New();
+    vtkTypeMacro(SilentOutputWindow, vtkOutputWindow)
+    void DisplayText(const char*) override {}
+};
+vtkStandardNewMacro(SilentOutputWindow);
+
+void silence_vtk() {
+    static const bool done = [] {
+        vtkNew<SilentOutputWindow> window;
+        vtkOutputWindow::SetInstance(window);
+        vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+        return true;
+    }();
+    (void)done;
+}
+
+void read_names(vtkFieldData* fd, const char* name, std::map<std::int32_t, std::string>& out) {
+    auto* arr = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
+    if (!arr)
+        return;
+    for (vtkIdType i = 0; i < arr->GetNumberOfValues(); ++i) {
+        const std::string v = arr->GetValue(i);
+        const auto colon = v.find(':');
+        if (colon == std::string::npos)
+            continue;
+        try {
+            out[std::stoi(v.substr(0, colon))] = v.substr(colon + 1);
+        } catch (const std::exception&) {
+            // a malformed entry only loses a name
+        }
+    }
+}
+
+void add_names(vtkFieldData* fd, const char* name, const std::map<std::int32_t, std::string>& in) {
+    if (in.empty())
+        return;
+    vtkNew<vtkStringArray> arr;
+    arr->SetName(name);
+    for (const auto& [id, n] : in)
+        arr->InsertNextValue(std::to_string(id) + ":" + n);
+    fd->AddArray(arr);
+}
+
+HexMesh from_grid(vtkUnstructuredGrid* grid, ReadReport& report) {
+    HexMesh mesh;
+    const vtkIdType np = grid->GetNumberOfPoints();
+    mesh.points.resize(static_cast<std::size_t>(np));
+    for (vtkIdType i = 0; i < np; ++i) {
+        double p[3];
+        grid->GetPoint(i, p);
+        mesh.points[i] = {p[0], p[1], p[2]};
+    }
+    vtkDataArray* block = grid->GetCellData()->GetArray("block");
+    vtkDataArray* entity = grid->GetCellData()->GetArray("CellEntityIds");
+    if (!block)
+        block = entity;
+    std::map<int, vtkIdType> unsupported, skipped;
+    const vtkIdType nc = grid->GetNumberOfCells();
+    mesh.hexes.reserve(static_cast<std::size_t>(nc));
+    for (vtkIdType c = 0; c < nc; ++c) {
+        const int type = grid->GetCellType(c);
+        vtkIdType n = 0;
+        const vtkIdType* ids = nullptr;
+        grid->GetCellPoints(c, n, ids);
+        auto id_at = [&](int k) { return static_cast<Index>(ids[k]); };
+        if ((type == VTK_HEXAHEDRON || type == VTK_VOXEL) && n == 8) {
+            Hex h;
+            for (int k = 0; k < 8; ++k)
+                h[k] = id_at(k);
+            if (type == VTK_VOXEL)
+                h = {id_at(0), id_at(1), id_at(3), id_at(2), id_at(4), id_at(5), id_at(7), id_at(6)};
+            mesh.add_hex(h, block ? static_cast<std::int32_t>(block->GetComponent(c, 0)) : 1);
+        } else if (type == VTK_QUAD && n == 4) {
+            mesh.surface_quads.push_back(
+                {{id_at(0), id_at(1), id_at(2), id_at(3)},
+                 entity ? static_cast<std::int32_t>(entity->GetComponent(c, 0)) : 1});
+        } else if (vtkCellTypes::GetDimension(static_cast<unsigned char>(type)) == 3 ||
+                   type == VTK_HEXAHEDRON) {
+            ++unsupported[type];
+        } else {
+            ++skipped[type];
+        }
+    }
+    if (!unsupported.empty()) {
+        std::string what;
+        for (const auto& [type, count] : unsupported)
+            what += (what.empty() ? "" : ", ") + std::to_string(count) + " " + vtk_cell_name(type);
+        throw InputError("the mesh holds volume cells that are not linear hexahedra (" + what +
+                         "); hexmatch works on all-hex meshes only: convert or remove them");
+    }
+    for (const auto& [type, count] : skipped)
+        report.warnings.push_back("skipped " + std::to_string(count) + " " + vtk_cell_name(type) +
+                                  " cells");
+    read_names(grid->GetFieldData(), "BlockNames", mesh.block_names);
+    read_names(grid->GetFieldData(), "SurfaceNames", mesh.surface_names);
+    return mesh;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> to_grid(const HexMesh& mesh) {
+    auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(mesh.num_points());
+    for (Index i = 0; i < mesh.num_points(); ++i) {
+        const Vec3& p = mesh.points[i];
+        points->SetPoint(i, p.x, p.y, p.z);
+    }
+    grid->SetPoints(points);
+    const vtkIdType ncells =
+        static_cast<vtkIdType>(mesh.hexes.size() + mesh.surface_quads.size());
+    grid->AllocateExact(ncells, 8 * static_cast<vtkIdType>(mesh.hexes.size()) +
+                                    4 * static_cast<vtkIdType>(mesh.surface_quads.size()));
+    vtkNew<vtkIntArray> entity;
+    entity->SetName("CellEntityIds");
+    entity->SetNumberOfValues(ncells);
+    vtkIdType c = 0;
+    for (Index h = 0; h < mesh.num_hexes(); ++h, ++c) {
+        vtkIdType ids[8];
+        for (int k = 0; k < 8; ++k)
+            ids[k] = mesh.hexes[h][k];
+        grid->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
+        entity->SetValue(c, mesh.block[h]);
+    }
+    for (const auto& sq : mesh.surface_quads) {
+        vtkIdType ids[4] = {sq.nodes[0], sq.nodes[1], sq.nodes[2], sq.nodes[3]};
+        grid->InsertNextCell(VTK_QUAD, 4, ids);
+        entity->SetValue(c++, sq.surface);
+    }
+    grid->GetCellData()->AddArray(entity);
+    add_names(grid->GetFieldData(), "BlockNames", mesh.block_names);
+    add_names(grid->GetFieldData(), "SurfaceNames", mesh.surface_names);
+    return grid;
+}
+
+template <class Reader>
+vtkUnstructuredGrid* run_reader(Reader* reader, ErrorCollector* errors) {
+    reader->AddObserver(vtkCommand::ErrorEvent, errors);
+    reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+    reader->Update();
+    if (!errors->message.empty())
+        throw InputError("not a readable VTK file (" + first_line(errors->message) + ")");
+    auto* grid = reader->GetOutput();
+    if (!grid)
+        throw InputError("not a readable VTK unstructured grid");
+    return grid;
+}
+
+} // namespace
+
+std::string vtk_cell_name(int vtk_type) {
+    const char* name = vtkCellTypes::GetClassNameFromTypeId(vtk_type);
+    std::string s = name ? name : "cell type " + std::to_string(vtk_type);
+    if (s.rfind("vtk", 0) == 0)
+        s = s.substr(3);
+    return s;
+}
+
+HexMesh read_vtk(const std::filesystem::path& file, Format format, ReadReport& report) {
+    silence_vtk();
+    vtkNew<ErrorCollector> errors;
+    if (format == Format::vtu) {
+        vtkNew<vtkXMLUnstructuredGridReader> reader;
+        if (!reader->CanReadFile(file.c_str()))
+            throw InputError("not a VTK XML unstructured grid (.vtu) file");
+        reader->SetFileName(file.c_str());
+        return from_grid(run_reader(reader.Get(), errors), report);
+    }
+    vtkNew<vtkUnstructuredGridReader> reader;
+    reader->SetFileName(file.c_str());
+    reader->AddObserver(vtkCommand::ErrorEvent, errors);
+    if (!reader->OpenVTKFile() || !reader->ReadHeader())
+        throw InputError("not a legacy VTK file (bad header)");
+    reader->CloseVTKFile();
+    if (!reader->IsFileUnstructuredGrid())
+        throw InputError("the legacy VTK file holds no UNSTRUCTURED_GRID");
+    return from_grid(run_reader(reader.Get(), errors), report);
+}
+
+void write_vtk(const HexMesh& mesh, const std::filesystem::path& file, Format format) {
+    silence_vtk();
+    auto grid = to_grid(mesh);
+    vtkNew<ErrorCollector> errors;
+    int ok = 0;
+    if (format == Format::vtu) {
+        vtkNew<vtkXMLUnstructuredGridWriter> writer;
+        writer->AddObserver(vtkCommand::ErrorEvent, errors);
+        writer->SetFileName(file.c_str());
+        writer->SetInputData(grid);
+        writer->SetDataModeToAppended();
+        writer->EncodeAppendedDataOff();
+        ok = writer->Write();
+    } else {
+        vtkNew<vtkUnstructuredGridWriter> writer;
+        writer->AddObserver(vtkCommand::ErrorEvent, errors);
+        writer->SetFileName(file.c_str());
+        writer->SetInputData(grid);
+        writer->SetFileTypeToBinary();
+        ok = writer->Write();
+    }
+    if (!ok || !errors->message.empty())
+        throw InputError("cannot write " + file.string() + ": " + first_line(errors->message));
+}
+
+} // namespace hexdual::io::detail

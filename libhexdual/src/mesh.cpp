@@ -1,0 +1,93 @@
+#include "hexdual/mesh.hpp"
+
+#include "hexdual/hex_tables.hpp"
+
+#include <string>
+
+namespace hexdual {
+
+void check_indices(const HexMesh& mesh) {
+    const Index n = mesh.num_points();
+    for (Index p = 0; p < n; ++p) {
+        const Vec3& v = mesh.points[p];
+        if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+            throw InputError("node " + std::to_string(p) +
+                             " has a non-finite coordinate (NaN or Inf); fix the node's position");
+    }
+    for (Index h = 0; h < mesh.num_hexes(); ++h)
+        for (Index v : mesh.hexes[h])
+            if (v < 0 || v >= n)
+                throw InputError("hex " + std::to_string(h) + " refers to node " +
+                                 std::to_string(v) + ", but the mesh has only " +
+                                 std::to_string(n) + " nodes");
+    if (mesh.block.size() != mesh.hexes.size())
+        throw InputError("the block array has " + std::to_string(mesh.block.size()) +
+                         " entries for " + std::to_string(mesh.hexes.size()) + " hexes");
+    for (std::size_t q = 0; q < mesh.surface_quads.size(); ++q)
+        for (Index v : mesh.surface_quads[q].nodes)
+            if (v < 0 || v >= n)
+                throw InputError("surface quad " + std::to_string(q) + " refers to node " +
+                                 std::to_string(v) + ", but the mesh has only " +
+                                 std::to_string(n) + " nodes");
+}
+
+std::vector<Index> fix_mirrored_hexes(HexMesh& mesh) {
+    std::vector<Index> flipped;
+    for (Index h = 0; h < mesh.num_hexes(); ++h) {
+        const auto c = mesh.corners(h);
+        bool all_negative = true;
+        for (int k = 0; k < 8 && all_negative; ++k) {
+            const auto& f = hex::corner_frames[k];
+            all_negative = determinant(c[f[0]] - c[k], c[f[1]] - c[k], c[f[2]] - c[k]) < 0;
+        }
+        if (!all_negative)
+            continue;
+        const Hex old = mesh.hexes[h];
+        for (int i = 0; i < 8; ++i)
+            mesh.hexes[h][i] = old[hex::mirror[i]];
+        flipped.push_back(h);
+    }
+    return flipped;
+}
+
+HexMesh make_grid(Index nx, Index ny, Index nz, Vec3 spacing, Vec3 origin) {
+    HexMesh m;
+    auto id = [&](Index i, Index j, Index k) { return i + (nx + 1) * (j + (ny + 1) * k); };
+    m.points.reserve(static_cast<std::size_t>(nx + 1) * (ny + 1) * (nz + 1));
+    for (Index k = 0; k <= nz; ++k)
+        for (Index j = 0; j <= ny; ++j)
+            for (Index i = 0; i <= nx; ++i)
+                m.points.push_back(
+                    {origin.x + i * spacing.x, origin.y + j * spacing.y, origin.z + k * spacing.z});
+    m.hexes.reserve(static_cast<std::size_t>(nx) * ny * nz);
+    for (Index k = 0; k < nz; ++k)
+        for (Index j = 0; j < ny; ++j)
+            for (Index i = 0; i < nx; ++i)
+                m.add_hex({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
+                           id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1),
+                           id(i, j + 1, k + 1)});
+    // Outward-oriented boundary quads, surfaces 1..6 = x-, x+, y-, y+, z-, z+.
+    auto add = [&](std::int32_t s, Quad q) { m.surface_quads.push_back({q, s}); };
+    for (Index k = 0; k < nz; ++k)
+        for (Index j = 0; j < ny; ++j) {
+            add(1, {id(0, j, k), id(0, j, k + 1), id(0, j + 1, k + 1), id(0, j + 1, k)});
+            add(2, {id(nx, j, k), id(nx, j + 1, k), id(nx, j + 1, k + 1), id(nx, j, k + 1)});
+        }
+    for (Index k = 0; k < nz; ++k)
+        for (Index i = 0; i < nx; ++i) {
+            add(3, {id(i, 0, k), id(i + 1, 0, k), id(i + 1, 0, k + 1), id(i, 0, k + 1)});
+            add(4, {id(i, ny, k), id(i, ny, k + 1), id(i + 1, ny, k + 1), id(i + 1, ny, k)});
+        }
+    for (Index j = 0; j < ny; ++j)
+        for (Index i = 0; i < nx; ++i) {
+            add(5, {id(i, j, 0), id(i, j + 1, 0), id(i + 1, j + 1, 0), id(i + 1, j, 0)});
+            add(6, {id(i, j, nz), id(i + 1, j, nz), id(i + 1, j + 1, nz), id(i, j + 1, nz)});
+        }
+    const char* names[] = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
+    for (int s = 0; s < 6; ++s)
+        m.surface_names[s + 1] = names[s];
+    m.block_names[1] = "block_1";
+    return m;
+}
+
+} // namespace hexdual

@@ -1,0 +1,4 @@
+add_executable(hexmatch main.cpp cmd_info.cpp cmd_convert.cpp)
+target_link_libraries(hexmatch PRIVATE hexdual::io hexdual_warnings CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+install(TARGETS hexmatch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

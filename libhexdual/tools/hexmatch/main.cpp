@@ -1,0 +1,49 @@
+// hexmatch: make non-conforming hex-to-hex interfaces conforming (Staten, Shepherd, Shimada).
+#include "commands.hpp"
+
+#include "hexdual/mesh.hpp"
+
+#include <iostream>
+#include <map>
+
+int main(int argc, char** argv) {
+    CLI::App app{"hexmatch — inspect, convert and match hexahedral meshes.\n"
+                 "Formats by extension: .vtu .vtk .msh (Gmsh 2.2/4.1) .exo .e (Exodus II).\n"
+                 "Exit codes: 0 success, 2 bad usage or invalid input, 3 interface cannot be "
+                 "matched, 1 internal error.",
+                 "hexmatch"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "hexmatch 0.1.0");
+    std::map<const CLI::App*, hexmatch::Action> actions;
+    auto add = [&](hexmatch::Action (*adder)(CLI::App&)) {
+        auto action = adder(app);
+        actions[app.get_subcommands({}).back()] = std::move(action);
+    };
+    add(hexmatch::add_info);
+    add(hexmatch::add_convert);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        std::cerr << "Run 'hexmatch --help' or 'hexmatch SUBCOMMAND --help' for usage.\n";
+        return hexmatch::bad_input;
+    }
+    try {
+        for (auto* sub : app.get_subcommands())
+            return actions.at(sub)();
+        return hexmatch::bad_input;
+    } catch (const hexdual::InputError& e) {
+        std::cerr << "hexmatch: error: " << e.what() << "\n";
+        return hexmatch::bad_input;
+    } catch (const std::exception& e) {
+        std::cerr << "hexmatch: internal error: " << e.what()
+                  << "\nPlease report this with the input file.\n";
+        return hexmatch::internal_error;
+    }
+}
