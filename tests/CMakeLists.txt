@@ -1,1 +1,33 @@
-# tests
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per concept; each test case is registered with CTest.
+function(hexdual_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main hexdual_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    HEXDUAL_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+    HEXMATCH_EXE="$<TARGET_FILE:hexmatch>")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hexdual_test(test_hex_tables hexdual::core)
+hexdual_test(test_topology hexdual::core)
+hexdual_test(test_validate hexdual::core)
+hexdual_test(test_classify hexdual::core)
+hexdual_test(test_dual hexdual::core)
+hexdual_test(test_surface hexdual::core)
+hexdual_test(test_quality hexdual::core)
+hexdual_test(test_quality_vtk hexdual::core VTK::CommonDataModel VTK::FiltersVerdict)
+hexdual_test(test_io hexdual::io)
+hexdual_test(test_examples hexdual::io)
+hexdual_test(test_cli hexdual::io nlohmann_json::nlohmann_json)
+add_dependencies(test_cli hexmatch)
+
+# Another project finds the installed package and links hexdual::core.
+add_test(NAME install.consumer_project_links_hexdual_core
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)

@@ -175,49 +175,56 @@ void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double ve
     gmsh::clear();
     try {
         gmsh::model::add("hexmatch");
-        // Gmsh tags must be positive: blocks and surfaces map to 1..k, physical tags keep ids
-        // when they are positive.
-        std::map<std::int32_t, int> block_entity, surface_entity;
-        for (auto b : mesh.block)
-            block_entity.try_emplace(b, 0);
-        int next = 1;
-        for (auto& [b, ent] : block_entity)
-            ent = next++;
-        for (const auto& sq : mesh.surface_quads)
-            surface_entity.try_emplace(sq.surface, 0);
-        next = 1;
-        for (auto& [s, ent] : surface_entity)
-            ent = next++;
-        for (const auto& [b, ent] : block_entity)
+        // Gmsh renumbers elements entity by entity when it writes MSH 2.2, so every run of
+        // consecutive hexes with one block id gets a volume entity of its own, in mesh order;
+        // each block's physical group gathers its runs. Surfaces get one entity each.
+        std::vector<std::pair<std::int32_t, std::pair<Index, Index>>> runs; // block, [from, to)
+        for (Index h = 0; h < mesh.num_hexes(); ++h)
+            if (runs.empty() || runs.back().first != mesh.block[h])
+                runs.push_back({mesh.block[h], {h, h + 1}});
+            else
+                runs.back().second.second = h + 1;
+        std::map<std::int32_t, std::vector<int>> block_entities;
+        for (std::size_t r = 0; r < runs.size(); ++r) {
+            const int ent = static_cast<int>(r) + 1;
             gmsh::model::addDiscreteEntity(3, ent);
-        for (const auto& [s, ent] : surface_entity)
-            gmsh::model::addDiscreteEntity(2, ent);
-
+            block_entities[runs[r].first].push_back(ent);
+        }
         std::vector<std::size_t> tags(mesh.points.size());
         std::iota(tags.begin(), tags.end(), std::size_t{1});
         std::vector<double> xyz;
         xyz.reserve(3 * mesh.points.size());
         for (const auto& p : mesh.points)
             xyz.insert(xyz.end(), {p.x, p.y, p.z});
-        gmsh::model::mesh::addNodes(3, block_entity.begin()->second, tags, xyz);
-
-        std::size_t element_tag = 1;
-        for (const auto& [b, ent] : block_entity) {
+        gmsh::model::mesh::addNodes(3, 1, tags, xyz);
+        for (std::size_t r = 0; r < runs.size(); ++r) {
             std::vector<std::size_t> et, en;
-            for (Index h = 0; h < mesh.num_hexes(); ++h) {
-                if (mesh.block[h] != b)
-                    continue;
+            for (Index h = runs[r].second.first; h < runs[r].second.second; ++h) {
                 et.push_back(static_cast<std::size_t>(h) + 1);
                 for (Index v : mesh.hexes[h])
                     en.push_back(static_cast<std::size_t>(v) + 1);
             }
-            gmsh::model::mesh::addElementsByType(ent, gmsh_hex8, et, en);
-            const int phys = b > 0 ? b : ent;
-            gmsh::model::addPhysicalGroup(3, {ent}, phys);
+            gmsh::model::mesh::addElementsByType(static_cast<int>(r) + 1, gmsh_hex8, et, en);
+        }
+        int next_phys = 1;
+        for (const auto& [b, ents] : block_entities) {
+            // Physical tags must be positive: a block id <= 0 gets the next free tag.
+            const int phys = b > 0 ? b : next_phys;
+            next_phys = std::max(next_phys, phys + 1);
+            gmsh::model::addPhysicalGroup(3, ents, phys);
             if (auto it = mesh.block_names.find(b); it != mesh.block_names.end())
                 gmsh::model::setPhysicalName(3, phys, it->second);
         }
-        element_tag = mesh.hexes.size() + 1;
+        std::map<std::int32_t, int> surface_entity;
+        for (const auto& sq : mesh.surface_quads)
+            surface_entity.try_emplace(sq.surface, 0);
+        int next_entity = 1;
+        for (auto& [s, ent] : surface_entity) {
+            ent = next_entity++;
+            gmsh::model::addDiscreteEntity(2, ent);
+        }
+        std::size_t element_tag = mesh.hexes.size() + 1;
+        next_phys = 1;
         for (const auto& [s, ent] : surface_entity) {
             std::vector<std::size_t> et, en;
             for (const auto& sq : mesh.surface_quads) {
@@ -228,7 +235,8 @@ void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double ve
                     en.push_back(static_cast<std::size_t>(v) + 1);
             }
             gmsh::model::mesh::addElementsByType(ent, gmsh_quad4, et, en);
-            const int phys = s > 0 ? s : ent;
+            const int phys = s > 0 ? s : next_phys;
+            next_phys = std::max(next_phys, phys + 1);
             gmsh::model::addPhysicalGroup(2, {ent}, phys);
             if (auto it = mesh.surface_names.find(s); it != mesh.surface_names.end())
                 gmsh::model::setPhysicalName(2, phys, it->second);

@@ -1,0 +1,28 @@
+// Paper Section 5.2: the stiffener, a 29 x 30 mapped interface face (z = 0) with 6 layers
+// above it. It meets the corner plate of plate-21x24.geo.
+SetFactory("Built-in");
+nx = DefineNumber[29, Name "Parameters/quads along x"];
+ny = DefineNumber[30, Name "Parameters/quads along y"];
+layers = DefineNumber[6, Name "Parameters/layers"];
+Point(1) = {0, 0, 0};
+Point(2) = {21, 0, 0};
+Point(3) = {21, 24, 0};
+Point(4) = {0, 24, 0};
+Line(1) = {1, 2};
+Line(2) = {2, 3};
+Line(3) = {3, 4};
+Line(4) = {4, 1};
+Transfinite Curve {1, 3} = nx + 1;
+Transfinite Curve {2, 4} = ny + 1;
+Curve Loop(1) = {1, 2, 3, 4};
+Plane Surface(1) = {1};
+Transfinite Surface {1};
+Recombine Surface {1};
+out[] = Extrude {0, 0, 6} { Surface{1}; Layers{layers}; Recombine; };
+Physical Volume("stiffener", 2) = {out[1]};
+Physical Surface("interface", 1) = {1};
+Physical Surface("top", 2) = {out[0]};
+Physical Surface("side_y0", 3) = {out[2]};
+Physical Surface("side_x21", 4) = {out[3]};
+Physical Surface("side_y24", 5) = {out[4]};
+Physical Surface("side_x0", 6) = {out[5]};

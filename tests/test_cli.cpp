@@ -1,0 +1,147 @@
+// The hexmatch command line as a user runs it: output, JSON keys and counts, exit codes.
+#include "hexdual/io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using hexdual::make_grid;
+
+namespace {
+
+struct Result {
+    int code;
+    std::string out; // stdout and stderr together
+};
+
+Result run_shell(const std::string& cmd) {
+    FILE* p = ::popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf;
+    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p))
+        out.append(buf.data(), n);
+    const int status = ::pclose(p);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// hexmatch with stdout and stderr together, or with stdout alone.
+Result run(const std::string& args) {
+    return run_shell(std::string(HEXMATCH_EXE) + " " + args + " 2>&1");
+}
+Result run_stdout(const std::string& args) {
+    return run_shell(std::string(HEXMATCH_EXE) + " " + args + " 2>/dev/null");
+}
+
+struct Dir {
+    fs::path path = fs::temp_directory_path() / ("hexmatch-cli-" + std::to_string(::getpid()));
+    Dir() { fs::create_directories(path); }
+    ~Dir() { fs::remove_all(path); }
+    std::string operator/(const std::string& n) const { return (path / n).string(); }
+};
+
+} // namespace
+
+TEST(Cli, InfoJsonHasTheDocumentedKeysAndExactGridCounts) {
+    Dir d;
+    hexdual::io::write(make_grid(5, 4, 3), d / "grid.exo");
+    const Result r = run_stdout("info " + d / "grid.exo" + " --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["nodes"], 6 * 5 * 4);
+    EXPECT_EQ(j["hexes"], 60);
+    EXPECT_EQ(j["boundary_quads"], 2 * (20 + 12 + 15));
+    EXPECT_EQ(j["sheets"], 5 + 4 + 3);
+    EXPECT_EQ(j["self_intersecting_sheets"], 0);
+    EXPECT_EQ(j["self_touching_sheets"], 0);
+    EXPECT_EQ(j["columns"], 20 + 12 + 15);
+    EXPECT_EQ(j["min_scaled_jacobian"], 1.0);
+    EXPECT_TRUE(j["problems"].empty());
+    ASSERT_EQ(j["surfaces"].size(), 6u);
+    for (const auto& s : j["surfaces"]) {
+        for (const char* key : {"id", "name", "quads", "chords", "closed_chords"})
+            EXPECT_TRUE(s.contains(key)) << key;
+        EXPECT_EQ(s["closed_chords"], 0);
+    }
+    EXPECT_EQ(j["surfaces"][4]["name"], "zmin");
+    EXPECT_EQ(j["surfaces"][4]["quads"], 20);
+    EXPECT_EQ(j["surfaces"][4]["chords"], 9);
+}
+
+TEST(Cli, InfoTextNamesProblemsWithTheirElements) {
+    Dir d;
+    auto m = make_grid(2, 1, 1);
+    m.points.push_back({7, 7, 7}); // an unused node, id 12
+    hexdual::io::write(m, d / "bad.vtu");
+    const Result r = run("info " + d / "bad.vtu");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.out.find("node 12 is used by no hex"), std::string::npos) << r.out;
+}
+
+TEST(Cli, ConvertWritesEveryFormatAndKeepsTheCounts) {
+    Dir d;
+    hexdual::io::write(make_grid(3, 2, 2), d / "in.vtu");
+    for (const char* ext : {".vtk", ".msh", ".exo", ".e", ".vtu"}) {
+        const std::string out = d / (std::string("out") + ext);
+        const Result r = run("convert " + d / "in.vtu" + " " + out);
+        ASSERT_EQ(r.code, 0) << r.out;
+        const auto j = nlohmann::json::parse(run_stdout("info --json " + out).out);
+        EXPECT_EQ(j["hexes"], 12) << ext;
+        EXPECT_EQ(j["sheets"], 7) << ext;
+    }
+    const Result v22 = run("convert " + d / "in.vtu" + " " + d / "old.msh" + " --msh-version 2.2");
+    EXPECT_EQ(v22.code, 0) << v22.out;
+}
+
+TEST(Cli, BadUsageAndBadFilesExitTwoWithAMessage) {
+    Dir d;
+    EXPECT_EQ(run("").code, 2);
+    EXPECT_EQ(run("frobnicate x").code, 2);
+    EXPECT_EQ(run("info").code, 2);
+    const Result missing = run("info " + d / "missing.vtu");
+    EXPECT_EQ(missing.code, 2);
+    EXPECT_NE(missing.out.find("missing.vtu: no such file"), std::string::npos) << missing.out;
+    std::ofstream(d / "junk.msh") << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 4";
+    const Result junk = run("info " + d / "junk.msh");
+    EXPECT_EQ(junk.code, 2) << junk.out;
+    EXPECT_NE(junk.out.find("junk.msh"), std::string::npos) << junk.out;
+    const Result bad_out = run("convert " + d / "junk.msh" + " " + d / "x.vtu");
+    EXPECT_EQ(bad_out.code, 2);
+    EXPECT_FALSE(fs::exists(d / "x.vtu"));
+    hexdual::io::write(make_grid(1, 1, 1), d / "ok.vtu");
+    const Result no_dir = run("convert " + d / "ok.vtu" + " " + d / "nowhere/x.vtu");
+    EXPECT_EQ(no_dir.code, 2);
+    EXPECT_NE(no_dir.out.find("does not exist"), std::string::npos) << no_dir.out;
+    EXPECT_EQ(run("convert " + d / "ok.vtu" + " " + d / "x.stl").code, 2);
+}
+
+TEST(Cli, HelpTeachesAndExitsZero) {
+    const Result r = run("--help");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.out.find("info"), std::string::npos);
+    EXPECT_NE(r.out.find("convert"), std::string::npos);
+    EXPECT_NE(r.out.find("Exit codes"), std::string::npos);
+    const Result sub = run("info --help");
+    EXPECT_EQ(sub.code, 0);
+    EXPECT_NE(sub.out.find("--json"), std::string::npos);
+}
+
+TEST(Cli, InputFileIsNeverModified) {
+    Dir d;
+    hexdual::io::write(make_grid(2, 2, 2), d / "in.exo");
+    auto bytes = [](const std::string& f) {
+        std::ifstream in(f, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    const std::string before = bytes(d / "in.exo");
+    ASSERT_EQ(run("info " + d / "in.exo").code, 0);
+    ASSERT_EQ(run("convert " + d / "in.exo" + " " + d / "out.vtu").code, 0);
+    EXPECT_EQ(bytes(d / "in.exo"), before);
+}

@@ -1,0 +1,258 @@
+// Every format round-trips node order, coordinates (bit for bit), hex order, blocks, surfaces and
+// names; bad files are refused with a message naming the file and the problem.
+#include "hexdual/io.hpp"
+#include "hexdual/quality.hpp"
+#include "hexdual/summary.hpp"
+#include "hexdual/hex_tables.hpp"
+
+#include "meshes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <unistd.h>
+
+using namespace hexdual;
+namespace fs = std::filesystem;
+
+namespace {
+
+class TempDir {
+public:
+    TempDir() {
+        path_ = fs::temp_directory_path() /
+                ("hexdual-io-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                 "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(path_);
+        fs::create_directories(path_);
+    }
+    ~TempDir() { fs::remove_all(path_); }
+    fs::path operator/(const std::string& name) const { return path_ / name; }
+    const fs::path& path() const { return path_; }
+
+private:
+    fs::path path_;
+};
+
+// Two blocks, interleaved on purpose, a perturbed geometry and named surfaces.
+HexMesh sample_mesh() {
+    HexMesh m = make_grid(4, 3, 2);
+    test::perturb(m, 0.1, 11);
+    for (Index h = 0; h < m.num_hexes(); ++h)
+        m.block[h] = (h % 3 == 0) ? 7 : 2;
+    m.block_names = {{2, "steel"}, {7, "rubber"}};
+    return m;
+}
+
+std::multiset<std::pair<std::int32_t, std::array<Index, 4>>> surface_set(const HexMesh& m) {
+    std::multiset<std::pair<std::int32_t, std::array<Index, 4>>> s;
+    for (const auto& q : m.surface_quads) {
+        auto n = q.nodes;
+        std::sort(n.begin(), n.end());
+        s.insert({q.surface, n});
+    }
+    return s;
+}
+
+void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+std::string error_of(const fs::path& p) {
+    try {
+        io::read(p);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+} // namespace
+
+class RoundTrip : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RoundTrip, KeepsNodesHexesBlocksSurfacesAndNamesExactly) {
+    TempDir dir;
+    const HexMesh m = sample_mesh();
+    const fs::path file = dir / ("mesh" + GetParam());
+    io::WriteOptions opt;
+    if (GetParam() == ".msh")
+        opt.msh_version = 4.1;
+    io::write(m, file, opt);
+    const HexMesh r = io::read(file);
+    ASSERT_EQ(r.points.size(), m.points.size());
+    for (std::size_t i = 0; i < m.points.size(); ++i)
+        ASSERT_EQ(r.points[i], m.points[i]) << "node " << i; // bit-exact
+    EXPECT_EQ(r.hexes, m.hexes);
+    EXPECT_EQ(r.block, m.block);
+    EXPECT_EQ(r.block_names, m.block_names);
+    EXPECT_EQ(surface_set(r), surface_set(m));
+    EXPECT_EQ(r.surface_names, m.surface_names);
+    EXPECT_EQ(scaled_jacobian_stats(r).min, scaled_jacobian_stats(m).min);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values(".vtu", ".vtk", ".msh", ".exo"),
+                         [](const auto& p) { return p.param.substr(1); });
+
+TEST(RoundTrip, GmshVersion22ReadsBackTheSame) {
+    TempDir dir;
+    const HexMesh m = sample_mesh();
+    io::write(m, dir / "old.msh", {2.2});
+    std::ifstream in(dir / "old.msh");
+    std::string line;
+    std::getline(in, line);
+    std::getline(in, line);
+    EXPECT_EQ(line.substr(0, 3), "2.2");
+    const HexMesh r = io::read(dir / "old.msh");
+    EXPECT_EQ(r.points, m.points);
+    EXPECT_EQ(r.hexes, m.hexes);
+    EXPECT_EQ(surface_set(r), surface_set(m));
+}
+
+TEST(RoundTrip, ThroughEveryFormatInTurnKeepsTheSummary) {
+    TempDir dir;
+    HexMesh m = sample_mesh();
+    const MeshSummary want = summarize(m);
+    for (const char* ext : {".exo", ".msh", ".vtk", ".vtu", ".e"}) {
+        const fs::path f = dir / (std::string("chain") + ext);
+        io::write(m, f);
+        m = io::read(f);
+        const MeshSummary got = summarize(m);
+        EXPECT_EQ(got.hexes, want.hexes) << ext;
+        EXPECT_EQ(got.sheets, want.sheets) << ext;
+        EXPECT_EQ(got.columns, want.columns) << ext;
+        EXPECT_EQ(got.surfaces.size(), want.surfaces.size()) << ext;
+        EXPECT_EQ(got.min_scaled_jacobian, want.min_scaled_jacobian) << ext;
+    }
+}
+
+TEST(Read, MirroredHexesAreReorientedOnRead) {
+    TempDir dir;
+    HexMesh m = make_grid(2, 2, 1);
+    const Hex h = m.hexes[3];
+    for (int i = 0; i < 8; ++i)
+        m.hexes[3][i] = h[hex::mirror[i]];
+    io::write(m, dir / "mirrored.vtu");
+    io::ReadReport rep;
+    const HexMesh r = io::read(dir / "mirrored.vtu", &rep);
+    EXPECT_EQ(rep.reoriented_hexes, std::vector<Index>{3});
+    EXPECT_GT(scaled_jacobian(r.corners(3)).value(), 0.99);
+}
+
+TEST(ReadErrors, MissingEmptyUnknownAndGarbageFilesNameTheFile) {
+    TempDir dir;
+    EXPECT_NE(error_of(dir / "nope.vtu").find("nope.vtu: no such file"), std::string::npos);
+    write_text(dir / "empty.msh", "");
+    EXPECT_NE(error_of(dir / "empty.msh").find("empty.msh: the file is empty"), std::string::npos);
+    write_text(dir / "mesh.stl", "solid x\n");
+    EXPECT_NE(error_of(dir / "mesh.stl").find("unknown file type '.stl'"), std::string::npos);
+    for (const char* name : {"g.vtu", "g.vtk", "g.msh", "g.exo"}) {
+        write_text(dir / name, "this is not a mesh at all\n\x01\x02\x03");
+        const std::string err = error_of(dir / name);
+        EXPECT_NE(err.find(name), std::string::npos) << err;
+    }
+}
+
+TEST(ReadErrors, TruncatedFilesOfEveryFormatAreRefused) {
+    TempDir dir;
+    const HexMesh m = sample_mesh();
+    for (const char* ext : {".vtu", ".vtk", ".msh", ".exo"}) {
+        const fs::path whole = dir / (std::string("whole") + ext);
+        io::write(m, whole);
+        const auto size = fs::file_size(whole);
+        for (double frac : {0.1, 0.5, 0.9}) {
+            const fs::path cut = dir / (std::string("cut") + ext);
+            std::ifstream in(whole, std::ios::binary);
+            std::string bytes(static_cast<std::size_t>(size * frac), '\0');
+            in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+            std::ofstream(cut, std::ios::binary) << bytes;
+            EXPECT_FALSE(error_of(cut).empty()) << ext << " cut at " << frac;
+        }
+    }
+}
+
+TEST(ReadErrors, LegacyCellsLargerThanDeclaredAreRefusedNotACrash) {
+    TempDir dir;
+    // 19 integers of cell data under a header that declares 17.
+    write_text(dir / "lying.vtk", R"(# vtk DataFile Version 3.0
+lying
+ASCII
+DATASET UNSTRUCTURED_GRID
+POINTS 9 double
+0 0 0  1 0 0  1 1 0  0 1 0  0 0 1  1 0 1  1 1 1  0 1 1  2 0 0
+CELLS 3 17
+8 0 1 2 3 4 5 6 7
+4 1 8 2 5
+4 1 8 5 6
+CELL_TYPES 3
+12
+10
+10
+)");
+    const std::string err = error_of(dir / "lying.vtk");
+    EXPECT_NE(err.find("CELLS declares 17 integers but its 3 cells hold 19"), std::string::npos)
+        << err;
+}
+
+TEST(ReadErrors, TetrahedraAreRefusedWithTheirTypeAndCount) {
+    TempDir dir;
+    write_text(dir / "mixed.vtk", R"(# vtk DataFile Version 3.0
+mixed
+ASCII
+DATASET UNSTRUCTURED_GRID
+POINTS 9 double
+0 0 0  1 0 0  1 1 0  0 1 0  0 0 1  1 0 1  1 1 1  0 1 1  2 0 0
+CELLS 3 19
+8 0 1 2 3 4 5 6 7
+4 1 8 2 5
+4 1 8 5 6
+CELL_TYPES 3
+12
+10
+10
+)");
+    const std::string err = error_of(dir / "mixed.vtk");
+    EXPECT_NE(err.find("2 Tetra"), std::string::npos) << err;
+    write_text(dir / "tet.msh", R"($MeshFormat
+2.2 0 8
+$EndMeshFormat
+$Nodes
+4
+1 0 0 0
+2 1 0 0
+3 0 1 0
+4 0 0 1
+$EndNodes
+$Elements
+1
+1 4 2 1 1 1 2 3 4
+$EndElements
+)");
+    const std::string err2 = error_of(dir / "tet.msh");
+    EXPECT_NE(err2.find("1 Tetrahedron"), std::string::npos) << err2;
+}
+
+TEST(Write, MissingOrReadOnlyFolderIsRefusedAndLeavesNoFile) {
+    TempDir dir;
+    const HexMesh m = make_grid(1, 1, 1);
+    EXPECT_THROW(io::write(m, dir / "no" / "such" / "out.vtu"), InputError);
+    fs::create_directories(dir / "ro");
+    fs::permissions(dir / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+    if (::geteuid() != 0) { // root may write anywhere
+        EXPECT_THROW(io::write(m, dir / "ro" / "out.vtu"), InputError);
+    }
+    fs::permissions(dir / "ro", fs::perms::owner_all);
+    EXPECT_TRUE(fs::is_empty(dir / "ro"));
+}
+
+TEST(Write, LeavesOnlyTheTargetFileBehind) {
+    TempDir dir;
+    const HexMesh m = make_grid(2, 2, 2);
+    for (const char* name : {"a.vtu", "a.vtk", "a.msh", "a.exo"})
+        io::write(m, dir / name);
+    std::set<std::string> files;
+    for (const auto& e : fs::directory_iterator(dir.path()))
+        files.insert(e.path().filename().string());
+    EXPECT_EQ(files, (std::set<std::string>{"a.vtu", "a.vtk", "a.msh", "a.exo"}));
+}

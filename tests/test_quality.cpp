@@ -1,0 +1,68 @@
+// Scaled Jacobian (Verdict's definition) on hexes whose value is known in closed form.
+#include "hexdual/quality.hpp"
+
+#include "meshes.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace hexdual;
+
+namespace {
+std::array<Vec3, 8> unit_cube() {
+    return {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
+}
+} // namespace
+
+TEST(ScaledJacobian, CubeIsOneAndScaleDoesNotMatter) {
+    EXPECT_DOUBLE_EQ(scaled_jacobian(unit_cube()).value(), 1.0);
+    auto c = unit_cube();
+    for (auto& p : c)
+        p = Vec3{3 * p.x, 0.5 * p.y, 7 * p.z};
+    EXPECT_DOUBLE_EQ(scaled_jacobian(c).value(), 1.0);
+}
+
+TEST(ScaledJacobian, ShearedCubeIsOneOverSqrtOnePlusShearSquared) {
+    for (double s : {0.25, 1.0, 3.0}) {
+        auto c = unit_cube();
+        for (int k = 4; k < 8; ++k)
+            c[k].x += s;
+        EXPECT_NEAR(scaled_jacobian(c).value(), 1 / std::sqrt(1 + s * s), 1e-15) << s;
+    }
+}
+
+TEST(ScaledJacobian, InvertedCornerIsNegative) {
+    auto c = unit_cube();
+    c[6] = {0.2, 0.2, 0.2};
+    EXPECT_LT(scaled_jacobian(c).value(), 0);
+    EXPECT_LT(min_corner_jacobian(c), 0);
+}
+
+TEST(ScaledJacobian, ZeroLengthEdgeIsDegenerateNotAHugeNumber) {
+    auto c = unit_cube();
+    c[1] = c[0];
+    EXPECT_FALSE(scaled_jacobian(c).has_value());
+}
+
+TEST(QualityStats, MinMeanAndDegenerateHexesOfAMesh) {
+    const auto st0 = scaled_jacobian_stats(make_grid(3, 1, 1));
+    EXPECT_EQ(st0.min, 1.0);
+    EXPECT_EQ(st0.mean, 1.0);
+    EXPECT_TRUE(st0.degenerate.empty());
+
+    HexMesh d = make_grid(3, 1, 1);
+    d.points[1] = d.points[0]; // hex 0 loses its edge 0-1
+    const auto st = scaled_jacobian_stats(d);
+    EXPECT_EQ(st.degenerate, std::vector<Index>{0});
+    EXPECT_EQ(st.measured, 2);
+
+    HexMesh s = make_grid(2, 1, 1);
+    s.points[2 + 3 * 0 + 6].x += 1; // node (2,0,1): top of the x+ side of hex 1
+    s.points[2 + 3 * 1 + 6].x += 1; // node (2,1,1)
+    const auto ss = scaled_jacobian_stats(s);
+    EXPECT_EQ(ss.worst_hex, 1);
+    EXPECT_LT(ss.min, 1.0);
+    EXPECT_GT(ss.mean, ss.min);
+    const auto all = scaled_jacobians(s);
+    EXPECT_EQ(all[0], 1.0);
+    EXPECT_EQ(all[1], ss.min);
+}
