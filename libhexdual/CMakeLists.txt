@@ -1,5 +1,6 @@
 # hexdual::core — STL, OpenMesh, Eigen (and CGAL for geometry); no VTK, no Qt.
 add_library(hexdual_core
+  src/buffer.cpp
   src/mesh.cpp
   src/topology.cpp
   src/validate.cpp

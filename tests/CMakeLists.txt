@@ -25,9 +25,12 @@ hexdual_test(test_examples hexdual::io)
 hexdual_test(test_cli hexdual::io nlohmann_json::nlohmann_json)
 add_dependencies(test_cli hexmatch)
 
-# Another project finds the installed package and links hexdual::core.
+# Another project finds the installed package and links hexdual::core (not in the sanitizer
+# build, whose libraries need the sanitizer runtime in every program that links them).
+if(NOT HEXDUAL_SANITIZE)
 add_test(NAME install.consumer_project_links_hexdual_core
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+endif()

@@ -18,7 +18,7 @@ inline HexMesh make_twisted_ring(int w, int quarter_turns, int slices, double ra
     HexMesh m;
     const int nu = w + 1, nv = 2;
     auto node = [&](int i, int j, int k) {
-        if (k == slices) { // slice `slices` is slice 0 seen after the twist
+        if (k == slices) {                // slice `slices` is slice 0 seen after the twist
             if (quarter_turns % 4 == 1) { // (u,v) -> (-v,u); square sections only
                 const int ni = 1 - j, nj = i;
                 i = ni, j = nj;

@@ -110,10 +110,10 @@ TEST(Sheet, HalfTwistedWideRingHasOneSelfTouchingSheet) {
     EXPECT_EQ(s.count, slices + 2);
     EXPECT_EQ(s.num_self_touching(), 1);
     EXPECT_EQ(s.num_self_intersecting(), 0);
-    const Index e = static_cast<Index>(
-        std::find_if(s.edge_sheet.begin(), s.edge_sheet.end(),
-                     [&](Index sheet) { return s.self_touching[sheet] != 0; }) -
-        s.edge_sheet.begin());
+    const Index e =
+        static_cast<Index>(std::find_if(s.edge_sheet.begin(), s.edge_sheet.end(),
+                                        [&](Index sheet) { return s.self_touching[sheet] != 0; }) -
+                           s.edge_sheet.begin());
     const Sheet horizontal = sheet_from_edge(t, e);
     EXPECT_TRUE(horizontal.self_touching);
     EXPECT_FALSE(horizontal.self_intersecting);

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <functional>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <set>
@@ -72,8 +72,11 @@ Expected swept(const HexMesh& m, std::int32_t source, Index layers) {
 }
 
 Expected mapped(Index nx, Index ny, Index nz) {
-    return {(nx + 1) * (ny + 1) * (nz + 1), nx * ny * nz, nx + ny + nz,
-            nx * ny + ny * nz + nx * nz, {{1, nx + ny}}};
+    return {(nx + 1) * (ny + 1) * (nz + 1),
+            nx * ny * nz,
+            nx + ny + nz,
+            nx * ny + ny * nz + nx * nz,
+            {{1, nx + ny}}};
 }
 
 void expect_counts(const MeshSummary& s, const Expected& want, const std::string& what) {
@@ -126,13 +129,12 @@ TEST_P(ExampleMesh, ExactCountsInEveryFormat) {
     fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Resources, ExampleMesh, ::testing::ValuesIn(examples),
-                         [](const auto& p) {
-                             std::string n = p.param.file;
-                             n = n.substr(0, n.find('.'));
-                             std::replace(n.begin(), n.end(), '-', '_');
-                             return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Resources, ExampleMesh, ::testing::ValuesIn(examples), [](const auto& p) {
+    std::string n = p.param.file;
+    n = n.substr(0, n.find('.'));
+    std::replace(n.begin(), n.end(), '-', '_');
+    return n;
+});
 
 TEST(ExampleMesh, GmshWrittenVtkOfThePavedBlockReadsLikeItsMsh) {
     const MeshSummary from_vtk = summarize(io::read(resources / "paved-a.vtk"));

@@ -10,8 +10,8 @@
 using namespace hexdual;
 
 namespace {
-const std::array<Vec3, 8> cube = {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                                   {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
+const std::array<Vec3, 8> cube = {
+    {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
 const Vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 } // namespace
 

@@ -1,9 +1,9 @@
 // Every format round-trips node order, coordinates (bit for bit), hex order, blocks, surfaces and
 // names; bad files are refused with a message naming the file and the problem.
+#include "hexdual/hex_tables.hpp"
 #include "hexdual/io.hpp"
 #include "hexdual/quality.hpp"
 #include "hexdual/summary.hpp"
-#include "hexdual/hex_tables.hpp"
 
 #include "meshes.hpp"
 
@@ -57,7 +57,9 @@ std::multiset<std::pair<std::int32_t, std::array<Index, 4>>> surface_set(const H
     return s;
 }
 
-void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+void write_text(const fs::path& p, const std::string& text) {
+    std::ofstream(p) << text;
+}
 
 std::string error_of(const fs::path& p) {
     try {

@@ -82,8 +82,7 @@ TEST(Topology, BoundaryQuadsAreOrientedOutward) {
     const Vec3 centre{1, 1.5, 1};
     for (Index q : t.boundary_quads()) {
         const Quad n = t.quad_nodes(q);
-        const Vec3 normal =
-            cross(m.points[n[1]] - m.points[n[0]], m.points[n[2]] - m.points[n[1]]);
+        const Vec3 normal = cross(m.points[n[1]] - m.points[n[0]], m.points[n[2]] - m.points[n[1]]);
         EXPECT_GT(dot(normal, m.points[n[0]] - centre), 0) << "quad " << q;
     }
 }

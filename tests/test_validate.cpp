@@ -22,12 +22,14 @@ testing::AssertionResult has(const std::vector<Problem>& ps, ProblemKind kind, I
     std::string all;
     for (const auto& p : ps)
         all += "\n  " + p.message;
-    return testing::AssertionFailure() << "no " << to_string(kind) << " for element " << element
-                                       << "; problems:" << all;
+    return testing::AssertionFailure()
+           << "no " << to_string(kind) << " for element " << element << "; problems:" << all;
 }
 } // namespace
 
-TEST(Validate, StructuredGridIsValid) { EXPECT_TRUE(problems_of(make_grid(3, 2, 2)).empty()); }
+TEST(Validate, StructuredGridIsValid) {
+    EXPECT_TRUE(problems_of(make_grid(3, 2, 2)).empty());
+}
 
 TEST(Validate, PerturbedGridIsStillValid) {
     HexMesh m = make_grid(4, 4, 4);

@@ -26,8 +26,8 @@ bool Classification::contains(Entity outer, Entity inner) const {
 namespace {
 
 Vec3 quad_normal(const HexMesh& mesh, const Quad& q) {
-    const Vec3 n = cross(mesh.points[q[2]] - mesh.points[q[0]],
-                         mesh.points[q[3]] - mesh.points[q[1]]);
+    const Vec3 n =
+        cross(mesh.points[q[2]] - mesh.points[q[0]], mesh.points[q[3]] - mesh.points[q[1]]);
     const double len = norm(n);
     return len > 0 ? (1 / len) * n : n;
 }
@@ -78,8 +78,8 @@ void assign_surfaces(const HexMesh& mesh, const Topology& topo, double cos_featu
         const auto [a, b] = edge_quads[e];
         if (a < 0 || b < 0 || tagged[a] || tagged[b])
             continue;
-        const double cosang = dot(quad_normal(mesh, topo.quad_nodes(a)),
-                                  quad_normal(mesh, topo.quad_nodes(b)));
+        const double cosang =
+            dot(quad_normal(mesh, topo.quad_nodes(a)), quad_normal(mesh, topo.quad_nodes(b)));
         if (cosang >= cos_feature)
             regions.unite(a, b);
     }
@@ -144,8 +144,8 @@ Classification classify(const HexMesh& mesh, const Topology& topo, const Classif
     std::vector<bool> is_vertex(static_cast<std::size_t>(N), false);
     for (Index v = 0; v < N; ++v) {
         const auto& ce = node_curve_edges[v];
-        bool vertex = node_surfaces[v].size() >= 3 ||
-                      (node_surfaces[v].size() == 2 && ce.size() != 2);
+        bool vertex =
+            node_surfaces[v].size() >= 3 || (node_surfaces[v].size() == 2 && ce.size() != 2);
         if (!vertex && ce.size() == 2) {
             auto other = [&](Index e) {
                 const auto& en = topo.edge_nodes(e);
@@ -182,9 +182,8 @@ Classification classify(const HexMesh& mesh, const Topology& topo, const Classif
     c.vertex_curves.assign(c.vertex_node.size(), {});
     for (std::size_t i = 0; i < curve_edges.size(); ++i) {
         const Index e = curve_edges[i];
-        auto [it, fresh] =
-            curve_of_root.try_emplace(curve_sets.find(static_cast<Index>(i)),
-                                      static_cast<Index>(c.curves.size()));
+        auto [it, fresh] = curve_of_root.try_emplace(curve_sets.find(static_cast<Index>(i)),
+                                                     static_cast<Index>(c.curves.size()));
         if (fresh) {
             const auto [a, b] = edge_quads[e];
             std::array<std::int32_t, 2> s{c.quad_surface[a], b >= 0 ? c.quad_surface[b] : -1};

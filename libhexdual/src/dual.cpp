@@ -11,10 +11,13 @@ namespace hexdual {
 
 namespace {
 
-// Union-find with path halving; roots are the smallest member, so ids follow element order.
+// Union-find with union by rank and path halving; label() numbers the classes in order of their
+// smallest element, so ids do not depend on how the trees were built.
 struct DisjointSets {
     std::vector<Index> parent;
-    explicit DisjointSets(Index n) : parent(static_cast<std::size_t>(n)) {
+    std::vector<std::uint8_t> rank;
+    explicit DisjointSets(Index n)
+        : parent(static_cast<std::size_t>(n)), rank(static_cast<std::size_t>(n), 0) {
         std::iota(parent.begin(), parent.end(), Index{0});
     }
     Index find(Index x) {
@@ -24,17 +27,23 @@ struct DisjointSets {
     }
     void unite(Index a, Index b) {
         a = find(a), b = find(b);
-        if (a < b)
-            parent[b] = a;
-        else if (b < a)
-            parent[a] = b;
+        if (a == b)
+            return;
+        if (rank[a] < rank[b])
+            std::swap(a, b);
+        parent[b] = a;
+        rank[a] += rank[a] == rank[b];
     }
-    // Compact labels 0..k-1 in order of each class's smallest element.
     Index label(std::vector<Index>& out) {
         out.resize(parent.size());
+        std::vector<Index> root_label(parent.size(), -1);
         Index k = 0;
-        for (Index i = 0; i < static_cast<Index>(parent.size()); ++i)
-            out[i] = find(i) == i ? k++ : out[find(i)];
+        for (Index i = 0; i < static_cast<Index>(parent.size()); ++i) {
+            Index& l = root_label[find(i)];
+            if (l < 0)
+                l = k++;
+            out[i] = l;
+        }
         return k;
     }
 };
@@ -125,9 +134,11 @@ SheetSet all_sheets(const Topology& topo) {
     r.closed.assign(static_cast<std::size_t>(r.count), 1);
     r.self_intersecting.assign(static_cast<std::size_t>(r.count), 0);
     r.self_touching.assign(static_cast<std::size_t>(r.count), 0);
+    std::vector<std::array<Index, 3>> hex_sheets(static_cast<std::size_t>(topo.num_hexes()));
     for (Index h = 0; h < topo.num_hexes(); ++h) {
         const auto& he = topo.hex_edges(h);
         const Index s0 = r.edge_sheet[he[0]], s1 = r.edge_sheet[he[4]], s2 = r.edge_sheet[he[8]];
+        hex_sheets[h] = {s0, s1, s2};
         if (s0 == s1 || s0 == s2)
             r.self_intersecting[s0] = 1;
         if (s1 == s2)
@@ -137,29 +148,38 @@ SheetSet all_sheets(const Topology& topo) {
         if (topo.is_boundary_quad(q))
             for (Index e : topo.quad_edges(q))
                 r.closed[r.edge_sheet[e]] = 0;
-    // Self-touching: two edges of one sheet at a node that share no hex. Node -> edges in CSR.
+    // Self-touching: two edges of one sheet at a node that share no hex. A node holds two edges
+    // of one sheet exactly when fewer distinct sheets than edges meet there; the distinct sheets
+    // are those of the three classes of each hex at the node. Only such nodes get the exact
+    // pairwise check.
     const Index N = topo.num_nodes();
-    std::vector<Index> off(static_cast<std::size_t>(N) + 1, 0);
+    std::vector<std::uint8_t> degree(static_cast<std::size_t>(N), 0);
     for (Index e = 0; e < topo.num_edges(); ++e)
         for (Index v : topo.edge_nodes(e))
-            ++off[v + 1];
-    for (Index v = 0; v < N; ++v)
-        off[v + 1] += off[v];
-    std::vector<Index> node_edges(static_cast<std::size_t>(off[N]));
-    {
-        std::vector<Index> cur(off.begin(), off.end() - 1);
-        for (Index e = 0; e < topo.num_edges(); ++e)
-            for (Index v : topo.edge_nodes(e))
-                node_edges[cur[v]++] = e;
-    }
-    for (Index v = 0; v < N; ++v)
-        for (Index i = off[v]; i < off[v + 1]; ++i)
-            for (Index j = i + 1; j < off[v + 1]; ++j) {
-                const Index a = node_edges[i], b = node_edges[j];
-                const Index s = r.edge_sheet[a];
-                if (s == r.edge_sheet[b] && !r.self_touching[s] && !edges_share_hex(topo, a, b))
-                    r.self_touching[s] = 1;
+            degree[v] = static_cast<std::uint8_t>(std::min(255, degree[v] + 1));
+    std::vector<Index> seen;
+    for (Index v = 0; v < N; ++v) {
+        seen.clear();
+        for (HexSlot s : topo.node_hexes(v))
+            for (const Index sheet : hex_sheets[s.hex])
+                if (std::find(seen.begin(), seen.end(), sheet) == seen.end())
+                    seen.push_back(sheet);
+        if (seen.size() >= degree[v])
+            continue;
+        std::vector<Index> at_v; // the distinct edges at v
+        for (HexSlot s : topo.node_hexes(v))
+            for (Index e : topo.hex_edges(s.hex))
+                if ((topo.edge_nodes(e)[0] == v || topo.edge_nodes(e)[1] == v) &&
+                    std::find(at_v.begin(), at_v.end(), e) == at_v.end())
+                    at_v.push_back(e);
+        for (std::size_t i = 0; i < at_v.size(); ++i)
+            for (std::size_t j = i + 1; j < at_v.size(); ++j) {
+                const Index sheet = r.edge_sheet[at_v[i]];
+                if (sheet == r.edge_sheet[at_v[j]] && !r.self_touching[sheet] &&
+                    !edges_share_hex(topo, at_v[i], at_v[j]))
+                    r.self_touching[sheet] = 1;
             }
+    }
     return r;
 }
 
@@ -204,8 +224,7 @@ ColumnSet all_columns(const Topology& topo) {
     r.self_intersecting.assign(static_cast<std::size_t>(r.count), 0);
     for (Index h = 0; h < topo.num_hexes(); ++h) {
         const auto& hq = topo.hex_quads(h);
-        const Index c0 = r.quad_column[hq[0]], c1 = r.quad_column[hq[2]],
-                    c2 = r.quad_column[hq[4]];
+        const Index c0 = r.quad_column[hq[0]], c1 = r.quad_column[hq[2]], c2 = r.quad_column[hq[4]];
         if (c0 == c1 || c0 == c2)
             r.self_intersecting[c0] = 1;
         if (c1 == c2)

@@ -10,12 +10,24 @@ namespace {
 
 constexpr double degenerate_length_sq = 1e-30; // Verdict's VERDICT_DBL_MIN
 
-// det(a,b,c) / (|a||b||c|), or nullopt when a frame vector is (nearly) zero.
-std::optional<double> scaled_det(Vec3 a, Vec3 b, Vec3 c) {
+// One frame's scaled determinant det / sqrt(L), L = |a|^2 |b|^2 |c|^2, kept as (det, L) so that
+// frames compare without square roots: s_i < s_j  <=>  sign(d_i) d_i^2 L_j < sign(d_j) d_j^2 L_i,
+// since t -> sign(t) t^2 is increasing. Only the winning frame is divided out at the end.
+struct Frame {
+    double det, lengths;
+    bool degenerate;
+};
+
+inline Frame frame(Vec3 a, Vec3 b, Vec3 c) {
     const double la = dot(a, a), lb = dot(b, b), lc = dot(c, c);
-    if (la <= degenerate_length_sq || lb <= degenerate_length_sq || lc <= degenerate_length_sq)
-        return std::nullopt;
-    return determinant(a, b, c) / std::sqrt(la * lb * lc);
+    return {determinant(a, b, c), la * lb * lc,
+            la <= degenerate_length_sq || lb <= degenerate_length_sq || lc <= degenerate_length_sq};
+}
+
+inline bool smaller(const Frame& x, const Frame& y) {
+    const double sx = x.det < 0 ? -x.det * x.det : x.det * x.det;
+    const double sy = y.det < 0 ? -y.det * y.det : y.det * y.det;
+    return sx * y.lengths < sy * x.lengths;
 }
 
 } // namespace
@@ -26,18 +38,18 @@ std::optional<double> scaled_jacobian(const std::array<Vec3, 8>& p) {
     for (int e = 0; e < 12; ++e)
         axis[hex::edge_class(e)] =
             axis[hex::edge_class(e)] + (p[hex::edges[e][1]] - p[hex::edges[e][0]]);
-    auto worst = scaled_det(axis[0], axis[1], axis[2]);
-    if (!worst)
-        return std::nullopt;
+    Frame worst = frame(axis[0], axis[1], axis[2]);
+    bool degenerate = worst.degenerate;
     for (int k = 0; k < 8; ++k) {
         const auto& f = hex::corner_frames[k];
-        const auto s = scaled_det(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
-        if (!s)
-            return std::nullopt;
-        if (*s < *worst)
-            worst = s;
+        const Frame fr = frame(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
+        degenerate |= fr.degenerate;
+        if (smaller(fr, worst))
+            worst = fr;
     }
-    return worst;
+    if (degenerate)
+        return std::nullopt;
+    return worst.det / std::sqrt(worst.lengths);
 }
 
 double min_corner_jacobian(const std::array<Vec3, 8>& p) {

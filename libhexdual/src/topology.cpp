@@ -8,15 +8,51 @@ namespace hexdual {
 
 namespace {
 
-// Counting sort by a key in [0, n): returns the CSR offsets for `keys`.
-template <class KeyOf>
-std::vector<Index> bucket_offsets(Index n, std::size_t items, KeyOf key_of) {
-    std::vector<Index> offsets(static_cast<std::size_t>(n) + 1, 0);
-    for (std::size_t i = 0; i < items; ++i)
-        ++offsets[key_of(i) + 1];
-    for (Index k = 0; k < n; ++k)
-        offsets[k + 1] += offsets[k];
-    return offsets;
+// The three local edges at each corner, with the corner at their other end.
+struct CornerEdge {
+    int edge, other;
+};
+constexpr auto corner_edges = [] {
+    std::array<std::array<CornerEdge, 3>, 8> t{};
+    std::array<int, 8> n{};
+    for (int e = 0; e < 12; ++e) {
+        const auto [a, b] = hex::edges[e];
+        t[a][n[a]++] = {e, b};
+        t[b][n[b]++] = {e, a};
+    }
+    return t;
+}();
+
+// The three local faces at each corner, with the corner's position in the face.
+struct CornerFace {
+    int face, position; // position of the corner in hex::faces[face]
+};
+constexpr auto corner_faces = [] {
+    std::array<std::array<CornerFace, 3>, 8> t{};
+    std::array<int, 8> n{};
+    for (int f = 0; f < 6; ++f)
+        for (int k = 0; k < 4; ++k) {
+            const int c = hex::faces[f][k];
+            t[c][n[c]++] = {f, k};
+        }
+    return t;
+}();
+
+struct EdgeCandidate {
+    Index upper, slot; // slot = hex * 12 + local edge
+};
+struct QuadCandidate {
+    std::array<Index, 3> rest; // the other three nodes, sorted
+    Index slot;                // hex * 6 + face
+};
+
+// Sorts four ids with a five-comparator network.
+inline void sort4(std::array<Index, 4>& q) {
+    auto cs = [&](int i, int j) {
+        if (q[j] < q[i])
+            std::swap(q[i], q[j]);
+    };
+    cs(0, 1), cs(2, 3), cs(0, 2), cs(1, 3), cs(1, 2);
 }
 
 } // namespace
@@ -24,118 +60,114 @@ std::vector<Index> bucket_offsets(Index n, std::size_t items, KeyOf key_of) {
 Topology::Topology(const HexMesh& mesh) : mesh_(&mesh), num_nodes_(mesh.num_points()) {
     check_indices(mesh);
     build_node_hexes(mesh);
-    build_edges(mesh);
-    build_quads(mesh);
+    build_edges_and_quads(mesh);
 }
 
 void Topology::build_node_hexes(const HexMesh& mesh) {
     const std::size_t H = mesh.hexes.size();
-    node_offsets_ = bucket_offsets(num_nodes_, H * 8, [&](std::size_t i) {
-        return mesh.hexes[i / 8][i % 8];
-    });
+    node_offsets_.assign(static_cast<std::size_t>(num_nodes_) + 1, 0);
+    for (const auto& h : mesh.hexes)
+        for (Index v : h)
+            ++node_offsets_[v + 1];
+    for (Index n = 0; n < num_nodes_; ++n)
+        node_offsets_[n + 1] += node_offsets_[n];
     node_slots_.resize(H * 8);
-    std::vector<Index> cursor(node_offsets_.begin(), node_offsets_.end() - 1);
+    Buffer<Index> cursor(node_offsets_.begin(), node_offsets_.end() - 1);
     for (std::size_t h = 0; h < H; ++h)
         for (int c = 0; c < 8; ++c)
             node_slots_[cursor[mesh.hexes[h][c]]++] = static_cast<Index>(h * 8 + c);
 }
 
-void Topology::build_edges(const HexMesh& mesh) {
+void Topology::build_edges_and_quads(const HexMesh& mesh) {
     const std::size_t H = mesh.hexes.size();
-    auto ends = [&](std::size_t h, int i) {
-        const Index a = mesh.hexes[h][hex::edges[i][0]], b = mesh.hexes[h][hex::edges[i][1]];
-        return a < b ? std::array<Index, 2>{a, b} : std::array<Index, 2>{b, a};
-    };
-    // Bucket every (hex, local edge) by its lower node, then name the distinct upper nodes.
-    const auto start = bucket_offsets(num_nodes_, H * 12, [&](std::size_t i) {
-        return ends(i / 12, static_cast<int>(i % 12))[0];
-    });
-    std::vector<Index> upper(H * 12), source(H * 12);
-    {
-        std::vector<Index> cursor(start.begin(), start.end() - 1);
-        for (std::size_t h = 0; h < H; ++h)
-            for (int i = 0; i < 12; ++i) {
-                const auto e = ends(h, i);
-                const Index pos = cursor[e[0]]++;
-                upper[pos] = e[1];
-                source[pos] = static_cast<Index>(h * 12 + i);
-            }
-    }
     hex_edges_.resize(H);
-    edge_nodes_.clear();
-    edge_nodes_.reserve(H * 3 + 64);
-    for (Index lo = 0; lo < num_nodes_; ++lo) {
-        const Index first = num_edges();
-        for (Index pos = start[lo]; pos < start[lo + 1]; ++pos) {
-            Index e = first;
-            while (e < num_edges() && edge_nodes_[e][1] != upper[pos])
-                ++e;
-            if (e == num_edges())
-                edge_nodes_.push_back({lo, upper[pos]});
-            hex_edges_[source[pos] / 12][source[pos] % 12] = e;
-        }
-    }
-    edge_nodes_.shrink_to_fit();
-    // Edge -> hexes, in increasing hex order.
-    edge_offsets_ = bucket_offsets(num_edges(), H * 12, [&](std::size_t i) {
-        return hex_edges_[i / 12][i % 12];
-    });
-    edge_slots_.resize(H * 12);
-    std::vector<Index> cursor(edge_offsets_.begin(), edge_offsets_.end() - 1);
-    for (std::size_t h = 0; h < H; ++h)
-        for (int i = 0; i < 12; ++i)
-            edge_slots_[cursor[hex_edges_[h][i]]++] = static_cast<Index>(h * 12 + i);
-}
-
-void Topology::build_quads(const HexMesh& mesh) {
-    const std::size_t H = mesh.hexes.size();
-    auto sorted_face = [&](std::size_t h, int f) {
-        std::array<Index, 4> q;
-        for (int i = 0; i < 4; ++i)
-            q[i] = mesh.hexes[h][hex::faces[f][i]];
-        std::sort(q.begin(), q.end());
-        return q;
-    };
-    const auto start = bucket_offsets(num_nodes_, H * 6, [&](std::size_t i) {
-        return sorted_face(i / 6, static_cast<int>(i % 6))[0];
-    });
-    std::vector<std::array<Index, 3>> rest(H * 6);
-    std::vector<Index> source(H * 6);
-    {
-        std::vector<Index> cursor(start.begin(), start.end() - 1);
-        for (std::size_t h = 0; h < H; ++h)
-            for (int f = 0; f < 6; ++f) {
-                const auto q = sorted_face(h, f);
-                const Index pos = cursor[q[0]]++;
-                rest[pos] = {q[1], q[2], q[3]};
-                source[pos] = static_cast<Index>(h * 6 + f);
-            }
-    }
     hex_quads_.resize(H);
+    // Euler's formula for a hex mesh of a ball (V - E + F - C = 1, F = 3C + B/2, and B/2 close to
+    // V - C) gives E ~ C + 2V and F ~ 2C + V: tight for solids, and vectors still grow if not.
+    const std::size_t N = static_cast<std::size_t>(num_nodes_);
+    edge_nodes_.clear();
+    edge_nodes_.reserve(H + 2 * N + 64);
+    edge_offsets_.clear();
+    edge_offsets_.reserve(H + 2 * N + 65);
+    edge_offsets_.push_back(0);
+    edge_slots_.clear();
+    edge_slots_.reserve(H * 12);
     quad_slots_.clear();
-    quad_slots_.reserve(H * 3 + 64);
+    quad_slots_.reserve(2 * H + N + 64);
     overfull_.clear();
-    std::vector<std::array<Index, 3>> keys; // keys of the quads named in the current bucket
-    for (Index lo = 0; lo < num_nodes_; ++lo) {
-        const Index first = num_quads();
-        keys.clear();
-        for (Index pos = start[lo]; pos < start[lo + 1]; ++pos) {
-            std::size_t k = 0;
-            while (k < keys.size() && keys[k] != rest[pos])
-                ++k;
-            const Index q = first + static_cast<Index>(k);
-            if (k == keys.size()) {
-                keys.push_back(rest[pos]);
-                quad_slots_.push_back({source[pos], -1});
-            } else if (quad_slots_[q][1] < 0) {
-                quad_slots_[q][1] = source[pos];
-            } else {
-                overfull_.push_back({q, HexSlot{source[pos] / 6, source[pos] % 6}});
+    // Each face is owned by its lowest node, seen from the first corner holding it (a face
+    // with a repeated node is taken once): find that corner once per face.
+    Buffer<std::array<std::int8_t, 6>> owner(H);
+    for (std::size_t h = 0; h < H; ++h)
+        for (int f = 0; f < 6; ++f) {
+            int best = 0;
+            for (int k = 1; k < 4; ++k)
+                if (mesh.hexes[h][hex::faces[f][k]] < mesh.hexes[h][hex::faces[f][best]])
+                    best = k;
+            owner[h][f] = static_cast<std::int8_t>(hex::faces[f][best]);
+        }
+    std::vector<EdgeCandidate> edges;
+    std::vector<QuadCandidate> quads;
+    std::vector<char> used;
+    for (Index a = 0; a < num_nodes_; ++a) {
+        edges.clear();
+        quads.clear();
+        for (Index i = node_offsets_[a]; i < node_offsets_[a + 1]; ++i) {
+            const Index h = node_slots_[i] / 8;
+            const int c = node_slots_[i] % 8;
+            const Hex& hx = mesh.hexes[h];
+            for (const auto [e, other] : corner_edges[c]) {
+                const Index b = hx[other];
+                // An edge belongs to its lower node; a collapsed edge (a == b) is taken once.
+                if (b > a || (b == a && c < other))
+                    edges.push_back({b, h * 12 + e});
             }
-            hex_quads_[source[pos] / 6][source[pos] % 6] = q;
+            for (const auto [f, pos] : corner_faces[c]) {
+                if (owner[h][f] != c)
+                    continue;
+                std::array<Index, 4> q;
+                for (int k = 0; k < 4; ++k)
+                    q[k] = hx[hex::faces[f][k]];
+                sort4(q);
+                quads.push_back({{q[1], q[2], q[3]}, h * 6 + f});
+            }
+        }
+        // Name the distinct edges and quads of this node in order of first appearance; the
+        // incidences of each come out in hex order, as the CSR arrays want them.
+        used.assign(edges.size(), 0);
+        for (std::size_t i = 0; i < edges.size(); ++i) {
+            if (used[i])
+                continue;
+            const Index e = num_edges();
+            edge_nodes_.push_back({a, edges[i].upper});
+            for (std::size_t j = i; j < edges.size(); ++j)
+                if (!used[j] && edges[j].upper == edges[i].upper) {
+                    used[j] = 1;
+                    hex_edges_[edges[j].slot / 12][edges[j].slot % 12] = e;
+                    edge_slots_.push_back(edges[j].slot);
+                }
+            edge_offsets_.push_back(static_cast<Index>(edge_slots_.size()));
+        }
+        used.assign(quads.size(), 0);
+        for (std::size_t i = 0; i < quads.size(); ++i) {
+            if (used[i])
+                continue;
+            const Index q = num_quads();
+            quad_slots_.push_back({-1, -1});
+            for (std::size_t j = i; j < quads.size(); ++j)
+                if (!used[j] && quads[j].rest == quads[i].rest) {
+                    used[j] = 1;
+                    const Index s = quads[j].slot;
+                    hex_quads_[s / 6][s % 6] = q;
+                    if (quad_slots_.back()[0] < 0)
+                        quad_slots_.back()[0] = s;
+                    else if (quad_slots_.back()[1] < 0)
+                        quad_slots_.back()[1] = s;
+                    else
+                        overfull_.push_back({q, HexSlot{s / 6, s % 6}});
+                }
         }
     }
-    quad_slots_.shrink_to_fit();
 }
 
 std::array<HexSlot, 2> Topology::quad_hexes(Index q) const {

@@ -9,19 +9,27 @@ namespace hexdual {
 
 const char* to_string(ProblemKind kind) {
     switch (kind) {
-    case ProblemKind::inverted_hex: return "inverted_hex";
-    case ProblemKind::mirrored_hex: return "mirrored_hex";
-    case ProblemKind::degenerate_edge: return "degenerate_edge";
-    case ProblemKind::overfull_face: return "overfull_face";
-    case ProblemKind::duplicate_hex: return "duplicate_hex";
-    case ProblemKind::unused_node: return "unused_node";
+    case ProblemKind::inverted_hex:
+        return "inverted_hex";
+    case ProblemKind::mirrored_hex:
+        return "mirrored_hex";
+    case ProblemKind::degenerate_edge:
+        return "degenerate_edge";
+    case ProblemKind::overfull_face:
+        return "overfull_face";
+    case ProblemKind::duplicate_hex:
+        return "duplicate_hex";
+    case ProblemKind::unused_node:
+        return "unused_node";
     }
     return "unknown";
 }
 
 namespace {
 
-std::string hex_name(Index h) { return "hex " + std::to_string(h); }
+std::string hex_name(Index h) {
+    return "hex " + std::to_string(h);
+}
 
 void check_hex_shape(const HexMesh& mesh, Index h, std::vector<Problem>& out) {
     const auto c = mesh.corners(h);
@@ -61,8 +69,7 @@ std::vector<Problem> validate(const HexMesh& mesh, const Topology& topo) {
     for (const auto& [q, extra] : topo.overfull_quads())
         out.push_back({ProblemKind::overfull_face, q,
                        "face " + std::to_string(q) + " is shared by three or more hexes (also " +
-                           hex_name(extra.hex) +
-                           "); a valid mesh has at most two hexes per face"});
+                           hex_name(extra.hex) + "); a valid mesh has at most two hexes per face"});
     // Two hexes on the same eight nodes share every face, so comparing the two hexes of each
     // interior quad finds every duplicate pair.
     for (Index q = 0; q < topo.num_quads(); ++q) {

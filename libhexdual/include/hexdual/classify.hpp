@@ -32,11 +32,11 @@ struct Curve {
 };
 
 struct Classification {
-    std::vector<std::int32_t> quad_surface;    // per topology quad; -1 for interior quads
-    std::vector<Entity> node;                  // per node
+    std::vector<std::int32_t> quad_surface; // per topology quad; -1 for interior quads
+    std::vector<Entity> node;               // per node
     std::vector<Curve> curves;
-    std::vector<Index> vertex_node;            // vertex index -> mesh node
-    std::vector<std::int32_t> surface_ids;     // sorted, each surface once
+    std::vector<Index> vertex_node;        // vertex index -> mesh node
+    std::vector<std::int32_t> surface_ids; // sorted, each surface once
     std::map<std::int32_t, std::string> surface_names;
 
     // True when `outer` contains `inner` (or they are the same entity): the volume contains

@@ -12,12 +12,23 @@ namespace hexdual::hex {
 // Edge i belongs to class i / 4. Class 0 runs along the local x axis (0->1), class 1 along y
 // (0->3), class 2 along z (0->4). Each edge is listed from its "low" side to its "high" side.
 inline constexpr std::array<std::array<int, 2>, 12> edges = {{
-    {0, 1}, {3, 2}, {4, 5}, {7, 6}, // class 0
-    {0, 3}, {1, 2}, {4, 7}, {5, 6}, // class 1
-    {0, 4}, {1, 5}, {2, 6}, {3, 7}, // class 2
+    {0, 1},
+    {3, 2},
+    {4, 5},
+    {7, 6}, // class 0
+    {0, 3},
+    {1, 2},
+    {4, 7},
+    {5, 6}, // class 1
+    {0, 4},
+    {1, 5},
+    {2, 6},
+    {3, 7}, // class 2
 }};
 
-inline constexpr int edge_class(int local_edge) { return local_edge / 4; }
+inline constexpr int edge_class(int local_edge) {
+    return local_edge / 4;
+}
 
 // Faces listed so that their normal (right-hand rule) points out of the hex.
 // Face 2k is the low side of axis k, face 2k+1 the high side; opposite(f) = f ^ 1.
@@ -30,8 +41,12 @@ inline constexpr std::array<std::array<int, 4>, 6> faces = {{
     {4, 5, 6, 7}, // z high
 }};
 
-inline constexpr int opposite_face(int f) { return f ^ 1; }
-inline constexpr int face_axis(int f) { return f / 2; }
+inline constexpr int opposite_face(int f) {
+    return f ^ 1;
+}
+inline constexpr int face_axis(int f) {
+    return f / 2;
+}
 
 // The four local edges bounding each face, in the face's corner order:
 // face_edges[f][i] joins faces[f][i] and faces[f][(i + 1) % 4].

@@ -23,12 +23,18 @@ struct Vec3 {
     friend bool operator==(Vec3 a, Vec3 b) = default;
 };
 
-inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline double dot(Vec3 a, Vec3 b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 inline Vec3 cross(Vec3 a, Vec3 b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
-inline double determinant(Vec3 a, Vec3 b, Vec3 c) { return dot(a, cross(b, c)); }
+inline double norm(Vec3 a) {
+    return std::sqrt(dot(a, a));
+}
+inline double determinant(Vec3 a, Vec3 b, Vec3 c) {
+    return dot(a, cross(b, c));
+}
 
 using Hex = std::array<Index, 8>;
 using Quad = std::array<Index, 4>;
@@ -43,8 +49,8 @@ struct SurfaceQuad {
 struct HexMesh {
     std::vector<Vec3> points;
     std::vector<Hex> hexes;
-    std::vector<std::int32_t> block;          // one per hex
-    std::vector<SurfaceQuad> surface_quads;   // may be empty: surfaces then come from classify()
+    std::vector<std::int32_t> block;        // one per hex
+    std::vector<SurfaceQuad> surface_quads; // may be empty: surfaces then come from classify()
     std::map<std::int32_t, std::string> block_names;
     std::map<std::int32_t, std::string> surface_names;
 

@@ -17,10 +17,10 @@ std::optional<double> scaled_jacobian(const std::array<Vec3, 8>& corners);
 double min_corner_jacobian(const std::array<Vec3, 8>& corners);
 
 struct QualityStats {
-    double min = 0;          // over non-degenerate hexes; 0 when there is none
+    double min = 0; // over non-degenerate hexes; 0 when there is none
     double mean = 0;
-    Index worst_hex = -1;    // a hex attaining `min`
-    Index measured = 0;      // non-degenerate hexes
+    Index worst_hex = -1; // a hex attaining `min`
+    Index measured = 0;   // non-degenerate hexes
     std::vector<Index> degenerate;
 };
 

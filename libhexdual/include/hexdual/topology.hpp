@@ -1,8 +1,10 @@
 // Topology: the unique edges and quads of a HexMesh and their incidences, in flat CSR arrays.
 // Edges and quads are identified by their node sets; a quad with one hex is a boundary quad.
-// Built in a few linear passes (bucketed by lowest node id), no hashing.
+// Built node by node: every incidence of an edge or quad is seen among the hexes of its lowest
+// node, so ids and incidence lists come out in order, with no hashing and no global sort.
 #pragma once
 
+#include "hexdual/detail/buffer.hpp"
 #include "hexdual/mesh.hpp"
 
 #include <cstddef>
@@ -101,21 +103,23 @@ public:
     std::size_t memory_bytes() const;
 
 private:
+    template <class T>
+    using Buffer = detail::Buffer<T>;
+
     const HexMesh* mesh_;
     Index num_nodes_ = 0;
-    std::vector<std::array<Index, 12>> hex_edges_;
-    std::vector<std::array<Index, 6>> hex_quads_;
-    std::vector<std::array<Index, 2>> edge_nodes_;
-    std::vector<Index> edge_offsets_;
-    std::vector<Index> edge_slots_; // hex * 12 + local edge
-    std::vector<Index> node_offsets_;
-    std::vector<Index> node_slots_; // hex * 8 + local corner
-    std::vector<std::array<Index, 2>> quad_slots_; // hex * 6 + face, -1 when absent
+    Buffer<std::array<Index, 12>> hex_edges_;
+    Buffer<std::array<Index, 6>> hex_quads_;
+    Buffer<std::array<Index, 2>> edge_nodes_;
+    Buffer<Index> edge_offsets_;
+    Buffer<Index> edge_slots_; // hex * 12 + local edge
+    Buffer<Index> node_offsets_;
+    Buffer<Index> node_slots_;                // hex * 8 + local corner
+    Buffer<std::array<Index, 2>> quad_slots_; // hex * 6 + face, -1 when absent
     std::vector<std::pair<Index, HexSlot>> overfull_;
 
     void build_node_hexes(const HexMesh& mesh);
-    void build_edges(const HexMesh& mesh);
-    void build_quads(const HexMesh& mesh);
+    void build_edges_and_quads(const HexMesh& mesh);
 };
 
 } // namespace hexdual

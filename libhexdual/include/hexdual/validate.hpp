@@ -11,12 +11,12 @@
 namespace hexdual {
 
 enum class ProblemKind {
-    inverted_hex,        // some corner Jacobian <= 0
-    mirrored_hex,        // every corner Jacobian < 0: only the orientation is wrong
-    degenerate_edge,     // an edge of zero length (coincident or repeated nodes)
-    overfull_face,       // a quad shared by three or more hexes
-    duplicate_hex,       // two hexes on the same eight nodes
-    unused_node,         // a node no hex uses
+    inverted_hex,    // some corner Jacobian <= 0
+    mirrored_hex,    // every corner Jacobian < 0: only the orientation is wrong
+    degenerate_edge, // an edge of zero length (coincident or repeated nodes)
+    overfull_face,   // a quad shared by three or more hexes
+    duplicate_hex,   // two hexes on the same eight nodes
+    unused_node,     // a node no hex uses
 };
 
 struct Problem {

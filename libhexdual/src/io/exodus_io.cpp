@@ -116,7 +116,8 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
             continue;
         }
         if (num_el > par.num_elem)
-            throw InputError("element block " + std::to_string(b) + " claims more elements than "
+            throw InputError("element block " + std::to_string(b) +
+                             " claims more elements than "
                              "the file header");
         std::vector<int> conn(static_cast<std::size_t>(num_el * 8));
         check(ex_get_conn(exo.id(), EX_ELEM_BLOCK, b, conn.data(), nullptr, nullptr),
@@ -174,7 +175,8 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
         std::vector<char> seen(map.size(), 0);
         bool permutation = true;
         for (int m : map) {
-            permutation = permutation && m >= 1 && m <= static_cast<int>(map.size()) && !seen[m - 1];
+            permutation =
+                permutation && m >= 1 && m <= static_cast<int>(map.size()) && !seen[m - 1];
             if (permutation)
                 seen[m - 1] = 1;
         }
@@ -218,8 +220,7 @@ void write_exodus(const HexMesh& mesh, const std::filesystem::path& file) {
     }
 
     check(ex_put_init(exo.id(), "hexmatch", 3, mesh.num_points(), mesh.num_hexes(),
-                      static_cast<int64_t>(blocks.size()), 0,
-                      static_cast<int64_t>(sides.size())),
+                      static_cast<int64_t>(blocks.size()), 0, static_cast<int64_t>(sides.size())),
           "writing the header");
     std::vector<double> x, y, z;
     for (const auto& p : mesh.points) {

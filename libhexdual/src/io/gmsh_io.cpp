@@ -113,8 +113,8 @@ HexMesh read_model(ReadReport& report) {
         std::string what;
         for (const auto& [name, count] : unsupported)
             what += (what.empty() ? "" : ", ") + std::to_string(count) + " " + name;
-        throw InputError("the mesh holds volume elements that are not linear hexahedra (" +
-                         what + "); hexmatch works on all-hex meshes only: convert or remove them");
+        throw InputError("the mesh holds volume elements that are not linear hexahedra (" + what +
+                         "); hexmatch works on all-hex meshes only: convert or remove them");
     }
     std::sort(hexes.begin(), hexes.end(),
               [](const TaggedHex& a, const TaggedHex& b) { return a.tag < b.tag; });
@@ -135,10 +135,10 @@ HexMesh read_model(ReadReport& report) {
                 continue;
             }
             for (std::size_t e = 0; e < etags[t].size(); ++e)
-                mesh.surface_quads.push_back({{node(enodes[t][4 * e]), node(enodes[t][4 * e + 1]),
-                                               node(enodes[t][4 * e + 2]),
-                                               node(enodes[t][4 * e + 3])},
-                                              surface});
+                mesh.surface_quads.push_back(
+                    {{node(enodes[t][4 * e]), node(enodes[t][4 * e + 1]),
+                      node(enodes[t][4 * e + 2]), node(enodes[t][4 * e + 3])},
+                     surface});
         }
     }
     return mesh;

@@ -8,7 +8,9 @@ namespace hexdual::io {
 
 namespace fs = std::filesystem;
 
-const char* supported_extensions() { return ".vtu, .vtk, .msh, .exo, .e"; }
+const char* supported_extensions() {
+    return ".vtu, .vtk, .msh, .exo, .e";
+}
 
 Format format_of(const fs::path& file) {
     std::string ext = file.extension().string();
@@ -43,9 +45,15 @@ HexMesh read(const fs::path& file, ReadReport* report) {
     try {
         switch (format) {
         case Format::vtu:
-        case Format::vtk: mesh = detail::read_vtk(file, format, rep); break;
-        case Format::msh: mesh = detail::read_msh(file, rep); break;
-        case Format::exodus: mesh = detail::read_exodus(file, rep); break;
+        case Format::vtk:
+            mesh = detail::read_vtk(file, format, rep);
+            break;
+        case Format::msh:
+            mesh = detail::read_msh(file, rep);
+            break;
+        case Format::exodus:
+            mesh = detail::read_exodus(file, rep);
+            break;
         }
         if (mesh.hexes.empty())
             throw InputError("the file holds no hexahedra");
@@ -68,9 +76,15 @@ void write(const HexMesh& mesh, const fs::path& file, const WriteOptions& option
     detail::AtomicFile out(file);
     switch (format) {
     case Format::vtu:
-    case Format::vtk: detail::write_vtk(mesh, out.temp(), format); break;
-    case Format::msh: detail::write_msh(mesh, out.temp(), options.msh_version); break;
-    case Format::exodus: detail::write_exodus(mesh, out.temp()); break;
+    case Format::vtk:
+        detail::write_vtk(mesh, out.temp(), format);
+        break;
+    case Format::msh:
+        detail::write_msh(mesh, out.temp(), options.msh_version);
+        break;
+    case Format::exodus:
+        detail::write_exodus(mesh, out.temp());
+        break;
     }
     out.commit();
 }

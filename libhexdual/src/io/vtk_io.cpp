@@ -14,10 +14,10 @@
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkLogger.h>
+#include <vtkNew.h>
 #include <vtkObject.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
-#include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
@@ -69,8 +69,7 @@ std::string first_line(const std::string& s) {
 class SilentOutputWindow : public vtkOutputWindow {
 public:
     static SilentOutputWindow* New();
-    vtkTypeMacro(SilentOutputWindow, vtkOutputWindow)
-    void DisplayText(const char*) override {}
+    vtkTypeMacro(SilentOutputWindow, vtkOutputWindow) void DisplayText(const char*) override {}
 };
 vtkStandardNewMacro(SilentOutputWindow);
 
@@ -143,7 +142,8 @@ HexMesh from_grid(vtkUnstructuredGrid* grid, ReadReport& report) {
             for (int k = 0; k < 8; ++k)
                 h[k] = id_at(k);
             if (type == VTK_VOXEL)
-                h = {id_at(0), id_at(1), id_at(3), id_at(2), id_at(4), id_at(5), id_at(7), id_at(6)};
+                h = {id_at(0), id_at(1), id_at(3), id_at(2),
+                     id_at(4), id_at(5), id_at(7), id_at(6)};
             mesh.add_hex(h, block ? static_cast<std::int32_t>(block->GetComponent(c, 0)) : 1);
         } else if (type == VTK_QUAD && n == 4) {
             mesh.surface_quads.push_back(
@@ -181,8 +181,7 @@ vtkSmartPointer<vtkUnstructuredGrid> to_grid(const HexMesh& mesh) {
         points->SetPoint(i, p.x, p.y, p.z);
     }
     grid->SetPoints(points);
-    const vtkIdType ncells =
-        static_cast<vtkIdType>(mesh.hexes.size() + mesh.surface_quads.size());
+    const vtkIdType ncells = static_cast<vtkIdType>(mesh.hexes.size() + mesh.surface_quads.size());
     grid->AllocateExact(ncells, 8 * static_cast<vtkIdType>(mesh.hexes.size()) +
                                     4 * static_cast<vtkIdType>(mesh.surface_quads.size()));
     vtkNew<vtkIntArray> entity;
@@ -220,7 +219,6 @@ vtkUnstructuredGrid* run_reader(Reader* reader, ErrorCollector* errors) {
     return grid;
 }
 
-
 // VTK 9.2's reader of pre-5.0 legacy files writes past its buffer when a CELLS section holds more
 // than its declared size. Walk the section first: n records "k id_1 .. id_k" must fill exactly
 // `size` integers (ASCII, or big-endian int32 in BINARY files).
@@ -232,7 +230,7 @@ void check_legacy_cells(const std::filesystem::path& file) {
     if (vpos == std::string::npos)
         throw InputError("not a legacy VTK file (no '# vtk DataFile Version' line)");
     if (std::atof(line.c_str() + vpos + 7) >= 5.0)
-        return; // offsets + connectivity arrays of declared length: read safely by VTK
+        return;             // offsets + connectivity arrays of declared length: read safely by VTK
     std::getline(in, line); // title
     std::getline(in, line);
     const bool binary = line.rfind("BINARY", 0) == 0;
@@ -277,8 +275,8 @@ void check_legacy_cells(const std::filesystem::path& file) {
                                  std::to_string(size) + " integers, but they do not fit");
             unsigned char b[4];
             std::memcpy(b, bytes.data() + start + static_cast<std::size_t>(used) * 4, 4);
-            const long long k = (static_cast<long long>(b[0]) << 24) | (b[1] << 16) |
-                                (b[2] << 8) | b[3];
+            const long long k =
+                (static_cast<long long>(b[0]) << 24) | (b[1] << 16) | (b[2] << 8) | b[3];
             if (k < 0 || k > 1000)
                 throw InputError("cell " + std::to_string(r) + " claims " + std::to_string(k) +
                                  " points");
@@ -289,7 +287,8 @@ void check_legacy_cells(const std::filesystem::path& file) {
         for (long long r = 0; r < n; ++r) {
             long long k = -1;
             if (!(cells >> k) || k < 0 || k > 1000)
-                throw InputError("cell " + std::to_string(r) + " of the CELLS section is unreadable");
+                throw InputError("cell " + std::to_string(r) +
+                                 " of the CELLS section is unreadable");
             for (long long i = 0; i < k; ++i) {
                 long long id;
                 if (!(cells >> id))

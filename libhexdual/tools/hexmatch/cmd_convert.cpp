@@ -18,9 +18,9 @@ struct ConvertArgs {
 
 Action add_convert(CLI::App& app) {
     auto args = std::make_shared<ConvertArgs>();
-    auto* cmd = app.add_subcommand("convert",
-                                   "Convert a hex mesh between formats (chosen by extension). "
-                                   "The output is written to a temporary file and renamed.");
+    auto* cmd =
+        app.add_subcommand("convert", "Convert a hex mesh between formats (chosen by extension). "
+                                      "The output is written to a temporary file and renamed.");
     cmd->add_option("IN", args->in, "input mesh")->required();
     cmd->add_option("OUT", args->out, "output mesh")->required();
     cmd->add_option("--msh-version", args->msh_version, "Gmsh format version to write")

@@ -64,8 +64,8 @@ void print_text(const hexdual::MeshSummary& s, const std::string& file,
               << ", quads " << s.quads << " (" << s.boundary_quads << " on the boundary)\n"
               << "  dual: " << s.sheets << " sheets (" << s.closed_sheets << " closed, "
               << s.self_intersecting_sheets << " self-intersecting, " << s.self_touching_sheets
-              << " self-touching), " << s.columns << " columns ("
-              << s.self_intersecting_columns << " self-intersecting)\n"
+              << " self-touching), " << s.columns << " columns (" << s.self_intersecting_columns
+              << " self-intersecting)\n"
               << "  geometry: " << s.surfaces.size() << " surfaces, " << s.curves << " curves, "
               << s.vertices << " vertices\n"
               << std::setprecision(4) << "  scaled Jacobian: min " << s.min_scaled_jacobian
