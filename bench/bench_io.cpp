@@ -63,6 +63,7 @@ void BM_WriteVtu_VTK(benchmark::State& state) {
         w->SetFileName(out.c_str());
         w->SetDataModeToAppended();
         w->EncodeAppendedDataOff();
+        w->SetCompressorTypeToLZ4(); // the same settings hexdual writes with
         w->Write();
     }
     fs::remove(out);

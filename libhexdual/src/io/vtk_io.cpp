@@ -21,6 +21,8 @@
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
+#include <vtkTypeInt32Array.h>
+#include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkUnstructuredGridReader.h>
@@ -30,6 +32,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -110,33 +113,54 @@ void add_names(vtkFieldData* fd, const char* name, const std::map<std::int32_t, 
     fd->AddArray(arr);
 }
 
-HexMesh from_grid(vtkUnstructuredGrid* grid, ReadReport& report) {
+// Reads a cell data array's value for cell c, fast for the usual int arrays.
+struct CellValues {
+    vtkDataArray* array = nullptr;
+    const int* ints = nullptr;
+    explicit CellValues(vtkDataArray* a) : array(a) {
+        if (auto* ia = vtkIntArray::SafeDownCast(a); ia && ia->GetNumberOfComponents() == 1)
+            ints = ia->GetPointer(0);
+    }
+    explicit operator bool() const { return array != nullptr; }
+    std::int32_t operator()(vtkIdType c) const {
+        return ints ? ints[c] : static_cast<std::int32_t>(array->GetComponent(c, 0));
+    }
+};
+
+// Walks the grid's offsets and connectivity arrays directly (32- or 64-bit storage).
+template <class Offsets, class Connectivity>
+HexMesh cells_from_arrays(vtkUnstructuredGrid* grid, Offsets* off, Connectivity* conn,
+                          ReadReport& report) {
     HexMesh mesh;
-    if (grid->GetCells() && !grid->GetCells()->IsValid())
-        throw InputError("the cell array is inconsistent (offsets do not match connectivity)");
-    if (grid->GetCellTypesArray() &&
-        grid->GetCellTypesArray()->GetNumberOfValues() != grid->GetNumberOfCells())
-        throw InputError("the file has a different number of cell types than cells");
     const vtkIdType np = grid->GetNumberOfPoints();
     mesh.points.resize(static_cast<std::size_t>(np));
-    for (vtkIdType i = 0; i < np; ++i) {
-        double p[3];
-        grid->GetPoint(i, p);
-        mesh.points[i] = {p[0], p[1], p[2]};
+    vtkDataArray* pts = grid->GetPoints() ? grid->GetPoints()->GetData() : nullptr;
+    if (auto* d = vtkDoubleArray::SafeDownCast(pts); d && d->GetNumberOfComponents() == 3) {
+        const double* p = d->GetPointer(0);
+        for (vtkIdType i = 0; i < np; ++i)
+            mesh.points[i] = {p[3 * i], p[3 * i + 1], p[3 * i + 2]};
+    } else {
+        for (vtkIdType i = 0; i < np; ++i) {
+            double p[3];
+            grid->GetPoint(i, p);
+            mesh.points[i] = {p[0], p[1], p[2]};
+        }
     }
-    vtkDataArray* block = grid->GetCellData()->GetArray("block");
-    vtkDataArray* entity = grid->GetCellData()->GetArray("CellEntityIds");
-    if (!block)
-        block = entity;
+    const CellValues entity(grid->GetCellData()->GetArray("CellEntityIds"));
+    const CellValues block_array(grid->GetCellData()->GetArray("block"));
+    const CellValues& block = block_array ? block_array : entity;
+    const unsigned char* types = grid->GetCellTypesArray()->GetPointer(0);
     std::map<int, vtkIdType> unsupported, skipped;
     const vtkIdType nc = grid->GetNumberOfCells();
     mesh.hexes.reserve(static_cast<std::size_t>(nc));
+    mesh.block.reserve(static_cast<std::size_t>(nc));
+    const auto* o = off->GetPointer(0);
+    const auto* ids = conn->GetPointer(0);
     for (vtkIdType c = 0; c < nc; ++c) {
-        const int type = grid->GetCellType(c);
-        vtkIdType n = 0;
-        const vtkIdType* ids = nullptr;
-        grid->GetCellPoints(c, n, ids);
-        auto id_at = [&](int k) { return static_cast<Index>(ids[k]); };
+        const int type = types[c];
+        const vtkIdType first = static_cast<vtkIdType>(o[c]);
+        const vtkIdType n = static_cast<vtkIdType>(o[c + 1]) - first;
+        auto id_at = [&](int k) { return static_cast<Index>(ids[first + k]); };
         if ((type == VTK_HEXAHEDRON || type == VTK_VOXEL) && n == 8) {
             Hex h;
             for (int k = 0; k < 8; ++k)
@@ -144,11 +168,10 @@ HexMesh from_grid(vtkUnstructuredGrid* grid, ReadReport& report) {
             if (type == VTK_VOXEL)
                 h = {id_at(0), id_at(1), id_at(3), id_at(2),
                      id_at(4), id_at(5), id_at(7), id_at(6)};
-            mesh.add_hex(h, block ? static_cast<std::int32_t>(block->GetComponent(c, 0)) : 1);
+            mesh.add_hex(h, block ? block(c) : 1);
         } else if (type == VTK_QUAD && n == 4) {
             mesh.surface_quads.push_back(
-                {{id_at(0), id_at(1), id_at(2), id_at(3)},
-                 entity ? static_cast<std::int32_t>(entity->GetComponent(c, 0)) : 1});
+                {{id_at(0), id_at(1), id_at(2), id_at(3)}, entity ? entity(c) : 1});
         } else if (vtkCellTypes::GetDimension(static_cast<unsigned char>(type)) == 3 ||
                    type == VTK_HEXAHEDRON) {
             ++unsupported[type];
@@ -171,35 +194,79 @@ HexMesh from_grid(vtkUnstructuredGrid* grid, ReadReport& report) {
     return mesh;
 }
 
-vtkSmartPointer<vtkUnstructuredGrid> to_grid(const HexMesh& mesh) {
-    auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(mesh.num_points());
-    for (Index i = 0; i < mesh.num_points(); ++i) {
-        const Vec3& p = mesh.points[i];
-        points->SetPoint(i, p.x, p.y, p.z);
-    }
-    grid->SetPoints(points);
-    const vtkIdType ncells = static_cast<vtkIdType>(mesh.hexes.size() + mesh.surface_quads.size());
-    grid->AllocateExact(ncells, 8 * static_cast<vtkIdType>(mesh.hexes.size()) +
-                                    4 * static_cast<vtkIdType>(mesh.surface_quads.size()));
-    vtkNew<vtkIntArray> entity;
-    entity->SetName("CellEntityIds");
-    entity->SetNumberOfValues(ncells);
-    vtkIdType c = 0;
-    for (Index h = 0; h < mesh.num_hexes(); ++h, ++c) {
-        vtkIdType ids[8];
-        for (int k = 0; k < 8; ++k)
-            ids[k] = mesh.hexes[h][k];
-        grid->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
-        entity->SetValue(c, mesh.block[h]);
+HexMesh from_grid(vtkUnstructuredGrid* grid, ReadReport& report) {
+    vtkCellArray* cells = grid->GetCells();
+    if (!cells || grid->GetNumberOfCells() == 0)
+        return {};
+    if (!cells->IsValid())
+        throw InputError("the cell array is inconsistent (offsets do not match connectivity)");
+    if (!grid->GetCellTypesArray() ||
+        grid->GetCellTypesArray()->GetNumberOfValues() != grid->GetNumberOfCells())
+        throw InputError("the file has a different number of cell types than cells");
+    if (cells->IsStorage64Bit())
+        return cells_from_arrays(grid, cells->GetOffsetsArray64(), cells->GetConnectivityArray64(),
+                                 report);
+    return cells_from_arrays(grid, cells->GetOffsetsArray32(), cells->GetConnectivityArray32(),
+                             report);
+}
+
+// Offsets and connectivity of all cells, hexes first, in 32- or 64-bit storage.
+template <class Array>
+vtkSmartPointer<vtkCellArray> cell_array(const HexMesh& mesh) {
+    const vtkIdType nh = mesh.num_hexes();
+    const vtkIdType nq = static_cast<vtkIdType>(mesh.surface_quads.size());
+    vtkNew<Array> offsets, conn;
+    offsets->SetNumberOfValues(nh + nq + 1);
+    conn->SetNumberOfValues(8 * nh + 4 * nq);
+    auto* o = offsets->GetPointer(0);
+    auto* ids = conn->GetPointer(0);
+    vtkIdType at = 0, c = 0;
+    for (const auto& h : mesh.hexes) {
+        o[c++] = static_cast<typename Array::ValueType>(at);
+        for (Index v : h)
+            ids[at++] = v;
     }
     for (const auto& sq : mesh.surface_quads) {
-        vtkIdType ids[4] = {sq.nodes[0], sq.nodes[1], sq.nodes[2], sq.nodes[3]};
-        grid->InsertNextCell(VTK_QUAD, 4, ids);
-        entity->SetValue(c++, sq.surface);
+        o[c++] = static_cast<typename Array::ValueType>(at);
+        for (Index v : sq.nodes)
+            ids[at++] = v;
     }
+    o[c] = static_cast<typename Array::ValueType>(at);
+    auto cells = vtkSmartPointer<vtkCellArray>::New();
+    cells->SetData(offsets, conn);
+    return cells;
+}
+
+// A grid viewing the mesh's coordinates in place (Vec3 is VTK's x,y,z layout): valid while
+// `mesh` lives, and only ever read (by the writers).
+vtkSmartPointer<vtkUnstructuredGrid> to_grid(const HexMesh& mesh) {
+    static_assert(sizeof(Vec3) == 3 * sizeof(double));
+    auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+    vtkNew<vtkDoubleArray> coords;
+    coords->SetNumberOfComponents(3);
+    coords->SetArray(const_cast<double*>(&mesh.points.data()->x), 3 * mesh.num_points(), 1);
+    vtkNew<vtkPoints> points;
+    points->SetData(coords);
+    grid->SetPoints(points);
+
+    const vtkIdType nh = mesh.num_hexes();
+    const vtkIdType nq = static_cast<vtkIdType>(mesh.surface_quads.size());
+    vtkNew<vtkUnsignedCharArray> types;
+    types->SetNumberOfValues(nh + nq);
+    vtkNew<vtkIntArray> entity;
+    entity->SetName("CellEntityIds");
+    entity->SetNumberOfValues(nh + nq);
+    for (vtkIdType c = 0; c < nh; ++c) {
+        types->SetValue(c, VTK_HEXAHEDRON);
+        entity->SetValue(c, mesh.block[c]);
+    }
+    for (vtkIdType q = 0; q < nq; ++q) {
+        types->SetValue(nh + q, VTK_QUAD);
+        entity->SetValue(nh + q, mesh.surface_quads[q].surface);
+    }
+    const bool fits32 = 8 * nh + 4 * nq < std::numeric_limits<std::int32_t>::max();
+    grid->SetCells(types, fits32 ? cell_array<vtkTypeInt32Array>(mesh)
+                                 : cell_array<vtkTypeInt64Array>(mesh));
     grid->GetCellData()->AddArray(entity);
     add_names(grid->GetFieldData(), "BlockNames", mesh.block_names);
     add_names(grid->GetFieldData(), "SurfaceNames", mesh.surface_names);
@@ -347,6 +414,7 @@ void write_vtk(const HexMesh& mesh, const std::filesystem::path& file, Format fo
         writer->SetInputData(grid);
         writer->SetDataModeToAppended();
         writer->EncodeAppendedDataOff();
+        writer->SetCompressorTypeToLZ4(); // several times faster than zlib; VTK >= 8 reads it
         ok = writer->Write();
     } else {
         vtkNew<vtkUnstructuredGridWriter> writer;
