@@ -21,13 +21,13 @@ target_compile_features(hexdual_core PUBLIC cxx_std_20)
 
 # hexdual::io — .vtu/.vtk (VTK), .msh (Gmsh API), .exo/.e (Exodus II); VTK stays private.
 add_library(hexdual_io src/io/io.cpp src/io/vtk_io.cpp src/io/gmsh_io.cpp src/io/exodus_io.cpp
-                       src/io/atomic_file.cpp)
+                       src/io/atomic_file.cpp src/io/vtu_native.cpp)
 add_library(hexdual::io ALIAS hexdual_io)
 set_target_properties(hexdual_io PROPERTIES OUTPUT_NAME hexdual_io EXPORT_NAME io
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_link_libraries(hexdual_io PUBLIC hexdual_core
   PRIVATE hexdual_warnings hexdual_gmsh VTK::CommonCore VTK::CommonDataModel VTK::IOXML
-          VTK::IOLegacy VTK::exodusII)
+          VTK::IOLegacy VTK::exodusII lz4 z)
 
 add_subdirectory(tools/hexmatch)
 

@@ -23,6 +23,7 @@ hexdual_test(test_quality_vtk hexdual::core VTK::CommonDataModel VTK::FiltersVer
 hexdual_test(test_io hexdual::io)
 hexdual_test(test_examples hexdual::io)
 hexdual_test(test_cli hexdual::io nlohmann_json::nlohmann_json)
+hexdual_test(test_vtu_compat hexdual::io VTK::CommonDataModel VTK::IOXML)
 add_dependencies(test_cli hexmatch)
 
 # Another project finds the installed package and links hexdual::core (not in the sanitizer

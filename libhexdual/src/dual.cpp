@@ -14,8 +14,8 @@ namespace {
 // Union-find with union by rank and path halving; label() numbers the classes in order of their
 // smallest element, so ids do not depend on how the trees were built.
 struct DisjointSets {
-    std::vector<Index> parent;
-    std::vector<std::uint8_t> rank;
+    detail::Buffer<Index> parent;
+    detail::Buffer<std::uint8_t> rank;
     explicit DisjointSets(Index n)
         : parent(static_cast<std::size_t>(n)), rank(static_cast<std::size_t>(n), 0) {
         std::iota(parent.begin(), parent.end(), Index{0});
@@ -34,9 +34,9 @@ struct DisjointSets {
         parent[b] = a;
         rank[a] += rank[a] == rank[b];
     }
-    Index label(std::vector<Index>& out) {
+    Index label(detail::Buffer<Index>& out) {
         out.resize(parent.size());
-        std::vector<Index> root_label(parent.size(), -1);
+        detail::Buffer<Index> root_label(parent.size(), -1);
         Index k = 0;
         for (Index i = 0; i < static_cast<Index>(parent.size()); ++i) {
             Index& l = root_label[find(i)];
@@ -134,7 +134,7 @@ SheetSet all_sheets(const Topology& topo) {
     r.closed.assign(static_cast<std::size_t>(r.count), 1);
     r.self_intersecting.assign(static_cast<std::size_t>(r.count), 0);
     r.self_touching.assign(static_cast<std::size_t>(r.count), 0);
-    std::vector<std::array<Index, 3>> hex_sheets(static_cast<std::size_t>(topo.num_hexes()));
+    detail::Buffer<std::array<Index, 3>> hex_sheets(static_cast<std::size_t>(topo.num_hexes()));
     for (Index h = 0; h < topo.num_hexes(); ++h) {
         const auto& he = topo.hex_edges(h);
         const Index s0 = r.edge_sheet[he[0]], s1 = r.edge_sheet[he[4]], s2 = r.edge_sheet[he[8]];
@@ -153,7 +153,7 @@ SheetSet all_sheets(const Topology& topo) {
     // are those of the three classes of each hex at the node. Only such nodes get the exact
     // pairwise check.
     const Index N = topo.num_nodes();
-    std::vector<std::uint8_t> degree(static_cast<std::size_t>(N), 0);
+    detail::Buffer<std::uint8_t> degree(static_cast<std::size_t>(N), 0);
     for (Index e = 0; e < topo.num_edges(); ++e)
         for (Index v : topo.edge_nodes(e))
             degree[v] = static_cast<std::uint8_t>(std::min(255, degree[v] + 1));

@@ -35,7 +35,7 @@ std::vector<Index> fix_mirrored_hexes(HexMesh& mesh) {
     std::vector<Index> flipped;
     for (Index h = 0; h < mesh.num_hexes(); ++h) {
         const auto c = mesh.corners(h);
-        bool all_negative = true;
+        bool all_negative = true; // the first positive corner ends the test: usually corner 0
         for (int k = 0; k < 8 && all_negative; ++k) {
             const auto& f = hex::corner_frames[k];
             all_negative = determinant(c[f[0]] - c[k], c[f[1]] - c[k], c[f[2]] - c[k]) < 0;

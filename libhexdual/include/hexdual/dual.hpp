@@ -4,6 +4,7 @@
 // hex; a column self-intersects where one hex holds two of its face pairs.
 #pragma once
 
+#include "hexdual/detail/buffer.hpp"
 #include "hexdual/topology.hpp"
 
 #include <vector>
@@ -22,7 +23,7 @@ struct Sheet {
 Sheet sheet_from_edge(const Topology& topo, Index edge);
 
 struct SheetSet {
-    std::vector<Index> edge_sheet; // sheet id per edge, ids numbered by lowest edge
+    detail::Buffer<Index> edge_sheet; // sheet id per edge, ids numbered by lowest edge
     Index count = 0;
     std::vector<char> closed, self_intersecting, self_touching; // per sheet
 
@@ -42,7 +43,7 @@ struct Column {
 Column column_from_quad(const Topology& topo, Index quad);
 
 struct ColumnSet {
-    std::vector<Index> quad_column; // column id per quad
+    detail::Buffer<Index> quad_column; // column id per quad
     Index count = 0;
     std::vector<char> self_intersecting; // per column
 };

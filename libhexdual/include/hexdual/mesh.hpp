@@ -10,6 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "hexdual/detail/buffer.hpp"
+
+#include "hexdual/detail/buffer.hpp"
+
 namespace hexdual {
 
 using Index = std::int32_t;
@@ -46,10 +50,15 @@ struct SurfaceQuad {
     std::int32_t surface = 0;
 };
 
+// A std::vector whose large blocks are backed by transparent huge pages (detail/buffer.hpp);
+// it value-initialises like any vector.
+template <class T>
+using Array = std::vector<T, detail::huge_page_allocator<T>>;
+
 struct HexMesh {
-    std::vector<Vec3> points;
-    std::vector<Hex> hexes;
-    std::vector<std::int32_t> block;        // one per hex
+    Array<Vec3> points;
+    Array<Hex> hexes;
+    Array<std::int32_t> block;              // one per hex
     std::vector<SurfaceQuad> surface_quads; // may be empty: surfaces then come from classify()
     std::map<std::int32_t, std::string> block_names;
     std::map<std::int32_t, std::string> surface_names;

@@ -4,10 +4,16 @@
 
 #include "hexdual/io.hpp"
 
+#include <optional>
+
 namespace hexdual::io::detail {
 
 HexMesh read_vtk(const std::filesystem::path& file, Format format, ReadReport& report);
 void write_vtk(const HexMesh& mesh, const std::filesystem::path& file, Format format);
+
+// The native .vtu path (vtu_native.cpp): nullopt when the file's layout is not one it reads.
+std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadReport& report);
+void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file);
 
 HexMesh read_msh(const std::filesystem::path& file, ReadReport& report);
 void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double version);

@@ -384,6 +384,8 @@ HexMesh read_vtk(const std::filesystem::path& file, Format format, ReadReport& r
     silence_vtk();
     vtkNew<ErrorCollector> errors;
     if (format == Format::vtu) {
+        if (auto mesh = read_vtu_native(file, report))
+            return std::move(*mesh);
         vtkNew<vtkXMLUnstructuredGridReader> reader;
         if (!reader->CanReadFile(file.c_str()))
             throw InputError("not a VTK XML unstructured grid (.vtu) file");
@@ -403,6 +405,8 @@ HexMesh read_vtk(const std::filesystem::path& file, Format format, ReadReport& r
 }
 
 void write_vtk(const HexMesh& mesh, const std::filesystem::path& file, Format format) {
+    if (format == Format::vtu)
+        return write_vtu_native(mesh, file);
     silence_vtk();
     auto grid = to_grid(mesh);
     vtkNew<ErrorCollector> errors;

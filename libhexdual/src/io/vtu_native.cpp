@@ -1,0 +1,632 @@
+// .vtu without an intermediate vtkUnstructuredGrid: the VTK XML layout that VTK itself writes
+// in appended binary mode (version 0.1, end offsets, block-compressed arrays behind a size
+// header), read and written straight from and into HexMesh arrays. The writer always uses LZ4
+// blocks with UInt64 headers; the reader takes raw, LZ4 or zlib data with UInt32 or UInt64
+// headers and numeric types of any width, and returns nothing for any other layout (ASCII,
+// base64, other compressors), which VTK's own reader then handles.
+#include "formats.hpp"
+
+#include <vtkCellTypes.h>
+
+#include <lz4.h>
+#include <zlib.h>
+
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string_view>
+
+namespace hexdual::io::detail {
+
+namespace {
+
+using Bytes = hexdual::detail::Buffer<char>;
+
+constexpr std::size_t block_size = std::size_t{1} << 20;
+constexpr unsigned char vtk_quad = 9, vtk_hexahedron = 12, vtk_voxel = 11;
+
+// ---- writing -------------------------------------------------------------------------------
+
+class AppendedWriter {
+public:
+    explicit AppendedWriter(std::size_t expected_bytes) {
+        out_.reserve(expected_bytes + expected_bytes / 200 + 4096); // LZ4's worst case is +0.4%
+    }
+    // Appends one array's bytes, LZ4-compressed in blocks; returns its offset.
+    std::size_t add(const void* data, std::size_t bytes) {
+        const std::size_t offset = out_.size();
+        const std::size_t nblocks = (bytes + block_size - 1) / block_size;
+        const std::size_t header_at = out_.size();
+        std::vector<std::uint64_t> header(3 + nblocks);
+        header[0] = nblocks;
+        header[1] = block_size;
+        header[2] = bytes % block_size;
+        out_.resize(out_.size() + header.size() * 8);
+        const auto* src = static_cast<const char*>(data);
+        for (std::size_t b = 0; b < nblocks; ++b) {
+            const std::size_t n = std::min(block_size, bytes - b * block_size);
+            const std::size_t at = out_.size();
+            out_.resize(at + static_cast<std::size_t>(LZ4_compressBound(static_cast<int>(n))));
+            const int c =
+                LZ4_compress_default(src + b * block_size, out_.data() + at, static_cast<int>(n),
+                                     static_cast<int>(out_.size() - at));
+            if (c <= 0)
+                throw InputError("LZ4 compression failed");
+            out_.resize(at + static_cast<std::size_t>(c));
+            header[3 + b] = static_cast<std::uint64_t>(c);
+        }
+        std::memcpy(out_.data() + header_at, header.data(), header.size() * 8);
+        return offset;
+    }
+    const Bytes& bytes() const { return out_; }
+
+private:
+    Bytes out_;
+};
+
+std::string joined_names(const std::map<std::int32_t, std::string>& names) {
+    std::string r;
+    for (const auto& [id, name] : names) {
+        r += std::to_string(id) + ":" + name;
+        r += '\0';
+    }
+    return r;
+}
+
+// ---- reading: a minimal scanner of the XML header ------------------------------------------
+
+struct Tag {
+    std::string name;
+    std::map<std::string, std::string> attributes;
+};
+
+// The tags before <AppendedData>, in order, with their attributes (no nesting kept: the
+// section a DataArray belongs to is the last section tag before it).
+std::optional<std::vector<Tag>> scan_tags(const std::string& xml) {
+    std::vector<Tag> tags;
+    std::size_t pos = 0;
+    while ((pos = xml.find('<', pos)) != std::string::npos) {
+        const std::size_t end = xml.find('>', pos);
+        if (end == std::string::npos)
+            return std::nullopt;
+        std::string body = xml.substr(pos + 1, end - pos - 1);
+        pos = end + 1;
+        if (body.empty() || body[0] == '/' || body[0] == '?' || body[0] == '!')
+            continue;
+        Tag t;
+        std::size_t i = 0;
+        while (i < body.size() && !std::isspace(static_cast<unsigned char>(body[i])) &&
+               body[i] != '/')
+            t.name += body[i++];
+        while (i < body.size()) {
+            while (i < body.size() &&
+                   (std::isspace(static_cast<unsigned char>(body[i])) || body[i] == '/'))
+                ++i;
+            std::string key;
+            while (i < body.size() && body[i] != '=' &&
+                   !std::isspace(static_cast<unsigned char>(body[i])))
+                key += body[i++];
+            if (i >= body.size() || body[i] != '=')
+                break;
+            ++i;
+            if (i >= body.size() || body[i] != '"')
+                return std::nullopt;
+            const std::size_t close = body.find('"', i + 1);
+            if (close == std::string::npos)
+                return std::nullopt;
+            t.attributes[key] = body.substr(i + 1, close - i - 1);
+            i = close + 1;
+        }
+        tags.push_back(std::move(t));
+        if (tags.back().name == "AppendedData")
+            break;
+    }
+    return tags;
+}
+
+struct ArrayRef {
+    std::string section, type, name;
+    std::size_t offset = 0, components = 1;
+};
+
+std::size_t type_size(const std::string& type) {
+    if (type == "Int8" || type == "UInt8")
+        return 1;
+    if (type == "Int16" || type == "UInt16")
+        return 2;
+    if (type == "Int32" || type == "UInt32" || type == "Float32")
+        return 4;
+    if (type == "Int64" || type == "UInt64" || type == "Float64")
+        return 8;
+    return 0;
+}
+
+// Reads value i of an array of `type` (little-endian, as on every platform hexmatch runs on).
+double value_at(const Bytes& bytes, const std::string& type, std::size_t i) {
+    auto get = [&](auto v) {
+        std::memcpy(&v, bytes.data() + i * sizeof(v), sizeof(v));
+        return static_cast<double>(v);
+    };
+    if (type == "Int8")
+        return get(std::int8_t{});
+    if (type == "UInt8")
+        return get(std::uint8_t{});
+    if (type == "Int16")
+        return get(std::int16_t{});
+    if (type == "UInt16")
+        return get(std::uint16_t{});
+    if (type == "Int32")
+        return get(std::int32_t{});
+    if (type == "UInt32")
+        return get(std::uint32_t{});
+    if (type == "Int64")
+        return get(std::int64_t{});
+    if (type == "UInt64")
+        return get(std::uint64_t{});
+    if (type == "Float32")
+        return get(float{});
+    return get(double{});
+}
+
+// All values of an integer array as int64 (one switch on the type, then a plain loop).
+std::vector<long long> as_integers(const Bytes& bytes, const std::string& type) {
+    const std::size_t w = type_size(type);
+    std::vector<long long> r(w ? bytes.size() / w : 0);
+    auto convert = [&](auto v) {
+        for (std::size_t i = 0; i < r.size(); ++i) {
+            std::memcpy(&v, bytes.data() + i * sizeof(v), sizeof(v));
+            r[i] = static_cast<long long>(v);
+        }
+    };
+    if (type == "Int8")
+        convert(std::int8_t{});
+    else if (type == "UInt8")
+        convert(std::uint8_t{});
+    else if (type == "Int16")
+        convert(std::int16_t{});
+    else if (type == "UInt16")
+        convert(std::uint16_t{});
+    else if (type == "Int32")
+        convert(std::int32_t{});
+    else if (type == "UInt32")
+        convert(std::uint32_t{});
+    else if (type == "Int64")
+        convert(std::int64_t{});
+    else if (type == "UInt64")
+        convert(std::uint64_t{});
+    else if (type == "Float32")
+        convert(float{});
+    else
+        convert(double{});
+    return r;
+}
+
+class AppendedReader {
+public:
+    AppendedReader(const Bytes& file_bytes, std::size_t base, bool header64, std::string compressor)
+        : data_(file_bytes), base_(base), header64_(header64), compressor_(std::move(compressor)) {}
+
+    // Decodes the array at `offset` straight into `dst`, which must take exactly `bytes`.
+    void decode_into(std::size_t offset, void* dst, std::size_t bytes) const {
+        const Bytes b = decode(offset, dst, bytes);
+        if (!b.empty() && b.size() != bytes)
+            throw InputError("an array holds " + std::to_string(b.size()) + " bytes, not the " +
+                             std::to_string(bytes) + " its declaration implies");
+        if (!b.empty())
+            std::memcpy(dst, b.data(), bytes);
+    }
+
+    // The decoded bytes of the array at `offset`. With `dst`, compressed data whose decoded
+    // size is exactly `dst_bytes` goes there instead, and an empty buffer is returned.
+    Bytes decode(std::size_t offset, void* dst = nullptr, std::size_t dst_bytes = 0) const {
+        std::size_t at = base_ + offset;
+        if (compressor_.empty()) {
+            const std::uint64_t n = header(at);
+            need(at, n);
+            return Bytes(data_.begin() + static_cast<std::ptrdiff_t>(at),
+                         data_.begin() + static_cast<std::ptrdiff_t>(at + n));
+        }
+        const std::uint64_t nblocks = header(at), bsize = header(at), last = header(at);
+        if (nblocks > data_.size() || bsize == 0 || bsize > (std::uint64_t{1} << 31) ||
+            last > bsize)
+            throw InputError("corrupt compressed array header in the appended data");
+        std::vector<std::uint64_t> csize(nblocks);
+        for (auto& c : csize)
+            c = header(at);
+        const std::uint64_t total =
+            nblocks == 0 ? 0 : (nblocks - 1) * bsize + (last ? last : bsize);
+        if (total > 16 * data_.size() + (std::uint64_t{1} << 20) * 16)
+            throw InputError("a compressed array claims more data than the file can hold");
+        const bool direct = dst && dst_bytes == total && total > 0;
+        Bytes out(direct ? 0 : total);
+        char* target = direct ? static_cast<char*>(dst) : out.data();
+        std::size_t put = 0;
+        for (std::uint64_t b = 0; b < nblocks; ++b) {
+            const std::uint64_t n = b + 1 == nblocks ? total - put : bsize;
+            need(at, csize[b]);
+            if (!inflate(data_.data() + at, csize[b], target + put, n))
+                throw InputError("a compressed block of the appended data does not decompress");
+            at += csize[b];
+            put += n;
+        }
+        return out;
+    }
+
+private:
+    const Bytes& data_;
+    std::size_t base_;
+    bool header64_;
+    std::string compressor_;
+
+    void need(std::size_t at, std::uint64_t n) const {
+        if (at > data_.size() || n > data_.size() - at)
+            throw InputError("the appended data ends early (truncated file?)");
+    }
+    std::uint64_t header(std::size_t& at) const {
+        const std::size_t w = header64_ ? 8 : 4;
+        need(at, w);
+        std::uint64_t v = 0;
+        if (header64_) {
+            std::memcpy(&v, data_.data() + at, 8);
+        } else {
+            std::uint32_t v32;
+            std::memcpy(&v32, data_.data() + at, 4);
+            v = v32;
+        }
+        at += w;
+        return v;
+    }
+    bool inflate(const char* src, std::uint64_t n, char* dst, std::uint64_t m) const {
+        if (n > static_cast<std::uint64_t>(std::numeric_limits<int>::max()) ||
+            m > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+            return false;
+        if (compressor_ == "vtkLZ4DataCompressor")
+            return LZ4_decompress_safe(src, dst, static_cast<int>(n), static_cast<int>(m)) ==
+                   static_cast<int>(m);
+        uLongf got = static_cast<uLongf>(m);
+        return uncompress(reinterpret_cast<Bytef*>(dst), &got, reinterpret_cast<const Bytef*>(src),
+                          static_cast<uLong>(n)) == Z_OK &&
+               got == m;
+    }
+};
+
+void read_names(const Bytes& raw, std::map<std::int32_t, std::string>& out) {
+    const std::string bytes(raw.begin(), raw.end());
+    std::size_t start = 0;
+    while (start < bytes.size()) {
+        std::size_t end = bytes.find('\0', start);
+        if (end == std::string::npos)
+            end = bytes.size();
+        const std::string v = bytes.substr(start, end - start);
+        if (const auto colon = v.find(':'); colon != std::string::npos) {
+            try {
+                out[std::stoi(v.substr(0, colon))] = v.substr(colon + 1);
+            } catch (const std::exception&) {
+            }
+        }
+        start = end + 1;
+    }
+}
+
+std::size_t to_size(const std::string& s) {
+    try {
+        const long long v = std::stoll(s);
+        return v < 0 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(v);
+    } catch (const std::exception&) {
+        return std::numeric_limits<std::size_t>::max();
+    }
+}
+
+} // namespace
+
+void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file) {
+    static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(Hex) == 8 * sizeof(Index));
+    const std::size_t nh = mesh.hexes.size(), nq = mesh.surface_quads.size(), nc = nh + nq;
+    AppendedWriter app(mesh.points.size() * sizeof(Vec3) + nh * 41 + nq * 25);
+    const std::string block_names = joined_names(mesh.block_names);
+    const std::string surface_names = joined_names(mesh.surface_names);
+    const std::size_t off_bnames = app.add(block_names.data(), block_names.size());
+    const std::size_t off_snames = app.add(surface_names.data(), surface_names.size());
+    std::vector<std::int32_t> ints(nc);
+    for (std::size_t c = 0; c < nh; ++c)
+        ints[c] = mesh.block[c];
+    for (std::size_t q = 0; q < nq; ++q)
+        ints[nh + q] = mesh.surface_quads[q].surface;
+    const std::size_t off_entity = app.add(ints.data(), nc * 4);
+    const std::size_t off_points = app.add(mesh.points.data(), mesh.points.size() * sizeof(Vec3));
+    std::size_t off_conn;
+    if (nq == 0) {
+        off_conn = app.add(mesh.hexes.data(), nh * sizeof(Hex)); // already the connectivity
+    } else {
+        std::vector<Index> conn(8 * nh + 4 * nq);
+        std::memcpy(conn.data(), mesh.hexes.data(), nh * sizeof(Hex));
+        for (std::size_t q = 0; q < nq; ++q)
+            std::memcpy(conn.data() + 8 * nh + 4 * q, mesh.surface_quads[q].nodes.data(), 16);
+        off_conn = app.add(conn.data(), conn.size() * 4);
+    }
+    if (8 * nh + 4 * nq > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+        throw InputError("the mesh is too large for 32-bit .vtu offsets");
+    for (std::size_t c = 0; c < nh; ++c)
+        ints[c] = static_cast<std::int32_t>(8 * (c + 1));
+    for (std::size_t q = 0; q < nq; ++q)
+        ints[nh + q] = static_cast<std::int32_t>(8 * nh + 4 * (q + 1));
+    const std::size_t off_offsets = app.add(ints.data(), nc * 4);
+    std::vector<unsigned char> types(nc, vtk_hexahedron);
+    std::fill(types.begin() + static_cast<std::ptrdiff_t>(nh), types.end(), vtk_quad);
+    const std::size_t off_types = app.add(types.data(), nc);
+
+    auto array = [](const char* type, const char* name, std::size_t offset, int comps = 1) {
+        std::string s = std::string("<DataArray type=\"") + type + "\" Name=\"" + name + "\"";
+        if (comps != 1)
+            s += " NumberOfComponents=\"" + std::to_string(comps) + "\"";
+        return s + " format=\"appended\" offset=\"" + std::to_string(offset) + "\"/>\n";
+    };
+    std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
+                      "byte_order=\"LittleEndian\" header_type=\"UInt64\" "
+                      "compressor=\"vtkLZ4DataCompressor\">\n<UnstructuredGrid>\n<FieldData>\n";
+    xml += "<Array type=\"String\" Name=\"BlockNames\" NumberOfTuples=\"" +
+           std::to_string(mesh.block_names.size()) + "\" format=\"appended\" offset=\"" +
+           std::to_string(off_bnames) + "\"/>\n";
+    xml += "<Array type=\"String\" Name=\"SurfaceNames\" NumberOfTuples=\"" +
+           std::to_string(mesh.surface_names.size()) + "\" format=\"appended\" offset=\"" +
+           std::to_string(off_snames) + "\"/>\n";
+    xml += "</FieldData>\n<Piece NumberOfPoints=\"" + std::to_string(mesh.points.size()) +
+           "\" NumberOfCells=\"" + std::to_string(nc) + "\">\n<PointData>\n</PointData>\n";
+    xml += "<CellData Scalars=\"CellEntityIds\">\n" + array("Int32", "CellEntityIds", off_entity) +
+           "</CellData>\n<Points>\n" + array("Float64", "Points", off_points, 3) +
+           "</Points>\n<Cells>\n" + array("Int32", "connectivity", off_conn) +
+           array("Int32", "offsets", off_offsets) + array("UInt8", "types", off_types) +
+           "</Cells>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
+    std::ofstream out(file, std::ios::binary);
+    out.write(xml.data(), static_cast<std::streamsize>(xml.size()));
+    out.write(app.bytes().data(), static_cast<std::streamsize>(app.bytes().size()));
+    const std::string tail = "\n</AppendedData>\n</VTKFile>\n";
+    out.write(tail.data(), static_cast<std::streamsize>(tail.size()));
+    out.close();
+    if (!out)
+        throw InputError("cannot write " + file.string() + " (disk full?)");
+}
+
+std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadReport& report) {
+    std::ifstream in(file, std::ios::binary);
+    Bytes bytes(static_cast<std::size_t>(std::filesystem::file_size(file)));
+    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (static_cast<std::size_t>(in.gcount()) != bytes.size())
+        throw InputError("the file could not be read in full");
+    // The XML header ends at <AppendedData ...>; binary data follows it.
+    const std::string_view view(bytes.data(), bytes.size());
+    const std::size_t appended = view.find("<AppendedData");
+    if (appended == std::string_view::npos)
+        return std::nullopt;
+    const auto tags = scan_tags(std::string(view.substr(0, appended + 64)));
+    if (!tags || tags->empty())
+        return std::nullopt;
+    const Tag* vtkfile = nullptr;
+    const Tag* piece = nullptr;
+    std::vector<ArrayRef> arrays;
+    std::string section;
+    int pieces = 0;
+    for (const Tag& t : *tags) {
+        if (t.name == "VTKFile")
+            vtkfile = &t;
+        else if (t.name == "Piece")
+            piece = &t, ++pieces;
+        else if (t.name == "Points" || t.name == "Cells" || t.name == "CellData" ||
+                 t.name == "PointData" || t.name == "FieldData")
+            section = t.name;
+        else if (t.name == "DataArray" || t.name == "Array") {
+            auto get = [&](const char* k) {
+                auto it = t.attributes.find(k);
+                return it == t.attributes.end() ? std::string() : it->second;
+            };
+            if (get("format") != "appended")
+                return std::nullopt;
+            const std::string comps = get("NumberOfComponents");
+            arrays.push_back({section, get("type"), get("Name"), to_size(get("offset")),
+                              comps.empty() ? 1 : to_size(comps)});
+        } else if (t.name == "AppendedData") {
+            if (t.attributes.count("encoding") && t.attributes.at("encoding") != "raw")
+                return std::nullopt;
+        }
+    }
+    if (!vtkfile || !piece || pieces != 1)
+        return std::nullopt;
+    auto attr = [](const Tag* t, const char* k) {
+        auto it = t->attributes.find(k);
+        return it == t->attributes.end() ? std::string() : it->second;
+    };
+    const std::string compressor = attr(vtkfile, "compressor");
+    if (attr(vtkfile, "type") != "UnstructuredGrid" ||
+        attr(vtkfile, "byte_order") != "LittleEndian" ||
+        (attr(vtkfile, "version") != "0.1" && attr(vtkfile, "version") != "1.0") ||
+        (!compressor.empty() && compressor != "vtkLZ4DataCompressor" &&
+         compressor != "vtkZLibDataCompressor"))
+        return std::nullopt;
+    const std::string header_type = attr(vtkfile, "header_type");
+    if (!header_type.empty() && header_type != "UInt32" && header_type != "UInt64")
+        return std::nullopt;
+    const std::size_t underscore = view.find('_', appended);
+    if (underscore == std::string_view::npos)
+        throw InputError("the appended data section has no '_' marker (truncated file?)");
+    const AppendedReader reader(bytes, underscore + 1, header_type == "UInt64", compressor);
+
+    auto find = [&](const char* sec, const char* name) -> const ArrayRef* {
+        for (const auto& a : arrays)
+            if (a.section == sec && a.name == name)
+                return &a;
+        return nullptr;
+    };
+    const ArrayRef* pts = nullptr;
+    for (const auto& a : arrays)
+        if (a.section == "Points")
+            pts = &a;
+    const ArrayRef* conn = find("Cells", "connectivity");
+    const ArrayRef* offs = find("Cells", "offsets");
+    const ArrayRef* types = find("Cells", "types");
+    if (!pts || !conn || !offs || !types || pts->components != 3 || types->type != "UInt8" ||
+        (pts->type != "Float64" && pts->type != "Float32") || type_size(conn->type) == 0 ||
+        type_size(offs->type) == 0 || pts->type.empty())
+        return std::nullopt;
+    const std::size_t np = to_size(attr(piece, "NumberOfPoints"));
+    const std::size_t nc = to_size(attr(piece, "NumberOfCells"));
+    if (np > bytes.size() * 64 || nc > bytes.size() * 64)
+        throw InputError("the piece declares more points or cells than the file can hold");
+
+    HexMesh mesh;
+    {
+        mesh.points.resize(np);
+        if (pts->type == "Float64") {
+            reader.decode_into(pts->offset, mesh.points.data(), np * sizeof(Vec3));
+        } else {
+            const Bytes p = reader.decode(pts->offset);
+            if (p.size() != np * 3 * 4)
+                throw InputError("the Points array holds " + std::to_string(p.size()) +
+                                 " bytes, not the " + std::to_string(np) + " points declared");
+            for (std::size_t i = 0; i < np; ++i)
+                mesh.points[i] = {value_at(p, "Float32", 3 * i), value_at(p, "Float32", 3 * i + 1),
+                                  value_at(p, "Float32", 3 * i + 2)};
+        }
+    }
+    const Bytes t = reader.decode(types->offset);
+    const Bytes o = reader.decode(offs->offset);
+    const Bytes c = reader.decode(conn->offset);
+    const std::size_t cw = type_size(conn->type), ow = type_size(offs->type);
+    if (t.size() != nc || o.size() != nc * ow || c.size() % cw != 0)
+        throw InputError("the cell arrays do not hold the " + std::to_string(nc) +
+                         " cells declared");
+    const std::size_t nconn = c.size() / cw;
+    const ArrayRef* block_ref = find("CellData", "block");
+    const ArrayRef* entity_ref = find("CellData", "CellEntityIds");
+    if ((block_ref && type_size(block_ref->type) == 0) ||
+        (entity_ref && type_size(entity_ref->type) == 0))
+        return std::nullopt;
+    const std::vector<long long> entity =
+        entity_ref ? as_integers(reader.decode(entity_ref->offset), entity_ref->type)
+                   : std::vector<long long>();
+    const std::vector<long long> block =
+        block_ref ? as_integers(reader.decode(block_ref->offset), block_ref->type) : entity;
+    if ((entity_ref && entity.size() != nc) || (block_ref && block.size() != nc))
+        throw InputError("a cell data array does not hold one value per cell");
+    const bool fast = conn->type == "Int32" && offs->type == "Int32";
+    auto conn_at = [&](std::size_t i) -> long long {
+        if (fast) {
+            std::int32_t v;
+            std::memcpy(&v, c.data() + 4 * i, 4);
+            return v;
+        }
+        return static_cast<long long>(value_at(c, conn->type, i));
+    };
+    auto off_at = [&](std::size_t i) -> long long {
+        if (fast) {
+            std::int32_t v;
+            std::memcpy(&v, o.data() + 4 * i, 4);
+            return v;
+        }
+        return static_cast<long long>(value_at(o, offs->type, i));
+    };
+    // Bulk path: nh hexes then nq quads, 32-bit arrays (what hexdual writes, and what VTK
+    // writes for such a mesh): check offsets and ids, then copy the connectivity in one go.
+    if (fast) {
+        std::size_t nh = 0;
+        while (nh < nc && static_cast<unsigned char>(t[nh]) == vtk_hexahedron)
+            ++nh;
+        std::size_t nq = nc - nh;
+        for (std::size_t k = nh; k < nc && nq > 0; ++k)
+            if (static_cast<unsigned char>(t[k]) != vtk_quad)
+                nq = 0;
+        bool bulk = (nh + nq == nc) && nconn == 8 * nh + 4 * nq;
+        for (std::size_t k = 0; k < nc && bulk; ++k)
+            bulk = off_at(k) ==
+                   static_cast<long long>(k < nh ? 8 * (k + 1) : 8 * nh + 4 * (k + 1 - nh));
+        if (bulk) {
+            const auto* ids = reinterpret_cast<const std::int32_t*>(c.data());
+            for (std::size_t i = 0; i < nconn; ++i) {
+                std::int32_t v;
+                std::memcpy(&v, c.data() + 4 * i, 4);
+                if (v < 0 || static_cast<std::size_t>(v) >= np)
+                    throw InputError(
+                        "cell " + std::to_string(i < 8 * nh ? i / 8 : nh + (i - 8 * nh) / 4) +
+                        " refers to point " + std::to_string(v) + " of " + std::to_string(np));
+            }
+            (void)ids;
+            mesh.hexes.resize(nh);
+            std::memcpy(mesh.hexes.data(), c.data(), nh * sizeof(Hex));
+            mesh.block.resize(nh);
+            for (std::size_t k = 0; k < nh; ++k)
+                mesh.block[k] = block.empty() ? 1 : static_cast<std::int32_t>(block[k]);
+            mesh.surface_quads.resize(nq);
+            for (std::size_t q = 0; q < nq; ++q) {
+                std::memcpy(mesh.surface_quads[q].nodes.data(), c.data() + 4 * (8 * nh + 4 * q),
+                            16);
+                mesh.surface_quads[q].surface =
+                    entity.empty() ? 1 : static_cast<std::int32_t>(entity[nh + q]);
+            }
+            for (const auto& a : arrays)
+                if (a.section == "FieldData" && a.type == "String") {
+                    if (a.name == "BlockNames")
+                        read_names(reader.decode(a.offset), mesh.block_names);
+                    else if (a.name == "SurfaceNames")
+                        read_names(reader.decode(a.offset), mesh.surface_names);
+                }
+            return mesh;
+        }
+    }
+    std::map<int, std::size_t> unsupported, skipped;
+    mesh.hexes.reserve(nc);
+    mesh.block.reserve(nc);
+    long long start = 0;
+    for (std::size_t cell = 0; cell < nc; ++cell) {
+        const long long end = off_at(cell);
+        if (end < start || end > static_cast<long long>(nconn))
+            throw InputError("cell " + std::to_string(cell) +
+                             " has offsets outside the connectivity array");
+        const long long n = end - start;
+        const auto type = static_cast<unsigned char>(t[cell]);
+        auto id = [&](int k) {
+            const long long v = conn_at(static_cast<std::size_t>(start + k));
+            if (v < 0 || v >= static_cast<long long>(np))
+                throw InputError("cell " + std::to_string(cell) + " refers to point " +
+                                 std::to_string(v) + " of " + std::to_string(np));
+            return static_cast<Index>(v);
+        };
+        if ((type == vtk_hexahedron || type == vtk_voxel) && n == 8) {
+            Hex h;
+            for (int k = 0; k < 8; ++k)
+                h[k] = id(k);
+            if (type == vtk_voxel)
+                h = {h[0], h[1], h[3], h[2], h[4], h[5], h[7], h[6]};
+            mesh.add_hex(h, block.empty() ? 1 : static_cast<std::int32_t>(block[cell]));
+        } else if (type == vtk_quad && n == 4) {
+            mesh.surface_quads.push_back(
+                {{id(0), id(1), id(2), id(3)},
+                 entity.empty() ? 1 : static_cast<std::int32_t>(entity[cell])});
+        } else if (vtkCellTypes::GetDimension(type) == 3) {
+            ++unsupported[type];
+        } else {
+            ++skipped[type];
+        }
+        start = end;
+    }
+    if (!unsupported.empty()) {
+        std::string what;
+        for (const auto& [type, count] : unsupported)
+            what += (what.empty() ? "" : ", ") + std::to_string(count) + " " + vtk_cell_name(type);
+        throw InputError("the mesh holds volume cells that are not linear hexahedra (" + what +
+                         "); hexmatch works on all-hex meshes only: convert or remove them");
+    }
+    for (const auto& [type, count] : skipped)
+        report.warnings.push_back("skipped " + std::to_string(count) + " " + vtk_cell_name(type) +
+                                  " cells");
+    for (const auto& a : arrays)
+        if (a.section == "FieldData" && a.type == "String") {
+            if (a.name == "BlockNames")
+                read_names(reader.decode(a.offset), mesh.block_names);
+            else if (a.name == "SurfaceNames")
+                read_names(reader.decode(a.offset), mesh.surface_names);
+        }
+    return mesh;
+}
+
+} // namespace hexdual::io::detail

@@ -1,0 +1,153 @@
+// hexdual's native .vtu path against VTK's own reader and writer: VTK (and so ParaView) must read
+// what hexdual writes, and hexdual must read what VTK writes, raw, LZ4 or zlib, UInt32 or
+// UInt64 headers, or in layouts it leaves to VTK (ASCII, base64).
+#include "hexdual/io.hpp"
+
+#include "meshes.hpp"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+using namespace hexdual;
+namespace fs = std::filesystem;
+
+namespace {
+
+HexMesh sample() {
+    HexMesh m = make_grid(3, 2, 2);
+    test::perturb(m, 0.1, 5);
+    for (Index h = 0; h < m.num_hexes(); ++h)
+        m.block[h] = h < 6 ? 4 : 9;
+    m.block_names = {{4, "core"}, {9, "shell"}};
+    return m;
+}
+
+fs::path temp(const std::string& name) {
+    return fs::temp_directory_path() / ("hexdual-vtu-" + std::to_string(::getpid()) + name);
+}
+
+} // namespace
+
+TEST(VtuCompat, VtkReadsWhatHexdualWrites) {
+    const HexMesh m = sample();
+    const fs::path f = temp("ours.vtu");
+    io::write(m, f);
+    vtkNew<vtkXMLUnstructuredGridReader> r;
+    r->SetFileName(f.c_str());
+    r->Update();
+    vtkUnstructuredGrid* g = r->GetOutput();
+    ASSERT_EQ(g->GetNumberOfPoints(), m.num_points());
+    ASSERT_EQ(g->GetNumberOfCells(),
+              static_cast<vtkIdType>(m.hexes.size() + m.surface_quads.size()));
+    for (Index i = 0; i < m.num_points(); i += 7) {
+        double p[3];
+        g->GetPoint(i, p);
+        EXPECT_EQ(Vec3(p[0], p[1], p[2]), m.points[i]);
+    }
+    EXPECT_EQ(g->GetCellType(0), VTK_HEXAHEDRON);
+    EXPECT_EQ(g->GetCellType(m.num_hexes()), VTK_QUAD);
+    vtkIdType n;
+    const vtkIdType* ids;
+    g->GetCellPoints(5, n, ids);
+    ASSERT_EQ(n, 8);
+    for (int k = 0; k < 8; ++k)
+        EXPECT_EQ(ids[k], m.hexes[5][k]);
+    vtkDataArray* e = g->GetCellData()->GetArray("CellEntityIds");
+    ASSERT_NE(e, nullptr);
+    EXPECT_EQ(e->GetTuple1(0), 4);
+    EXPECT_EQ(e->GetTuple1(11), 9);
+    EXPECT_EQ(e->GetTuple1(m.num_hexes()), m.surface_quads[0].surface);
+    auto* names = vtkStringArray::SafeDownCast(g->GetFieldData()->GetAbstractArray("BlockNames"));
+    ASSERT_NE(names, nullptr);
+    ASSERT_EQ(names->GetNumberOfValues(), 2);
+    EXPECT_EQ(names->GetValue(1), "9:shell");
+    fs::remove(f);
+}
+
+class VtkWritten : public ::testing::TestWithParam<int> {};
+
+// 0: LZ4 + UInt32 headers (VTK's defaults with LZ4), 1: zlib, 2: raw + UInt64, 3: ASCII,
+// 4: base64 binary — the last two are read through VTK's reader.
+TEST_P(VtkWritten, HexdualReadsItBackExactly) {
+    const HexMesh m = sample();
+    const fs::path ours = temp("src.vtu");
+    io::write(m, ours);
+    vtkNew<vtkXMLUnstructuredGridReader> r;
+    r->SetFileName(ours.c_str());
+    r->Update();
+    const fs::path f = temp("vtk.vtu");
+    vtkNew<vtkXMLUnstructuredGridWriter> w;
+    w->SetInputData(r->GetOutput());
+    w->SetFileName(f.c_str());
+    switch (GetParam()) {
+    case 0:
+        w->SetCompressorTypeToLZ4();
+        break;
+    case 1:
+        w->SetCompressorTypeToZLib();
+        break;
+    case 2:
+        w->SetCompressorTypeToNone();
+        w->SetHeaderTypeToUInt64();
+        break;
+    case 3:
+        w->SetDataModeToAscii();
+        break;
+    case 4:
+        w->SetDataModeToBinary();
+        break;
+    }
+    if (GetParam() <= 2) {
+        w->SetDataModeToAppended();
+        w->EncodeAppendedDataOff();
+    }
+    ASSERT_EQ(w->Write(), 1);
+    const HexMesh back = io::read(f);
+    EXPECT_EQ(back.hexes, m.hexes);
+    EXPECT_EQ(back.block, m.block);
+    EXPECT_EQ(back.block_names, m.block_names);
+    EXPECT_EQ(back.surface_quads.size(), m.surface_quads.size());
+    if (GetParam() != 3) { // VTK's ASCII output rounds coordinates
+        EXPECT_EQ(back.points, m.points);
+    }
+    fs::remove(ours);
+    fs::remove(f);
+}
+
+INSTANTIATE_TEST_SUITE_P(Layouts, VtkWritten, ::testing::Values(0, 1, 2, 3, 4));
+
+TEST(VtuCompat, CorruptCompressedBlocksAreRefusedNotTrusted) {
+    const HexMesh m = make_grid(6, 6, 6);
+    const fs::path f = temp("corrupt.vtu");
+    io::write(m, f);
+    std::string bytes;
+    {
+        std::ifstream in(f, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    // Flip bytes well inside the appended data.
+    const std::size_t at = bytes.find("<AppendedData") + 400;
+    for (std::size_t i = at; i < at + 64 && i < bytes.size(); ++i)
+        bytes[i] = static_cast<char>(bytes[i] ^ 0x5a);
+    std::ofstream(f, std::ios::binary) << bytes;
+    try {
+        const HexMesh back = io::read(f);
+        // If the damage happened to decode, the mesh must still be valid-index data.
+        check_indices(back);
+    } catch (const InputError&) {
+    }
+    fs::remove(f);
+}
