@@ -151,3 +151,37 @@ TEST(VtuCompat, CorruptCompressedBlocksAreRefusedNotTrusted) {
     }
     fs::remove(f);
 }
+
+TEST(VtuCompat, HighlyCompressibleArraysReadBack) {
+    // One block id for 64,000 hexes compresses about 250 times: still a valid file.
+    const HexMesh m = make_grid(40, 40, 40);
+    const fs::path f = temp("flat.vtu");
+    io::write(m, f);
+    const HexMesh back = io::read(f);
+    EXPECT_EQ(back.hexes, m.hexes);
+    EXPECT_EQ(back.block, m.block);
+    fs::remove(f);
+}
+
+TEST(VtuCompat, HugeDeclaredCountsInATinyFileAreRefused) {
+    const fs::path f = temp("liar.vtu");
+    io::write(make_grid(2, 2, 2), f);
+    std::string bytes;
+    {
+        std::ifstream in(f, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const std::string from = "NumberOfPoints=\"27\"", to = "NumberOfPoints=\"2000000000\"";
+    const auto at = bytes.find(from);
+    ASSERT_NE(at, std::string::npos);
+    bytes.replace(at, from.size(), to);
+    std::ofstream(f, std::ios::binary) << bytes;
+    try {
+        io::read(f);
+        FAIL() << "read a file that declares 2e9 points";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("declares more points"), std::string::npos)
+            << e.what();
+    }
+    fs::remove(f);
+}

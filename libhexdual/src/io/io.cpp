@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <new>
 
 namespace hexdual::io {
 
@@ -60,6 +61,9 @@ HexMesh read(const fs::path& file, ReadReport* report) {
         check_indices(mesh);
     } catch (const InputError& e) {
         throw InputError(file.string() + ": " + e.what());
+    } catch (const std::bad_alloc&) {
+        throw InputError(file.string() + ": the file declares more data than fits in memory "
+                                         "(a corrupt or hostile header?)");
     }
     rep.reoriented_hexes = fix_mirrored_hexes(mesh);
     if (!rep.reoriented_hexes.empty())

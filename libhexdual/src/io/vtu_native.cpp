@@ -221,7 +221,7 @@ public:
     // The decoded bytes of the array at `offset`. With `dst`, compressed data whose decoded
     // size is exactly `dst_bytes` goes there instead, and an empty buffer is returned.
     Bytes decode(std::size_t offset, void* dst = nullptr, std::size_t dst_bytes = 0) const {
-        std::size_t at = base_ + offset;
+        std::size_t at = start(offset);
         if (compressor_.empty()) {
             const std::uint64_t n = header(at);
             need(at, n);
@@ -254,9 +254,47 @@ public:
         return out;
     }
 
+    // The decoded size of the array at `offset`, from its header alone.
+    std::uint64_t decoded_size(std::size_t offset) const {
+        std::size_t at = start(offset);
+        if (compressor_.empty())
+            return header(at);
+        std::vector<std::uint64_t> csize;
+        return compressed_layout(at, csize);
+    }
+
 private:
     const Bytes& data_;
     std::size_t base_;
+
+    std::size_t start(std::size_t offset) const {
+        if (offset > data_.size() - base_)
+            throw InputError("an array's offset points past the end of the file");
+        return base_ + offset;
+    }
+    // Reads a compressed array's header at `at` (advancing it past the header): block sizes
+    // into `csize`, and returns the decoded size. No valid LZ4 or zlib stream expands more than
+    // 255 or 1032 times, so a header claiming more is corrupt, whatever it says.
+    std::uint64_t compressed_layout(std::size_t& at, std::vector<std::uint64_t>& csize) const {
+        const std::uint64_t nblocks = header(at), bsize = header(at), last = header(at);
+        const std::uint64_t w = header64_ ? 8 : 4;
+        if (nblocks > (data_.size() - at) / w || bsize == 0 || bsize > (std::uint64_t{1} << 31) ||
+            last > bsize)
+            throw InputError("corrupt compressed array header in the appended data");
+        csize.resize(nblocks);
+        std::uint64_t compressed = 0;
+        for (auto& c : csize) {
+            c = header(at);
+            if (c > data_.size())
+                throw InputError("a compressed block is larger than the file");
+            compressed += c;
+        }
+        const std::uint64_t total =
+            nblocks == 0 ? 0 : (nblocks - 1) * bsize + (last ? last : bsize);
+        if (total > 1100 * compressed + 64)
+            throw InputError("a compressed array claims more data than its blocks can hold");
+        return total;
+    }
     bool header64_;
     std::string compressor_;
 
@@ -476,6 +514,9 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
 
     HexMesh mesh;
     {
+        if (reader.decoded_size(pts->offset) != np * 3 * type_size(pts->type))
+            throw InputError("the Points array does not hold the " + std::to_string(np) +
+                             " points the piece declares");
         mesh.points.resize(np);
         if (pts->type == "Float64") {
             reader.decode_into(pts->offset, mesh.points.data(), np * sizeof(Vec3));
@@ -491,11 +532,44 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
     }
     const Bytes t = reader.decode(types->offset);
     const Bytes o = reader.decode(offs->offset);
-    const Bytes c = reader.decode(conn->offset);
     const std::size_t cw = type_size(conn->type), ow = type_size(offs->type);
-    if (t.size() != nc || o.size() != nc * ow || c.size() % cw != 0)
+    if (t.size() != nc || o.size() != nc * ow)
         throw InputError("the cell arrays do not hold the " + std::to_string(nc) +
                          " cells declared");
+    // nh hexes followed by nq quads with 32-bit arrays (what hexdual writes, and what VTK
+    // writes for such a mesh) decode straight into the hex array, sized to hold the quads'
+    // tail too; the quads are then moved out and the array shrunk.
+    std::size_t nh = 0;
+    while (nh < nc && static_cast<unsigned char>(t[nh]) == vtk_hexahedron)
+        ++nh;
+    const std::size_t nq = nc - nh;
+    bool bulk = conn->type == "Int32" && offs->type == "Int32" &&
+                reader.decoded_size(conn->offset) == 32 * nh + 16 * nq;
+    for (std::size_t k = 0; k < nc && bulk; ++k) {
+        std::int32_t end;
+        std::memcpy(&end, o.data() + 4 * k, 4);
+        bulk = (k < nh || static_cast<unsigned char>(t[k]) == vtk_quad) &&
+               end == static_cast<std::int32_t>(k < nh ? 8 * (k + 1) : 8 * nh + 4 * (k + 1 - nh));
+    }
+    Bytes c;
+    if (bulk) {
+        mesh.hexes.resize(nh + (nq + 1) / 2);
+        reader.decode_into(conn->offset, mesh.hexes.data(), 32 * nh + 16 * nq);
+        const auto* ids = reinterpret_cast<const Index*>(mesh.hexes.data());
+        for (std::size_t i = 0; i < 8 * nh + 4 * nq; ++i)
+            if (ids[i] < 0 || static_cast<std::size_t>(ids[i]) >= np)
+                throw InputError(
+                    "cell " + std::to_string(i < 8 * nh ? i / 8 : nh + (i - 8 * nh) / 4) +
+                    " refers to point " + std::to_string(ids[i]) + " of " + std::to_string(np));
+        mesh.surface_quads.resize(nq);
+        for (std::size_t q = 0; q < nq; ++q)
+            std::memcpy(mesh.surface_quads[q].nodes.data(), ids + 8 * nh + 4 * q, 16);
+        mesh.hexes.resize(nh);
+    } else {
+        c = reader.decode(conn->offset);
+    }
+    if (c.size() % cw != 0)
+        throw InputError("the connectivity array has a partial value");
     const std::size_t nconn = c.size() / cw;
     const ArrayRef* block_ref = find("CellData", "block");
     const ArrayRef* entity_ref = find("CellData", "CellEntityIds");
@@ -509,6 +583,25 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
         block_ref ? as_integers(reader.decode(block_ref->offset), block_ref->type) : entity;
     if ((entity_ref && entity.size() != nc) || (block_ref && block.size() != nc))
         throw InputError("a cell data array does not hold one value per cell");
+    auto read_field_names = [&] {
+        for (const auto& a : arrays)
+            if (a.section == "FieldData" && a.type == "String") {
+                if (a.name == "BlockNames")
+                    read_names(reader.decode(a.offset), mesh.block_names);
+                else if (a.name == "SurfaceNames")
+                    read_names(reader.decode(a.offset), mesh.surface_names);
+            }
+    };
+    if (bulk) {
+        mesh.block.resize(nh);
+        for (std::size_t k = 0; k < nh; ++k)
+            mesh.block[k] = block.empty() ? 1 : static_cast<std::int32_t>(block[k]);
+        for (std::size_t q = 0; q < nq; ++q)
+            mesh.surface_quads[q].surface =
+                entity.empty() ? 1 : static_cast<std::int32_t>(entity[nh + q]);
+        read_field_names();
+        return mesh;
+    }
     const bool fast = conn->type == "Int32" && offs->type == "Int32";
     auto conn_at = [&](std::size_t i) -> long long {
         if (fast) {
@@ -526,53 +619,6 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
         }
         return static_cast<long long>(value_at(o, offs->type, i));
     };
-    // Bulk path: nh hexes then nq quads, 32-bit arrays (what hexdual writes, and what VTK
-    // writes for such a mesh): check offsets and ids, then copy the connectivity in one go.
-    if (fast) {
-        std::size_t nh = 0;
-        while (nh < nc && static_cast<unsigned char>(t[nh]) == vtk_hexahedron)
-            ++nh;
-        std::size_t nq = nc - nh;
-        for (std::size_t k = nh; k < nc && nq > 0; ++k)
-            if (static_cast<unsigned char>(t[k]) != vtk_quad)
-                nq = 0;
-        bool bulk = (nh + nq == nc) && nconn == 8 * nh + 4 * nq;
-        for (std::size_t k = 0; k < nc && bulk; ++k)
-            bulk = off_at(k) ==
-                   static_cast<long long>(k < nh ? 8 * (k + 1) : 8 * nh + 4 * (k + 1 - nh));
-        if (bulk) {
-            const auto* ids = reinterpret_cast<const std::int32_t*>(c.data());
-            for (std::size_t i = 0; i < nconn; ++i) {
-                std::int32_t v;
-                std::memcpy(&v, c.data() + 4 * i, 4);
-                if (v < 0 || static_cast<std::size_t>(v) >= np)
-                    throw InputError(
-                        "cell " + std::to_string(i < 8 * nh ? i / 8 : nh + (i - 8 * nh) / 4) +
-                        " refers to point " + std::to_string(v) + " of " + std::to_string(np));
-            }
-            (void)ids;
-            mesh.hexes.resize(nh);
-            std::memcpy(mesh.hexes.data(), c.data(), nh * sizeof(Hex));
-            mesh.block.resize(nh);
-            for (std::size_t k = 0; k < nh; ++k)
-                mesh.block[k] = block.empty() ? 1 : static_cast<std::int32_t>(block[k]);
-            mesh.surface_quads.resize(nq);
-            for (std::size_t q = 0; q < nq; ++q) {
-                std::memcpy(mesh.surface_quads[q].nodes.data(), c.data() + 4 * (8 * nh + 4 * q),
-                            16);
-                mesh.surface_quads[q].surface =
-                    entity.empty() ? 1 : static_cast<std::int32_t>(entity[nh + q]);
-            }
-            for (const auto& a : arrays)
-                if (a.section == "FieldData" && a.type == "String") {
-                    if (a.name == "BlockNames")
-                        read_names(reader.decode(a.offset), mesh.block_names);
-                    else if (a.name == "SurfaceNames")
-                        read_names(reader.decode(a.offset), mesh.surface_names);
-                }
-            return mesh;
-        }
-    }
     std::map<int, std::size_t> unsupported, skipped;
     mesh.hexes.reserve(nc);
     mesh.block.reserve(nc);
@@ -619,13 +665,7 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
     for (const auto& [type, count] : skipped)
         report.warnings.push_back("skipped " + std::to_string(count) + " " + vtk_cell_name(type) +
                                   " cells");
-    for (const auto& a : arrays)
-        if (a.section == "FieldData" && a.type == "String") {
-            if (a.name == "BlockNames")
-                read_names(reader.decode(a.offset), mesh.block_names);
-            else if (a.name == "SurfaceNames")
-                read_names(reader.decode(a.offset), mesh.surface_names);
-        }
+    read_field_names();
     return mesh;
 }
 
