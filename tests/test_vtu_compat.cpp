@@ -185,3 +185,36 @@ TEST(VtuCompat, HugeDeclaredCountsInATinyFileAreRefused) {
     }
     fs::remove(f);
 }
+
+TEST(VtuCompat, WedgesAndTetsAreRefusedWithTypeAndCount) {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    for (int i = 0; i < 12; ++i)
+        points->InsertNextPoint(i % 2, (i / 2) % 2, i / 4);
+    vtkNew<vtkUnstructuredGrid> g;
+    g->SetPoints(points);
+    const vtkIdType hex[8] = {0, 1, 3, 2, 4, 5, 7, 6};
+    const vtkIdType tet[4] = {4, 5, 6, 8};
+    const vtkIdType wedge[6] = {4, 5, 6, 8, 9, 10};
+    g->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
+    g->InsertNextCell(VTK_TETRA, 4, tet);
+    g->InsertNextCell(VTK_TETRA, 4, tet);
+    g->InsertNextCell(VTK_WEDGE, 6, wedge);
+    const fs::path f = temp("mixed.vtu");
+    vtkNew<vtkXMLUnstructuredGridWriter> w;
+    w->SetInputData(g);
+    w->SetFileName(f.c_str());
+    w->SetCompressorTypeToLZ4();
+    w->SetDataModeToAppended();
+    w->EncodeAppendedDataOff();
+    ASSERT_EQ(w->Write(), 1);
+    try {
+        io::read(f);
+        FAIL() << "read a mesh with tets and a wedge";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("2 Tetra"), std::string::npos) << what;
+        EXPECT_NE(what.find("1 Wedge"), std::string::npos) << what;
+    }
+    fs::remove(f);
+}
