@@ -1,5 +1,7 @@
 #include "hexdual/classify.hpp"
 
+#include "hexdual/detail/disjoint_sets.hpp"
+
 #include <algorithm>
 #include <numbers>
 #include <numeric>
@@ -42,22 +44,7 @@ std::vector<std::array<Index, 2>> boundary_edge_quads(const Topology& topo) {
     return r;
 }
 
-struct DisjointSets {
-    std::vector<Index> parent;
-    explicit DisjointSets(std::size_t n) : parent(n) {
-        std::iota(parent.begin(), parent.end(), Index{0});
-    }
-    Index find(Index x) {
-        while (parent[x] != x)
-            x = parent[x] = parent[parent[x]];
-        return x;
-    }
-    void unite(Index a, Index b) {
-        a = find(a), b = find(b);
-        if (a != b)
-            parent[std::max(a, b)] = std::min(a, b);
-    }
-};
+using detail::DisjointSets;
 
 // Surfaces: the file's tags, then feature-angle regions over the quads it left untagged.
 void assign_surfaces(const HexMesh& mesh, const Topology& topo, double cos_feature,

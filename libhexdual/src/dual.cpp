@@ -1,5 +1,6 @@
 #include "hexdual/dual.hpp"
 
+#include "hexdual/detail/disjoint_sets.hpp"
 #include "hexdual/hex_tables.hpp"
 
 #include <algorithm>
@@ -11,42 +12,7 @@ namespace hexdual {
 
 namespace {
 
-// Union-find with union by rank and path halving; label() numbers the classes in order of their
-// smallest element, so ids do not depend on how the trees were built.
-struct DisjointSets {
-    detail::Buffer<Index> parent;
-    detail::Buffer<std::uint8_t> rank;
-    explicit DisjointSets(Index n)
-        : parent(static_cast<std::size_t>(n)), rank(static_cast<std::size_t>(n), 0) {
-        std::iota(parent.begin(), parent.end(), Index{0});
-    }
-    Index find(Index x) {
-        while (parent[x] != x)
-            x = parent[x] = parent[parent[x]];
-        return x;
-    }
-    void unite(Index a, Index b) {
-        a = find(a), b = find(b);
-        if (a == b)
-            return;
-        if (rank[a] < rank[b])
-            std::swap(a, b);
-        parent[b] = a;
-        rank[a] += rank[a] == rank[b];
-    }
-    Index label(detail::Buffer<Index>& out) {
-        out.resize(parent.size());
-        detail::Buffer<Index> root_label(parent.size(), -1);
-        Index k = 0;
-        for (Index i = 0; i < static_cast<Index>(parent.size()); ++i) {
-            Index& l = root_label[find(i)];
-            if (l < 0)
-                l = k++;
-            out[i] = l;
-        }
-        return k;
-    }
-};
+using detail::DisjointSets;
 
 bool edges_share_hex(const Topology& topo, Index e1, Index e2) {
     for (HexSlot s : topo.edge_hexes(e1))
@@ -122,7 +88,7 @@ Index SheetSet::num_self_touching() const {
 }
 
 SheetSet all_sheets(const Topology& topo) {
-    DisjointSets sets(topo.num_edges());
+    DisjointSets sets(static_cast<std::size_t>(topo.num_edges()));
     for (Index h = 0; h < topo.num_hexes(); ++h) {
         const auto& he = topo.hex_edges(h);
         for (int c = 0; c < 3; ++c)
@@ -213,7 +179,7 @@ Column column_from_quad(const Topology& topo, Index quad) {
 }
 
 ColumnSet all_columns(const Topology& topo) {
-    DisjointSets sets(topo.num_quads());
+    DisjointSets sets(static_cast<std::size_t>(topo.num_quads()));
     for (Index h = 0; h < topo.num_hexes(); ++h) {
         const auto& hq = topo.hex_quads(h);
         for (int k = 0; k < 3; ++k)

@@ -131,13 +131,7 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
         if (auto name = entity_name(exo.id(), EX_ELEM_BLOCK, b); !name.empty())
             mesh.block_names[static_cast<std::int32_t>(b)] = name;
     }
-    if (!unsupported.empty()) {
-        std::string what;
-        for (const auto& [name, count] : unsupported)
-            what += (what.empty() ? "" : ", ") + std::to_string(count) + " " + name;
-        throw InputError("the mesh holds element blocks that are not linear hexahedra (" + what +
-                         "); hexmatch works on all-hex meshes only: convert or remove them");
-    }
+    refuse_non_hex(unsupported);
     check_indices(mesh);
     const auto file_order_hexes = mesh.hexes; // in Exodus element order, for the side sets
 

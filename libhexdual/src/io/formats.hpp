@@ -4,7 +4,9 @@
 
 #include "hexdual/io.hpp"
 
+#include <map>
 #include <optional>
+#include <string>
 
 namespace hexdual::io::detail {
 
@@ -38,5 +40,14 @@ private:
 };
 
 std::string vtk_cell_name(int vtk_type);
+
+// Throws the InputError for volume cells that are not linear hexes, by type name and count;
+// returns when `counts` is empty.
+void refuse_non_hex(const std::map<std::string, long long>& counts);
+
+// For the VTK readers: refuses the non-hex volume cells counted by VTK type, and notes the
+// lower-dimensional cells that were skipped.
+void tally_vtk_cells(const std::map<int, long long>& unsupported,
+                     const std::map<int, long long>& skipped, ReadReport& report);
 
 } // namespace hexdual::io::detail

@@ -84,7 +84,7 @@ HexMesh read_model(ReadReport& report) {
         std::int32_t block;
     };
     std::vector<TaggedHex> hexes;
-    std::map<std::string, std::size_t> unsupported;
+    std::map<std::string, long long> unsupported;
     gmsh::vectorpair volumes, surfaces;
     gmsh::model::getEntities(volumes, 3);
     for (const auto& [dim, tag] : volumes) {
@@ -98,7 +98,7 @@ HexMesh read_model(ReadReport& report) {
                 int d, order_, nn, np;
                 std::vector<double> lc;
                 gmsh::model::mesh::getElementProperties(types[t], name, d, order_, nn, lc, np);
-                unsupported[name] += etags[t].size();
+                unsupported[name] += static_cast<long long>(etags[t].size());
                 continue;
             }
             for (std::size_t e = 0; e < etags[t].size(); ++e) {
@@ -109,13 +109,7 @@ HexMesh read_model(ReadReport& report) {
             }
         }
     }
-    if (!unsupported.empty()) {
-        std::string what;
-        for (const auto& [name, count] : unsupported)
-            what += (what.empty() ? "" : ", ") + std::to_string(count) + " " + name;
-        throw InputError("the mesh holds volume elements that are not linear hexahedra (" + what +
-                         "); hexmatch works on all-hex meshes only: convert or remove them");
-    }
+    refuse_non_hex(unsupported);
     std::sort(hexes.begin(), hexes.end(),
               [](const TaggedHex& a, const TaggedHex& b) { return a.tag < b.tag; });
     for (const auto& h : hexes)

@@ -150,7 +150,7 @@ HexMesh cells_from_arrays(vtkUnstructuredGrid* grid, Offsets* off, Connectivity*
     const CellValues block_array(grid->GetCellData()->GetArray("block"));
     const CellValues& block = block_array ? block_array : entity;
     const unsigned char* types = grid->GetCellTypesArray()->GetPointer(0);
-    std::map<int, vtkIdType> unsupported, skipped;
+    std::map<int, long long> unsupported, skipped;
     const vtkIdType nc = grid->GetNumberOfCells();
     mesh.hexes.reserve(static_cast<std::size_t>(nc));
     mesh.block.reserve(static_cast<std::size_t>(nc));
@@ -179,16 +179,7 @@ HexMesh cells_from_arrays(vtkUnstructuredGrid* grid, Offsets* off, Connectivity*
             ++skipped[type];
         }
     }
-    if (!unsupported.empty()) {
-        std::string what;
-        for (const auto& [type, count] : unsupported)
-            what += (what.empty() ? "" : ", ") + std::to_string(count) + " " + vtk_cell_name(type);
-        throw InputError("the mesh holds volume cells that are not linear hexahedra (" + what +
-                         "); hexmatch works on all-hex meshes only: convert or remove them");
-    }
-    for (const auto& [type, count] : skipped)
-        report.warnings.push_back("skipped " + std::to_string(count) + " " + vtk_cell_name(type) +
-                                  " cells");
+    tally_vtk_cells(unsupported, skipped, report);
     read_names(grid->GetFieldData(), "BlockNames", mesh.block_names);
     read_names(grid->GetFieldData(), "SurfaceNames", mesh.surface_names);
     return mesh;
@@ -371,6 +362,17 @@ void check_legacy_cells(const std::filesystem::path& file) {
 }
 
 } // namespace
+
+void tally_vtk_cells(const std::map<int, long long>& unsupported,
+                     const std::map<int, long long>& skipped, ReadReport& report) {
+    std::map<std::string, long long> by_name;
+    for (const auto& [type, count] : unsupported)
+        by_name[vtk_cell_name(type)] += count;
+    refuse_non_hex(by_name);
+    for (const auto& [type, count] : skipped)
+        report.warnings.push_back("skipped " + std::to_string(count) + " " + vtk_cell_name(type) +
+                                  " cells");
+}
 
 std::string vtk_cell_name(int vtk_type) {
     const char* name = vtkCellTypes::GetClassNameFromTypeId(vtk_type);

@@ -619,7 +619,7 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
         }
         return static_cast<long long>(value_at(o, offs->type, i));
     };
-    std::map<int, std::size_t> unsupported, skipped;
+    std::map<int, long long> unsupported, skipped;
     mesh.hexes.reserve(nc);
     mesh.block.reserve(nc);
     long long start = 0;
@@ -655,16 +655,7 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
         }
         start = end;
     }
-    if (!unsupported.empty()) {
-        std::string what;
-        for (const auto& [type, count] : unsupported)
-            what += (what.empty() ? "" : ", ") + std::to_string(count) + " " + vtk_cell_name(type);
-        throw InputError("the mesh holds volume cells that are not linear hexahedra (" + what +
-                         "); hexmatch works on all-hex meshes only: convert or remove them");
-    }
-    for (const auto& [type, count] : skipped)
-        report.warnings.push_back("skipped " + std::to_string(count) + " " + vtk_cell_name(type) +
-                                  " cells");
+    tally_vtk_cells(unsupported, skipped, report);
     read_field_names();
     return mesh;
 }
