@@ -46,6 +46,7 @@ endif()
 # --- dependencies --------------------------------------------------------------------------
 find_package(OpenMesh REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL 5 REQUIRED)
 
 # VTK: ParaView's bundled VTK when the ParaView SDK is installed (Debian cannot install a second
 # VTK next to it, and ParaView must never load two), else a standalone VTK 9.

@@ -1,4 +1,4 @@
-# hexdual::core — STL, OpenMesh, Eigen (and CGAL for geometry); no VTK, no Qt.
+# hexdual::core — STL, OpenMesh, Eigen, CGAL (AABB trees, only in geometry.cpp); no VTK, no Qt.
 add_library(hexdual_core
   src/buffer.cpp
   src/mesh.cpp
@@ -6,6 +6,7 @@ add_library(hexdual_core
   src/validate.cpp
   src/classify.cpp
   src/dual.cpp
+  src/geometry.cpp
   src/surface.cpp
   src/quality.cpp
   src/summary.cpp)
@@ -15,7 +16,8 @@ set_target_properties(hexdual_core PROPERTIES OUTPUT_NAME hexdual EXPORT_NAME co
 target_include_directories(hexdual_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(hexdual_core PUBLIC OpenMeshCore PRIVATE hexdual_warnings Eigen3::Eigen)
+target_link_libraries(hexdual_core PUBLIC OpenMeshCore PRIVATE hexdual_warnings Eigen3::Eigen
+                      CGAL::CGAL)
 target_compile_definitions(hexdual_core PUBLIC _USE_MATH_DEFINES)
 target_compile_features(hexdual_core PUBLIC cxx_std_20)
 

@@ -7,7 +7,7 @@ packages=(
   # toolchain
   g++ make cmake ccache clang-format
   # libhexdual core and CLI
-  libopenmesh-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
+  libopenmesh-dev libeigen3-dev libcgal-dev libcli11-dev nlohmann-json3-dev
   # file formats: the Gmsh SDK, and ParaView's bundled VTK (with the exodusII library)
   libgmsh-dev gmsh paraview-dev libnetcdf-dev liblz4-dev zlib1g-dev
   # what find_package(ParaView) needs on Debian 12 (see DESIGN.md "Dependencies")

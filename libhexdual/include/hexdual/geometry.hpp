@@ -1,0 +1,57 @@
+// The geometry nodes are projected back to (DESIGN.md "Data model"): the *original* boundary,
+// frozen when it is built — each surface as the triangles of its quads, each curve as its
+// segments, each vertex as its point — in CGAL AABB trees, so operators and smoothing can move
+// nodes and put them back on the surface or curve they belong to (paper Section 2.1,
+// geometric associativity). Also the distance from a point to a polyline, for chord pairing
+// (Definition 1). CGAL stays inside geometry.cpp.
+#pragma once
+
+#include "hexdual/classify.hpp"
+#include "hexdual/mesh.hpp"
+#include "hexdual/topology.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace hexdual {
+
+class BoundaryGeometry {
+public:
+    BoundaryGeometry(const HexMesh& mesh, const Topology& topo, const Classification& cls);
+    ~BoundaryGeometry();
+    BoundaryGeometry(BoundaryGeometry&&) noexcept;
+    BoundaryGeometry& operator=(BoundaryGeometry&&) noexcept;
+
+    // The closest point of the original surface / curve; vertices stay where they were; the
+    // volume returns p unchanged.
+    Vec3 project(Entity entity, Vec3 p) const;
+    Vec3 project_to_surface(std::int32_t surface, Vec3 p) const;
+    Vec3 project_to_curve(Index curve, Vec3 p) const;
+    double distance_to_surface(std::int32_t surface, Vec3 p) const;
+
+private:
+    struct Trees;
+    std::unique_ptr<Trees> trees_;
+};
+
+// Distance from points to a fixed polyline (a chord's dual vertices joined in order).
+class PolylineDistance {
+public:
+    explicit PolylineDistance(const std::vector<Vec3>& polyline);
+    ~PolylineDistance();
+    PolylineDistance(PolylineDistance&&) noexcept;
+    PolylineDistance& operator=(PolylineDistance&&) noexcept;
+
+    double distance(Vec3 p) const;
+    Vec3 closest_point(Vec3 p) const;
+
+private:
+    struct Tree;
+    std::unique_ptr<Tree> tree_;
+};
+
+// Definition 1 of the paper: chords c_i and c_j are equal within delta when every dual vertex
+// of each lies within delta of the other.
+bool chords_equal(const std::vector<Vec3>& ci, const std::vector<Vec3>& cj, double delta);
+
+} // namespace hexdual

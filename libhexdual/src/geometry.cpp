@@ -1,0 +1,161 @@
+#include "hexdual/geometry.hpp"
+
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <map>
+#include <stdexcept>
+
+namespace hexdual {
+
+namespace {
+
+using K = CGAL::Simple_cartesian<double>;
+using Point = K::Point_3;
+using Triangle = K::Triangle_3;
+using Segment = K::Segment_3;
+using Triangles = std::vector<Triangle>;
+using Segments = std::vector<Segment>;
+using TriangleTree =
+    CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Triangles::iterator>>>;
+using SegmentTree =
+    CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_segment_primitive<K, Segments::iterator>>>;
+
+Point to_point(Vec3 v) {
+    return {v.x, v.y, v.z};
+}
+Vec3 to_vec(const Point& p) {
+    return {p.x(), p.y(), p.z()};
+}
+
+// A primitive list and the tree over it; the list must outlive the tree, so they travel
+// together and are built once the list is complete.
+template <class Tree, class List>
+struct Indexed {
+    List items;
+    std::unique_ptr<Tree> tree;
+    void build() {
+        if (items.empty())
+            return;
+        tree = std::make_unique<Tree>(items.begin(), items.end());
+        tree->accelerate_distance_queries();
+    }
+};
+
+} // namespace
+
+struct BoundaryGeometry::Trees {
+    std::map<std::int32_t, Indexed<TriangleTree, Triangles>> surfaces;
+    std::vector<Indexed<SegmentTree, Segments>> curves;
+    std::vector<Vec3> vertices;
+};
+
+BoundaryGeometry::BoundaryGeometry(const HexMesh& mesh, const Topology& topo,
+                                   const Classification& cls)
+    : trees_(std::make_unique<Trees>()) {
+    for (Index q = 0; q < topo.num_quads(); ++q) {
+        const std::int32_t s = cls.quad_surface[q];
+        if (s < 0)
+            continue;
+        const Quad n = topo.quad_nodes(q);
+        auto& tris = trees_->surfaces[s].items;
+        const Point p0 = to_point(mesh.points[n[0]]), p1 = to_point(mesh.points[n[1]]),
+                    p2 = to_point(mesh.points[n[2]]), p3 = to_point(mesh.points[n[3]]);
+        tris.emplace_back(p0, p1, p2);
+        tris.emplace_back(p0, p2, p3);
+    }
+    for (auto& [id, s] : trees_->surfaces)
+        s.build();
+    trees_->curves.resize(cls.curves.size());
+    for (std::size_t c = 0; c < cls.curves.size(); ++c) {
+        for (Index e : cls.curves[c].edges) {
+            const auto& en = topo.edge_nodes(e);
+            trees_->curves[c].items.emplace_back(to_point(mesh.points[en[0]]),
+                                                 to_point(mesh.points[en[1]]));
+        }
+        trees_->curves[c].build();
+    }
+    for (Index v : cls.vertex_node)
+        trees_->vertices.push_back(mesh.points[v]);
+}
+
+BoundaryGeometry::~BoundaryGeometry() = default;
+BoundaryGeometry::BoundaryGeometry(BoundaryGeometry&&) noexcept = default;
+BoundaryGeometry& BoundaryGeometry::operator=(BoundaryGeometry&&) noexcept = default;
+
+Vec3 BoundaryGeometry::project_to_surface(std::int32_t surface, Vec3 p) const {
+    const auto it = trees_->surfaces.find(surface);
+    if (it == trees_->surfaces.end() || !it->second.tree)
+        throw std::out_of_range("no surface " + std::to_string(surface) + " in the geometry");
+    return to_vec(it->second.tree->closest_point(to_point(p)));
+}
+
+Vec3 BoundaryGeometry::project_to_curve(Index curve, Vec3 p) const {
+    if (curve < 0 || curve >= static_cast<Index>(trees_->curves.size()) ||
+        !trees_->curves[curve].tree)
+        throw std::out_of_range("no curve " + std::to_string(curve) + " in the geometry");
+    return to_vec(trees_->curves[curve].tree->closest_point(to_point(p)));
+}
+
+double BoundaryGeometry::distance_to_surface(std::int32_t surface, Vec3 p) const {
+    return norm(project_to_surface(surface, p) - p);
+}
+
+Vec3 BoundaryGeometry::project(Entity e, Vec3 p) const {
+    switch (e.dim) {
+    case Dim::vertex:
+        return trees_->vertices.at(static_cast<std::size_t>(e.id));
+    case Dim::curve:
+        return project_to_curve(e.id, p);
+    case Dim::surface:
+        return project_to_surface(e.id, p);
+    case Dim::volume:
+        return p;
+    }
+    return p;
+}
+
+struct PolylineDistance::Tree {
+    Indexed<SegmentTree, Segments> segments;
+    Vec3 single{}; // a one-point polyline
+};
+
+PolylineDistance::PolylineDistance(const std::vector<Vec3>& polyline)
+    : tree_(std::make_unique<Tree>()) {
+    if (polyline.empty())
+        throw std::invalid_argument("PolylineDistance needs at least one point");
+    tree_->single = polyline.front();
+    for (std::size_t i = 1; i < polyline.size(); ++i)
+        tree_->segments.items.emplace_back(to_point(polyline[i - 1]), to_point(polyline[i]));
+    tree_->segments.build();
+}
+
+PolylineDistance::~PolylineDistance() = default;
+PolylineDistance::PolylineDistance(PolylineDistance&&) noexcept = default;
+PolylineDistance& PolylineDistance::operator=(PolylineDistance&&) noexcept = default;
+
+Vec3 PolylineDistance::closest_point(Vec3 p) const {
+    if (!tree_->segments.tree)
+        return tree_->single;
+    return to_vec(tree_->segments.tree->closest_point(to_point(p)));
+}
+
+double PolylineDistance::distance(Vec3 p) const {
+    return norm(closest_point(p) - p);
+}
+
+bool chords_equal(const std::vector<Vec3>& ci, const std::vector<Vec3>& cj, double delta) {
+    const PolylineDistance di(ci), dj(cj);
+    for (const Vec3& v : cj)
+        if (di.distance(v) >= delta)
+            return false;
+    for (const Vec3& v : ci)
+        if (dj.distance(v) >= delta)
+            return false;
+    return true;
+}
+
+} // namespace hexdual

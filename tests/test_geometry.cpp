@@ -1,0 +1,113 @@
+// BoundaryGeometry: projection back to the original surfaces, curves and vertices (CGAL AABB
+// trees), and Definition 1's chord equality through point-to-polyline distances.
+#include "hexdual/geometry.hpp"
+
+#include "meshes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+using namespace hexdual;
+
+namespace {
+struct Box {
+    HexMesh mesh = make_grid(4, 3, 2);
+    Topology topo{mesh};
+    Classification cls = classify(mesh, topo);
+    BoundaryGeometry geo{mesh, topo, cls};
+};
+void expect_near(Vec3 a, Vec3 b, double tol = 1e-12) {
+    EXPECT_NEAR(a.x, b.x, tol);
+    EXPECT_NEAR(a.y, b.y, tol);
+    EXPECT_NEAR(a.z, b.z, tol);
+}
+} // namespace
+
+TEST(BoundaryGeometry, PointAboveAFaceProjectsOntoItsPlane) {
+    const Box b;
+    expect_near(b.geo.project_to_surface(5, {1.3, 2.2, 0.7}), {1.3, 2.2, 0.0}); // zmin
+    expect_near(b.geo.project_to_surface(2, {3.1, 0.4, 1.9}), {4.0, 0.4, 1.9}); // xmax
+    EXPECT_NEAR(b.geo.distance_to_surface(5, {1.3, 2.2, 0.7}), 0.7, 1e-12);
+}
+
+TEST(BoundaryGeometry, PointBeyondAFaceProjectsToItsBorder) {
+    const Box b;
+    expect_near(b.geo.project_to_surface(5, {-1.0, 1.5, 0.3}), {0.0, 1.5, 0.0});
+}
+
+TEST(BoundaryGeometry, CurveAndVertexNodesGoBackToTheirEntity) {
+    const Box b;
+    const Index on_curve = 1; // node (1,0,0): on the curve between ymin and zmin
+    const Entity curve = b.cls.node[on_curve];
+    ASSERT_EQ(curve.dim, Dim::curve);
+    expect_near(b.geo.project(curve, {2.5, 0.3, 0.2}), {2.5, 0.0, 0.0});
+    const Entity corner = b.cls.node[0];
+    ASSERT_EQ(corner.dim, Dim::vertex);
+    expect_near(b.geo.project(corner, {0.4, 0.1, 0.2}), {0.0, 0.0, 0.0});
+    const Vec3 inside{1.5, 1.5, 1.0};
+    expect_near(b.geo.project({Dim::volume, 0}, inside), inside);
+}
+
+TEST(BoundaryGeometry, IsFrozenAtConstructionWhateverHappensToTheMesh) {
+    Box b;
+    for (auto& p : b.mesh.points)
+        p.z += 10; // the mesh moves; its original boundary does not
+    expect_near(b.geo.project_to_surface(5, {1.0, 1.0, 3.0}), {1.0, 1.0, 0.0});
+}
+
+TEST(BoundaryGeometry, CurvedWallProjectionIsWithinTheFacetingError) {
+    const int slices = 48;
+    const double radius = 6; // inner wall of the ring at radius - 0.5, outer at + 0.5
+    const HexMesh m = test::make_twisted_ring(1, 0, slices, radius);
+    const Topology t(m);
+    const Classification c = classify(m, t);
+    const BoundaryGeometry g(m, t, c);
+    // Find the outer wall: the surface whose first quad lies farthest from the axis.
+    std::int32_t outer = -1;
+    double best = 0;
+    for (Index q = 0; q < t.num_quads(); ++q)
+        if (c.quad_surface[q] >= 0) {
+            const Vec3 p = m.points[t.quad_nodes(q)[0]];
+            const double r = std::hypot(p.x, p.y);
+            bool all_out = true;
+            for (Index v : t.quad_nodes(q))
+                all_out = all_out && std::hypot(m.points[v].x, m.points[v].y) > radius;
+            if (all_out && r > best)
+                best = r, outer = c.quad_surface[q];
+        }
+    ASSERT_GE(outer, 0);
+    const double r_out = radius + 0.5;
+    const double sagitta = r_out * (1 - std::cos(std::numbers::pi / slices));
+    for (double angle : {0.1, 1.0, 2.5, 4.0}) {
+        const Vec3 p{(r_out + 0.3) * std::cos(angle), (r_out + 0.3) * std::sin(angle), 0.1};
+        const Vec3 q = g.project_to_surface(outer, p);
+        EXPECT_NEAR(std::hypot(q.x, q.y), r_out, sagitta + 1e-12);
+        EXPECT_NEAR(q.z, 0.1, 1e-12);
+    }
+}
+
+TEST(PolylineDistance, DistancesToAnLShapedPolyline) {
+    const PolylineDistance d({{0, 0, 0}, {2, 0, 0}, {2, 3, 0}});
+    EXPECT_DOUBLE_EQ(d.distance({1, 1, 0}), 1.0);
+    EXPECT_DOUBLE_EQ(d.distance({3, 1, 0}), 1.0);
+    EXPECT_DOUBLE_EQ(d.distance({-3, -4, 0}), 5.0);
+    expect_near(d.closest_point({2.5, 2, 1}), {2, 2, 0});
+    const PolylineDistance point({{1, 1, 1}});
+    EXPECT_DOUBLE_EQ(point.distance({1, 1, 3}), 2.0);
+}
+
+TEST(ChordsEqual, Definition1AllowsDifferentVertexCounts) {
+    // Fig. 12: two chords with different numbers of dual vertices, overlaid within delta.
+    std::vector<Vec3> a, b;
+    for (int i = 0; i <= 16; ++i)
+        a.push_back({i / 16.0 * 10, 0.0, 0});
+    for (int i = 0; i <= 15; ++i)
+        b.push_back({i / 15.0 * 10, 0.04 * std::sin(i), 0});
+    EXPECT_TRUE(chords_equal(a, b, 0.05));
+    EXPECT_TRUE(chords_equal(b, a, 0.05));
+    EXPECT_FALSE(chords_equal(a, b, 0.03));
+    // A chord that stops half way is not equal, even though all its vertices are close.
+    std::vector<Vec3> half(a.begin(), a.begin() + 9);
+    EXPECT_FALSE(chords_equal(a, half, 0.05));
+}
