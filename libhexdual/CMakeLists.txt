@@ -23,7 +23,8 @@ target_compile_features(hexdual_core PUBLIC cxx_std_20)
 
 # hexdual::io — .vtu/.vtk (VTK), .msh (Gmsh API), .exo/.e (Exodus II); VTK stays private.
 add_library(hexdual_io src/io/io.cpp src/io/vtk_io.cpp src/io/gmsh_io.cpp src/io/exodus_io.cpp
-                       src/io/atomic_file.cpp src/io/vtu_native.cpp)
+                       src/io/atomic_file.cpp src/io/vtu_native.cpp
+                       src/io/legacy_vtk.cpp)
 add_library(hexdual::io ALIAS hexdual_io)
 set_target_properties(hexdual_io PROPERTIES OUTPUT_NAME hexdual_io EXPORT_NAME io
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -193,8 +193,7 @@ CELL_TYPES 3
 10
 )");
     const std::string err = error_of(dir / "lying.vtk");
-    EXPECT_NE(err.find("CELLS declares 17 integers but its 3 cells hold 19"), std::string::npos)
-        << err;
+    EXPECT_NE(err.find("cell 2 of CELLS runs past the declared size"), std::string::npos) << err;
 }
 
 TEST(ReadErrors, TetrahedraAreRefusedWithTheirTypeAndCount) {

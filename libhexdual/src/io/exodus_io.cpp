@@ -64,6 +64,115 @@ bool is_hex8(std::string type, int nodes_per_elem) {
 
 // Exodus II files are netCDF (classic, 64-bit offset or CDF5) or netCDF-4/HDF5 files. The
 // library prints its own message for anything else, so look at the magic bytes first.
+// How many bytes of data the file can hold: classic netCDF stores arrays uncompressed; a
+// netCDF-4 (HDF5) file may compress, but not beyond ~1000 times.
+std::uintmax_t data_capacity(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    char magic[3] = {};
+    in.read(magic, 3);
+    const auto size = std::filesystem::file_size(file);
+    return std::string(magic, 3) == "CDF" ? size : size * 1000;
+}
+
+void check_fits(long long count, long long bytes_each, std::uintmax_t capacity, const char* what) {
+    if (count < 0 || (count > 0 && static_cast<std::uintmax_t>(count) >
+                                       capacity / static_cast<std::uintmax_t>(bytes_each)))
+        throw InputError(std::string("the Exodus II header declares ") + std::to_string(count) +
+                         " " + what + ", more than the file can hold (corrupt header?)");
+}
+
+// libnetcdf trusts the lengths in a classic file's header and allocates (and zeroes) whatever
+// they say before anything else is checked, so a damaged header can cost minutes and
+// gigabytes. This walks the header of a CDF-1/2/5 file (magic, record count, dimensions,
+// global attributes, variables with their attributes) and refuses any length that runs past
+// the file. netCDF-4 (HDF5) files are left to the HDF5 library.
+class ClassicHeader {
+public:
+    explicit ClassicHeader(const std::string& bytes) : b_(bytes) {}
+    void check() {
+        if (b_.size() < 4 || b_.compare(0, 3, "CDF") != 0)
+            return;
+        version_ = b_[3];
+        if (version_ != 1 && version_ != 2 && version_ != 5)
+            fail("unknown netCDF version");
+        pos_ = 4;
+        count();                              // numrecs
+        list(0x0A, [&] { name(), count(); }); // dimensions
+        list(0x0C, [&] { attribute(); });     // global attributes
+        list(0x0B, [&] {                      // variables
+            name();
+            const std::uint64_t ndims = count();
+            need(ndims, version_ == 5 ? 8 : 4);
+            for (std::uint64_t d = 0; d < ndims; ++d)
+                count();
+            list(0x0C, [&] { attribute(); });
+            word32(); // type
+            count();  // vsize
+            if (version_ == 1)
+                word32();
+            else
+                word64(); // begin
+        });
+    }
+
+private:
+    const std::string& b_;
+    std::size_t pos_ = 0;
+    int version_ = 1;
+
+    [[noreturn]] static void fail(const std::string& why) {
+        throw InputError("not a readable Exodus II file: its netCDF header is damaged (" + why +
+                         ")");
+    }
+    void need(std::uint64_t n, std::uint64_t each) const {
+        if (n > (b_.size() - pos_) / each)
+            fail("a length runs past the end of the file");
+    }
+    std::uint64_t word32() {
+        need(1, 4);
+        std::uint64_t v = 0;
+        for (int i = 0; i < 4; ++i)
+            v = (v << 8) | static_cast<unsigned char>(b_[pos_++]);
+        return v;
+    }
+    std::uint64_t word64() {
+        need(1, 8);
+        std::uint64_t v = 0;
+        for (int i = 0; i < 8; ++i)
+            v = (v << 8) | static_cast<unsigned char>(b_[pos_++]);
+        return v;
+    }
+    std::uint64_t count() { return version_ == 5 ? word64() : word32(); }
+    void skip(std::uint64_t bytes) {
+        const std::uint64_t padded = (bytes + 3) / 4 * 4;
+        need(padded, 1);
+        pos_ += static_cast<std::size_t>(padded);
+    }
+    void name() { skip(count()); }
+    void attribute() {
+        name();
+        const std::uint64_t type = word32();
+        static constexpr int size[] = {0, 1, 1, 2, 4, 4, 8, 1, 2, 4, 8, 8};
+        if (type == 0 || type > 11)
+            fail("unknown attribute type");
+        const std::uint64_t n = count();
+        need(n, static_cast<std::uint64_t>(size[type]));
+        skip(n * static_cast<std::uint64_t>(size[type]));
+    }
+    template <class Item>
+    void list(std::uint64_t tag, Item item) {
+        const std::uint64_t t = word32();
+        const std::uint64_t n = count();
+        if (t == 0 && n == 0)
+            return; // ABSENT
+        if (t != tag)
+            fail("unexpected list tag");
+        need(n, 4);
+        for (std::uint64_t i = 0; i < n; ++i)
+            item();
+    }
+};
+
 bool looks_like_netcdf(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     char magic[8] = {};
@@ -79,6 +188,15 @@ bool looks_like_netcdf(const std::filesystem::path& file) {
 HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
     if (!looks_like_netcdf(file))
         throw InputError("not an Exodus II file (no netCDF or HDF5 signature)");
+    {
+        std::ifstream in(file, std::ios::binary);
+        // The header is at the start; 16 MiB holds any real one.
+        std::string head(static_cast<std::size_t>(std::min<std::uintmax_t>(
+                             std::filesystem::file_size(file), std::uintmax_t{16} << 20)),
+                         '\0');
+        in.read(head.data(), static_cast<std::streamsize>(head.size()));
+        ClassicHeader(head).check();
+    }
     ex_opts(0); // no messages on stderr: every failure becomes an InputError
     int cpu_ws = 8, io_ws = 0;
     float version = 0;
@@ -87,8 +205,11 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
         throw InputError("not a readable Exodus II file");
     ex_init_params par{};
     check(ex_get_init_ext(exo.id(), &par), "reading the header");
-    if (par.num_nodes < 0 || par.num_elem < 0 || par.num_elem_blk < 0 || par.num_side_sets < 0)
-        throw InputError("the Exodus II header holds negative counts");
+    const std::uintmax_t capacity = data_capacity(file);
+    check_fits(par.num_nodes, 12, capacity, "nodes");
+    check_fits(par.num_elem, 32, capacity, "elements");
+    check_fits(par.num_elem_blk, 4, capacity, "element blocks");
+    check_fits(par.num_side_sets, 4, capacity, "side sets");
 
     HexMesh mesh;
     const auto nn = static_cast<std::size_t>(par.num_nodes);
@@ -111,6 +232,7 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
               "reading an element block");
         if (num_el <= 0)
             continue;
+        check_fits(num_el, 32, capacity, "elements in a block");
         if (!is_hex8(type, static_cast<int>(per_el))) {
             unsupported[std::string(type) + " (" + std::to_string(per_el) + " nodes)"] += num_el;
             continue;
@@ -142,6 +264,7 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
         int num_sides = 0, num_df = 0;
         check(ex_get_set_param(exo.id(), EX_SIDE_SET, s, &num_sides, &num_df),
               "reading a side set");
+        check_fits(num_sides, 8, capacity, "sides in a side set");
         if (num_sides <= 0)
             continue;
         std::vector<int> elems(static_cast<std::size_t>(num_sides)),

@@ -17,6 +17,9 @@ void write_vtk(const HexMesh& mesh, const std::filesystem::path& file, Format fo
 std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadReport& report);
 void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file);
 
+// Legacy .vtk, parsed by hexdual itself (legacy_vtk.cpp).
+HexMesh read_legacy_vtk(const std::filesystem::path& file, ReadReport& report);
+
 HexMesh read_msh(const std::filesystem::path& file, ReadReport& report);
 void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double version);
 

@@ -25,7 +25,6 @@
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
-#include <vtkUnstructuredGridReader.h>
 #include <vtkUnstructuredGridWriter.h>
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
@@ -277,90 +276,6 @@ vtkUnstructuredGrid* run_reader(Reader* reader, ErrorCollector* errors) {
     return grid;
 }
 
-// VTK 9.2's reader of pre-5.0 legacy files writes past its buffer when a CELLS section holds more
-// than its declared size. Walk the section first: n records "k id_1 .. id_k" must fill exactly
-// `size` integers (ASCII, or big-endian int32 in BINARY files).
-void check_legacy_cells(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::string line;
-    std::getline(in, line);
-    const auto vpos = line.find("Version");
-    if (vpos == std::string::npos)
-        throw InputError("not a legacy VTK file (no '# vtk DataFile Version' line)");
-    if (std::atof(line.c_str() + vpos + 7) >= 5.0)
-        return;             // offsets + connectivity arrays of declared length: read safely by VTK
-    std::getline(in, line); // title
-    std::getline(in, line);
-    const bool binary = line.rfind("BINARY", 0) == 0;
-    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    std::size_t pos = 0;
-    if (binary) {
-        // Skip the point coordinates, which may contain any byte.
-        const auto p = bytes.find("POINTS ");
-        if (p == std::string::npos)
-            return;
-        std::istringstream hdr(bytes.substr(p + 7, 64));
-        long long n = 0;
-        std::string type;
-        hdr >> n >> type;
-        const std::size_t width = type == "double" ? 8 : type == "float" ? 4 : 0;
-        const std::size_t eol = bytes.find('\n', p);
-        if (width == 0 || n < 0 || eol == std::string::npos)
-            return;
-        pos = eol + 1 + static_cast<std::size_t>(n) * 3 * width;
-        if (pos > bytes.size())
-            throw InputError("the file ends inside its POINTS section (truncated?)");
-    }
-    const auto c = bytes.find("CELLS ", pos);
-    if (c == std::string::npos)
-        return;
-    const std::size_t eol = bytes.find('\n', c);
-    if (eol == std::string::npos)
-        throw InputError("the file ends in its CELLS header (truncated?)");
-    long long n = -1, size = -1;
-    std::istringstream(bytes.substr(c + 6, eol - c - 6)) >> n >> size;
-    if (n < 0 || size < 0)
-        throw InputError("bad CELLS header");
-    long long used = 0;
-    if (binary) {
-        const std::size_t start = eol + 1;
-        if (start + static_cast<std::size_t>(size) * 4 > bytes.size())
-            throw InputError("the CELLS section declares " + std::to_string(size) +
-                             " integers but the file ends before them (truncated?)");
-        for (long long r = 0; r < n; ++r) {
-            if (used >= size)
-                throw InputError("CELLS declares " + std::to_string(n) + " cells in " +
-                                 std::to_string(size) + " integers, but they do not fit");
-            unsigned char b[4];
-            std::memcpy(b, bytes.data() + start + static_cast<std::size_t>(used) * 4, 4);
-            const long long k =
-                (static_cast<long long>(b[0]) << 24) | (b[1] << 16) | (b[2] << 8) | b[3];
-            if (k < 0 || k > 1000)
-                throw InputError("cell " + std::to_string(r) + " claims " + std::to_string(k) +
-                                 " points");
-            used += k + 1;
-        }
-    } else {
-        std::istringstream cells(bytes.substr(eol + 1));
-        for (long long r = 0; r < n; ++r) {
-            long long k = -1;
-            if (!(cells >> k) || k < 0 || k > 1000)
-                throw InputError("cell " + std::to_string(r) +
-                                 " of the CELLS section is unreadable");
-            for (long long i = 0; i < k; ++i) {
-                long long id;
-                if (!(cells >> id))
-                    throw InputError("the CELLS section ends inside cell " + std::to_string(r));
-            }
-            used += k + 1;
-        }
-    }
-    if (used != size)
-        throw InputError("CELLS declares " + std::to_string(size) + " integers but its " +
-                         std::to_string(n) + " cells hold " + std::to_string(used) +
-                         "; fix the CELLS header");
-}
-
 } // namespace
 
 void tally_vtk_cells(const std::map<int, long long>& unsupported,
@@ -394,16 +309,7 @@ HexMesh read_vtk(const std::filesystem::path& file, Format format, ReadReport& r
         reader->SetFileName(file.c_str());
         return from_grid(run_reader(reader.Get(), errors), report);
     }
-    check_legacy_cells(file);
-    vtkNew<vtkUnstructuredGridReader> reader;
-    reader->SetFileName(file.c_str());
-    reader->AddObserver(vtkCommand::ErrorEvent, errors);
-    if (!reader->OpenVTKFile() || !reader->ReadHeader())
-        throw InputError("not a legacy VTK file (bad header)");
-    reader->CloseVTKFile();
-    if (!reader->IsFileUnstructuredGrid())
-        throw InputError("the legacy VTK file holds no UNSTRUCTURED_GRID");
-    return from_grid(run_reader(reader.Get(), errors), report);
+    return read_legacy_vtk(file, report); // not VTK's reader: it crashes on damaged files
 }
 
 void write_vtk(const HexMesh& mesh, const std::filesystem::path& file, Format format) {
