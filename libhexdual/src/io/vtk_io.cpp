@@ -76,13 +76,12 @@ public:
 vtkStandardNewMacro(SilentOutputWindow);
 
 void silence_vtk() {
-    static const bool done = [] {
+    [[maybe_unused]] static const bool done = [] {
         vtkNew<SilentOutputWindow> window;
         vtkOutputWindow::SetInstance(window);
         vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
         return true;
     }();
-    (void)done;
 }
 
 void read_names(vtkFieldData* fd, const char* name, std::map<std::int32_t, std::string>& out) {

@@ -143,33 +143,6 @@ std::size_t type_size(const std::string& type) {
     return 0;
 }
 
-// Reads value i of an array of `type` (little-endian, as on every platform hexmatch runs on).
-double value_at(const Bytes& bytes, const std::string& type, std::size_t i) {
-    auto get = [&](auto v) {
-        std::memcpy(&v, bytes.data() + i * sizeof(v), sizeof(v));
-        return static_cast<double>(v);
-    };
-    if (type == "Int8")
-        return get(std::int8_t{});
-    if (type == "UInt8")
-        return get(std::uint8_t{});
-    if (type == "Int16")
-        return get(std::int16_t{});
-    if (type == "UInt16")
-        return get(std::uint16_t{});
-    if (type == "Int32")
-        return get(std::int32_t{});
-    if (type == "UInt32")
-        return get(std::uint32_t{});
-    if (type == "Int64")
-        return get(std::int64_t{});
-    if (type == "UInt64")
-        return get(std::uint64_t{});
-    if (type == "Float32")
-        return get(float{});
-    return get(double{});
-}
-
 // All values of an integer array as int64 (one switch on the type, then a plain loop).
 std::vector<long long> as_integers(const Bytes& bytes, const std::string& type) {
     const std::size_t w = type_size(type);
@@ -525,9 +498,11 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
             if (p.size() != np * 3 * 4)
                 throw InputError("the Points array holds " + std::to_string(p.size()) +
                                  " bytes, not the " + std::to_string(np) + " points declared");
-            for (std::size_t i = 0; i < np; ++i)
-                mesh.points[i] = {value_at(p, "Float32", 3 * i), value_at(p, "Float32", 3 * i + 1),
-                                  value_at(p, "Float32", 3 * i + 2)};
+            for (std::size_t i = 0; i < np; ++i) {
+                float xyz[3];
+                std::memcpy(xyz, p.data() + 12 * i, 12);
+                mesh.points[i] = {xyz[0], xyz[1], xyz[2]};
+            }
         }
     }
     const Bytes t = reader.decode(types->offset);
@@ -602,23 +577,11 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
         read_field_names();
         return mesh;
     }
-    const bool fast = conn->type == "Int32" && offs->type == "Int32";
-    auto conn_at = [&](std::size_t i) -> long long {
-        if (fast) {
-            std::int32_t v;
-            std::memcpy(&v, c.data() + 4 * i, 4);
-            return v;
-        }
-        return static_cast<long long>(value_at(c, conn->type, i));
-    };
-    auto off_at = [&](std::size_t i) -> long long {
-        if (fast) {
-            std::int32_t v;
-            std::memcpy(&v, o.data() + 4 * i, 4);
-            return v;
-        }
-        return static_cast<long long>(value_at(o, offs->type, i));
-    };
+    // General path: any integer widths, any cell order; each array converted once.
+    const std::vector<long long> conn_ids = as_integers(c, conn->type);
+    const std::vector<long long> ends = as_integers(o, offs->type);
+    auto conn_at = [&](std::size_t i) { return conn_ids[i]; };
+    auto off_at = [&](std::size_t i) { return ends[i]; };
     std::map<int, long long> unsupported, skipped;
     mesh.hexes.reserve(nc);
     mesh.block.reserve(nc);
