@@ -5,6 +5,7 @@
 
 #include "meshes.hpp"
 
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -218,3 +219,43 @@ TEST(VtuCompat, WedgesAndTetsAreRefusedWithTypeAndCount) {
     }
     fs::remove(f);
 }
+
+class DanglingId : public ::testing::TestWithParam<bool> {};
+
+// 32-bit connectivity takes the bulk path (ids checked by check_indices), 64-bit the general
+// one (ids checked while narrowing): either way the file is refused and the id named.
+TEST_P(DanglingId, AHexReferringToAMissingPointIsRefused) {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    for (int i = 0; i < 8; ++i)
+        points->InsertNextPoint(i % 2, (i / 2) % 2, i / 4);
+    vtkNew<vtkUnstructuredGrid> g;
+    g->SetPoints(points);
+    vtkNew<vtkCellArray> cells;
+    if (GetParam())
+        cells->Use32BitStorage();
+    else
+        cells->Use64BitStorage();
+    const vtkIdType hex[8] = {0, 1, 3, 2, 4, 5, 7, 99};
+    cells->InsertNextCell(8, hex);
+    g->SetCells(VTK_HEXAHEDRON, cells);
+    const fs::path f = temp(GetParam() ? "dangling32.vtu" : "dangling64.vtu");
+    vtkNew<vtkXMLUnstructuredGridWriter> w;
+    w->SetInputData(g);
+    w->SetFileName(f.c_str());
+    w->SetCompressorTypeToLZ4();
+    w->SetDataModeToAppended();
+    w->EncodeAppendedDataOff();
+    ASSERT_EQ(w->Write(), 1);
+    try {
+        io::read(f);
+        FAIL() << "read a hex with a dangling point id";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("refers to"), std::string::npos) << what;
+        EXPECT_NE(what.find(" 99"), std::string::npos) << what;
+    }
+    fs::remove(f);
+}
+
+INSTANTIATE_TEST_SUITE_P(Widths, DanglingId, ::testing::Bool());

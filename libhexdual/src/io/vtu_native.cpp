@@ -494,10 +494,7 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
         if (pts->type == "Float64") {
             reader.decode_into(pts->offset, mesh.points.data(), np * sizeof(Vec3));
         } else {
-            const Bytes p = reader.decode(pts->offset);
-            if (p.size() != np * 3 * 4)
-                throw InputError("the Points array holds " + std::to_string(p.size()) +
-                                 " bytes, not the " + std::to_string(np) + " points declared");
+            const Bytes p = reader.decode(pts->offset); // size checked above
             for (std::size_t i = 0; i < np; ++i) {
                 float xyz[3];
                 std::memcpy(xyz, p.data() + 12 * i, 12);
@@ -530,12 +527,8 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
     if (bulk) {
         mesh.hexes.resize(nh + (nq + 1) / 2);
         reader.decode_into(conn->offset, mesh.hexes.data(), 32 * nh + 16 * nq);
+        // Node ids are range-checked for every reader by check_indices() in io::read.
         const auto* ids = reinterpret_cast<const Index*>(mesh.hexes.data());
-        for (std::size_t i = 0; i < 8 * nh + 4 * nq; ++i)
-            if (ids[i] < 0 || static_cast<std::size_t>(ids[i]) >= np)
-                throw InputError(
-                    "cell " + std::to_string(i < 8 * nh ? i / 8 : nh + (i - 8 * nh) / 4) +
-                    " refers to point " + std::to_string(ids[i]) + " of " + std::to_string(np));
         mesh.surface_quads.resize(nq);
         for (std::size_t q = 0; q < nq; ++q)
             std::memcpy(mesh.surface_quads[q].nodes.data(), ids + 8 * nh + 4 * q, 16);
@@ -580,21 +573,19 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
     // General path: any integer widths, any cell order; each array converted once.
     const std::vector<long long> conn_ids = as_integers(c, conn->type);
     const std::vector<long long> ends = as_integers(o, offs->type);
-    auto conn_at = [&](std::size_t i) { return conn_ids[i]; };
-    auto off_at = [&](std::size_t i) { return ends[i]; };
     std::map<int, long long> unsupported, skipped;
     mesh.hexes.reserve(nc);
     mesh.block.reserve(nc);
     long long start = 0;
     for (std::size_t cell = 0; cell < nc; ++cell) {
-        const long long end = off_at(cell);
+        const long long end = ends[cell];
         if (end < start || end > static_cast<long long>(nconn))
             throw InputError("cell " + std::to_string(cell) +
                              " has offsets outside the connectivity array");
         const long long n = end - start;
         const auto type = static_cast<unsigned char>(t[cell]);
         auto id = [&](int k) {
-            const long long v = conn_at(static_cast<std::size_t>(start + k));
+            const long long v = conn_ids[static_cast<std::size_t>(start + k)];
             if (v < 0 || v >= static_cast<long long>(np))
                 throw InputError("cell " + std::to_string(cell) + " refers to point " +
                                  std::to_string(v) + " of " + std::to_string(np));
