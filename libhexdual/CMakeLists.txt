@@ -9,7 +9,16 @@ add_library(hexdual_core
   src/geometry.cpp
   src/surface.cpp
   src/quality.cpp
-  src/summary.cpp)
+  src/summary.cpp
+  src/edit.cpp
+  src/ops/merge.cpp
+  src/ops/duplicate.cpp
+  src/ops/extract.cpp
+  src/ops/pillow.cpp
+  src/ops/dice.cpp
+  src/ops/collapse.cpp
+  src/ops/inflate.cpp
+  src/ops/smooth.cpp)
 add_library(hexdual::core ALIAS hexdual_core)
 set_target_properties(hexdual_core PROPERTIES OUTPUT_NAME hexdual EXPORT_NAME core
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

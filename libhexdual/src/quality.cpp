@@ -2,6 +2,7 @@
 
 #include "hexdual/hex_tables.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace hexdual {
@@ -90,6 +91,35 @@ std::vector<double> scaled_jacobians(const HexMesh& mesh) {
     for (Index h = 0; h < mesh.num_hexes(); ++h)
         r[h] = scaled_jacobian(mesh.corners(h)).value_or(std::numeric_limits<double>::quiet_NaN());
     return r;
+}
+
+} // namespace hexdual
+
+namespace hexdual {
+
+double hex_volume(const std::array<Vec3, 8>& c) {
+    const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+    double vol = 0;
+    for (double u : g)
+        for (double v : g)
+            for (double w : g) {
+                // d/du, d/dv, d/dw of the trilinear map at (u, v, w).
+                const Vec3 du = (1 - v) * (1 - w) * (c[1] - c[0]) + v * (1 - w) * (c[2] - c[3]) +
+                                (1 - v) * w * (c[5] - c[4]) + v * w * (c[6] - c[7]);
+                const Vec3 dv = (1 - u) * (1 - w) * (c[3] - c[0]) + u * (1 - w) * (c[2] - c[1]) +
+                                (1 - u) * w * (c[7] - c[4]) + u * w * (c[6] - c[5]);
+                const Vec3 dw = (1 - u) * (1 - v) * (c[4] - c[0]) + u * (1 - v) * (c[5] - c[1]) +
+                                u * v * (c[6] - c[2]) + (1 - u) * v * (c[7] - c[3]);
+                vol += determinant(du, dv, dw) / 8.0;
+            }
+    return vol;
+}
+
+double mesh_volume(const HexMesh& mesh) {
+    double v = 0;
+    for (Index h = 0; h < mesh.num_hexes(); ++h)
+        v += hex_volume(mesh.corners(h));
+    return v;
 }
 
 } // namespace hexdual

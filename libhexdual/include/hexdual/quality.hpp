@@ -16,6 +16,12 @@ std::optional<double> scaled_jacobian(const std::array<Vec3, 8>& corners);
 // The smallest of the eight corner Jacobian determinants (unscaled); <= 0 means inverted.
 double min_corner_jacobian(const std::array<Vec3, 8>& corners);
 
+// The exact volume of a trilinear hex (2x2x2 Gauss quadrature of det J, exact for trilinear maps).
+double hex_volume(const std::array<Vec3, 8>& corners);
+
+// Sum of hex_volume over all hexes.
+double mesh_volume(const HexMesh& mesh);
+
 struct QualityStats {
     double min = 0; // over non-degenerate hexes; 0 when there is none
     double mean = 0;

@@ -1,0 +1,171 @@
+// EditableMesh: a hex mesh that the dual operators (ops/*.hpp) change in place, with every
+// incidence they need found locally and kept current in time proportional to the edit.
+//
+// Why a second structure beside Topology: Topology is a compact CSR snapshot, right for analysing
+// a whole mesh (0.17 s per 1M hexes) but fixed once built. An operator that pillows 1,000 hexes
+// must not pay for the other 999,000, so EditableMesh keeps only node -> live hexes; every edge
+// and quad incidence is the intersection of the lists of its nodes, found in time proportional to
+// the hexes around it. Removed hexes are tombstones; new hexes and nodes are appended; compact()
+// gives back a plain HexMesh (and the old -> new numbering) for writing.
+//
+// It also carries what operators must respect: the geometric associativity of every node
+// (classify.hpp, paper Section 2.1), including nodes the operators create, and the *original*
+// boundary in CGAL AABB trees (geometry.hpp) to project moved nodes back onto.
+#pragma once
+
+#include "hexdual/classify.hpp"
+#include "hexdual/geometry.hpp"
+#include "hexdual/mesh.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace hexdual {
+
+// A quad or edge by its sorted node ids, to use as a hash key.
+struct QuadKey {
+    std::array<Index, 4> n;
+    explicit QuadKey(const Quad& q);
+    friend bool operator==(const QuadKey&, const QuadKey&) = default;
+};
+struct QuadKeyHash {
+    std::size_t operator()(const QuadKey& k) const noexcept;
+};
+inline std::uint64_t edge_key(Index a, Index b) {
+    if (a > b)
+        std::swap(a, b);
+    return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+}
+
+// An operator declined: nothing was changed. `reason` says what is wrong and what to do;
+// `elements` are the hex, node or quad ids it concerns (named in the reason).
+struct Refusal {
+    std::string reason;
+    std::vector<Index> elements;
+};
+
+// What every operator takes besides its own arguments.
+struct OpOptions {
+    bool smooth = true; // smooth the changed region afterwards (smooth.hpp)
+    int smooth_iterations = 4;
+};
+
+// The smallest scaled Jacobian around the changed region before and after smoothing.
+struct RegionQuality {
+    bool smoothed = false;
+    double min_before = 0, min_after = 0;
+    Index inverted_after = 0;
+};
+
+// What an operator did: the caller (matching, the CLI) keeps its bookkeeping from this instead
+// of rescanning the mesh. Ids are EditableMesh ids (stable until compact()).
+struct EditResult {
+    std::optional<Refusal> refusal; // set: nothing changed
+    std::vector<Index> created_hexes;
+    std::vector<Index> removed_hexes;
+    std::vector<Index> changed_hexes; // existing hexes whose nodes changed
+    std::vector<Index> created_nodes;
+    std::vector<Index> merged_nodes; // nodes that no hex uses any more
+    // One edge of the new sheet (pillow, dice, inflate) or of the changed sheets (collapse);
+    // {-1, -1} when there is none (extract).
+    std::array<Index, 2> sheet_edge{-1, -1};
+    // Nodes worth smoothing afterwards: those of created and changed hexes.
+    std::vector<Index> region;
+    RegionQuality quality;
+
+    explicit operator bool() const { return !refusal; }
+};
+
+// A sheet as the editor sees it: its edges (node pairs) and its hexes, with the edge classes of
+// each hex that belong to the sheet (bit k set: class k, hex_tables.hpp).
+struct LocalSheet {
+    std::vector<std::array<Index, 2>> edges;
+    std::vector<Index> hexes;
+    std::vector<std::uint8_t> classes; // per hex in `hexes`
+    bool self_intersecting = false;
+};
+
+class EditableMesh {
+public:
+    // Builds topology, classification and the boundary trees once (time proportional to the
+    // mesh); every later query and edit is local.
+    explicit EditableMesh(HexMesh mesh, const ClassifyOptions& options = {});
+    ~EditableMesh();
+    EditableMesh(EditableMesh&&) noexcept;
+    EditableMesh& operator=(EditableMesh&&) noexcept;
+
+    // --- reading -------------------------------------------------------------------------
+    Index num_nodes() const { return static_cast<Index>(points_.size()); }
+    Index num_hex_slots() const { return static_cast<Index>(hexes_.size()); }
+    Index num_live_hexes() const { return live_hexes_; }
+    bool alive(Index h) const { return alive_[h] != 0; }
+    const Hex& hex(Index h) const { return hexes_[h]; }
+    std::int32_t block(Index h) const { return block_[h]; }
+    const Vec3& point(Index v) const { return points_[v]; }
+    std::array<Vec3, 8> corners(Index h) const;
+    const std::vector<Index>& hexes_of_node(Index v) const { return node_hexes_[v]; }
+    Entity entity(Index v) const { return entity_[v]; }
+    const Classification& classification() const { return cls_; }
+    const BoundaryGeometry& geometry() const { return *geometry_; }
+    // The original mesh's boundary quad tags (surface_quads) existed.
+    bool had_surface_tags() const { return had_surface_tags_; }
+
+    // Local queries (cost: the hexes around the nodes involved).
+    int local_corner(Index h, Index v) const;        // -1 if v is not a corner of h
+    int local_edge(Index h, Index a, Index b) const; // -1 if a-b is not an edge of h
+    int local_face(Index h, const Quad& q) const;    // -1 if q is not a face of h
+    std::vector<Index> hexes_of_edge(Index a, Index b) const;
+    std::vector<Index> hexes_of_face(const Quad& q) const;
+    Quad face_nodes(Index h, int f) const; // in outward order
+    bool is_boundary_edge(Index a, Index b) const;
+    // Surfaces of the boundary quads that contain edge a-b (0, 1 or 2 of them, sorted, unique).
+    std::vector<std::int32_t> edge_surfaces(Index a, Index b) const;
+    // The surface a boundary quad belongs to: its tag if it is an original boundary quad,
+    // otherwise the one surface its nodes' entities share; -1 if none can be told.
+    std::int32_t quad_surface(const Quad& q) const;
+    // The smallest entity that a node at the junction of `surfaces` belongs to, given the entity
+    // `near` it came from (a copy of a curve node bordered by one surface lies on that surface).
+    Entity entity_for_surfaces(Entity near, const std::vector<std::int32_t>& surfaces) const;
+    // The sheet through edge a-b (breadth-first through topologically parallel edges).
+    LocalSheet sheet(Index a, Index b) const;
+    // Scaled Jacobian of hex h (nullopt if degenerate).
+    std::optional<double> scaled_jacobian(Index h) const;
+
+    // --- editing (each costs what it touches) --------------------------------------------
+    Index add_node(Vec3 p, Entity e);
+    Index add_hex(const Hex& nodes, std::int32_t block);
+    void remove_hex(Index h);
+    void set_hex(Index h, const Hex& nodes);
+    void move_node(Index v, Vec3 p) { points_[v] = p; }
+    void set_entity(Index v, Entity e) { entity_[v] = e; }
+    // p put back on entity e of the original boundary (vertices: their original point).
+    Vec3 project(Entity e, Vec3 p) const;
+
+    // --- leaving ---------------------------------------------------------------------------
+    struct Numbering {
+        std::vector<Index> node; // old node id -> new, -1 if dropped
+        std::vector<Index> hex;  // old hex slot -> new, -1 if removed
+    };
+    // The live hexes in slot order and the nodes they use in id order, with block ids, names,
+    // and (if the input had them) surface tags for every boundary quad.
+    HexMesh compact(Numbering* numbering = nullptr) const;
+
+private:
+    Array<Vec3> points_;
+    std::vector<Hex> hexes_;
+    std::vector<std::int32_t> block_;
+    std::vector<char> alive_;
+    Index live_hexes_ = 0;
+    std::vector<std::vector<Index>> node_hexes_;
+    std::vector<Entity> entity_;
+    Classification cls_;
+    std::unique_ptr<BoundaryGeometry> geometry_;
+    std::unordered_map<QuadKey, std::int32_t, QuadKeyHash> original_quad_surface_;
+    std::map<std::int32_t, std::string> block_names_, surface_names_;
+    bool had_surface_tags_ = false;
+};
+
+} // namespace hexdual

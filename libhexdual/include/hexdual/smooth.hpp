@@ -1,0 +1,36 @@
+// Constrained smoothing of a region (DESIGN.md "Quality"): volume nodes move freely, surface
+// nodes are projected back onto their original surface and curve nodes onto their original curve
+// (CGAL AABB trees over the boundary as it was read), geometric vertices stay fixed.
+//
+// Three passes, each move guarded so that it never lowers the smallest scaled Jacobian of the
+// hexes around the node — hence never the region's minimum:
+//   1. untangle: the nodes of inverted hexes climb the scaled Jacobian of their worst hex first;
+//   2. Laplacian: each node goes to the average of its edge neighbours (then back onto its entity);
+//   3. optimisation: each node steps up the gradient of its worst hex's scaled Jacobian.
+// Operators leave the region they changed in EditResult::region for this.
+#pragma once
+
+#include "hexdual/edit.hpp"
+
+namespace hexdual {
+
+struct SmoothOptions {
+    int iterations = 4; // rounds of (untangle, Laplacian, optimisation)
+};
+
+struct SmoothReport {
+    double min_before = 0, min_after = 0; // smallest scaled Jacobian around the region
+    Index inverted_before = 0, inverted_after = 0;
+    Index moves = 0; // accepted node moves
+};
+
+SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
+                    const SmoothOptions& options = {});
+
+// What operators call last: smooth r.region if options.smooth and record the quality in r.
+void smooth_region(EditableMesh& mesh, EditResult& r, const OpOptions& options);
+
+// Every node of the mesh.
+SmoothReport smooth_all(EditableMesh& mesh, const SmoothOptions& options = {});
+
+} // namespace hexdual

@@ -1,0 +1,328 @@
+#include "hexdual/edit.hpp"
+
+#include "hexdual/hex_tables.hpp"
+#include "hexdual/quality.hpp"
+#include "hexdual/topology.hpp"
+
+#include <algorithm>
+#include <deque>
+#include <unordered_set>
+
+namespace hexdual {
+
+QuadKey::QuadKey(const Quad& q) : n(q) {
+    std::sort(n.begin(), n.end());
+}
+
+std::size_t QuadKeyHash::operator()(const QuadKey& k) const noexcept {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (Index v : k.n) {
+        h ^= std::uint64_t(std::uint32_t(v)) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    }
+    return static_cast<std::size_t>(h);
+}
+
+EditableMesh::EditableMesh(HexMesh mesh, const ClassifyOptions& options) {
+    check_indices(mesh);
+    const Topology topo(mesh);
+    cls_ = classify(mesh, topo, options);
+    geometry_ = std::make_unique<BoundaryGeometry>(mesh, topo, cls_);
+    for (Index q = 0; q < topo.num_quads(); ++q)
+        if (cls_.quad_surface[q] >= 0)
+            original_quad_surface_.emplace(QuadKey(topo.quad_nodes(q)), cls_.quad_surface[q]);
+    had_surface_tags_ = !mesh.surface_quads.empty();
+    block_names_ = std::move(mesh.block_names);
+    surface_names_ = std::move(mesh.surface_names);
+    entity_ = cls_.node;
+    points_ = std::move(mesh.points);
+    hexes_.assign(mesh.hexes.begin(), mesh.hexes.end());
+    block_.assign(mesh.block.begin(), mesh.block.end());
+    alive_.assign(hexes_.size(), 1);
+    live_hexes_ = static_cast<Index>(hexes_.size());
+    node_hexes_.resize(points_.size());
+    for (auto& l : node_hexes_)
+        l.reserve(8);
+    for (Index h = 0; h < num_hex_slots(); ++h)
+        for (Index v : hexes_[h])
+            node_hexes_[v].push_back(h);
+}
+
+EditableMesh::~EditableMesh() = default;
+EditableMesh::EditableMesh(EditableMesh&&) noexcept = default;
+EditableMesh& EditableMesh::operator=(EditableMesh&&) noexcept = default;
+
+std::array<Vec3, 8> EditableMesh::corners(Index h) const {
+    std::array<Vec3, 8> c;
+    for (int i = 0; i < 8; ++i)
+        c[i] = points_[hexes_[h][i]];
+    return c;
+}
+
+int EditableMesh::local_corner(Index h, Index v) const {
+    const auto& hx = hexes_[h];
+    for (int i = 0; i < 8; ++i)
+        if (hx[i] == v)
+            return i;
+    return -1;
+}
+
+int EditableMesh::local_edge(Index h, Index a, Index b) const {
+    const int ca = local_corner(h, a), cb = local_corner(h, b);
+    if (ca < 0 || cb < 0)
+        return -1;
+    for (int e = 0; e < 12; ++e) {
+        const auto& [p, q] = hex::edges[e];
+        if ((p == ca && q == cb) || (p == cb && q == ca))
+            return e;
+    }
+    return -1;
+}
+
+int EditableMesh::local_face(Index h, const Quad& q) const {
+    const QuadKey key(q);
+    for (int f = 0; f < 6; ++f)
+        if (QuadKey(face_nodes(h, f)) == key)
+            return f;
+    return -1;
+}
+
+Quad EditableMesh::face_nodes(Index h, int f) const {
+    const auto& hx = hexes_[h];
+    return {hx[hex::faces[f][0]], hx[hex::faces[f][1]], hx[hex::faces[f][2]], hx[hex::faces[f][3]]};
+}
+
+std::vector<Index> EditableMesh::hexes_of_edge(Index a, Index b) const {
+    std::vector<Index> out;
+    for (Index h : node_hexes_[a])
+        if (local_edge(h, a, b) >= 0)
+            out.push_back(h);
+    return out;
+}
+
+std::vector<Index> EditableMesh::hexes_of_face(const Quad& q) const {
+    std::vector<Index> out;
+    for (Index h : node_hexes_[q[0]])
+        if (local_face(h, q) >= 0)
+            out.push_back(h);
+    return out;
+}
+
+std::vector<std::int32_t> EditableMesh::edge_surfaces(Index a, Index b) const {
+    std::vector<std::int32_t> out;
+    for (Index h : hexes_of_edge(a, b)) {
+        for (int f = 0; f < 6; ++f) {
+            const Quad q = face_nodes(h, f);
+            if (std::find(q.begin(), q.end(), a) == q.end() ||
+                std::find(q.begin(), q.end(), b) == q.end())
+                continue;
+            if (hexes_of_face(q).size() == 1)
+                out.push_back(quad_surface(q));
+        }
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+bool EditableMesh::is_boundary_edge(Index a, Index b) const {
+    for (Index h : hexes_of_edge(a, b))
+        for (int f = 0; f < 6; ++f) {
+            const Quad q = face_nodes(h, f);
+            if (std::find(q.begin(), q.end(), a) != q.end() &&
+                std::find(q.begin(), q.end(), b) != q.end() && hexes_of_face(q).size() == 1)
+                return true;
+        }
+    return false;
+}
+
+namespace {
+// The surfaces an entity lies on (a volume node: none).
+std::vector<std::int32_t> entity_surfaces(const Classification& cls, Entity e) {
+    switch (e.dim) {
+    case Dim::surface:
+        return {e.id};
+    case Dim::curve:
+        return {cls.curves[e.id].surfaces[0], cls.curves[e.id].surfaces[1]};
+    case Dim::vertex:
+        return cls.vertex_surfaces[e.id];
+    case Dim::volume:
+        break;
+    }
+    return {};
+}
+} // namespace
+
+std::int32_t EditableMesh::quad_surface(const Quad& q) const {
+    if (auto it = original_quad_surface_.find(QuadKey(q)); it != original_quad_surface_.end())
+        return it->second;
+    std::vector<std::int32_t> common;
+    bool first = true;
+    for (Index v : q) {
+        auto s = entity_surfaces(cls_, entity_[v]);
+        std::sort(s.begin(), s.end());
+        if (s.empty())
+            return -1;
+        if (first) {
+            common = std::move(s);
+            first = false;
+            continue;
+        }
+        std::vector<std::int32_t> keep;
+        std::set_intersection(common.begin(), common.end(), s.begin(), s.end(),
+                              std::back_inserter(keep));
+        common = std::move(keep);
+    }
+    return common.empty() ? -1 : common.front();
+}
+
+Entity EditableMesh::entity_for_surfaces(Entity near,
+                                         const std::vector<std::int32_t>& surfaces) const {
+    if (near.dim == Dim::volume || near.dim == Dim::surface || surfaces.empty())
+        return near;
+    if (near.dim == Dim::curve) {
+        const auto& cs = cls_.curves[near.id].surfaces;
+        const bool has0 = std::find(surfaces.begin(), surfaces.end(), cs[0]) != surfaces.end();
+        const bool has1 = std::find(surfaces.begin(), surfaces.end(), cs[1]) != surfaces.end();
+        if (has0 && !has1)
+            return {Dim::surface, cs[0]};
+        if (has1 && !has0)
+            return {Dim::surface, cs[1]};
+        return near;
+    }
+    // A vertex: one surface -> that surface; two -> the curve through the vertex between them.
+    if (surfaces.size() == 1)
+        return {Dim::surface, surfaces[0]};
+    if (surfaces.size() == 2) {
+        for (Index c : cls_.vertex_curves[near.id]) {
+            auto s = cls_.curves[c].surfaces;
+            if ((s[0] == surfaces[0] && s[1] == surfaces[1]) ||
+                (s[0] == surfaces[1] && s[1] == surfaces[0]))
+                return {Dim::curve, c};
+        }
+    }
+    return near;
+}
+
+LocalSheet EditableMesh::sheet(Index a, Index b) const {
+    LocalSheet s;
+    std::unordered_set<std::uint64_t> seen;
+    std::unordered_map<Index, std::size_t> hex_pos;
+    std::deque<std::array<Index, 2>> queue;
+    seen.insert(edge_key(a, b));
+    queue.push_back({a, b});
+    while (!queue.empty()) {
+        const auto e = queue.front();
+        queue.pop_front();
+        s.edges.push_back(e);
+        for (Index h : hexes_of_edge(e[0], e[1])) {
+            const int k = hex::edge_class(local_edge(h, e[0], e[1]));
+            auto [it, fresh] = hex_pos.emplace(h, s.hexes.size());
+            if (fresh) {
+                s.hexes.push_back(h);
+                s.classes.push_back(0);
+            }
+            auto& mask = s.classes[it->second];
+            if (mask & (1u << k))
+                continue;
+            mask = static_cast<std::uint8_t>(mask | (1u << k));
+            for (int le = 4 * k; le < 4 * k + 4; ++le) {
+                const Index p = hexes_[h][hex::edges[le][0]], q = hexes_[h][hex::edges[le][1]];
+                if (seen.insert(edge_key(p, q)).second)
+                    queue.push_back({p, q});
+            }
+        }
+    }
+    for (auto m : s.classes)
+        if (m & (m - 1))
+            s.self_intersecting = true;
+    return s;
+}
+
+std::optional<double> EditableMesh::scaled_jacobian(Index h) const {
+    return hexdual::scaled_jacobian(corners(h));
+}
+
+Index EditableMesh::add_node(Vec3 p, Entity e) {
+    points_.push_back(p);
+    entity_.push_back(e);
+    node_hexes_.emplace_back();
+    return num_nodes() - 1;
+}
+
+Index EditableMesh::add_hex(const Hex& nodes, std::int32_t block) {
+    const Index h = num_hex_slots();
+    hexes_.push_back(nodes);
+    block_.push_back(block);
+    alive_.push_back(1);
+    ++live_hexes_;
+    for (Index v : nodes)
+        node_hexes_[v].push_back(h);
+    return h;
+}
+
+void EditableMesh::remove_hex(Index h) {
+    if (!alive_[h])
+        return;
+    for (Index v : hexes_[h]) {
+        auto& l = node_hexes_[v];
+        l.erase(std::remove(l.begin(), l.end(), h), l.end());
+    }
+    alive_[h] = 0;
+    --live_hexes_;
+}
+
+void EditableMesh::set_hex(Index h, const Hex& nodes) {
+    for (Index v : hexes_[h]) {
+        auto& l = node_hexes_[v];
+        l.erase(std::remove(l.begin(), l.end(), h), l.end());
+    }
+    hexes_[h] = nodes;
+    for (Index v : nodes) {
+        auto& l = node_hexes_[v];
+        if (std::find(l.begin(), l.end(), h) == l.end())
+            l.push_back(h);
+    }
+}
+
+Vec3 EditableMesh::project(Entity e, Vec3 p) const {
+    return geometry_->project(e, p);
+}
+
+HexMesh EditableMesh::compact(Numbering* numbering) const {
+    HexMesh out;
+    std::vector<Index> node_map(points_.size(), -1), hex_map(hexes_.size(), -1);
+    for (Index v = 0; v < num_nodes(); ++v)
+        if (!node_hexes_[v].empty()) {
+            node_map[v] = out.num_points();
+            out.points.push_back(points_[v]);
+        }
+    for (Index h = 0; h < num_hex_slots(); ++h) {
+        if (!alive_[h])
+            continue;
+        Hex hx;
+        for (int i = 0; i < 8; ++i)
+            hx[i] = node_map[hexes_[h][i]];
+        hex_map[h] = out.add_hex(hx, block_[h]);
+    }
+    out.block_names = block_names_;
+    out.surface_names = surface_names_;
+    if (had_surface_tags_) {
+        const Topology topo(out);
+        std::vector<Index> back(out.points.size());
+        for (Index v = 0; v < num_nodes(); ++v)
+            if (node_map[v] >= 0)
+                back[node_map[v]] = v;
+        for (Index q : topo.boundary_quads()) {
+            const Quad nq = topo.quad_nodes(q);
+            const Quad oq = {back[nq[0]], back[nq[1]], back[nq[2]], back[nq[3]]};
+            const std::int32_t s = quad_surface(oq);
+            if (s >= 0)
+                out.surface_quads.push_back({nq, s});
+        }
+    }
+    if (numbering)
+        *numbering = {std::move(node_map), std::move(hex_map)};
+    return out;
+}
+
+} // namespace hexdual

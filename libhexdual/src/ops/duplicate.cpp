@@ -1,0 +1,664 @@
+#include "duplicate.hpp"
+
+#include "hexdual/hex_tables.hpp"
+#include "hexdual/quality.hpp"
+#include "merge.hpp"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <set>
+#include <unordered_map>
+
+namespace hexdual::ops::detail {
+
+namespace {
+
+struct Dsu {
+    std::vector<int> p;
+    explicit Dsu(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), 0); }
+    int find(int x) {
+        while (p[x] != x)
+            x = p[x] = p[p[x]];
+        return x;
+    }
+    bool unite(int a, int b) {
+        a = find(a);
+        b = find(b);
+        if (a == b)
+            return false;
+        p[std::max(a, b)] = std::min(a, b);
+        return true;
+    }
+};
+
+std::string qname(const Quad& q) {
+    return std::to_string(q[0]) + "," + std::to_string(q[1]) + "," + std::to_string(q[2]) + "," +
+           std::to_string(q[3]);
+}
+std::string ename(Index a, Index b) {
+    return std::to_string(a) + "-" + std::to_string(b);
+}
+
+// The hexes around one node of the quad set, in sectors: groups connected through faces at
+// the node that are not in the set.
+struct NodeSectors {
+    std::vector<std::vector<Index>> sectors;
+    std::unordered_map<Index, int> of; // hex -> sector
+    std::vector<Index> instance;       // per sector: node id (new ones numbered past the mesh)
+    Index middle = -1;                 // the copy between two layers of a doubled patch
+    int nme_set = -1;
+};
+
+// The hexes around a non-manifold edge in cyclic order: branches[i] is a quad of the set, and
+// sectors[i] the hexes between branches[i] and branches[i + 1].
+struct EdgeRing {
+    std::vector<int> branches;
+    std::vector<std::vector<Index>> sectors;
+};
+
+} // namespace
+
+std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
+                                                    const DuplicateInput& in) {
+    const auto& quads = in.quads;
+    const bool pillowing = in.shrink != nullptr;
+    const std::string& what = in.what;
+    if (quads.empty())
+        return Refusal{what + ": there are no quads to inflate", {}};
+
+    std::unordered_map<QuadKey, int, QuadKeyHash> qindex;
+    for (int i = 0; i < static_cast<int>(quads.size()); ++i)
+        if (!qindex.emplace(QuadKey(quads[i].nodes), i).second)
+            return Refusal{what + ": quad " + qname(quads[i].nodes) + " is given twice", {}};
+
+    // Edges of the set and how many of its quads meet at each.
+    std::unordered_map<std::uint64_t, std::vector<int>> edge_quads;
+    for (int i = 0; i < static_cast<int>(quads.size()); ++i)
+        for (int k = 0; k < 4; ++k)
+            edge_quads[edge_key(quads[i].nodes[k], quads[i].nodes[(k + 1) % 4])].push_back(i);
+    auto split = [](std::uint64_t key) {
+        return std::array<Index, 2>{Index(key >> 32), Index(key & 0xffffffffu)};
+    };
+    std::vector<std::uint64_t> nme_edges;
+    for (const auto& [key, qs] : edge_quads) {
+        const auto [a, b] = split(key);
+        if (qs.size() == 1 && !mesh.is_boundary_edge(a, b))
+            return Refusal{what +
+                               ": the boundary of the quad set runs through the inside of "
+                               "the mesh at edge " +
+                               ename(a, b) +
+                               "; a sheet must end on the mesh boundary. Extend the quad set "
+                               "to the boundary there.",
+                           {a, b}};
+        if (qs.size() > 4)
+            return Refusal{what + ": " + std::to_string(qs.size()) +
+                               " quads of the set meet at edge " + ename(a, b) +
+                               "; at most four can.",
+                           {a, b}};
+        if (qs.size() >= 3) {
+            if (pillowing) {
+                std::vector<Index> hs;
+                for (Index h : mesh.hexes_of_edge(a, b))
+                    if (in.shrink->count(h))
+                        hs.push_back(h);
+                std::string list;
+                for (Index h : hs)
+                    list += (list.empty() ? "" : ", ") + std::to_string(h);
+                return Refusal{what + ": shrink-set hexes " + list + " are joined only by edge " +
+                                   ename(a, b) +
+                                   ", so the pillow would not be a manifold surface. Add the "
+                                   "hexes between them to the shrink set, or remove some.",
+                               hs};
+            }
+            nme_edges.push_back(key);
+        }
+    }
+    std::sort(nme_edges.begin(), nme_edges.end());
+
+    // Sectors around every node of the set.
+    std::map<Index, NodeSectors> nodes;
+    for (const auto& q : quads)
+        for (Index v : q.nodes)
+            nodes.try_emplace(v);
+    for (auto& [v, ns] : nodes) {
+        const auto& hs = mesh.hexes_of_node(v);
+        Dsu dsu(hs.size());
+        std::unordered_map<QuadKey, std::vector<int>, QuadKeyHash> faces;
+        for (int i = 0; i < static_cast<int>(hs.size()); ++i) {
+            const int c = mesh.local_corner(hs[i], v);
+            for (int f = 0; f < 6; ++f) {
+                const auto& fc = hex::faces[f];
+                if (std::find(fc.begin(), fc.end(), c) != fc.end())
+                    faces[QuadKey(mesh.face_nodes(hs[i], f))].push_back(i);
+            }
+        }
+        for (const auto& [key, is] : faces)
+            if (is.size() == 2 && !qindex.count(key))
+                dsu.unite(is[0], is[1]);
+        std::map<int, int> root_sector;
+        for (int i = 0; i < static_cast<int>(hs.size()); ++i) {
+            auto [it, fresh] =
+                root_sector.emplace(dsu.find(i), static_cast<int>(ns.sectors.size()));
+            if (fresh)
+                ns.sectors.emplace_back();
+            ns.sectors[it->second].push_back(hs[i]);
+            ns.of[hs[i]] = it->second;
+        }
+        ns.instance.assign(ns.sectors.size(), -1);
+    }
+
+    // Non-manifold edge sets: NME edges joined through shared nodes.
+    std::vector<std::vector<std::uint64_t>> sets;
+    std::vector<int> set_kind;
+    {
+        std::unordered_map<Index, std::vector<int>> node_edges;
+        for (int i = 0; i < static_cast<int>(nme_edges.size()); ++i) {
+            const auto [a, b] = split(nme_edges[i]);
+            node_edges[a].push_back(i);
+            node_edges[b].push_back(i);
+        }
+        Dsu dsu(nme_edges.size());
+        for (const auto& [v, es] : node_edges)
+            for (int e : es)
+                dsu.unite(es[0], e);
+        std::map<int, int> root_set;
+        for (int i = 0; i < static_cast<int>(nme_edges.size()); ++i) {
+            auto [it, fresh] = root_set.emplace(dsu.find(i), static_cast<int>(sets.size()));
+            if (fresh) {
+                sets.emplace_back();
+                set_kind.push_back(static_cast<int>(edge_quads[nme_edges[i]].size()));
+            }
+            const int s = it->second;
+            sets[s].push_back(nme_edges[i]);
+            if (static_cast<int>(edge_quads[nme_edges[i]].size()) != set_kind[s]) {
+                const auto [a, b] = split(nme_edges[i]);
+                return Refusal{what + ": the non-manifold edge set through edge " + ename(a, b) +
+                                   " mixes edges with three and with four quads of the set; "
+                                   "inflation needs one kind per set.",
+                               {a, b}};
+            }
+            for (Index v : split(nme_edges[i]))
+                nodes.at(v).nme_set = s;
+        }
+    }
+    std::vector<NmeOption> set_option(sets.size());
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+        NmeOption o = set_kind[s] == 4 ? NmeOption::self_intersect : NmeOption::self_touch;
+        if (in.options.all)
+            o = *in.options.all;
+        if (auto it = in.options.per_set.find(static_cast<int>(s)); it != in.options.per_set.end())
+            o = it->second;
+        const auto [a, b] = split(sets[s].front());
+        if (set_kind[s] == 4 && o == NmeOption::both)
+            return Refusal{what + ": the 4NMEset through edge " + ename(a, b) +
+                               " can be inflated self-intersecting or self-touching, not both.",
+                           {a, b}};
+        if (set_kind[s] == 3 && o == NmeOption::self_intersect)
+            return Refusal{what + ": the 3NMEset through edge " + ename(a, b) +
+                               " can be inflated self-touching, or self-touching and "
+                               "self-intersecting (both), not only self-intersecting.",
+                           {a, b}};
+        set_option[s] = o;
+    }
+
+    // Every node must have the sectors its edges call for.
+    for (const auto& [v, ns] : nodes) {
+        const int want = ns.nme_set < 0 ? 2 : set_kind[ns.nme_set];
+        if (static_cast<int>(ns.sectors.size()) != want) {
+            if (pillowing) {
+                std::vector<Index> hs;
+                for (Index h : mesh.hexes_of_node(v))
+                    if (in.shrink->count(h))
+                        hs.push_back(h);
+                std::string list;
+                for (Index h : hs)
+                    list += (list.empty() ? "" : ", ") + std::to_string(h);
+                return Refusal{what + ": the shrink set is not well connected at node " +
+                                   std::to_string(v) + " (hexes " + list +
+                                   " meet there only by a node or an edge). Add the hexes "
+                                   "between them to the shrink set, or remove some.",
+                               hs};
+            }
+            return Refusal{what + ": the quad set touches itself at node " + std::to_string(v) +
+                               " (" + std::to_string(ns.sectors.size()) +
+                               " sectors of hexes around it, expected " + std::to_string(want) +
+                               "). Separate the parts of the set there.",
+                           {v}};
+        }
+    }
+
+    // Patches: the set's quads joined through manifold edges.
+    Dsu patches(quads.size());
+    for (const auto& [key, qs] : edge_quads)
+        if (qs.size() == 2)
+            patches.unite(qs[0], qs[1]);
+
+    // Rings around NME edges.
+    auto ring_of = [&](std::uint64_t key) -> std::optional<EdgeRing> {
+        const auto [a, b] = split(key);
+        const auto hs = mesh.hexes_of_edge(a, b);
+        std::unordered_map<QuadKey, std::vector<Index>, QuadKeyHash> faces;
+        std::unordered_map<Index, std::array<Quad, 2>> hex_faces;
+        for (Index h : hs) {
+            int n = 0;
+            for (int f = 0; f < 6; ++f) {
+                const Quad q = mesh.face_nodes(h, f);
+                if (std::find(q.begin(), q.end(), a) != q.end() &&
+                    std::find(q.begin(), q.end(), b) != q.end()) {
+                    faces[QuadKey(q)].push_back(h);
+                    hex_faces[h][n++] = q;
+                }
+            }
+        }
+        for (const auto& [k, f] : faces)
+            if (f.size() != 2)
+                return std::nullopt; // the edge is on the mesh boundary
+        EdgeRing ring;
+        const int b0 = edge_quads.at(key).front();
+        Quad face = quads[b0].nodes;
+        Index h = quads[b0].h1;
+        ring.branches.push_back(b0);
+        ring.sectors.emplace_back();
+        for (std::size_t guard = 0; guard <= hs.size(); ++guard) {
+            ring.sectors.back().push_back(h);
+            const auto& two = hex_faces.at(h);
+            const Quad next = QuadKey(two[0]) == QuadKey(face) ? two[1] : two[0];
+            const auto& nh = faces.at(QuadKey(next));
+            const Index other = nh[0] == h ? nh[1] : nh[0];
+            if (auto it = qindex.find(QuadKey(next)); it != qindex.end()) {
+                if (it->second == b0)
+                    return ring;
+                ring.branches.push_back(it->second);
+                ring.sectors.emplace_back();
+            }
+            face = next;
+            h = other;
+        }
+        return std::nullopt;
+    };
+    std::unordered_map<std::uint64_t, EdgeRing> rings;
+    for (std::uint64_t key : nme_edges) {
+        auto r = ring_of(key);
+        const auto [a, b] = split(key);
+        if (!r)
+            return Refusal{what + ": the non-manifold edge " + ename(a, b) +
+                               " lies on the mesh boundary; inflation supports non-manifold "
+                               "edges inside the mesh only.",
+                           {a, b}};
+        rings.emplace(key, std::move(*r));
+    }
+    auto ring_at = [&](Index v) -> const EdgeRing& {
+        for (std::uint64_t key : sets[nodes.at(v).nme_set]) {
+            const auto [a, b] = split(key);
+            if (a == v || b == v)
+                return rings.at(key);
+        }
+        throw std::logic_error("NME node without an NME edge");
+    };
+
+    // 3NMEsets: choose the patches to double, so that each 3NMEset has exactly one doubled
+    // branch (paper Section 3, difference 3: quads between two 3NMEsets, or between one and
+    // the boundary, get two hexes).
+    std::vector<char> doubled(quads.size(), 0); // per patch root
+    {
+        std::map<int, std::map<int, int>> patch_sets; // patch root -> set -> branches at its ring
+        std::vector<int> patch_size(quads.size(), 0);
+        for (int i = 0; i < static_cast<int>(quads.size()); ++i)
+            ++patch_size[patches.find(i)];
+        for (std::size_t s = 0; s < sets.size(); ++s)
+            for (int qi : rings.at(sets[s].front()).branches)
+                ++patch_sets[patches.find(qi)][static_cast<int>(s)];
+        std::vector<char> covered(sets.size(), 0);
+        auto eligible = [&](int p, int want_sets) {
+            const auto& ps = patch_sets[p];
+            int n3 = 0;
+            for (const auto& [s, mult] : ps) {
+                if (set_kind[s] != 3 || mult != 1 || covered[s])
+                    return false;
+                ++n3;
+            }
+            return n3 == want_sets;
+        };
+        for (int want : {2, 1}) {
+            std::vector<int> cands;
+            for (const auto& [p, ps] : patch_sets)
+                if (eligible(p, want))
+                    cands.push_back(p);
+            std::stable_sort(cands.begin(), cands.end(),
+                             [&](int x, int y) { return patch_size[x] < patch_size[y]; });
+            for (int p : cands) {
+                if (!eligible(p, want))
+                    continue;
+                doubled[p] = 1;
+                for (const auto& [s, mult] : patch_sets[p])
+                    covered[s] = 1;
+            }
+        }
+        for (std::size_t s = 0; s < sets.size(); ++s)
+            if (set_kind[s] == 3 && !covered[s]) {
+                const auto [a, b] = split(sets[s].front());
+                return Refusal{what + ": the 3NMEset through edge " + ename(a, b) +
+                                   " is neither paired with another 3NMEset nor with the "
+                                   "boundary by a strip of quads; 3NMEsets must come in pairs "
+                                   "(paper Section 3).",
+                               {a, b}};
+            }
+    }
+
+    // 4NMEsets inflated self-touching: which two opposite sectors share a copy, decided at one
+    // edge so as to keep the new sheet in as few pieces as possible, and carried along the set.
+    std::map<Index, std::set<int>> shared_sectors; // node -> its two shared sectors
+    {
+        Dsu comp(quads.size());
+        auto count = [&](Dsu d) {
+            std::set<int> roots;
+            for (int i = 0; i < static_cast<int>(quads.size()); ++i)
+                roots.insert(d.find(patches.find(i)));
+            return roots.size();
+        };
+        for (std::size_t s = 0; s < sets.size(); ++s) {
+            if (set_kind[s] != 4 || set_option[s] != NmeOption::self_touch)
+                continue;
+            const auto& r0 = rings.at(sets[s].front());
+            int best = 0;
+            std::size_t best_count = 0;
+            for (int j : {0, 1}) {
+                Dsu d = comp;
+                const auto& br = r0.branches;
+                d.unite(patches.find(br[(j + 1) % 4]), patches.find(br[(j + 2) % 4]));
+                d.unite(patches.find(br[(j + 3) % 4]), patches.find(br[j % 4]));
+                const std::size_t c = count(d);
+                if (j == 0 || c < best_count) {
+                    best = j;
+                    best_count = c;
+                }
+            }
+            {
+                const auto& br = r0.branches;
+                comp.unite(patches.find(br[(best + 1) % 4]), patches.find(br[(best + 2) % 4]));
+                comp.unite(patches.find(br[(best + 3) % 4]), patches.find(br[best % 4]));
+            }
+            // Carry the choice along the set, edge by edge.
+            const auto [a0, b0] = split(sets[s].front());
+            auto mark = [&](Index v, const EdgeRing& r, int j) {
+                const auto& ns = nodes.at(v);
+                shared_sectors[v] = {ns.of.at(r.sectors[j][0]), ns.of.at(r.sectors[j + 2][0])};
+            };
+            mark(a0, r0, best);
+            mark(b0, r0, best);
+            bool grew = true;
+            while (grew) {
+                grew = false;
+                for (std::uint64_t key : sets[s]) {
+                    const auto [a, b] = split(key);
+                    const bool ha = shared_sectors.count(a), hb = shared_sectors.count(b);
+                    if (ha == hb)
+                        continue;
+                    const Index known = ha ? a : b, other = ha ? b : a;
+                    const auto& r = rings.at(key);
+                    const auto& kn = nodes.at(known);
+                    int j = 0;
+                    for (; j < 2; ++j)
+                        if (shared_sectors[known].count(kn.of.at(r.sectors[j][0])))
+                            break;
+                    mark(other, r, j);
+                    grew = true;
+                }
+            }
+        }
+    }
+
+    // Copies: decide which sector keeps the node and which get new ones.
+    DuplicatePlan plan;
+    const Index base = mesh.num_nodes();
+    auto centre = [&](const std::vector<Index>& hs) {
+        Vec3 c{};
+        for (Index h : hs)
+            for (Index v : mesh.hex(h))
+                c = c + mesh.point(v);
+        return (1.0 / (8.0 * static_cast<double>(hs.size()))) * c;
+    };
+    auto sector_surfaces = [&](Index v, const std::vector<Index>& hs) {
+        std::vector<std::int32_t> out;
+        for (Index h : hs) {
+            const int c = mesh.local_corner(h, v);
+            for (int f = 0; f < 6; ++f) {
+                const auto& fc = hex::faces[f];
+                if (std::find(fc.begin(), fc.end(), c) == fc.end())
+                    continue;
+                const Quad q = mesh.face_nodes(h, f);
+                if (mesh.hexes_of_face(q).size() == 1)
+                    out.push_back(mesh.quad_surface(q));
+            }
+        }
+        std::sort(out.begin(), out.end());
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+        return out;
+    };
+    const double shift = pillowing ? 0.5 : 0.4;
+    for (auto& [v, ns] : nodes) {
+        const Vec3 pv = mesh.point(v);
+        const Entity ev = mesh.entity(v);
+        const int n = static_cast<int>(ns.sectors.size());
+        // Which sectors share one copy (groups), and which group keeps v and stays put.
+        std::vector<int> group(n);
+        std::iota(group.begin(), group.end(), 0);
+        int keeper = 0;
+        bool keeper_moves = true;
+        if (pillowing) {
+            keeper = in.shrink->count(ns.sectors[0][0]) ? 1 : 0;
+            keeper_moves = false;
+        } else if (auto it = shared_sectors.find(v); it != shared_sectors.end()) {
+            const int x = *it->second.begin(), y = *it->second.rbegin();
+            group[y] = x;
+            keeper = x;
+            keeper_moves = false;
+        } else {
+            for (int i = 1; i < n; ++i)
+                if (ns.sectors[i].size() > ns.sectors[keeper].size())
+                    keeper = i;
+        }
+        // 3NME nodes: the copy opposite the doubled branch keeps v.
+        int x3 = -1;
+        Vec3 along_c{}; // 3NME nodes: towards the next node along the doubled strip
+        if (ns.nme_set >= 0 && set_kind[ns.nme_set] == 3) {
+            const auto& r = ring_at(v);
+            int c = -1;
+            for (int i = 0; i < 3; ++i)
+                if (doubled[patches.find(r.branches[i])])
+                    c = c < 0 ? i : 99;
+            if (c < 0 || c == 99)
+                return Refusal{what + ": at node " + std::to_string(v) +
+                                   " the 3NMEset does not have exactly one doubled strip of "
+                                   "quads; choose a quad set whose 3NMEsets pair up.",
+                               {v}};
+            x3 = ns.of.at(r.sectors[(c + 1) % 3][0]);
+            keeper = x3;
+            // Self-touching: the strip's two layers meet in v's own copy, which stays put.
+            keeper_moves = set_option[ns.nme_set] != NmeOption::self_touch;
+            const auto& cq = quads[r.branches[c]].nodes;
+            const int k = static_cast<int>(std::find(cq.begin(), cq.end(), v) - cq.begin());
+            for (Index u : {cq[(k + 1) % 4], cq[(k + 3) % 4]})
+                if (edge_quads.at(edge_key(v, u)).size() <= 2)
+                    along_c = mesh.point(u) - pv;
+        }
+        std::vector<Entity> ents(n);
+        std::vector<Vec3> pos(n);
+        for (int i = 0; i < n; ++i) {
+            if (group[i] != i)
+                continue;
+            std::vector<Index> hs = ns.sectors[i];
+            for (int j = 0; j < n; ++j)
+                if (j != i && group[j] == i)
+                    hs.insert(hs.end(), ns.sectors[j].begin(), ns.sectors[j].end());
+            ents[i] = mesh.entity_for_surfaces(ev, sector_surfaces(v, hs));
+            Vec3 p = pv;
+            if (!(i == keeper && !keeper_moves))
+                p = pv + shift * (centre(ns.sectors[i]) - pv);
+            pos[i] = ents[i].dim == Dim::volume ? p : mesh.project(ents[i], p);
+        }
+        int vertex_copies = 0;
+        for (int i = 0; i < n; ++i)
+            if (group[i] == i && ents[i].dim == Dim::vertex)
+                ++vertex_copies;
+        if (vertex_copies > 1)
+            return Refusal{what + " would put two copies of node " + std::to_string(v) + " on " +
+                               describe(mesh, ev) +
+                               ". Move the quad set (or shrink set) so that its boundary does "
+                               "not pass through that geometric vertex.",
+                           {v}};
+        for (int i = 0; i < n; ++i) {
+            if (group[i] != i)
+                continue;
+            if (i == keeper) {
+                ns.instance[i] = v;
+                if (pos[i] != pv || !(ents[i] == ev))
+                    plan.moved.push_back({v, {pos[i], ents[i]}});
+            } else {
+                ns.instance[i] = base + static_cast<Index>(plan.new_nodes.size());
+                plan.new_nodes.push_back({pos[i], ents[i]});
+            }
+        }
+        for (int i = 0; i < n; ++i)
+            ns.instance[i] = ns.instance[group[i]];
+        // The middle copy at a 3NME node: self-touching reuses the copy opposite the doubled
+        // strip; crossing needs a fourth copy.
+        if (x3 >= 0) {
+            const NmeOption o = set_option[ns.nme_set];
+            if (o == NmeOption::self_touch) {
+                ns.middle = ns.instance[x3];
+            } else {
+                // Crossing: the fourth copy sits on the doubled strip, off the set.
+                ns.middle = base + static_cast<Index>(plan.new_nodes.size());
+                const Vec3 p = pv + shift * along_c;
+                plan.new_nodes.push_back({ev.dim == Dim::volume ? p : mesh.project(ev, p), ev});
+            }
+        }
+    }
+    // Manifold nodes of doubled patches get a middle copy where the node was.
+    for (int i = 0; i < static_cast<int>(quads.size()); ++i) {
+        if (!doubled[patches.find(i)])
+            continue;
+        for (Index v : quads[i].nodes) {
+            auto& ns = nodes.at(v);
+            if (ns.middle >= 0)
+                continue;
+            ns.middle = base + static_cast<Index>(plan.new_nodes.size());
+            plan.new_nodes.push_back({mesh.point(v), mesh.entity(v)});
+        }
+    }
+
+    // Existing hexes take the copies of their sectors.
+    std::map<Index, Hex> changed;
+    for (const auto& [v, ns] : nodes)
+        for (int i = 0; i < static_cast<int>(ns.sectors.size()); ++i) {
+            if (ns.instance[i] == v)
+                continue;
+            for (Index h : ns.sectors[i]) {
+                auto it = changed.try_emplace(h, mesh.hex(h)).first;
+                const int c = mesh.local_corner(h, v);
+                it->second[c] = ns.instance[i];
+            }
+        }
+    plan.changed.assign(changed.begin(), changed.end());
+
+    // New hexes: one per quad (two for doubled strips), one per NME edge inflated crossing.
+    auto position = [&](Index v) { return v < base ? mesh.point(v) : plan.new_nodes[v - base].p; };
+    for (int i = 0; i < static_cast<int>(quads.size()); ++i) {
+        const auto& q = quads[i];
+        std::array<Index, 4> s0, s1, mid;
+        for (int k = 0; k < 4; ++k) {
+            const auto& ns = nodes.at(q.nodes[k]);
+            s0[k] = ns.instance[ns.of.at(q.h0)];
+            s1[k] = ns.instance[ns.of.at(q.h1)];
+            mid[k] = ns.middle;
+        }
+        const std::int32_t blk = mesh.block(pillowing ? q.h1 : q.h0);
+        auto make = [](const std::array<Index, 4>& lo, const std::array<Index, 4>& hi) {
+            return Hex{lo[0], lo[1], lo[2], lo[3], hi[0], hi[1], hi[2], hi[3]};
+        };
+        if (doubled[patches.find(i)]) {
+            plan.hexes.push_back({make(s0, mid), blk});
+            plan.hexes.push_back({make(mid, s1), blk});
+        } else {
+            plan.hexes.push_back({make(s0, s1), blk});
+        }
+        if (i == 0)
+            plan.sheet_edge = {s0[0], plan.hexes.back().first[4]};
+    }
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+        const bool crossing = (set_kind[s] == 4 && set_option[s] == NmeOption::self_intersect) ||
+                              (set_kind[s] == 3 && set_option[s] == NmeOption::both);
+        if (!crossing)
+            continue;
+        for (std::uint64_t key : sets[s]) {
+            const auto [a, b] = split(key);
+            const auto& r = rings.at(key);
+            std::array<Index, 4> lo{}, hi{};
+            const auto& na = nodes.at(a);
+            const auto& nb = nodes.at(b);
+            if (set_kind[s] == 4) {
+                for (int k = 0; k < 4; ++k) {
+                    lo[k] = na.instance[na.of.at(r.sectors[k][0])];
+                    hi[k] = nb.instance[nb.of.at(r.sectors[k][0])];
+                }
+            } else {
+                int c = 0;
+                for (int i = 0; i < 3; ++i)
+                    if (doubled[patches.find(r.branches[i])])
+                        c = i;
+                // Around the edge from the doubled strip: the copies of the three sectors,
+                // then the middle copy that sits where the doubled strip was.
+                for (int k = 0; k < 3; ++k) {
+                    lo[k] = na.instance[na.of.at(r.sectors[(c + k) % 3][0])];
+                    hi[k] = nb.instance[nb.of.at(r.sectors[(c + k) % 3][0])];
+                }
+                lo[3] = na.middle;
+                hi[3] = nb.middle;
+            }
+            Hex hx{lo[0], lo[1], lo[2], lo[3], hi[0], hi[1], hi[2], hi[3]};
+            std::array<Vec3, 8> c;
+            for (int k = 0; k < 8; ++k)
+                c[k] = position(hx[k]);
+            double sum = 0;
+            for (int k = 0; k < 8; ++k) {
+                const auto& fr = hex::corner_frames[k];
+                sum += determinant(c[fr[0]] - c[k], c[fr[1]] - c[k], c[fr[2]] - c[k]);
+            }
+            if (sum < 0) {
+                Hex m;
+                for (int k = 0; k < 8; ++k)
+                    m[k] = hx[hex::mirror[k]];
+                hx = m;
+            }
+            plan.hexes.push_back({hx, mesh.block(r.sectors[0][0])});
+        }
+    }
+    return plan;
+}
+
+EditResult apply_duplicate(EditableMesh& mesh, const DuplicatePlan& plan) {
+    EditResult r;
+    for (const auto& nn : plan.new_nodes)
+        r.created_nodes.push_back(mesh.add_node(nn.p, nn.e));
+    for (const auto& [v, nn] : plan.moved) {
+        mesh.move_node(v, nn.p);
+        mesh.set_entity(v, nn.e);
+    }
+    std::set<Index> region;
+    for (const auto& [h, hx] : plan.changed) {
+        mesh.set_hex(h, hx);
+        r.changed_hexes.push_back(h);
+        region.insert(hx.begin(), hx.end());
+    }
+    for (const auto& [hx, blk] : plan.hexes) {
+        r.created_hexes.push_back(mesh.add_hex(hx, blk));
+        region.insert(hx.begin(), hx.end());
+    }
+    r.sheet_edge = plan.sheet_edge;
+    r.region.assign(region.begin(), region.end());
+    return r;
+}
+
+} // namespace hexdual::ops::detail

@@ -1,0 +1,41 @@
+// Internal: node duplication along a quad set, sector by sector; pillowing and sheet inflation
+// are both this operation (DESIGN.md "Sheet inflation, seen locally").
+#pragma once
+
+#include "hexdual/ops/inflate.hpp"
+
+#include <unordered_set>
+#include <variant>
+
+namespace hexdual::ops::detail {
+
+struct SidedQuad {
+    Quad nodes; // outward from h0, i.e. pointing into h1
+    Index h0 = -1, h1 = -1;
+};
+
+struct DuplicateInput {
+    std::vector<SidedQuad> quads;
+    const std::unordered_set<Index>* shrink = nullptr; // pillowing: the side that gets copies
+    InflateOptions options;
+    std::string what; // "pillowing the shrink set", "inflating the quad set"
+};
+
+// Everything decided, nothing changed. New node k gets id mesh.num_nodes() + k when applied.
+struct DuplicatePlan {
+    struct NewNode {
+        Vec3 p;
+        Entity e;
+    };
+    std::vector<NewNode> new_nodes;
+    std::vector<std::pair<Index, NewNode>> moved;    // existing nodes that move (and re-associate)
+    std::vector<std::pair<Index, Hex>> changed;      // existing hexes that take copies
+    std::vector<std::pair<Hex, std::int32_t>> hexes; // new hexes and their block
+    std::array<Index, 2> sheet_edge{-1, -1};
+};
+
+std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
+                                                    const DuplicateInput& in);
+EditResult apply_duplicate(EditableMesh& mesh, const DuplicatePlan& plan);
+
+} // namespace hexdual::ops::detail

@@ -1,0 +1,44 @@
+#include "hexdual/ops/extract.hpp"
+
+#include "hexdual/smooth.hpp"
+#include "merge.hpp"
+
+namespace hexdual::ops {
+
+namespace {
+
+std::variant<detail::MergePlan, Refusal> plan(const EditableMesh& mesh, Index a, Index b) {
+    if (a < 0 || b < 0 || a >= mesh.num_nodes() || b >= mesh.num_nodes() ||
+        mesh.hexes_of_edge(a, b).empty())
+        return Refusal{"nodes " + std::to_string(a) + " and " + std::to_string(b) +
+                           " are not joined by an edge of the mesh; give two nodes of one hex "
+                           "edge.",
+                       {a, b}};
+    const LocalSheet sheet = mesh.sheet(a, b);
+    return detail::plan_merge(mesh, sheet.edges, sheet.hexes,
+                              "extracting the sheet through edge " + std::to_string(a) + "-" +
+                                  std::to_string(b));
+}
+
+} // namespace
+
+std::optional<Refusal> check_extract(const EditableMesh& mesh, Index a, Index b) {
+    auto p = plan(mesh, a, b);
+    if (auto* r = std::get_if<Refusal>(&p))
+        return *r;
+    return std::nullopt;
+}
+
+EditResult extract_sheet(EditableMesh& mesh, Index a, Index b, const OpOptions& options) {
+    auto p = plan(mesh, a, b);
+    if (auto* r = std::get_if<Refusal>(&p)) {
+        EditResult out;
+        out.refusal = std::move(*r);
+        return out;
+    }
+    EditResult r = detail::apply_merge(mesh, std::move(std::get<detail::MergePlan>(p)));
+    smooth_region(mesh, r, options);
+    return r;
+}
+
+} // namespace hexdual::ops

@@ -1,0 +1,78 @@
+#include "hexdual/ops/pillow.hpp"
+
+#include "duplicate.hpp"
+#include "hexdual/smooth.hpp"
+
+#include <algorithm>
+#include <tuple>
+
+namespace hexdual::ops {
+
+namespace {
+
+std::variant<detail::DuplicatePlan, Refusal>
+plan(const EditableMesh& mesh, const std::vector<Index>& shrink, std::unordered_set<Index>& set) {
+    if (shrink.empty())
+        return Refusal{"the shrink set is empty; give the ids of the hexes to pillow", {}};
+    for (Index h : shrink) {
+        if (h < 0 || h >= mesh.num_hex_slots() || !mesh.alive(h))
+            return Refusal{"hex " + std::to_string(h) +
+                               " of the shrink set does not exist (the "
+                               "mesh has " +
+                               std::to_string(mesh.num_live_hexes()) + " hexes, ids from 0)",
+                           {h}};
+        set.insert(h);
+    }
+    detail::DuplicateInput in;
+    in.shrink = &set;
+    in.what = "pillowing the shrink set";
+    for (Index h : set)
+        for (int f = 0; f < 6; ++f) {
+            const Quad q = mesh.face_nodes(h, f);
+            const auto hs = mesh.hexes_of_face(q);
+            if (hs.size() != 2)
+                continue;
+            const Index o = hs[0] == h ? hs[1] : hs[0];
+            if (set.count(o))
+                continue;
+            detail::SidedQuad sq;
+            sq.h0 = o;
+            sq.h1 = h;
+            sq.nodes = mesh.face_nodes(o, mesh.local_face(o, q));
+            in.quads.push_back(sq);
+        }
+    if (in.quads.empty())
+        return Refusal{"the shrink set has no face against the rest of the mesh (it is the "
+                       "whole mesh, or a whole part of it); there is nothing to pillow.",
+                       {}};
+    // A fixed order (by shrink-set hex, then face), so ids of new hexes are reproducible.
+    std::sort(in.quads.begin(), in.quads.end(), [](const auto& a, const auto& b) {
+        return std::tie(a.h1, a.nodes) < std::tie(b.h1, b.nodes);
+    });
+    return detail::plan_duplicate(mesh, in);
+}
+
+} // namespace
+
+std::optional<Refusal> check_pillow(const EditableMesh& mesh, const std::vector<Index>& shrink) {
+    std::unordered_set<Index> set;
+    auto p = plan(mesh, shrink, set);
+    if (auto* r = std::get_if<Refusal>(&p))
+        return *r;
+    return std::nullopt;
+}
+
+EditResult pillow(EditableMesh& mesh, const std::vector<Index>& shrink, const OpOptions& options) {
+    std::unordered_set<Index> set;
+    auto p = plan(mesh, shrink, set);
+    if (auto* r = std::get_if<Refusal>(&p)) {
+        EditResult out;
+        out.refusal = std::move(*r);
+        return out;
+    }
+    EditResult r = detail::apply_duplicate(mesh, std::get<detail::DuplicatePlan>(p));
+    smooth_region(mesh, r, options);
+    return r;
+}
+
+} // namespace hexdual::ops

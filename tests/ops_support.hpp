@@ -1,0 +1,82 @@
+// What every operator test checks after the operation: the mesh compacts to a valid all-hex mesh
+// (validate() finds nothing), and its counts, sheets and volume, measured by the static kernel
+// (Topology, all_sheets) independently of the editor that made the change.
+#pragma once
+
+#include "hexdual/dual.hpp"
+#include "hexdual/edit.hpp"
+#include "hexdual/quality.hpp"
+#include "hexdual/topology.hpp"
+#include "hexdual/validate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+namespace hexdual::testing {
+
+struct Snapshot {
+    HexMesh mesh;
+    EditableMesh::Numbering numbering;
+    Index hexes = 0, nodes = 0, sheets = 0, self_intersecting = 0, self_touching = 0;
+    std::vector<Problem> problems;
+    double volume = 0;
+};
+
+inline Snapshot snapshot(const EditableMesh& m) {
+    Snapshot s;
+    s.mesh = m.compact(&s.numbering);
+    const Topology t(s.mesh);
+    s.hexes = s.mesh.num_hexes();
+    s.nodes = s.mesh.num_points();
+    const SheetSet sheets = all_sheets(t);
+    s.sheets = sheets.count;
+    s.self_intersecting = sheets.num_self_intersecting();
+    s.self_touching = sheets.num_self_touching();
+    s.problems = validate(s.mesh, t);
+    s.volume = mesh_volume(s.mesh);
+    return s;
+}
+
+inline std::string problems_text(const Snapshot& s) {
+    std::string out;
+    for (std::size_t i = 0; i < s.problems.size() && i < 5; ++i)
+        out += s.problems[i].message + "\n";
+    return out;
+}
+
+// The sheet through an editor edge, found again in the compacted mesh by the static kernel.
+inline Sheet sheet_after(const Snapshot& s, std::array<Index, 2> editor_edge) {
+    const Topology t(s.mesh);
+    const Index e = t.find_edge(s.numbering.node[editor_edge[0]], s.numbering.node[editor_edge[1]]);
+    EXPECT_GE(e, 0);
+    return e >= 0 ? sheet_from_edge(t, e) : Sheet{};
+}
+
+// Hexes as sorted node tuples, in sorted order: two meshes with the same node ids and the same
+// set of hexes compare equal whatever order the hexes are in.
+inline std::vector<Hex> hex_set(const HexMesh& m) {
+    std::vector<Hex> out(m.hexes.begin(), m.hexes.end());
+    for (auto& h : out)
+        std::sort(h.begin(), h.end());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+inline OpOptions unsmoothed() {
+    OpOptions o;
+    o.smooth = false;
+    return o;
+}
+
+inline Index grid_node(Index nx, Index ny, Index i, Index j, Index k) {
+    return i + (nx + 1) * (j + (ny + 1) * k);
+}
+inline Index grid_hex(Index nx, Index ny, Index i, Index j, Index k) {
+    return i + nx * (j + ny * k);
+}
+
+} // namespace hexdual::testing
+
+#define EXPECT_VALID(snap) EXPECT_TRUE((snap).problems.empty()) << problems_text(snap)

@@ -1,0 +1,115 @@
+// Pillowing (paper Section 2.1, Figure 6).
+#include "hexdual/ops/extract.hpp"
+#include "hexdual/ops/pillow.hpp"
+
+#include "ops_support.hpp"
+
+using namespace hexdual;
+using namespace hexdual::testing;
+
+namespace {
+std::vector<Index> block(Index nx, Index ny, Index i0, Index i1, Index j0, Index j1, Index k0,
+                         Index k1) {
+    std::vector<Index> out;
+    for (Index k = k0; k < k1; ++k)
+        for (Index j = j0; j < j1; ++j)
+            for (Index i = i0; i < i1; ++i)
+                out.push_back(grid_hex(nx, ny, i, j, k));
+    return out;
+}
+} // namespace
+
+struct CornerBlock {
+    Index a, b, c;
+};
+class PillowCorner : public ::testing::TestWithParam<CornerBlock> {};
+
+TEST_P(PillowCorner, ACornerBlockAgainstThreeBoundaryFacesGetsABPlusBCPlusACHexes) {
+    const auto [a, b, c] = GetParam();
+    const Index nx = 4, ny = 4, nz = 4;
+    EditableMesh m(make_grid(nx, ny, nz));
+    const auto before = snapshot(m);
+    const auto r = ops::pillow(m, block(nx, ny, 0, a, 0, b, 0, c));
+    ASSERT_TRUE(r) << r.refusal->reason;
+    const auto after = snapshot(m);
+    EXPECT_VALID(after);
+    EXPECT_EQ(after.hexes, before.hexes + a * b + b * c + a * c);
+    EXPECT_EQ(after.sheets, before.sheets + 1);
+    EXPECT_EQ(after.nodes, before.nodes + (a + 1) * (b + 1) + (b + 1) * (c + 1) +
+                               (a + 1) * (c + 1) - (a + 1) - (b + 1) - (c + 1) + 1);
+    EXPECT_NEAR(after.volume, before.volume, 1e-9);
+    const Sheet pillow = sheet_after(after, r.sheet_edge);
+    EXPECT_EQ(static_cast<Index>(pillow.hexes.size()), a * b + b * c + a * c);
+    EXPECT_FALSE(pillow.closed); // it ends on the three boundary faces in new chords
+    EXPECT_FALSE(pillow.self_intersecting);
+    EXPECT_FALSE(pillow.self_touching);
+    EXPECT_GT(r.quality.min_after, 0.2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Blocks, PillowCorner,
+                         ::testing::Values(CornerBlock{1, 1, 1}, CornerBlock{2, 2, 2},
+                                           CornerBlock{3, 2, 1}));
+
+TEST(Pillow, Figure6FiveHexesInAPlusInsideAGridGetAClosedPillow) {
+    // The plus of five hexes in the middle z-layer of a 3 x 3 x 3 grid, fully inside the mesh:
+    // every face of the set is interior, so the pillow sheet is closed.
+    const Index n = 5;
+    EditableMesh m(make_grid(n, n, 3));
+    const auto before = snapshot(m);
+    std::vector<Index> plus = {grid_hex(n, n, 2, 2, 1), grid_hex(n, n, 1, 2, 1),
+                               grid_hex(n, n, 3, 2, 1), grid_hex(n, n, 2, 1, 1),
+                               grid_hex(n, n, 2, 3, 1)};
+    const auto r = ops::pillow(m, plus);
+    ASSERT_TRUE(r) << r.refusal->reason;
+    const auto after = snapshot(m);
+    EXPECT_VALID(after);
+    // Faces of the plus: 5 * 6 minus 2 * 4 shared = 22.
+    EXPECT_EQ(after.hexes, before.hexes + 22);
+    EXPECT_EQ(after.sheets, before.sheets + 1);
+    EXPECT_TRUE(sheet_after(after, r.sheet_edge).closed);
+    EXPECT_NEAR(after.volume, before.volume, 1e-9);
+}
+
+TEST(Pillow, ExtractingThePillowGivesBackTheMesh) {
+    const Index n = 4;
+    EditableMesh m(make_grid(n, n, n));
+    const auto before = snapshot(m);
+    const auto r = ops::pillow(m, block(n, n, 1, 3, 0, 2, 1, 2));
+    ASSERT_TRUE(r);
+    const auto x = ops::extract_sheet(m, r.sheet_edge[0], r.sheet_edge[1]);
+    ASSERT_TRUE(x) << x.refusal->reason;
+    const auto after = snapshot(m);
+    EXPECT_VALID(after);
+    EXPECT_EQ(hex_set(after.mesh), hex_set(before.mesh));
+}
+
+TEST(Pillow, HexesJoinedOnlyByAnEdgeAreRefusedWithTheirIds) {
+    const Index n = 3;
+    EditableMesh m(make_grid(n, n, 1));
+    const Index h0 = grid_hex(n, n, 0, 0, 0), h1 = grid_hex(n, n, 1, 1, 0);
+    const auto r = ops::pillow(m, {h0, h1});
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.refusal->reason.find("joined only by edge"), std::string::npos)
+        << r.refusal->reason;
+    EXPECT_EQ(r.refusal->elements, (std::vector<Index>{h0, h1}));
+    EXPECT_EQ(snapshot(m).hexes, n * n);
+}
+
+TEST(Pillow, HexesJoinedOnlyByANodeAreRefusedWithTheirIds) {
+    const Index n = 3;
+    EditableMesh m(make_grid(n, n, n));
+    const Index h0 = grid_hex(n, n, 0, 0, 0), h1 = grid_hex(n, n, 1, 1, 1);
+    const auto r = ops::pillow(m, {h0, h1});
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.refusal->reason.find("not well connected at node"), std::string::npos)
+        << r.refusal->reason;
+    EXPECT_EQ(r.refusal->elements, (std::vector<Index>{h0, h1}));
+}
+
+TEST(Pillow, TheWholeMeshHasNothingToPillowAgainst) {
+    EditableMesh m(make_grid(2, 1, 1));
+    EXPECT_TRUE(ops::check_pillow(m, {0, 1}));
+    EXPECT_TRUE(ops::check_pillow(m, {}));
+    EXPECT_TRUE(ops::check_pillow(m, {7}));
+    EXPECT_FALSE(ops::check_pillow(m, {0}));
+}
