@@ -33,7 +33,9 @@ hexdual_test(test_examples hexdual::io)
 hexdual_test(test_corrupt_files hexdual::io)
 hexdual_test(test_cli hexdual::io nlohmann_json::nlohmann_json)
 hexdual_test(test_vtu_compat hexdual::io VTK::CommonDataModel VTK::IOXML)
+hexdual_test(test_cli_ops hexdual::io nlohmann_json::nlohmann_json)
 add_dependencies(test_cli hexmatch)
+add_dependencies(test_cli_ops hexmatch)
 
 # Another project finds the installed package and links hexdual::core (not in the sanitizer
 # build, whose libraries need the sanitizer runtime in every program that links them).

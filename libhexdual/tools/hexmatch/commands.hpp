@@ -8,11 +8,18 @@
 namespace hexmatch {
 
 // Exit codes (DESIGN.md "Errors").
+// cannot_match also covers a refused operator: nothing was written.
 enum Exit : int { ok = 0, internal_error = 1, bad_input = 2, cannot_match = 3 };
 
 using Action = std::function<int()>;
 
 Action add_info(CLI::App& app);
 Action add_convert(CLI::App& app);
+Action add_extract(CLI::App& app);
+Action add_pillow(CLI::App& app);
+Action add_dice(CLI::App& app);
+Action add_collapse(CLI::App& app);
+Action add_inflate(CLI::App& app);
+Action add_smooth(CLI::App& app);
 
 } // namespace hexmatch

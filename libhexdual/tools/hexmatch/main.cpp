@@ -7,11 +7,13 @@
 #include <map>
 
 int main(int argc, char** argv) {
-    CLI::App app{"hexmatch — inspect, convert and match hexahedral meshes.\n"
-                 "Formats by extension: .vtu .vtk .msh (Gmsh 2.2/4.1) .exo .e (Exodus II).\n"
-                 "Exit codes: 0 success, 2 bad usage or invalid input, 3 interface cannot be "
-                 "matched, 1 internal error.",
-                 "hexmatch"};
+    CLI::App app{
+        "hexmatch — inspect, convert and match hexahedral meshes.\n"
+        "Formats by extension: .vtu .vtk .msh (Gmsh 2.2/4.1) .exo .e (Exodus II).\n"
+        "Node and hex ids are 0-based, in the order of the file (hex ids count hexahedra).\n"
+        "Exit codes: 0 success, 2 bad usage or invalid input, 3 interface cannot be "
+        "matched or operation refused (nothing written), 1 internal error.",
+        "hexmatch"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "hexmatch 0.1.0");
     std::map<const CLI::App*, hexmatch::Action> actions;
@@ -21,6 +23,12 @@ int main(int argc, char** argv) {
     };
     add(hexmatch::add_info);
     add(hexmatch::add_convert);
+    add(hexmatch::add_extract);
+    add(hexmatch::add_pillow);
+    add(hexmatch::add_dice);
+    add(hexmatch::add_collapse);
+    add(hexmatch::add_inflate);
+    add(hexmatch::add_smooth);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,104 @@
+// hexmatch inflate IN -o OUT --quads FILE [--nme ...]: sheet inflation (paper Section 3).
+#include "op_common.hpp"
+
+#include "hexdual/ops/inflate.hpp"
+
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+namespace hexmatch {
+
+namespace {
+
+std::vector<hexdual::Quad> read_quads(const std::string& file) {
+    std::ifstream in(file);
+    if (!in)
+        throw hexdual::InputError(file + ": cannot open the quad file");
+    std::vector<hexdual::Quad> quads;
+    std::string line;
+    int lineno = 0;
+    while (std::getline(in, line)) {
+        ++lineno;
+        if (auto hash = line.find('#'); hash != std::string::npos)
+            line.resize(hash);
+        std::stringstream ss(line);
+        std::vector<long> v;
+        std::string tok;
+        while (ss >> tok) {
+            std::size_t used = 0;
+            long x = -1;
+            try {
+                x = std::stol(tok, &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used != tok.size() || x < 0 || x > 2147483647L)
+                throw hexdual::InputError(file + ":" + std::to_string(lineno) + ": '" + tok +
+                                          "' is not a node id");
+            v.push_back(x);
+        }
+        if (v.empty())
+            continue;
+        if (v.size() != 4)
+            throw hexdual::InputError(file + ":" + std::to_string(lineno) +
+                                      ": expected the 4 node ids of one quad, got " +
+                                      std::to_string(v.size()));
+        quads.push_back({static_cast<hexdual::Index>(v[0]), static_cast<hexdual::Index>(v[1]),
+                         static_cast<hexdual::Index>(v[2]), static_cast<hexdual::Index>(v[3])});
+    }
+    if (quads.empty())
+        throw hexdual::InputError(file + ": no quads in the file");
+    return quads;
+}
+
+} // namespace
+
+Action add_inflate(CLI::App& app) {
+    struct Args : OpArgs {
+        std::string quads;
+        std::string nme;
+    };
+    auto args = std::make_shared<Args>();
+    auto* cmd = app.add_subcommand(
+        "inflate",
+        "Sheet inflation (paper Section 3): inflate a continuous set of interior quads, whose "
+        "boundary lies on the mesh boundary, into a new sheet. A manifold set inflates like a "
+        "pillow. Where three or four quads of the set share edges (3NMEsets, 4NMEsets), --nme "
+        "chooses the sheet: 4NMEsets self-intersect (default) or self-touch; 3NMEsets "
+        "self-touch (default) or both self-touch and self-intersect. 3NMEsets must pair up, or "
+        "pair with the boundary, through a strip of quads; that strip gets two hexes per quad.");
+    add_op_options(cmd, *args);
+    cmd->add_option("--quads", args->quads,
+                    "FILE with one quad per line: its 4 node ids (0-based); # starts a comment")
+        ->required()
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--nme", args->nme,
+                    "how every non-manifold edge set inflates: self-intersect (4NMEsets), "
+                    "self-touch (either kind) or both (3NMEsets)")
+        ->check(CLI::IsMember({"self-intersect", "self-touch", "both"}));
+    return [args] {
+        return run_op("inflate", *args, [&](hexdual::EditableMesh& m, const hexdual::OpOptions& o) {
+            const auto quads = read_quads(args->quads);
+            for (const auto& q : quads) {
+                check_nodes(m, {q.begin(), q.end()}, args->quads);
+                if (m.hexes_of_face(q).empty())
+                    throw hexdual::InputError(args->quads + ": " + std::to_string(q[0]) + " " +
+                                              std::to_string(q[1]) + " " + std::to_string(q[2]) +
+                                              " " + std::to_string(q[3]) +
+                                              " is not a quad of the mesh");
+            }
+            hexdual::ops::InflateOptions opt;
+            static const std::map<std::string, hexdual::ops::NmeOption> names = {
+                {"self-intersect", hexdual::ops::NmeOption::self_intersect},
+                {"self-touch", hexdual::ops::NmeOption::self_touch},
+                {"both", hexdual::ops::NmeOption::both}};
+            if (!args->nme.empty())
+                opt.all = names.at(args->nme);
+            return hexdual::ops::inflate_sheet(m, quads, opt, o);
+        });
+    };
+}
+
+} // namespace hexmatch

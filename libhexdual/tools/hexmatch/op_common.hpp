@@ -1,0 +1,41 @@
+// What the operator subcommands (extract, pillow, dice, collapse, inflate, smooth) share: read
+// the input, run one operation on an EditableMesh, refuse with exit 3 and no output, or write
+// the result (temporary file + rename) and report counts before and after (--json on stdout).
+#pragma once
+
+#include "commands.hpp"
+
+#include "hexdual/edit.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace hexmatch {
+
+struct OpArgs {
+    std::string in, out;
+    bool json = false;
+    bool no_smooth = false;
+    double msh_version = 4.1;
+};
+
+// Adds IN, -o OUT, --json, --no-smooth and --msh-version to cmd.
+void add_op_options(CLI::App* cmd, OpArgs& args);
+
+// The operation gets the editable mesh and the options it should pass to the operator.
+using Operation =
+    std::function<hexdual::EditResult(hexdual::EditableMesh&, const hexdual::OpOptions&)>;
+
+int run_op(const std::string& name, const OpArgs& args, const Operation& op);
+
+// "N1,N2[,...]" -> ids; InputError (exit 2) naming the option when malformed.
+std::vector<hexdual::Index> parse_ids(const std::string& text, std::size_t count,
+                                      const std::string& option);
+// Checks node ids against the mesh; InputError naming the option and the valid range.
+void check_nodes(const hexdual::EditableMesh& mesh, const std::vector<hexdual::Index>& ids,
+                 const std::string& option);
+// Whitespace-separated integers from a file; InputError naming the file and line.
+std::vector<hexdual::Index> read_ids(const std::string& file);
+
+} // namespace hexmatch

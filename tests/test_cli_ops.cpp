@@ -1,0 +1,185 @@
+// The operator subcommands as a user runs them: exact counts in --json, a refusal exits 3 and
+// writes nothing, bad arguments exit 2, the input is never modified.
+#include "hexdual/io.hpp"
+
+#include "cli_support.hpp"
+#include "ops_support.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using namespace hexdual;
+using hexdual::testing::grid_hex;
+using hexdual::testing::grid_node;
+
+namespace {
+
+// A 4 x 3 x 2 grid in d/in.vtu.
+std::string grid_file(const Dir& d, Index nx = 4, Index ny = 3, Index nz = 2) {
+    const std::string f = d / "in.vtu";
+    io::write(make_grid(nx, ny, nz), f);
+    return f;
+}
+
+nlohmann::json json_of(const std::string& args) {
+    const Result r = run_stdout(args + " --json");
+    EXPECT_EQ(r.code, 0) << run(args).out;
+    return nlohmann::json::parse(r.out, nullptr, false);
+}
+
+std::string edge(Index a, Index b) {
+    return std::to_string(a) + "," + std::to_string(b);
+}
+
+} // namespace
+
+TEST(CliOps, ExtractRemovesTheSheetAndReportsCountsBeforeAndAfter) {
+    Dir d;
+    const auto in = grid_file(d);
+    const auto j = json_of("extract " + in + " -o " + d / "out.vtu" + " --edge " +
+                           edge(grid_node(4, 3, 1, 0, 0), grid_node(4, 3, 2, 0, 0)));
+    EXPECT_EQ(j["before"]["hexes"], 24);
+    EXPECT_EQ(j["after"]["hexes"], 18);
+    EXPECT_EQ(j["before"]["sheets"], 9);
+    EXPECT_EQ(j["after"]["sheets"], 8);
+    EXPECT_EQ(j["removed_hexes"].size(), 6u);
+    EXPECT_EQ(io::read(d / "out.vtu").num_hexes(), 18);
+}
+
+TEST(CliOps, ARefusedExtractionExitsThreeAndWritesNothing) {
+    Dir d;
+    const auto in = grid_file(d, 3, 2, 1);
+    const auto before = fs::last_write_time(in);
+    const Result r = run("extract " + in + " -o " + d / "out.vtu" + " --edge " +
+                         edge(grid_node(3, 2, 1, 1, 0), grid_node(3, 2, 1, 1, 1)));
+    EXPECT_EQ(r.code, 3) << r.out;
+    EXPECT_NE(r.out.find("refused"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("surface 5"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(d / "out.vtu"));
+    EXPECT_EQ(fs::last_write_time(in), before);
+}
+
+TEST(CliOps, PillowReadsHexIdsFromAFile) {
+    Dir d;
+    const auto in = grid_file(d, 4, 4, 4);
+    std::ofstream(d / "set.txt") << "# a 2x2x2 corner block\n"
+                                 << grid_hex(4, 4, 0, 0, 0) << " " << grid_hex(4, 4, 1, 0, 0)
+                                 << "\n"
+                                 << grid_hex(4, 4, 0, 1, 0) << " " << grid_hex(4, 4, 1, 1, 0)
+                                 << "\n"
+                                 << grid_hex(4, 4, 0, 0, 1) << " " << grid_hex(4, 4, 1, 0, 1) << " "
+                                 << grid_hex(4, 4, 0, 1, 1) << " " << grid_hex(4, 4, 1, 1, 1)
+                                 << "\n";
+    const auto j = json_of("pillow " + in + " -o " + d / "out.exo" + " --hexes " + d / "set.txt");
+    EXPECT_EQ(j["after"]["hexes"], 64 + 12);
+    EXPECT_EQ(j["after"]["sheets"], 13);
+    EXPECT_EQ(j["created_hexes"].size(), 12u);
+    EXPECT_EQ(j["smoothed"], true);
+    EXPECT_GT(j["after"]["min_scaled_jacobian"].get<double>(), 0.2);
+}
+
+TEST(CliOps, DiceMakesKCopies) {
+    Dir d;
+    const auto in = grid_file(d);
+    const auto j = json_of("dice " + in + " -o " + d / "out.msh" + " --copies 3 --edge " +
+                           edge(grid_node(4, 3, 0, 1, 0), grid_node(4, 3, 0, 2, 0)));
+    EXPECT_EQ(j["after"]["hexes"], 24 + 2 * 8);
+    EXPECT_EQ(j["after"]["sheets"], 11);
+}
+
+TEST(CliOps, CollapseMergesTheDiagonalAlongTheColumn) {
+    Dir d;
+    const auto in = grid_file(d, 3, 3, 4);
+    const Index a = grid_node(3, 3, 1, 1, 0), b = grid_node(3, 3, 2, 1, 0),
+                c = grid_node(3, 3, 2, 2, 0), e = grid_node(3, 3, 1, 2, 0);
+    const auto j = json_of("collapse " + in + " -o " + d / "out.vtu" + " --face " + edge(a, b) +
+                           "," + edge(c, e) + " --merge " + edge(a, c));
+    EXPECT_EQ(j["after"]["hexes"], 36 - 4);
+    EXPECT_EQ(j["after"]["sheets"], j["before"]["sheets"]);
+}
+
+TEST(CliOps, InflateReadsQuadsAndTheNmeOption) {
+    Dir d;
+    const Index n = 6;
+    io::write(make_grid(n, n, 1), d / "in.vtu");
+    // The 4NMEset of Figure 9: a loop around [2,4]^2 whose corner (2,2) runs on to the boundary.
+    std::ofstream f(d / "q.txt");
+    auto quad = [&](Index x0, Index y0, Index x1, Index y1) {
+        f << grid_node(n, n, x0, y0, 0) << " " << grid_node(n, n, x1, y1, 0) << " "
+          << grid_node(n, n, x1, y1, 1) << " " << grid_node(n, n, x0, y0, 1) << "\n";
+    };
+    for (Index x = 0; x < 4; ++x)
+        quad(x, 2, x + 1, 2);
+    quad(4, 2, 4, 3);
+    quad(4, 3, 4, 4);
+    quad(4, 4, 3, 4);
+    quad(3, 4, 2, 4);
+    for (Index y = 4; y > 0; --y)
+        quad(2, y, 2, y - 1);
+    f.close();
+    const auto cross = json_of("inflate " + d / "in.vtu" + " -o " + d / "x.vtu" + " --quads " +
+                               d / "q.txt" + " --nme self-intersect");
+    EXPECT_EQ(cross["after"]["hexes"], 36 + 12 + 1);
+    EXPECT_EQ(cross["after"]["self_intersecting_sheets"], 1);
+    const auto touch = json_of("inflate " + d / "in.vtu" + " -o " + d / "t.vtu" + " --quads " +
+                               d / "q.txt" + " --nme self-touch");
+    EXPECT_EQ(touch["after"]["hexes"], 36 + 12);
+    EXPECT_EQ(touch["after"]["self_touching_sheets"], 1);
+    const Result both = run("inflate " + d / "in.vtu" + " -o " + d / "b.vtu" + " --quads " +
+                            d / "q.txt" + " --nme both");
+    EXPECT_EQ(both.code, 3) << both.out;
+    EXPECT_FALSE(fs::exists(d / "b.vtu"));
+}
+
+TEST(CliOps, SmoothKeepsTheCounts) {
+    Dir d;
+    const auto in = grid_file(d);
+    const auto j = json_of("smooth " + in + " -o " + d / "out.vtu" + " --iterations 2");
+    EXPECT_EQ(j["after"]["hexes"], 24);
+    EXPECT_EQ(j["after"]["nodes"], 60);
+}
+
+TEST(CliOps, NoSmoothLeavesNewNodesWhereTheOperatorPutThem) {
+    Dir d;
+    const auto in = grid_file(d);
+    const auto j = json_of("dice " + in + " -o " + d / "out.vtu" + " --no-smooth --edge " +
+                           edge(grid_node(4, 3, 0, 0, 0), grid_node(4, 3, 1, 0, 0)));
+    EXPECT_EQ(j["smoothed"], false);
+    const HexMesh out = io::read(d / "out.vtu");
+    for (Index v : j["created_nodes"].get<std::vector<Index>>())
+        EXPECT_DOUBLE_EQ(out.points[v].x, 0.5);
+}
+
+TEST(CliOps, BadArgumentsExitTwo) {
+    Dir d;
+    const auto in = grid_file(d);
+    const std::string o = " -o " + d / "out.vtu";
+    EXPECT_EQ(run("extract " + in + o + " --edge 0,999").code, 2);
+    EXPECT_EQ(run("extract " + in + o + " --edge 0,7").code, 2); // not an edge
+    EXPECT_EQ(run("extract " + in + o + " --edge 0").code, 2);
+    EXPECT_EQ(run("extract " + in + o + " --edge a,b").code, 2);
+    EXPECT_EQ(run("dice " + in + o + " --edge 0,1 --copies 1").code, 2);
+    EXPECT_EQ(run("collapse " + in + o + " --face 0,1,2,3 --merge 0,2").code, 2);
+    std::ofstream(d / "bad.txt") << "1 2 x\n";
+    EXPECT_EQ(run("pillow " + in + o + " --hexes " + d / "bad.txt").code, 2);
+    std::ofstream(d / "far.txt") << "1 2 500\n";
+    const Result far = run("pillow " + in + o + " --hexes " + d / "far.txt");
+    EXPECT_EQ(far.code, 2);
+    EXPECT_NE(far.out.find("hex 500 does not exist"), std::string::npos) << far.out;
+    std::ofstream(d / "q3.txt") << "1 2 3\n";
+    EXPECT_EQ(run("inflate " + in + o + " --quads " + d / "q3.txt").code, 2);
+    EXPECT_EQ(run("inflate " + in + o + " --quads " + d / "q3.txt" + " --nme sideways").code, 2);
+    EXPECT_FALSE(fs::exists(d / "out.vtu"));
+}
+
+TEST(CliOps, EveryOperatorHasHelp) {
+    for (const char* sub : {"extract", "pillow", "dice", "collapse", "inflate", "smooth"}) {
+        const Result r = run(std::string(sub) + " --help");
+        EXPECT_EQ(r.code, 0) << sub;
+        EXPECT_NE(r.out.find("--no-smooth"), std::string::npos) << sub;
+        EXPECT_NE(r.out.find("--json"), std::string::npos) << sub;
+    }
+}
