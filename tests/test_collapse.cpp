@@ -1,5 +1,6 @@
 // Column collapse (paper Section 2.1, Figure 8).
 #include "hexdual/ops/collapse.hpp"
+#include "hexdual/ops/inflate.hpp"
 
 #include "ops_support.hpp"
 
@@ -51,5 +52,59 @@ TEST(Collapse, MergingNodesOnConflictingEntitiesIsRefused) {
     const Quad q = {0, 1, 3, 2};
     const auto r = ops::collapse_column(m, q, 0, 3);
     ASSERT_FALSE(r);
-    EXPECT_NE(r.refusal->reason.find("neither entity contains the other"), std::string::npos) << r.refusal->reason;
+    EXPECT_NE(r.refusal->reason.find("neither entity contains the other"), std::string::npos)
+        << r.refusal->reason;
+}
+
+TEST(Collapse, ASecondCollapseThatWouldMakeADoubletIsRefused) {
+    // After collapsing the centre column of a 3 x 3 x 1 grid, node (2,1) has three hexes.
+    // Collapsing the column of hex (1,0) along the diagonal that misses (2,1) would leave the
+    // other two hexes at (2,1) sharing two faces.
+    const Index n = 3;
+    EditableMesh m(make_grid(n, n, 1));
+    const Quad centre = {grid_node(n, n, 1, 1, 0), grid_node(n, n, 2, 1, 0),
+                         grid_node(n, n, 2, 2, 0), grid_node(n, n, 1, 2, 0)};
+    ASSERT_TRUE(ops::collapse_column(m, centre, centre[0], centre[2]));
+    const Index merged = centre[0]; // the smaller id represents the merged pair
+    const Quad q = {grid_node(n, n, 1, 0, 0), grid_node(n, n, 2, 0, 0), grid_node(n, n, 2, 1, 0),
+                    merged};
+    const auto why = ops::check_collapse(m, q, q[1], q[3]);
+    ASSERT_TRUE(why);
+    EXPECT_NE(why->reason.find("doublet"), std::string::npos) << why->reason;
+    EXPECT_EQ(why->elements.size(), 2u) << why->reason;
+    EXPECT_VALID(snapshot(m));
+}
+
+TEST(Collapse, ASelfIntersectingColumnIsRefused) {
+    // Figure 9c's self-intersecting sheet makes self-intersecting columns: the column along the
+    // new sheet passes through the crossing hex twice.
+    const Index n = 6;
+    EditableMesh m(make_grid(n, n, 1));
+    std::vector<Quad> quads;
+    auto seg = [&](Index x0, Index y0, Index x1, Index y1) {
+        quads.push_back({grid_node(n, n, x0, y0, 0), grid_node(n, n, x1, y1, 0),
+                         grid_node(n, n, x1, y1, 1), grid_node(n, n, x0, y0, 1)});
+    };
+    for (Index x = 0; x < 4; ++x)
+        seg(x, 2, x + 1, 2);
+    seg(4, 2, 4, 3);
+    seg(4, 3, 4, 4);
+    seg(4, 4, 3, 4);
+    seg(3, 4, 2, 4);
+    for (Index y = 4; y > 0; --y)
+        seg(2, y, 2, y - 1);
+    ASSERT_TRUE(ops::inflate_sheet(m, quads));
+    const auto s = snapshot(m);
+    const Topology t(s.mesh);
+    const ColumnSet cols = all_columns(t);
+    Index q = -1;
+    for (Index i = 0; i < t.num_quads() && q < 0; ++i)
+        if (cols.self_intersecting[cols.quad_column[i]])
+            q = i;
+    ASSERT_GE(q, 0);
+    // Nothing was removed, so compacting kept every id.
+    const Quad nodes = t.quad_nodes(q);
+    const auto why = ops::check_collapse(m, nodes, nodes[0], nodes[2]);
+    ASSERT_TRUE(why);
+    EXPECT_NE(why->reason.find("self-intersecting"), std::string::npos) << why->reason;
 }

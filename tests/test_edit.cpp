@@ -1,6 +1,7 @@
 // The editable mesh: local incidences agree with the static Topology, and edits cost what they
 // touch (the counts below would be off if an edit left a stale incidence behind).
 #include "hexdual/edit.hpp"
+#include "hexdual/ops/inflate.hpp"
 
 #include "ops_support.hpp"
 
@@ -50,4 +51,54 @@ TEST(Edit, QuadSurfaceOfANewBoundaryQuadFollowsItsNodes) {
     // Nodes of the z = 0 plane that are not an existing quad: all on surface 5.
     EXPECT_EQ(m.quad_surface({0, 1, 4, 3}), 5);
     EXPECT_EQ(m.quad_surface({1, 2, 5, 4}), 5);
+}
+
+TEST(Edit, Figure2SheetsFromTwoEdgesOneLayerAndOneSelfIntersecting) {
+    // Edge A: a grid layer. Edge B: the self-intersecting sheet that Figure 9c's inflation
+    // makes; the crossing hex holds two of its edge classes.
+    const Index n = 6;
+    EditableMesh m(make_grid(n, n, 1));
+    const LocalSheet a = m.sheet(grid_node(n, n, 0, 0, 0), grid_node(n, n, 1, 0, 0));
+    EXPECT_EQ(a.hexes.size(), static_cast<std::size_t>(n));
+    EXPECT_FALSE(a.self_intersecting);
+    std::vector<Quad> quads;
+    auto seg = [&](Index x0, Index y0, Index x1, Index y1) {
+        quads.push_back({grid_node(n, n, x0, y0, 0), grid_node(n, n, x1, y1, 0),
+                         grid_node(n, n, x1, y1, 1), grid_node(n, n, x0, y0, 1)});
+    };
+    for (Index x = 0; x < 4; ++x)
+        seg(x, 2, x + 1, 2);
+    seg(4, 2, 4, 3);
+    seg(4, 3, 4, 4);
+    seg(4, 4, 3, 4);
+    seg(3, 4, 2, 4);
+    for (Index y = 4; y > 0; --y)
+        seg(2, y, 2, y - 1);
+    const auto r = ops::inflate_sheet(m, quads);
+    ASSERT_TRUE(r);
+    const LocalSheet b = m.sheet(r.sheet_edge[0], r.sheet_edge[1]);
+    EXPECT_TRUE(b.self_intersecting);
+    EXPECT_EQ(b.hexes.size(), quads.size() + 1);
+    EXPECT_EQ(std::count_if(b.classes.begin(), b.classes.end(),
+                            [](auto c) { return c == 3 || c == 5 || c == 6; }),
+              1);
+}
+
+TEST(Edit, RollbackRestoresEveryIdAndIncidence) {
+    const HexMesh g = make_grid(2, 2, 2);
+    EditableMesh m(g);
+    m.begin_edit();
+    const Index v = m.add_node({9, 9, 9}, {});
+    m.set_hex(0, {v, 1, 4, 3, 9, 10, 13, 12});
+    m.remove_hex(7);
+    m.add_hex({0, 1, 2, 3, 4, 5, 6, 7}, 1);
+    m.move_node(13, {5, 5, 5});
+    m.rollback();
+    const auto s = snapshot(m);
+    EXPECT_EQ(s.mesh.points, g.points);
+    EXPECT_EQ(std::vector<Hex>(s.mesh.hexes.begin(), s.mesh.hexes.end()),
+              std::vector<Hex>(g.hexes.begin(), g.hexes.end()));
+    EXPECT_EQ(m.num_nodes(), g.num_points());
+    EXPECT_EQ(m.hexes_of_node(0).size(), 1u);
+    EXPECT_EQ(m.hexes_of_node(13).size(), 8u);
 }

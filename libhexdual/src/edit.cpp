@@ -242,10 +242,27 @@ std::optional<double> EditableMesh::scaled_jacobian(Index h) const {
     return hexdual::scaled_jacobian(corners(h));
 }
 
+void EditableMesh::unlink(Index h) {
+    for (Index v : hexes_[h]) {
+        auto& l = node_hexes_[v];
+        l.erase(std::remove(l.begin(), l.end(), h), l.end());
+    }
+}
+
+void EditableMesh::link(Index h) {
+    for (Index v : hexes_[h]) {
+        auto& l = node_hexes_[v];
+        if (std::find(l.begin(), l.end(), h) == l.end())
+            l.push_back(h);
+    }
+}
+
 Index EditableMesh::add_node(Vec3 p, Entity e) {
     points_.push_back(p);
     entity_.push_back(e);
     node_hexes_.emplace_back();
+    if (journaling_)
+        journal_.push_back({Undo::added_node, num_nodes() - 1});
     return num_nodes() - 1;
 }
 
@@ -255,33 +272,87 @@ Index EditableMesh::add_hex(const Hex& nodes, std::int32_t block) {
     block_.push_back(block);
     alive_.push_back(1);
     ++live_hexes_;
-    for (Index v : nodes)
-        node_hexes_[v].push_back(h);
+    link(h);
+    if (journaling_)
+        journal_.push_back({Undo::added_hex, h});
     return h;
 }
 
 void EditableMesh::remove_hex(Index h) {
     if (!alive_[h])
         return;
-    for (Index v : hexes_[h]) {
-        auto& l = node_hexes_[v];
-        l.erase(std::remove(l.begin(), l.end(), h), l.end());
-    }
+    unlink(h);
     alive_[h] = 0;
     --live_hexes_;
+    if (journaling_)
+        journal_.push_back({Undo::removed_hex, h});
 }
 
 void EditableMesh::set_hex(Index h, const Hex& nodes) {
-    for (Index v : hexes_[h]) {
-        auto& l = node_hexes_[v];
-        l.erase(std::remove(l.begin(), l.end(), h), l.end());
-    }
+    if (journaling_)
+        journal_.push_back({Undo::set_hex, h, hexes_[h]});
+    unlink(h);
     hexes_[h] = nodes;
-    for (Index v : nodes) {
-        auto& l = node_hexes_[v];
-        if (std::find(l.begin(), l.end(), h) == l.end())
-            l.push_back(h);
+    link(h);
+}
+
+void EditableMesh::move_node(Index v, Vec3 p) {
+    if (journaling_)
+        journal_.push_back({Undo::moved, v, {}, points_[v]});
+    points_[v] = p;
+}
+
+void EditableMesh::set_entity(Index v, Entity e) {
+    if (journaling_)
+        journal_.push_back({Undo::entity, v, {}, {}, entity_[v]});
+    entity_[v] = e;
+}
+
+void EditableMesh::begin_edit() {
+    journal_.clear();
+    journaling_ = true;
+}
+
+void EditableMesh::commit() {
+    journal_.clear();
+    journaling_ = false;
+}
+
+void EditableMesh::rollback() {
+    journaling_ = false;
+    for (auto it = journal_.rbegin(); it != journal_.rend(); ++it) {
+        switch (it->kind) {
+        case Undo::added_node:
+            points_.pop_back();
+            entity_.pop_back();
+            node_hexes_.pop_back();
+            break;
+        case Undo::added_hex:
+            unlink(it->id);
+            hexes_.pop_back();
+            block_.pop_back();
+            alive_.pop_back();
+            --live_hexes_;
+            break;
+        case Undo::removed_hex:
+            alive_[it->id] = 1;
+            ++live_hexes_;
+            link(it->id);
+            break;
+        case Undo::set_hex:
+            unlink(it->id);
+            hexes_[it->id] = it->hex;
+            link(it->id);
+            break;
+        case Undo::moved:
+            points_[it->id] = it->p;
+            break;
+        case Undo::entity:
+            entity_[it->id] = it->e;
+            break;
+        }
     }
+    journal_.clear();
 }
 
 Vec3 EditableMesh::project(Entity e, Vec3 p) const {

@@ -40,6 +40,10 @@ inline std::uint64_t edge_key(Index a, Index b) {
     return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
 }
 
+// Every operator has a check_*() that decides its preconditions (topology and geometric
+// associativity) without changing anything, and the operator itself, which re-checks, edits,
+// smooths the changed region and — if a hex there is still inverted — rolls back and refuses.
+//
 // An operator declined: nothing was changed. `reason` says what is wrong and what to do;
 // `elements` are the hex, node or quad ids it concerns (named in the reason).
 struct Refusal {
@@ -139,10 +143,18 @@ public:
     Index add_hex(const Hex& nodes, std::int32_t block);
     void remove_hex(Index h);
     void set_hex(Index h, const Hex& nodes);
-    void move_node(Index v, Vec3 p) { points_[v] = p; }
-    void set_entity(Index v, Entity e) { entity_[v] = e; }
+    void move_node(Index v, Vec3 p);
+    void set_entity(Index v, Entity e);
     // p put back on entity e of the original boundary (vertices: their original point).
     Vec3 project(Entity e, Vec3 p) const;
+
+    // --- transactions ------------------------------------------------------------------
+    // Between begin_edit() and commit() every change is journalled, so rollback() restores the
+    // mesh exactly (ids included) in time proportional to the edit. Operators use this to
+    // refuse an edit whose result cannot be shaped without inverted hexes.
+    void begin_edit();
+    void commit();
+    void rollback();
 
     // --- leaving ---------------------------------------------------------------------------
     struct Numbering {
@@ -166,6 +178,19 @@ private:
     std::unordered_map<QuadKey, std::int32_t, QuadKeyHash> original_quad_surface_;
     std::map<std::int32_t, std::string> block_names_, surface_names_;
     bool had_surface_tags_ = false;
+
+    struct Undo {
+        enum Kind : std::uint8_t { added_node, added_hex, removed_hex, set_hex, moved, entity };
+        Kind kind;
+        Index id;
+        Hex hex{};
+        Vec3 p{};
+        Entity e{};
+    };
+    std::vector<Undo> journal_;
+    bool journaling_ = false;
+    void unlink(Index h);
+    void link(Index h);
 };
 
 } // namespace hexdual

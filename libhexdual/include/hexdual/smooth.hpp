@@ -27,8 +27,12 @@ struct SmoothReport {
 SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
                     const SmoothOptions& options = {});
 
-// What operators call last: smooth r.region if options.smooth and record the quality in r.
-void smooth_region(EditableMesh& mesh, EditResult& r, const OpOptions& options);
+// What operators call last, inside mesh.begin_edit(): smooth r.region (if options.smooth) and
+// record the quality in r; if a hex around the region is still inverted or degenerate, roll the
+// edit back and turn r into a refusal naming that hex (`what` names the operation); otherwise
+// commit.
+void finish_operation(EditableMesh& mesh, EditResult& r, const OpOptions& options,
+                      const std::string& what);
 
 // Every node of the mesh.
 SmoothReport smooth_all(EditableMesh& mesh, const SmoothOptions& options = {});

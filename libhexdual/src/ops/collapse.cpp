@@ -107,6 +107,7 @@ EditResult collapse_column(EditableMesh& mesh, const Quad& q, Index ma, Index mb
     }
     auto& mp = std::get<detail::MergePlan>(p);
     const Index keep = mp.rep.count(ma) ? mp.rep.at(ma) : ma;
+    mesh.begin_edit();
     EditResult r = detail::apply_merge(mesh, std::move(mp));
     // An edge of one of the two sheets that crossed in the column, at the merged node.
     for (Index h : mesh.hexes_of_node(keep)) {
@@ -114,11 +115,12 @@ EditResult collapse_column(EditableMesh& mesh, const Quad& q, Index ma, Index mb
         for (const auto& [x, y] : hex::edges)
             if (x == c || y == c) {
                 r.sheet_edge = {mesh.hex(h)[x], mesh.hex(h)[y]};
-                smooth_region(mesh, r, options);
+                finish_operation(mesh, r, options,
+                                 "collapsing the column through quad " + quad_name(q));
                 return r;
             }
     }
-    smooth_region(mesh, r, options);
+    finish_operation(mesh, r, options, "collapsing the column through quad " + quad_name(q));
     return r;
 }
 

@@ -53,6 +53,7 @@ EditResult dice_sheet(EditableMesh& mesh, Index a, Index b, int copies, const Op
     }
     const int k = copies;
     const LocalSheet sheet = mesh.sheet(a, b);
+    mesh.begin_edit();
     // Shared new nodes: on sheet edges (k - 1 each, listed from the lower node id), and inside
     // faces that two split directions cross (keyed by the edge nodes they lie between).
     std::unordered_map<std::uint64_t, std::vector<Index>> edge_nodes;
@@ -199,7 +200,9 @@ EditResult dice_sheet(EditableMesh& mesh, Index a, Index b, int copies, const Op
         result.sheet_edge = {std::min(p, q), list.front()};
     }
     result.region.assign(region.begin(), region.end());
-    smooth_region(mesh, result, options);
+    finish_operation(mesh, result, options,
+                     "dicing the sheet through edge " + std::to_string(a) + "-" +
+                         std::to_string(b));
     return result;
 }
 

@@ -36,8 +36,11 @@ EditResult extract_sheet(EditableMesh& mesh, Index a, Index b, const OpOptions& 
         out.refusal = std::move(*r);
         return out;
     }
+    mesh.begin_edit();
     EditResult r = detail::apply_merge(mesh, std::move(std::get<detail::MergePlan>(p)));
-    smooth_region(mesh, r, options);
+    finish_operation(mesh, r, options,
+                     "extracting the sheet through edge " + std::to_string(a) + "-" +
+                         std::to_string(b));
     return r;
 }
 

@@ -94,8 +94,9 @@ EditResult inflate_sheet(EditableMesh& mesh, const std::vector<Quad>& quads,
         out.refusal = std::move(*r);
         return out;
     }
+    mesh.begin_edit();
     EditResult r = detail::apply_duplicate(mesh, std::get<detail::DuplicatePlan>(p));
-    smooth_region(mesh, r, op);
+    finish_operation(mesh, r, op, "inflating the quad set");
     return r;
 }
 

@@ -206,10 +206,11 @@ std::variant<MergePlan, Refusal> plan_merge(const EditableMesh& mesh,
             Quad q;
             for (int i = 0; i < 4; ++i)
                 q[i] = hx[hex::faces[f][i]];
-            if (!has_merged(q))
-                continue;
-            for (Index o : face_hexes.at(QuadKey(q)))
-                if (o != h && ++across[o] == 2)
+            // Faces without a merged node keep the neighbours they have now.
+            const std::vector<Index> others =
+                has_merged(q) ? face_hexes.at(QuadKey(q)) : mesh.hexes_of_face(q);
+            for (Index o : others)
+                if (o != h && !flat.count(o) && ++across[o] == 2)
                     return Refusal{what + " would make hexes " + std::to_string(h) + " and " +
                                        std::to_string(o) +
                                        " share two faces (a doublet, which cannot be shaped "
@@ -275,20 +276,6 @@ std::variant<MergePlan, Refusal> plan_merge(const EditableMesh& mesh,
                                        {q[0], q[1], q[2], q[3]}};
                     }
         }
-    }
-    // Geometry: no surviving hex may come out inverted where the merged nodes are placed.
-    for (Index h : affected) {
-        const Hex& hx = plan.changed.at(h);
-        std::array<Vec3, 8> c;
-        for (int i = 0; i < 8; ++i) {
-            auto it = plan.position.find(hx[i]);
-            c[i] = it != plan.position.end() ? it->second : mesh.point(hx[i]);
-        }
-        if (!(min_corner_jacobian(c) > 0))
-            return Refusal{what + " would invert hex " + std::to_string(h) +
-                               " where the merged nodes land. Smooth the region first, or "
-                               "choose another sheet.",
-                           {h}};
     }
     return plan;
 }

@@ -1,7 +1,9 @@
 // Internal: the node-merging engine shared by sheet extraction and column collapse. Both merge
 // pairs of nodes and remove the hexes that the merge flattens; both must refuse the same things
-// (paper Section 2.1): nodes on conflicting geometric entities, doublets, degenerate or
-// inverted hexes. plan_merge() decides without touching the mesh; apply_merge() carries it out.
+// (paper Section 2.1): nodes on conflicting geometric entities, doublets, degenerate hexes and
+// faces with three hexes. plan_merge() decides without touching the mesh; apply_merge() carries
+// it out. Whether the result can be shaped without inverted hexes is known only after
+// smoothing; finish_operation() (smooth.hpp) rolls the edit back if not.
 #pragma once
 
 #include "hexdual/edit.hpp"

@@ -70,8 +70,9 @@ EditResult pillow(EditableMesh& mesh, const std::vector<Index>& shrink, const Op
         out.refusal = std::move(*r);
         return out;
     }
+    mesh.begin_edit();
     EditResult r = detail::apply_duplicate(mesh, std::get<detail::DuplicatePlan>(p));
-    smooth_region(mesh, r, options);
+    finish_operation(mesh, r, options, "pillowing the shrink set");
     return r;
 }
 

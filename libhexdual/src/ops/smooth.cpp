@@ -167,11 +167,41 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
     return rep;
 }
 
-void smooth_region(EditableMesh& mesh, EditResult& r, const OpOptions& options) {
-    if (r.refusal || !options.smooth)
+void finish_operation(EditableMesh& mesh, EditResult& r, const OpOptions& options,
+                      const std::string& what) {
+    if (r.refusal) {
+        mesh.rollback();
         return;
-    const SmoothReport rep = smooth(mesh, r.region, {options.smooth_iterations});
-    r.quality = {true, rep.min_before, rep.min_after, rep.inverted_after};
+    }
+    if (options.smooth) {
+        const SmoothReport rep = smooth(mesh, r.region, {options.smooth_iterations});
+        r.quality = {true, rep.min_before, rep.min_after, rep.inverted_after};
+    }
+    std::set<Index> around;
+    for (Index v : r.region)
+        around.insert(mesh.hexes_of_node(v).begin(), mesh.hexes_of_node(v).end());
+    double worst = 2;
+    for (Index h : around) {
+        const auto c = mesh.corners(h);
+        const double q = quality(scaled_jacobian(c));
+        worst = std::min(worst, q);
+        if (min_corner_jacobian(c) > 0 && q > 0)
+            continue;
+        mesh.rollback();
+        EditResult refused;
+        refused.refusal = Refusal{
+            what + " would leave hex " + std::to_string(h) + " inverted or degenerate" +
+                (options.smooth ? " even after smoothing the changed region"
+                                : " (smoothing was off; try again without --no-smooth)") +
+                ". Nothing was changed. Insert a sheet nearby first to give the region more "
+                "room, or choose another operation.",
+            {h}};
+        r = std::move(refused);
+        return;
+    }
+    if (!options.smooth)
+        r.quality = {false, worst, worst, 0};
+    mesh.commit();
 }
 
 SmoothReport smooth_all(EditableMesh& mesh, const SmoothOptions& options) {

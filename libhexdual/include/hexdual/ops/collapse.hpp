@@ -3,8 +3,9 @@
 // column's hexes disappear and the two sheets that crossed in it no longer cross.
 //
 // Refuses self-intersecting columns (collapsing them makes doublets), merges of nodes on
-// conflicting geometric entities, and anything that would leave a doublet, a degenerate, an
-// overfull or an inverted hex (the same checks as sheet extraction).
+// conflicting geometric entities, and anything that would leave a doublet, a degenerate or an
+// overfull hex (the same checks as sheet extraction, made by check_collapse() before anything
+// changes); an edit that leaves an inverted hex even after smoothing is rolled back and refused.
 #pragma once
 
 #include "hexdual/edit.hpp"

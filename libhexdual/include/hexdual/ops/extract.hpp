@@ -5,8 +5,9 @@
 // Refuses (and changes nothing) when a collapse would merge two nodes whose geometric entities
 // conflict (neither contains the other: two surfaces, two curves, two vertices), would create a
 // doublet (two hexes sharing two faces, or two boundary quads sharing two edges), a degenerate
-// hex, a face with three hexes, or an inverted hex. The merged node sits on the more
-// constrained entity; when both nodes are equally constrained it sits at their midpoint.
+// hex or a face with three hexes — all decided by check_extract() before anything changes — and
+// (rolled back) when a hex is still inverted after smoothing the changed region. The merged node
+// sits on the more constrained entity; equally constrained nodes meet at their midpoint.
 #pragma once
 
 #include "hexdual/edit.hpp"
