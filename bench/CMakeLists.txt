@@ -8,3 +8,5 @@ target_link_libraries(bench_kernel PRIVATE hexdual::core benchmark::benchmark he
 add_executable(bench_io bench_io.cpp)
 target_link_libraries(bench_io PRIVATE hexdual::io benchmark::benchmark hexdual_warnings
                       VTK::CommonDataModel VTK::IOXML)
+add_executable(bench_ops bench_ops.cpp)
+target_link_libraries(bench_ops PRIVATE hexdual::core benchmark::benchmark hexdual_warnings)

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace hexdual::testing {
@@ -62,6 +63,24 @@ inline std::vector<Hex> hex_set(const HexMesh& m) {
         std::sort(h.begin(), h.end());
     std::sort(out.begin(), out.end());
     return out;
+}
+
+// On a box [0,size]: every node on a surface lies on one face plane, on a curve on two, on a
+// vertex on three; volume nodes lie strictly inside. Returns how many nodes break that.
+inline int nodes_off_their_entity(const EditableMesh& m, Vec3 size) {
+    int bad = 0;
+    for (Index v = 0; v < m.num_nodes(); ++v) {
+        if (m.hexes_of_node(v).empty())
+            continue;
+        const Vec3 p = m.point(v);
+        int planes = 0;
+        const double c[3] = {p.x, p.y, p.z}, s[3] = {size.x, size.y, size.z};
+        for (int d = 0; d < 3; ++d)
+            planes += (std::abs(c[d]) < 1e-9 || std::abs(c[d] - s[d]) < 1e-9);
+        if (planes != 3 - static_cast<int>(m.entity(v).dim))
+            ++bad;
+    }
+    return bad;
 }
 
 inline OpOptions unsmoothed() {

@@ -27,6 +27,7 @@ TEST_P(DiceGrid, ASheetOfSHexesIntoKGivesSTimesKMinusOneHexesAndKMinusOneSheets)
     const Sheet added = sheet_after(after, r.sheet_edge);
     EXPECT_EQ(static_cast<Index>(added.hexes.size()), s);
     EXPECT_FALSE(added.self_intersecting);
+    EXPECT_EQ(nodes_off_their_entity(m, {4, 3, 2}), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Copies, DiceGrid, ::testing::Values(2, 3, 5));

@@ -45,6 +45,7 @@ Inflated inflate_and_extract(Index n, const std::vector<Quad>& quads,
     if (!out.result)
         return out;
     out.after = snapshot(m);
+    EXPECT_EQ(nodes_off_their_entity(m, {double(n), double(n), 1}), 0);
     out.sheet = sheet_after(out.after, out.result.sheet_edge);
     const auto x = ops::extract_sheet(m, out.result.sheet_edge[0], out.result.sheet_edge[1]);
     EXPECT_TRUE(x) << x.refusal->reason;

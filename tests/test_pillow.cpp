@@ -44,6 +44,7 @@ TEST_P(PillowCorner, ACornerBlockAgainstThreeBoundaryFacesGetsABPlusBCPlusACHexe
     EXPECT_FALSE(pillow.self_intersecting);
     EXPECT_FALSE(pillow.self_touching);
     EXPECT_GT(r.quality.min_after, 0.2);
+    EXPECT_EQ(nodes_off_their_entity(m, {4, 4, 4}), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Blocks, PillowCorner,

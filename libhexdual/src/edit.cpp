@@ -78,10 +78,27 @@ int EditableMesh::local_edge(Index h, Index a, Index b) const {
     return -1;
 }
 
-int EditableMesh::local_face(Index h, const Quad& q) const {
-    const QuadKey key(q);
+namespace {
+// Corner bit masks of the six faces.
+constexpr std::array<unsigned, 6> face_masks = [] {
+    std::array<unsigned, 6> m{};
     for (int f = 0; f < 6; ++f)
-        if (QuadKey(face_nodes(h, f)) == key)
+        for (int c : hex::faces[f])
+            m[f] |= 1u << c;
+    return m;
+}();
+} // namespace
+
+int EditableMesh::local_face(Index h, const Quad& q) const {
+    unsigned mask = 0;
+    for (Index v : q) {
+        const int c = local_corner(h, v);
+        if (c < 0)
+            return -1;
+        mask |= 1u << c;
+    }
+    for (int f = 0; f < 6; ++f)
+        if (face_masks[f] == mask)
             return f;
     return -1;
 }
