@@ -50,6 +50,9 @@ TEST(Dice, Figure7NewBoundaryNodesStayOnTheirCurveAndSurface) {
     EXPECT_EQ(on_curve, 8);
     EXPECT_EQ(on_surface, 8);
     EXPECT_EQ(inside, 2);
+    const auto s = snapshot(m);
+    EXPECT_VALID(s);
+    EXPECT_EQ(s.hexes, 8 + 2 * 4);
 }
 
 TEST(Dice, DicingThenExtractingTheCopyGivesBackTheGrid) {

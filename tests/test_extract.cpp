@@ -31,6 +31,7 @@ TEST(Extract, WithoutSmoothingTheMergedNodesSitAtTheMidpoint) {
     const Index kept = grid_node(nx, ny, 1, 0, 0);
     EXPECT_DOUBLE_EQ(m.point(kept).x, 1.5);
     EXPECT_TRUE(m.hexes_of_node(grid_node(nx, ny, 2, 0, 0)).empty());
+    EXPECT_VALID(snapshot(m));
 }
 
 TEST(Extract, ASheetWhoseTwoSidesLieOnDifferentSurfacesIsRefusedAndNothingChanges) {
