@@ -198,6 +198,12 @@ TEST(Inflate, ATWhoseArmsReachTheBoundaryInflatesButAStubInsideTheMeshIsRefused)
     const auto s_t = snapshot(m);
     EXPECT_VALID(s_t);
     EXPECT_EQ(s_t.hexes, n * n + static_cast<Index>(t.size()) + 2); // one arm doubled
+    // A T has four ends on the boundary (its doubled arm counts twice), so it inflates into two
+    // sheets that touch each other along the doubled arm; neither touches itself.
+    EXPECT_EQ(s_t.sheets, 2 * n + 1 + 2);
+    const Sheet st = sheet_after(s_t, r_t.sheet_edge);
+    EXPECT_EQ(st.hexes.size(), 4u);
+    EXPECT_FALSE(st.self_touching);
     std::vector<Quad> stub;
     add_path(stub, n, {{0, 2}, {4, 2}});
     add_path(stub, n, {{2, 2}, {2, 1}});

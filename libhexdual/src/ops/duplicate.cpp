@@ -585,7 +585,7 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
             plan.hexes.push_back({make(s0, s1), blk});
         }
         if (i == 0)
-            plan.sheet_edge = {s0[0], plan.hexes.back().first[4]};
+            plan.sheet_edge = {plan.hexes.back().first[0], plan.hexes.back().first[4]};
     }
     for (std::size_t s = 0; s < sets.size(); ++s) {
         const bool crossing = (set_kind[s] == 4 && set_option[s] == NmeOption::self_intersect) ||
