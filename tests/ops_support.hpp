@@ -96,6 +96,37 @@ inline Index grid_hex(Index nx, Index ny, Index i, Index j, Index k) {
     return i + nx * (j + ny * k);
 }
 
+// Quad sets on an n x n x 1 grid, drawn as polylines of grid points in the xy-plane: each
+// segment stands for the vertical faces under it, so the set's boundary lies on the top and
+// bottom surfaces (and on the sides where a polyline reaches them).
+inline void add_path(std::vector<Quad>& quads, Index n, std::vector<std::array<Index, 2>> pts) {
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        const auto [x0, y0] = pts[i];
+        const auto [x1, y1] = pts[i + 1];
+        const Index dx = (x1 > x0) - (x1 < x0), dy = (y1 > y0) - (y1 < y0);
+        for (Index x = x0, y = y0; x != x1 || y != y1; x += dx, y += dy)
+            quads.push_back({grid_node(n, n, x, y, 0), grid_node(n, n, x + dx, y + dy, 0),
+                             grid_node(n, n, x + dx, y + dy, 1), grid_node(n, n, x, y, 1)});
+    }
+}
+
+// Figure 9: the quad set crosses itself along one vertical edge (a 4NMEset): a square loop
+// around cells [2,4] x [2,4] whose sides at the corner (2,2) run on to the boundary.
+inline std::vector<Quad> figure9(Index n) {
+    std::vector<Quad> q;
+    add_path(q, n, {{0, 2}, {4, 2}, {4, 4}, {2, 4}, {2, 0}});
+    return q;
+}
+
+// Figure 10: two square loops joined by a bar; the bar meets each loop in a 3NMEset.
+inline std::vector<Quad> figure10(Index n) {
+    std::vector<Quad> q;
+    add_path(q, n, {{1, 1}, {3, 1}, {3, 3}, {1, 3}, {1, 1}});
+    add_path(q, n, {{5, 1}, {7, 1}, {7, 3}, {5, 3}, {5, 1}});
+    add_path(q, n, {{3, 2}, {5, 2}});
+    return q;
+}
+
 } // namespace hexdual::testing
 
 #define EXPECT_VALID(snap) EXPECT_TRUE((snap).problems.empty()) << problems_text(snap)

@@ -106,20 +106,11 @@ TEST(CliOps, InflateReadsQuadsAndTheNmeOption) {
     const Index n = 6;
     io::write(make_grid(n, n, 1), d / "in.vtu");
     // The 4NMEset of Figure 9: a loop around [2,4]^2 whose corner (2,2) runs on to the boundary.
-    std::ofstream f(d / "q.txt");
-    auto quad = [&](Index x0, Index y0, Index x1, Index y1) {
-        f << grid_node(n, n, x0, y0, 0) << " " << grid_node(n, n, x1, y1, 0) << " "
-          << grid_node(n, n, x1, y1, 1) << " " << grid_node(n, n, x0, y0, 1) << "\n";
-    };
-    for (Index x = 0; x < 4; ++x)
-        quad(x, 2, x + 1, 2);
-    quad(4, 2, 4, 3);
-    quad(4, 3, 4, 4);
-    quad(4, 4, 3, 4);
-    quad(3, 4, 2, 4);
-    for (Index y = 4; y > 0; --y)
-        quad(2, y, 2, y - 1);
-    f.close();
+    {
+        std::ofstream f(d / "q.txt");
+        for (const auto& q : hexdual::testing::figure9(n))
+            f << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << "\n";
+    }
     const auto cross = json_of("inflate " + d / "in.vtu" + " -o " + d / "x.vtu" + " --quads " +
                                d / "q.txt" + " --nme self-intersect");
     EXPECT_EQ(cross["after"]["hexes"], 36 + 12 + 1);

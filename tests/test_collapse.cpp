@@ -80,19 +80,7 @@ TEST(Collapse, ASelfIntersectingColumnIsRefused) {
     // new sheet passes through the crossing hex twice.
     const Index n = 6;
     EditableMesh m(make_grid(n, n, 1));
-    std::vector<Quad> quads;
-    auto seg = [&](Index x0, Index y0, Index x1, Index y1) {
-        quads.push_back({grid_node(n, n, x0, y0, 0), grid_node(n, n, x1, y1, 0),
-                         grid_node(n, n, x1, y1, 1), grid_node(n, n, x0, y0, 1)});
-    };
-    for (Index x = 0; x < 4; ++x)
-        seg(x, 2, x + 1, 2);
-    seg(4, 2, 4, 3);
-    seg(4, 3, 4, 4);
-    seg(4, 4, 3, 4);
-    seg(3, 4, 2, 4);
-    for (Index y = 4; y > 0; --y)
-        seg(2, y, 2, y - 1);
+    const std::vector<Quad> quads = figure9(n);
     ASSERT_TRUE(ops::inflate_sheet(m, quads));
     const auto s = snapshot(m);
     const Topology t(s.mesh);

@@ -11,18 +11,6 @@ using namespace hexdual::testing;
 
 namespace {
 
-// The vertical faces under a polyline of grid points in the xy-plane of an n x n x 1 grid.
-void add_path(std::vector<Quad>& quads, Index n, std::vector<std::array<Index, 2>> pts) {
-    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-        const auto [x0, y0] = pts[i];
-        const auto [x1, y1] = pts[i + 1];
-        const Index dx = (x1 > x0) - (x1 < x0), dy = (y1 > y0) - (y1 < y0);
-        for (Index x = x0, y = y0; x != x1 || y != y1; x += dx, y += dy)
-            quads.push_back({grid_node(n, n, x, y, 0), grid_node(n, n, x + dx, y + dy, 0),
-                             grid_node(n, n, x + dx, y + dy, 1), grid_node(n, n, x, y, 1)});
-    }
-}
-
 ops::InflateOptions nme(ops::NmeOption o) {
     ops::InflateOptions opt;
     opt.all = o;
@@ -51,23 +39,6 @@ Inflated inflate_and_extract(Index n, const std::vector<Quad>& quads,
     EXPECT_TRUE(x) << x.refusal->reason;
     out.restored = snapshot(m);
     return out;
-}
-
-// Figure 9: the quad set crosses itself along one vertical edge (a 4NMEset): a square loop
-// around cells [2,4] x [2,4] whose sides at the corner (2,2) run on to the boundary.
-std::vector<Quad> figure9(Index n) {
-    std::vector<Quad> q;
-    add_path(q, n, {{0, 2}, {4, 2}, {4, 4}, {2, 4}, {2, 0}});
-    return q;
-}
-
-// Figure 10: two square loops joined by a bar; the bar meets each loop in a 3NMEset.
-std::vector<Quad> figure10(Index n) {
-    std::vector<Quad> q;
-    add_path(q, n, {{1, 1}, {3, 1}, {3, 3}, {1, 3}, {1, 1}});
-    add_path(q, n, {{5, 1}, {7, 1}, {7, 3}, {5, 3}, {5, 1}});
-    add_path(q, n, {{3, 2}, {5, 2}});
-    return q;
 }
 
 } // namespace

@@ -2,6 +2,7 @@
 
 #include "hexdual/hex_tables.hpp"
 #include "hexdual/smooth.hpp"
+#include "merge.hpp"
 
 #include <algorithm>
 #include <map>
@@ -16,13 +17,7 @@ std::optional<Refusal> check_dice(const EditableMesh& mesh, Index a, Index b, in
     if (copies > 64)
         return Refusal{
             "dicing into " + std::to_string(copies) + " copies is refused; use at most 64.", {}};
-    if (a < 0 || b < 0 || a >= mesh.num_nodes() || b >= mesh.num_nodes() ||
-        mesh.hexes_of_edge(a, b).empty())
-        return Refusal{"nodes " + std::to_string(a) + " and " + std::to_string(b) +
-                           " are not joined by an edge of the mesh; give two nodes of one hex "
-                           "edge.",
-                       {a, b}};
-    return std::nullopt;
+    return detail::not_an_edge(mesh, a, b);
 }
 
 namespace {

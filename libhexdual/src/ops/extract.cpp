@@ -8,12 +8,8 @@ namespace hexdual::ops {
 namespace {
 
 std::variant<detail::MergePlan, Refusal> plan(const EditableMesh& mesh, Index a, Index b) {
-    if (a < 0 || b < 0 || a >= mesh.num_nodes() || b >= mesh.num_nodes() ||
-        mesh.hexes_of_edge(a, b).empty())
-        return Refusal{"nodes " + std::to_string(a) + " and " + std::to_string(b) +
-                           " are not joined by an edge of the mesh; give two nodes of one hex "
-                           "edge.",
-                       {a, b}};
+    if (auto r = detail::not_an_edge(mesh, a, b))
+        return *r;
     const LocalSheet sheet = mesh.sheet(a, b);
     return detail::plan_merge(mesh, sheet.edges, sheet.hexes,
                               "extracting the sheet through edge " + std::to_string(a) + "-" +

@@ -28,6 +28,15 @@ std::string describe(const EditableMesh& mesh, Entity e) {
     return "the volume";
 }
 
+std::optional<Refusal> not_an_edge(const EditableMesh& mesh, Index a, Index b) {
+    if (a >= 0 && b >= 0 && a < mesh.num_nodes() && b < mesh.num_nodes() &&
+        !mesh.hexes_of_edge(a, b).empty())
+        return std::nullopt;
+    return Refusal{"nodes " + std::to_string(a) + " and " + std::to_string(b) +
+                       " are not joined by an edge of the mesh; give two nodes of one hex edge.",
+                   {a, b}};
+}
+
 namespace {
 
 Index find(std::unordered_map<Index, Index>& parent, Index v) {

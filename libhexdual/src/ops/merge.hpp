@@ -32,4 +32,7 @@ EditResult apply_merge(EditableMesh& mesh, MergePlan plan);
 
 std::string describe(const EditableMesh& mesh, Entity e);
 
+// The refusal for "a-b is not an edge of the mesh" (bad ids included), or nullopt.
+std::optional<Refusal> not_an_edge(const EditableMesh& mesh, Index a, Index b);
+
 } // namespace hexdual::ops::detail

@@ -24,20 +24,14 @@ std::vector<hexdual::Quad> read_quads(const std::string& file) {
         if (auto hash = line.find('#'); hash != std::string::npos)
             line.resize(hash);
         std::stringstream ss(line);
-        std::vector<long> v;
+        std::vector<hexdual::Index> v;
         std::string tok;
         while (ss >> tok) {
-            std::size_t used = 0;
-            long x = -1;
-            try {
-                x = std::stol(tok, &used);
-            } catch (const std::exception&) {
-                used = 0;
-            }
-            if (used != tok.size() || x < 0 || x > 2147483647L)
+            const auto id = parse_id(tok);
+            if (!id)
                 throw hexdual::InputError(file + ":" + std::to_string(lineno) + ": '" + tok +
                                           "' is not a node id");
-            v.push_back(x);
+            v.push_back(*id);
         }
         if (v.empty())
             continue;
@@ -45,8 +39,7 @@ std::vector<hexdual::Quad> read_quads(const std::string& file) {
             throw hexdual::InputError(file + ":" + std::to_string(lineno) +
                                       ": expected the 4 node ids of one quad, got " +
                                       std::to_string(v.size()));
-        quads.push_back({static_cast<hexdual::Index>(v[0]), static_cast<hexdual::Index>(v[1]),
-                         static_cast<hexdual::Index>(v[2]), static_cast<hexdual::Index>(v[3])});
+        quads.push_back({v[0], v[1], v[2], v[3]});
     }
     if (quads.empty())
         throw hexdual::InputError(file + ": no quads in the file");

@@ -125,22 +125,28 @@ int run_op(const std::string& name, const OpArgs& args, const Operation& op) {
     return Exit::ok;
 }
 
+std::optional<Index> parse_id(const std::string& token) {
+    try {
+        std::size_t used = 0;
+        const long v = std::stol(token, &used);
+        if (used == token.size() && v >= 0 && v <= 2147483647L)
+            return static_cast<Index>(v);
+    } catch (const std::exception&) {
+    }
+    return std::nullopt;
+}
+
 std::vector<Index> parse_ids(const std::string& text, std::size_t count,
                              const std::string& option) {
     std::vector<Index> ids;
     std::stringstream ss(text);
     std::string item;
     while (std::getline(ss, item, ',')) {
-        try {
-            std::size_t used = 0;
-            const long v = std::stol(item, &used);
-            if (used != item.size() || v < 0 || v > 2147483647L)
-                throw std::invalid_argument(item);
-            ids.push_back(static_cast<Index>(v));
-        } catch (const std::exception&) {
+        const auto v = parse_id(item);
+        if (!v)
             throw InputError(option + " " + text + ": '" + item +
                              "' is not a node id (0-based, in the order of the file)");
-        }
+        ids.push_back(*v);
     }
     if (ids.size() != count)
         throw InputError(option + " " + text + ": expected " + std::to_string(count) +
@@ -171,17 +177,12 @@ std::vector<Index> read_ids(const std::string& file) {
         std::stringstream ss(line);
         std::string tok;
         while (ss >> tok) {
-            try {
-                std::size_t used = 0;
-                const long v = std::stol(tok, &used);
-                if (used != tok.size() || v < 0 || v > 2147483647L)
-                    throw std::invalid_argument(tok);
-                ids.push_back(static_cast<Index>(v));
-            } catch (const std::exception&) {
+            const auto v = parse_id(tok);
+            if (!v)
                 throw InputError(file + ":" + std::to_string(lineno) + ": '" + tok +
                                  "' is not an id (non-negative integers, whitespace separated, "
                                  "# starts a comment)");
-            }
+            ids.push_back(*v);
         }
     }
     return ids;

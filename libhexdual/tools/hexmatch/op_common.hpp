@@ -8,6 +8,7 @@
 #include "hexdual/edit.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,8 @@ std::vector<hexdual::Index> parse_ids(const std::string& text, std::size_t count
 // Checks node ids against the mesh; InputError naming the option and the valid range.
 void check_nodes(const hexdual::EditableMesh& mesh, const std::vector<hexdual::Index>& ids,
                  const std::string& option);
+// One non-negative id; nullopt if `token` is not one.
+std::optional<hexdual::Index> parse_id(const std::string& token);
 // Whitespace-separated integers from a file; InputError naming the file and line.
 std::vector<hexdual::Index> read_ids(const std::string& file);
 
