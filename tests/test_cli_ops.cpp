@@ -125,12 +125,16 @@ TEST(CliOps, InflateReadsQuadsAndTheNmeOption) {
     EXPECT_FALSE(fs::exists(d / "b.vtu"));
 }
 
-TEST(CliOps, SmoothKeepsTheCounts) {
+TEST(CliOps, SmoothImprovesAPerturbedGridAndKeepsItsCounts) {
     Dir d;
-    const auto in = grid_file(d);
-    const auto j = json_of("smooth " + in + " -o " + d / "out.vtu" + " --iterations 2");
+    HexMesh g = make_grid(4, 3, 2);
+    g.points[grid_node(4, 3, 2, 1, 1)] = g.points[grid_node(4, 3, 2, 1, 1)] + Vec3{0.4, 0.3, 0.2};
+    io::write(g, d / "in.vtu");
+    const auto j = json_of("smooth " + d / "in.vtu" + " -o " + d / "out.vtu" + " --iterations 2");
     EXPECT_EQ(j["after"]["hexes"], 24);
     EXPECT_EQ(j["after"]["nodes"], 60);
+    EXPECT_GT(j["after"]["min_scaled_jacobian"].get<double>(),
+              j["before"]["min_scaled_jacobian"].get<double>());
 }
 
 TEST(CliOps, NoSmoothLeavesNewNodesWhereTheOperatorPutThem) {
