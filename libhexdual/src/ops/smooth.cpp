@@ -141,6 +141,8 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
             mn = 0;
     };
     measure(rep.min_before, rep.inverted_before);
+    // Only the region's own nodes move, so only hexes around them can change.
+    const std::set<Index> in_region(movable.begin(), movable.end());
     Smoother s{mesh};
     for (int it = 0; it < options.iterations; ++it) {
         Index moves = 0;
@@ -149,7 +151,7 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
             if (!mesh.alive(h) || min_corner_jacobian(mesh.corners(h)) > 0)
                 continue;
             for (Index v : mesh.hex(h))
-                if (mesh.entity(v).dim != Dim::vertex)
+                if (in_region.count(v))
                     for (int k = 0; k < 4 && s.climb(v); ++k)
                         ++moves;
         }
