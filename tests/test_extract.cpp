@@ -1,5 +1,6 @@
 // Sheet extraction (paper Section 2.1, Figure 5) on structured grids.
 #include "hexdual/ops/extract.hpp"
+#include "hexdual/ops/pillow.hpp"
 
 #include "ops_support.hpp"
 
@@ -83,4 +84,21 @@ TEST(Extract, NodesThatAreNotAnEdgeAreAnErrorNotAnExtraction) {
     const auto r = ops::extract_sheet(m, 0, 4);
     ASSERT_FALSE(r);
     EXPECT_NE(r.refusal->reason.find("not joined by an edge"), std::string::npos);
+}
+
+TEST(Extract, ASheetWhoseRemovalMakesADoubletIsRefused) {
+    // Pillow the hex at (0,0,1) of a 2 x 2 x 3 grid, then extract the z-sheet just above it:
+    // the pillow's hexes on the inner side faces would end up sharing two faces.
+    const Index nx = 2, ny = 2, nz = 3;
+    EditableMesh m(make_grid(nx, ny, nz));
+    ASSERT_TRUE(ops::pillow(m, {grid_hex(nx, ny, 0, 0, 1)}));
+    const auto before = snapshot(m);
+    const auto r = ops::extract_sheet(m, grid_node(nx, ny, 1, 0, 1), grid_node(nx, ny, 1, 0, 2));
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.refusal->reason.find("share two faces (a doublet"), std::string::npos)
+        << r.refusal->reason;
+    EXPECT_EQ(r.refusal->elements.size(), 2u);
+    const auto after = snapshot(m);
+    EXPECT_VALID(after);
+    EXPECT_EQ(hex_set(after.mesh), hex_set(before.mesh));
 }

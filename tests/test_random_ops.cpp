@@ -60,7 +60,8 @@ TEST(RandomOperators, EveryResultIsValidAndEveryRefusalChangesNothing) {
     for (unsigned run = 0; run < 30; ++run) {
         std::mt19937 rng(run);
         auto pick = [&](std::size_t n) { return static_cast<int>(rng() % n); };
-        EditableMesh m(make_grid(2 + pick(4), 2 + pick(4), 1 + pick(4)));
+        const Index nx = 2 + pick(4), ny = 2 + pick(4), nz = 1 + pick(4); // in this order
+        EditableMesh m(make_grid(nx, ny, nz));
         for (int step = 0; step < 25; ++step) {
             std::vector<Index> live;
             for (Index h = 0; h < m.num_hex_slots(); ++h)
@@ -112,8 +113,18 @@ TEST(RandomOperators, EveryResultIsValidAndEveryRefusalChangesNothing) {
                     continue;
                 r = ops::inflate_sheet(m, quads);
                 if (r && pick(2) == 0) {
-                    const auto x = ops::extract_sheet(m, r.sheet_edge[0], r.sheet_edge[1]);
-                    if (x) {
+                    // The set may inflate into several sheets (a T makes two): extract each,
+                    // through the thickness edge (corners 0-4) of a new hex still alive.
+                    bool all = true;
+                    for (Index c : r.created_hexes) {
+                        if (!m.alive(c))
+                            continue;
+                        if (!ops::extract_sheet(m, m.hex(c)[0], m.hex(c)[4])) {
+                            all = false;
+                            break;
+                        }
+                    }
+                    if (all) {
                         ++restored;
                         EXPECT_EQ(hex_set(snapshot(m).mesh), hex_set(before.mesh))
                             << "run " << run << " step " << step;
