@@ -13,12 +13,14 @@ Action add_collapse(CLI::App& app) {
         std::string face, merge;
     };
     auto args = std::make_shared<Args>();
-    auto* cmd = app.add_subcommand(
-        "collapse",
-        "Collapse the dual column through a quad: in every quad of the column merge the pair "
-        "of opposite nodes that continues the given diagonal (paper Section 2.1, Figure 8). The "
-        "two sheets that crossed in the column no longer cross. Refused (exit 3) for "
-        "self-intersecting columns and merges that break associativity or make doublets.");
+    auto* cmd =
+        app.add_subcommand("collapse", "Collapse the dual column through a quad (paper Fig. 8)");
+    cmd->footer("In every quad of the column through --face, merges the pair of opposite nodes "
+                "that continues the --merge diagonal (paper Section 2.1, Figure 8); the column's "
+                "hexes disappear and its two sheets no longer cross. Refused (exit 3) for "
+                "self-intersecting columns, merges that break geometric associativity, and merges "
+                "that make doublets.\nExample: hexmatch collapse part.vtu -o out.vtu --face "
+                "10,11,15,14 --merge 10,15");
     add_op_options(cmd, *args);
     cmd->add_option("--face", args->face, "N1,N2,N3,N4: the four nodes of one quad of the column")
         ->required();

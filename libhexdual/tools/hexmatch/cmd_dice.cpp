@@ -13,10 +13,11 @@ Action add_dice(CLI::App& app) {
         int copies = 2;
     };
     auto args = std::make_shared<Args>();
-    auto* cmd = app.add_subcommand(
-        "dice", "Dice the dual sheet through an edge into K parallel copies by splitting each of "
-                "its edges into K (paper Section 2.1, Figure 7). Adds (K-1) hexes per hex of the "
-                "sheet; new boundary nodes stay on their curve or surface.");
+    auto* cmd = app.add_subcommand("dice", "Split a sheet into K parallel sheets (paper Fig. 7)");
+    cmd->footer("Splits each edge of the sheet through --edge into K (paper Section 2.1, Figure "
+                "7): adds (K-1) hexes per hex of the sheet, placed by each hex's trilinear map; "
+                "new boundary nodes stay on their curve or surface.\nExample: hexmatch dice "
+                "part.msh -o finer.msh --edge 4,5 --copies 3");
     add_op_options(cmd, *args);
     cmd->add_option("--edge", args->edge, "N1,N2: the two nodes of one edge of the sheet")
         ->required();

@@ -12,11 +12,13 @@ Action add_extract(CLI::App& app) {
         std::string edge;
     };
     auto args = std::make_shared<Args>();
-    auto* cmd = app.add_subcommand(
-        "extract", "Extract the dual sheet through an edge: collapse every edge of the sheet so "
-                   "its hexes disappear (paper Section 2.1, Figure 5). Refused (exit 3, no "
-                   "output) when merged nodes would leave their surface or curve, or when a "
-                   "doublet or an inverted hex would result.");
+    auto* cmd =
+        app.add_subcommand("extract", "Remove the dual sheet through an edge (paper Fig. 5)");
+    cmd->footer(
+        "Collapses every edge of the sheet through --edge, so its hexes disappear (paper Section "
+        "2.1, Figure 5). Refused (exit 3, no output) when merged nodes would leave their surface "
+        "or curve, when a doublet or a degenerate hex would result, or when a hex stays inverted "
+        "after smoothing.\nExample: hexmatch extract part.exo -o thinner.exo --edge 118,119");
     add_op_options(cmd, *args);
     cmd->add_option("--edge", args->edge,
                     "N1,N2: the two nodes of one edge of the sheet (0-based node ids)")

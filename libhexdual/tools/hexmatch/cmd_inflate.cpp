@@ -55,13 +55,15 @@ Action add_inflate(CLI::App& app) {
     };
     auto args = std::make_shared<Args>();
     auto* cmd = app.add_subcommand(
-        "inflate",
-        "Sheet inflation (paper Section 3): inflate a continuous set of interior quads, whose "
-        "boundary lies on the mesh boundary, into a new sheet. A manifold set inflates like a "
-        "pillow. Where three or four quads of the set share edges (3NMEsets, 4NMEsets), --nme "
-        "chooses the sheet: 4NMEsets self-intersect (default) or self-touch; 3NMEsets "
-        "self-touch (default) or both self-touch and self-intersect. 3NMEsets must pair up, or "
-        "pair with the boundary, through a strip of quads; that strip gets two hexes per quad.");
+        "inflate", "Inflate a quad set into a new sheet (paper Sec. 3, Figs. 9-10)");
+    cmd->footer(
+        "Sheet inflation (paper Section 3): a continuous set of interior quads whose boundary lies "
+        "on the mesh boundary becomes a new sheet. A manifold set inflates like a pillow. Where "
+        "three or four quads of the set share edges (3NMEsets, 4NMEsets), --nme chooses the sheet: "
+        "4NMEsets self-intersect (default) or self-touch; 3NMEsets self-touch (default) or both "
+        "self-touch and self-intersect. 3NMEsets must pair up, or pair with the boundary, through "
+        "a strip of quads; that strip gets two hexes per quad.\nExample: hexmatch inflate part.vtu "
+        "-o out.vtu --quads cross.txt --nme self-touch");
     add_op_options(cmd, *args);
     cmd->add_option("--quads", args->quads,
                     "FILE with one quad per line: its 4 node ids (0-based); # starts a comment")

@@ -12,11 +12,14 @@ Action add_pillow(CLI::App& app) {
         std::string hexes;
     };
     auto args = std::make_shared<Args>();
-    auto* cmd = app.add_subcommand(
-        "pillow", "Pillow a shrink set of hexes: insert one new sheet between the set and the "
-                  "rest of the mesh, one new hex per separating face (paper Section 2.1, "
-                  "Figure 6). Faces on the mesh boundary get none, so the sheet ends there. "
-                  "Refused (exit 3) when hexes of the set meet only by an edge or a node.");
+    auto* cmd =
+        app.add_subcommand("pillow", "Insert a sheet around a shrink set of hexes (paper Fig. 6)");
+    cmd->footer(
+        "Inserts one new sheet between the shrink set and the rest of the mesh: one new hex per "
+        "separating face (paper Section 2.1, Figure 6). Faces on the mesh boundary get none, so "
+        "the sheet ends there in new chords; copies of boundary nodes stay on their surface or "
+        "curve. Refused (exit 3) when hexes of the set meet only by an edge or a node; the message "
+        "lists them.\nExample: hexmatch pillow part.vtu -o pillowed.vtu --hexes corner.txt");
     add_op_options(cmd, *args);
     cmd->add_option("--hexes", args->hexes,
                     "FILE of hex ids (0-based, counting hexahedra in file order), whitespace "

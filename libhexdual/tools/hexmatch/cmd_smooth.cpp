@@ -14,10 +14,11 @@ Action add_smooth(CLI::App& app) {
     };
     auto args = std::make_shared<Args>();
     auto* cmd = app.add_subcommand(
-        "smooth", "Smooth every node: volume nodes move freely, surface and curve nodes are "
-                  "projected back onto their original surface or curve, geometric vertices stay. "
-                  "Inverted hexes are untangled first; no accepted move lowers the minimum scaled "
-                  "Jacobian.");
+        "smooth", "Smooth the mesh, keeping boundary nodes on the original boundary");
+    cmd->footer("Volume nodes move freely, surface and curve nodes are projected back onto their "
+                "original surface or curve, geometric vertices stay. Inverted hexes are untangled "
+                "first; no accepted move lowers the minimum scaled Jacobian.\nExample: hexmatch "
+                "smooth matched.exo -o smoothed.exo --iterations 8");
     add_op_options(cmd, *args);
     cmd->add_option("--iterations", args->iterations, "rounds of untangle, Laplacian, optimise")
         ->default_val(4)
