@@ -41,6 +41,13 @@ Inflated inflate_and_extract(Index n, const std::vector<Quad>& quads,
     return out;
 }
 
+// The box keeps its volume, and extracting the new sheet gives back the very hexes of before.
+void expect_volume_kept_and_extraction_restores(const Inflated& r) {
+    EXPECT_NEAR(r.after.volume, r.before.volume, 1e-9);
+    EXPECT_VALID(r.restored);
+    EXPECT_EQ(hex_set(r.restored.mesh), hex_set(r.before.mesh));
+}
+
 } // namespace
 
 TEST(Inflate, AFullInteriorLayerOfNxNyQuadsGivesNxNyHexesAndOneSheet) {
@@ -85,9 +92,7 @@ TEST(Inflate, Figure9cThe4NMEsetInflatesAsASelfIntersectingSheet) {
     EXPECT_TRUE(r.sheet.self_intersecting);
     EXPECT_FALSE(r.sheet.self_touching);
     EXPECT_EQ(static_cast<Index>(r.sheet.hexes.size()), static_cast<Index>(quads.size()) + 1);
-    EXPECT_NEAR(r.after.volume, r.before.volume, 1e-9);
-    EXPECT_VALID(r.restored);
-    EXPECT_EQ(hex_set(r.restored.mesh), hex_set(r.before.mesh));
+    expect_volume_kept_and_extraction_restores(r);
 }
 
 TEST(Inflate, Figure9dThe4NMEsetInflatesAsASelfTouchingSheet) {
@@ -99,9 +104,7 @@ TEST(Inflate, Figure9dThe4NMEsetInflatesAsASelfTouchingSheet) {
     EXPECT_EQ(r.after.sheets, r.before.sheets + 1);
     EXPECT_FALSE(r.sheet.self_intersecting);
     EXPECT_TRUE(r.sheet.self_touching);
-    EXPECT_NEAR(r.after.volume, r.before.volume, 1e-9);
-    EXPECT_VALID(r.restored);
-    EXPECT_EQ(hex_set(r.restored.mesh), hex_set(r.before.mesh));
+    expect_volume_kept_and_extraction_restores(r);
 }
 
 TEST(Inflate, Figure10FindsTwo3NMEsets) {
@@ -121,9 +124,7 @@ TEST(Inflate, Figure10cThe3NMEsetsInflateAsASelfTouchingSheetWithTheBarDoubled) 
     EXPECT_EQ(r.after.sheets, r.before.sheets + 1);
     EXPECT_FALSE(r.sheet.self_intersecting);
     EXPECT_TRUE(r.sheet.self_touching);
-    EXPECT_NEAR(r.after.volume, r.before.volume, 1e-9);
-    EXPECT_VALID(r.restored);
-    EXPECT_EQ(hex_set(r.restored.mesh), hex_set(r.before.mesh));
+    expect_volume_kept_and_extraction_restores(r);
 }
 
 TEST(Inflate, Figure10dThe3NMEsetsInflateSelfTouchingAndSelfIntersecting) {
@@ -136,9 +137,7 @@ TEST(Inflate, Figure10dThe3NMEsetsInflateSelfTouchingAndSelfIntersecting) {
     EXPECT_EQ(r.after.sheets, r.before.sheets + 1);
     EXPECT_TRUE(r.sheet.self_intersecting);
     EXPECT_TRUE(r.sheet.self_touching);
-    EXPECT_NEAR(r.after.volume, r.before.volume, 1e-9);
-    EXPECT_VALID(r.restored);
-    EXPECT_EQ(hex_set(r.restored.mesh), hex_set(r.before.mesh));
+    expect_volume_kept_and_extraction_restores(r);
 }
 
 TEST(Inflate, A3NMEsetPairedWithTheBoundaryDoublesTheStripToTheBoundary) {

@@ -1,8 +1,8 @@
 #include "hexdual/ops/collapse.hpp"
 
 #include "hexdual/hex_tables.hpp"
-#include "hexdual/smooth.hpp"
 #include "merge.hpp"
+#include "planned.hpp"
 
 #include <algorithm>
 #include <unordered_map>
@@ -91,37 +91,28 @@ std::variant<detail::MergePlan, Refusal> plan(const EditableMesh& mesh, const Qu
 } // namespace
 
 std::optional<Refusal> check_collapse(const EditableMesh& mesh, const Quad& q, Index ma, Index mb) {
-    auto p = plan(mesh, q, ma, mb);
-    if (auto* r = std::get_if<Refusal>(&p))
-        return *r;
-    return std::nullopt;
+    return detail::refusal_of(plan(mesh, q, ma, mb));
 }
 
 EditResult collapse_column(EditableMesh& mesh, const Quad& q, Index ma, Index mb,
                            const OpOptions& options) {
-    auto p = plan(mesh, q, ma, mb);
-    if (auto* r = std::get_if<Refusal>(&p)) {
-        EditResult out;
-        out.refusal = std::move(*r);
-        return out;
-    }
-    auto& mp = std::get<detail::MergePlan>(p);
-    const Index keep = mp.rep.count(ma) ? mp.rep.at(ma) : ma;
-    mesh.begin_edit();
-    EditResult r = detail::apply_merge(mesh, std::move(mp));
-    // An edge of one of the two sheets that crossed in the column, at the merged node.
-    for (Index h : mesh.hexes_of_node(keep)) {
-        const int c = mesh.local_corner(h, keep);
-        for (const auto& [x, y] : hex::edges)
-            if (x == c || y == c) {
-                r.sheet_edge = {mesh.hex(h)[x], mesh.hex(h)[y]};
-                finish_operation(mesh, r, options,
-                                 "collapsing the column through quad " + quad_name(q));
-                return r;
-            }
-    }
-    finish_operation(mesh, r, options, "collapsing the column through quad " + quad_name(q));
-    return r;
+    auto apply = [ma](EditableMesh& m, detail::MergePlan p) {
+        const Index keep = p.rep.count(ma) ? p.rep.at(ma) : ma;
+        EditResult r = detail::apply_merge(m, std::move(p));
+        // An edge of one of the two sheets that crossed in the column, at the merged node.
+        if (!m.hexes_of_node(keep).empty()) {
+            const Index h = m.hexes_of_node(keep).front();
+            const int c = m.local_corner(h, keep);
+            for (const auto& [x, y] : hex::edges)
+                if (x == c || y == c) {
+                    r.sheet_edge = {m.hex(h)[x], m.hex(h)[y]};
+                    break;
+                }
+        }
+        return r;
+    };
+    return detail::carry_out(mesh, plan(mesh, q, ma, mb), apply, options,
+                             "collapsing the column through quad " + quad_name(q));
 }
 
 } // namespace hexdual::ops

@@ -1,7 +1,7 @@
 #include "hexdual/ops/extract.hpp"
 
-#include "hexdual/smooth.hpp"
 #include "merge.hpp"
+#include "planned.hpp"
 
 namespace hexdual::ops {
 
@@ -19,25 +19,15 @@ std::variant<detail::MergePlan, Refusal> plan(const EditableMesh& mesh, Index a,
 } // namespace
 
 std::optional<Refusal> check_extract(const EditableMesh& mesh, Index a, Index b) {
-    auto p = plan(mesh, a, b);
-    if (auto* r = std::get_if<Refusal>(&p))
-        return *r;
-    return std::nullopt;
+    return detail::refusal_of(plan(mesh, a, b));
 }
 
 EditResult extract_sheet(EditableMesh& mesh, Index a, Index b, const OpOptions& options) {
-    auto p = plan(mesh, a, b);
-    if (auto* r = std::get_if<Refusal>(&p)) {
-        EditResult out;
-        out.refusal = std::move(*r);
-        return out;
-    }
-    mesh.begin_edit();
-    EditResult r = detail::apply_merge(mesh, std::move(std::get<detail::MergePlan>(p)));
-    finish_operation(mesh, r, options,
-                     "extracting the sheet through edge " + std::to_string(a) + "-" +
-                         std::to_string(b));
-    return r;
+    return detail::carry_out(
+        mesh, plan(mesh, a, b),
+        [](EditableMesh& m, detail::MergePlan p) { return detail::apply_merge(m, std::move(p)); },
+        options,
+        "extracting the sheet through edge " + std::to_string(a) + "-" + std::to_string(b));
 }
 
 } // namespace hexdual::ops

@@ -1,7 +1,7 @@
 #include "hexdual/ops/inflate.hpp"
 
 #include "duplicate.hpp"
-#include "hexdual/smooth.hpp"
+#include "planned.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -80,24 +80,17 @@ plan(const EditableMesh& mesh, const std::vector<Quad>& quads, const InflateOpti
 
 std::optional<Refusal> check_inflate(const EditableMesh& mesh, const std::vector<Quad>& quads,
                                      const InflateOptions& options) {
-    auto p = plan(mesh, quads, options);
-    if (auto* r = std::get_if<Refusal>(&p))
-        return *r;
-    return std::nullopt;
+    return detail::refusal_of(plan(mesh, quads, options));
 }
 
 EditResult inflate_sheet(EditableMesh& mesh, const std::vector<Quad>& quads,
                          const InflateOptions& options, const OpOptions& op) {
-    auto p = plan(mesh, quads, options);
-    if (auto* r = std::get_if<Refusal>(&p)) {
-        EditResult out;
-        out.refusal = std::move(*r);
-        return out;
-    }
-    mesh.begin_edit();
-    EditResult r = detail::apply_duplicate(mesh, std::get<detail::DuplicatePlan>(p));
-    finish_operation(mesh, r, op, "inflating the quad set");
-    return r;
+    return detail::carry_out(
+        mesh, plan(mesh, quads, options),
+        [](EditableMesh& m, const detail::DuplicatePlan& p) {
+            return detail::apply_duplicate(m, p);
+        },
+        op, "inflating the quad set");
 }
 
 } // namespace hexdual::ops

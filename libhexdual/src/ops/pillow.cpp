@@ -1,7 +1,7 @@
 #include "hexdual/ops/pillow.hpp"
 
 #include "duplicate.hpp"
-#include "hexdual/smooth.hpp"
+#include "planned.hpp"
 
 #include <algorithm>
 #include <tuple>
@@ -56,24 +56,17 @@ plan(const EditableMesh& mesh, const std::vector<Index>& shrink, std::unordered_
 
 std::optional<Refusal> check_pillow(const EditableMesh& mesh, const std::vector<Index>& shrink) {
     std::unordered_set<Index> set;
-    auto p = plan(mesh, shrink, set);
-    if (auto* r = std::get_if<Refusal>(&p))
-        return *r;
-    return std::nullopt;
+    return detail::refusal_of(plan(mesh, shrink, set));
 }
 
 EditResult pillow(EditableMesh& mesh, const std::vector<Index>& shrink, const OpOptions& options) {
     std::unordered_set<Index> set;
-    auto p = plan(mesh, shrink, set);
-    if (auto* r = std::get_if<Refusal>(&p)) {
-        EditResult out;
-        out.refusal = std::move(*r);
-        return out;
-    }
-    mesh.begin_edit();
-    EditResult r = detail::apply_duplicate(mesh, std::get<detail::DuplicatePlan>(p));
-    finish_operation(mesh, r, options, "pillowing the shrink set");
-    return r;
+    return detail::carry_out(
+        mesh, plan(mesh, shrink, set),
+        [](EditableMesh& m, const detail::DuplicatePlan& p) {
+            return detail::apply_duplicate(m, p);
+        },
+        options, "pillowing the shrink set");
 }
 
 } // namespace hexdual::ops
