@@ -114,8 +114,6 @@ public:
     Entity entity(Index v) const { return entity_[v]; }
     const Classification& classification() const { return cls_; }
     const BoundaryGeometry& geometry() const { return *geometry_; }
-    // The original mesh's boundary quad tags (surface_quads) existed.
-    bool had_surface_tags() const { return had_surface_tags_; }
 
     // Local queries (cost: the hexes around the nodes involved).
     int local_corner(Index h, Index v) const;        // -1 if v is not a corner of h

@@ -16,6 +16,11 @@ std::string quad_name(const Quad& q) {
            std::to_string(q[3]);
 }
 
+struct ColumnPlan {
+    std::vector<Index> hexes;                // the column, in order from q
+    std::vector<std::array<Index, 2>> pairs; // the node pairs to merge
+};
+
 // Walks the column through q both ways, carrying the diagonal along.
 std::variant<ColumnPlan, Refusal> walk(const EditableMesh& mesh, const Quad& q, Index ma,
                                        Index mb) {

@@ -3,40 +3,19 @@
 
 #include "hexdual/ops/inflate.hpp"
 
-#include <fstream>
 #include <map>
 #include <memory>
-#include <sstream>
 
 namespace hexmatch {
 
 namespace {
 
 std::vector<hexdual::Quad> read_quads(const std::string& file) {
-    std::ifstream in(file);
-    if (!in)
-        throw hexdual::InputError(file + ": cannot open the quad file");
     std::vector<hexdual::Quad> quads;
-    std::string line;
-    int lineno = 0;
-    while (std::getline(in, line)) {
-        ++lineno;
-        if (auto hash = line.find('#'); hash != std::string::npos)
-            line.resize(hash);
-        std::stringstream ss(line);
-        std::vector<hexdual::Index> v;
-        std::string tok;
-        while (ss >> tok) {
-            const auto id = parse_id(tok);
-            if (!id)
-                throw hexdual::InputError(file + ":" + std::to_string(lineno) + ": '" + tok +
-                                          "' is not a node id");
-            v.push_back(*id);
-        }
-        if (v.empty())
-            continue;
+    for (const auto& line : read_id_lines(file)) {
+        const auto& v = line.ids;
         if (v.size() != 4)
-            throw hexdual::InputError(file + ":" + std::to_string(lineno) +
+            throw hexdual::InputError(file + ":" + std::to_string(line.number) +
                                       ": expected the 4 node ids of one quad, got " +
                                       std::to_string(v.size()));
         quads.push_back({v[0], v[1], v[2], v[3]});

@@ -163,11 +163,11 @@ void check_nodes(const EditableMesh& mesh, const std::vector<Index>& ids,
                              " nodes, numbered from 0 in the order of the file");
 }
 
-std::vector<Index> read_ids(const std::string& file) {
+std::vector<IdLine> read_id_lines(const std::string& file) {
     std::ifstream in(file);
     if (!in)
         throw InputError(file + ": cannot open the id file");
-    std::vector<Index> ids;
+    std::vector<IdLine> lines;
     std::string line;
     int lineno = 0;
     while (std::getline(in, line)) {
@@ -176,15 +176,25 @@ std::vector<Index> read_ids(const std::string& file) {
             line.resize(hash);
         std::stringstream ss(line);
         std::string tok;
+        IdLine ids{lineno, {}};
         while (ss >> tok) {
             const auto v = parse_id(tok);
             if (!v)
                 throw InputError(file + ":" + std::to_string(lineno) + ": '" + tok +
                                  "' is not an id (non-negative integers, whitespace separated, "
                                  "# starts a comment)");
-            ids.push_back(*v);
+            ids.ids.push_back(*v);
         }
+        if (!ids.ids.empty())
+            lines.push_back(std::move(ids));
     }
+    return lines;
+}
+
+std::vector<Index> read_ids(const std::string& file) {
+    std::vector<Index> ids;
+    for (const auto& line : read_id_lines(file))
+        ids.insert(ids.end(), line.ids.begin(), line.ids.end());
     return ids;
 }
 

@@ -38,7 +38,14 @@ void check_nodes(const hexdual::EditableMesh& mesh, const std::vector<hexdual::I
                  const std::string& option);
 // One non-negative id; nullopt if `token` is not one.
 std::optional<hexdual::Index> parse_id(const std::string& token);
-// Whitespace-separated integers from a file; InputError naming the file and line.
+// The ids on each non-empty line of a file (whitespace separated, # starts a comment);
+// InputError naming the file and line of anything that is not an id.
+struct IdLine {
+    int number = 0;
+    std::vector<hexdual::Index> ids;
+};
+std::vector<IdLine> read_id_lines(const std::string& file);
+// All of them, in order.
 std::vector<hexdual::Index> read_ids(const std::string& file);
 
 } // namespace hexmatch

@@ -12,11 +12,6 @@
 
 namespace hexdual::ops {
 
-struct ColumnPlan {
-    std::vector<Index> hexes;                // the column, in order from q
-    std::vector<std::array<Index, 2>> pairs; // the node pairs to merge
-};
-
 std::optional<Refusal> check_collapse(const EditableMesh& mesh, const Quad& q, Index merge_a,
                                       Index merge_b);
 
