@@ -18,7 +18,10 @@ add_library(hexdual_core
   src/ops/dice.cpp
   src/ops/collapse.cpp
   src/ops/inflate.cpp
-  src/ops/smooth.cpp)
+  src/ops/smooth.cpp
+  src/match/interface.cpp
+  src/match/region.cpp
+  src/match/match.cpp)
 add_library(hexdual::core ALIAS hexdual_core)
 set_target_properties(hexdual_core PROPERTIES OUTPUT_NAME hexdual EXPORT_NAME core
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -6,6 +6,7 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -144,6 +145,41 @@ Vec3 PolylineDistance::closest_point(Vec3 p) const {
 }
 
 double PolylineDistance::distance(Vec3 p) const {
+    return norm(closest_point(p) - p);
+}
+
+struct QuadSetDistance::Tree {
+    Indexed<TriangleTree, Triangles> triangles;
+};
+
+QuadSetDistance::QuadSetDistance(const std::vector<Vec3>& points, const std::vector<Quad>& quads)
+    : tree_(std::make_unique<Tree>()) {
+    for (const Quad& q : quads) {
+        const Point p0 = to_point(points[q[0]]), p1 = to_point(points[q[1]]),
+                    p2 = to_point(points[q[2]]), p3 = to_point(points[q[3]]);
+        tree_->triangles.items.emplace_back(p0, p1, p2);
+        tree_->triangles.items.emplace_back(p0, p2, p3);
+    }
+    tree_->triangles.build();
+}
+
+QuadSetDistance::~QuadSetDistance() = default;
+QuadSetDistance::QuadSetDistance(QuadSetDistance&&) noexcept = default;
+QuadSetDistance& QuadSetDistance::operator=(QuadSetDistance&&) noexcept = default;
+
+bool QuadSetDistance::empty() const {
+    return !tree_->triangles.tree;
+}
+
+Vec3 QuadSetDistance::closest_point(Vec3 p) const {
+    if (empty())
+        return p;
+    return to_vec(tree_->triangles.tree->closest_point(to_point(p)));
+}
+
+double QuadSetDistance::distance(Vec3 p) const {
+    if (empty())
+        return std::numeric_limits<double>::infinity();
     return norm(closest_point(p) - p);
 }
 

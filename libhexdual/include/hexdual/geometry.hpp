@@ -50,6 +50,23 @@ private:
     std::unique_ptr<Tree> tree_;
 };
 
+// Distance from points to a fixed set of quads (each split into two triangles), e.g. another
+// mesh's boundary surface: interface detection and the coincidence check (paper 4.1, beta).
+class QuadSetDistance {
+public:
+    QuadSetDistance(const std::vector<Vec3>& points, const std::vector<Quad>& quads);
+    ~QuadSetDistance();
+    QuadSetDistance(QuadSetDistance&&) noexcept;
+    QuadSetDistance& operator=(QuadSetDistance&&) noexcept;
+    bool empty() const;
+    double distance(Vec3 p) const; // infinity when empty
+    Vec3 closest_point(Vec3 p) const;
+
+private:
+    struct Tree;
+    std::unique_ptr<Tree> tree_;
+};
+
 // Definition 1 of the paper: chords c_i and c_j are equal within delta when every dual vertex
 // of each lies within delta of the other.
 bool chords_equal(const std::vector<Vec3>& ci, const std::vector<Vec3>& cj, double delta);

@@ -21,5 +21,6 @@ Action add_dice(CLI::App& app);
 Action add_collapse(CLI::App& app);
 Action add_inflate(CLI::App& app);
 Action add_smooth(CLI::App& app);
+Action add_match(CLI::App& app);
 
 } // namespace hexmatch

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
         auto action = adder(app);
         actions[app.get_subcommands({}).back()] = std::move(action);
     };
+    add(hexmatch::add_match);
     add(hexmatch::add_info);
     add(hexmatch::add_convert);
     add(hexmatch::add_extract);

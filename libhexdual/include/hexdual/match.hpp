@@ -1,0 +1,131 @@
+// Mesh matching (paper Section 4): change the hex topology next to a non-conforming interface,
+// with the dual operators of ops/*.hpp, until the quad meshes of the two interface surfaces are
+// identical node for node; then merge them into one conforming mesh.
+//
+// Every step the paper did by hand is automatic (DESIGN.md "Matching"):
+//   1. input checks 4.1: same number of boundary loops and corners, corners within beta;
+//   2. chords of both interfaces; the strict pairing of Definition 1 (delta), then a relaxed,
+//      order-preserving alignment (gamma) within each family of chords that cross the same pair
+//      of boundary curves, so paired chords that are not yet coincident are made so by moving
+//      nodes, not by sheet operations;
+//   3. an unpaired chord is inserted into the other side or extracted from its own, following
+//      rules 3.a.i-iv and which sides may change;
+//   4. insertion: the chord is projected onto the other surface, an edge string E approximates
+//      it (shortest path, cost length x (1 + (d/delta)^2)); dice when an existing chord lies
+//      within gamma of E and its sheet stays within the region that may change, else pillow the
+//      hexes `depth` layers behind the smaller side of E;
+//   5. extraction: refused where associativity or doublets forbid it, or where the sheet leaves
+//      the region that may change;
+//   6. repeat until every chord is paired; check the two quad meshes combinatorially identical
+//      by walking both from a matched corner; snap node pairs (a fixed side keeps its positions);
+//      smooth the changed layers; merge.
+//
+// Only the hexes within depth + 3 layers of the interface are ever edited: each side's region
+// is cut out, changed, and spliced back, so the cost follows the interface, not the blocks.
+#pragma once
+#include "hexdual/mesh.hpp"
+
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hexdual {
+
+enum class Modify { a, b, both };
+
+struct MatchOptions {
+    Modify modify = Modify::both; // which sides may change (input requirement 3)
+    int depth = 2;                // layers the changes may reach (input requirement 2)
+    // Tolerances as lengths; 0 derives them from h, the smaller mean edge length of the two
+    // interface surfaces.
+    double delta = 0; // chord equality, Definition 1: 0.2 h
+    double gamma = 0; // relaxed pairing and dicing, >> delta: 0.75 h
+    double beta = 0;  // surface coincidence (4.1): 0.1 h of the boundary quads
+    // Rules 3.a.iii-iv: a side whose interface quad count has grown by more than this factor
+    // gets extractions rather than insertions; one that has shrunk below the second gets
+    // insertions only.
+    double max_density_increase = 8.0;
+    double min_density_ratio = 0.5;
+    bool smooth = true;
+    int smooth_iterations = 6;
+    // Interface surface of each side, by id or name; empty: found automatically (the surface
+    // of A whose quads lie within beta of B's boundary, and vice versa).
+    std::string surface_a, surface_b;
+    int max_operations = 0; // 0: 4 per chord of both sides, plus 16
+    // Called with a step name and the fraction done (0..1), for progress display.
+    std::function<void(const std::string&, double)> progress;
+};
+
+// One operation performed, in order.
+struct MatchOperation {
+    std::string kind; // pillow, dice, extract, column_collapse, inflate
+    char side = 'A';
+    std::string detail;
+    Index hexes_before = 0, hexes_after = 0; // of that side's region
+};
+
+struct UnmatchedChord {
+    char side = 'A';
+    Index chord = -1; // index among the side's interface chords at the time
+    std::vector<Vec3> polyline;
+    std::string reason;
+};
+
+struct MatchReport {
+    bool conforming = false;
+    struct Counts {
+        Index elements = 0, elements_a = 0, elements_b = 0;
+        double min_scaled_jacobian = 0, min_a = 0, min_b = 0;
+    };
+    Counts before, after;
+    std::int32_t surface_a = -1, surface_b = -1;
+    std::string surface_a_name, surface_b_name;
+    double delta = 0, gamma = 0, beta = 0;
+    Index chords_a = 0, chords_b = 0;
+    Index pairs_initial = 0; // strict pairs (Definition 1, delta)
+    Index pairs_relaxed = 0; // pairs after the relaxed alignment, before any operation
+    Index quads_after = 0;   // interface quads once matched
+    Index nodes_moved_a = 0, nodes_moved_b = 0; // interface nodes snapped
+    std::map<std::string, int> operations;      // pillow, dice, extract, column_collapse, inflate
+    std::vector<std::pair<std::string, double>> seconds; // per step, in order
+    double seconds_total = 0;
+    std::vector<UnmatchedChord> unmatched; // when not conforming
+};
+
+struct MatchResult {
+    HexMesh mesh; // A and B merged; `block` keeps where each hex came from
+    MatchReport report;
+    std::vector<MatchOperation> operations;
+    // Where each hex came from: 'A' or 'B' (B's block ids are shifted when they collide).
+    std::vector<char> origin;
+};
+
+// The interface cannot be matched: no output. `report.unmatched` lists the chords.
+class MatchError : public std::runtime_error {
+public:
+    MatchError(const std::string& what, MatchReport report, std::vector<MatchOperation> ops)
+        : std::runtime_error(what), report_(std::move(report)), operations_(std::move(ops)) {}
+    const MatchReport& report() const { return report_; }
+    // What was tried before giving up (on copies of the regions; the inputs are unchanged).
+    const std::vector<MatchOperation>& operations() const { return operations_; }
+
+private:
+    MatchReport report_;
+    std::vector<MatchOperation> operations_;
+};
+
+// A and B are two meshes. Throws InputError when the inputs do not meet 4.1 (the message names
+// the surface, loop or corner that differs), MatchError when they cannot be matched.
+MatchResult match_interface(const HexMesh& a, const HexMesh& b, const MatchOptions& options = {});
+
+// Two blocks of one mesh (which do not share nodes with each other); other blocks are carried
+// through unchanged, but must not share nodes with either.
+MatchResult match_blocks(const HexMesh& model, std::int32_t block_a, std::int32_t block_b,
+                         const MatchOptions& options = {});
+
+// The quads of `surface` (tagged in mesh.surface_quads), and the mesh restricted to one block.
+HexMesh block_mesh(const HexMesh& model, std::int32_t block, std::vector<Index>* node_map);
+
+} // namespace hexdual

@@ -1,0 +1,1422 @@
+// Mesh matching driver (paper Section 4.2; DESIGN.md "Matching"). See match.hpp for the steps.
+#include "hexdual/match.hpp"
+
+#include "interface.hpp"
+#include "region.hpp"
+
+#include "hexdual/geometry.hpp"
+#include "hexdual/hex_tables.hpp"
+#include "hexdual/ops/collapse.hpp"
+#include "hexdual/ops/dice.hpp"
+#include "hexdual/ops/extract.hpp"
+#include "hexdual/ops/pillow.hpp"
+#include "hexdual/quality.hpp"
+#include "hexdual/smooth.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <unordered_set>
+
+namespace hexdual {
+
+namespace {
+
+using namespace match;
+using Clock = std::chrono::steady_clock;
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+std::string fmt(double x) {
+    std::ostringstream s;
+    s.precision(4);
+    s << x;
+    return s.str();
+}
+
+std::string fmt(Vec3 p) {
+    return "(" + fmt(p.x) + ", " + fmt(p.y) + ", " + fmt(p.z) + ")";
+}
+
+std::string surface_label(std::int32_t id, const std::map<std::int32_t, std::string>& names) {
+    auto it = names.find(id);
+    return "surface " + std::to_string(id) +
+           (it != names.end() && !it->second.empty() ? " '" + it->second + "'" : "");
+}
+
+std::vector<std::int32_t> surfaces_in(const Tags& t) {
+    std::vector<std::int32_t> ids;
+    for (const SurfaceQuad& q : t.quads)
+        ids.push_back(q.surface);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    return ids;
+}
+
+std::string list_surfaces(const Tags& t) {
+    std::string s;
+    for (std::int32_t id : surfaces_in(t))
+        s += (s.empty() ? "" : ", ") + surface_label(id, t.names);
+    return s.empty() ? "none" : s;
+}
+
+// An id or a name given by the user.
+std::int32_t find_surface(const Side& side, const std::string& given) {
+    const auto ids = surfaces_in(side.tags);
+    char* end = nullptr;
+    const long id = std::strtol(given.c_str(), &end, 10);
+    if (end && *end == '\0' && !given.empty() &&
+        std::find(ids.begin(), ids.end(), static_cast<std::int32_t>(id)) != ids.end())
+        return static_cast<std::int32_t>(id);
+    for (const auto& [sid, name] : side.tags.names)
+        if (name == given && std::find(ids.begin(), ids.end(), sid) != ids.end())
+            return sid;
+    throw InputError(std::string("mesh ") + side.name + " has no boundary surface '" + given +
+                     "'; its surfaces are: " + list_surfaces(side.tags) +
+                     ". Give one of these ids or names.");
+}
+
+double mean_edge(const HexMesh& m, const Tags& t, std::int32_t surface = -1) {
+    double sum = 0;
+    Index n = 0;
+    for (const SurfaceQuad& q : t.quads) {
+        if (surface >= 0 && q.surface != surface)
+            continue;
+        for (int k = 0; k < 4; ++k)
+            sum += norm(m.points[q.nodes[k]] - m.points[q.nodes[(k + 1) % 4]]);
+        n += 4;
+        if (surface < 0 && n > 40000)
+            break;
+    }
+    return n ? sum / n : 0;
+}
+
+std::vector<Quad> quads_of(const Tags& t, std::int32_t s) {
+    std::vector<Quad> out;
+    for (const SurfaceQuad& q : t.quads)
+        if (q.surface == s)
+            out.push_back(q.nodes);
+    return out;
+}
+
+std::vector<Vec3> all_points(const HexMesh& m) {
+    return {m.points.begin(), m.points.end()};
+}
+
+Vec3 quad_centroid(const HexMesh& m, const Quad& q) {
+    return 0.25 * (m.points[q[0]] + m.points[q[1]] + m.points[q[2]] + m.points[q[3]]);
+}
+
+// Fraction of the quads of `qs` (of mesh m) whose centroids lie within beta of `target`.
+double coincident_fraction(const HexMesh& m, const std::vector<Quad>& qs,
+                           const QuadSetDistance& target, double beta) {
+    if (qs.empty())
+        return 0;
+    const std::size_t step = std::max<std::size_t>(1, qs.size() / 400);
+    std::size_t hit = 0, seen = 0;
+    for (std::size_t i = 0; i < qs.size(); i += step, ++seen)
+        if (target.distance(quad_centroid(m, qs[i])) <= beta)
+            ++hit;
+    return static_cast<double>(hit) / static_cast<double>(seen);
+}
+
+// The interface surfaces when not named: the pair of surfaces that lie on each other.
+void detect_surfaces(Side& a, Side& b, double beta) {
+    const auto sa_ids = surfaces_in(a.tags), sb_ids = surfaces_in(b.tags);
+    const auto pa = all_points(*a.input), pb = all_points(*b.input);
+    double best = 0;
+    std::int32_t ba = -1, bb = -1;
+    for (std::int32_t sb : sb_ids) {
+        if (b.surface >= 0 && sb != b.surface)
+            continue;
+        const QuadSetDistance db(pb, quads_of(b.tags, sb));
+        for (std::int32_t sa : sa_ids) {
+            if (a.surface >= 0 && sa != a.surface)
+                continue;
+            const double f = coincident_fraction(*a.input, quads_of(a.tags, sa), db, beta);
+            if (f <= best)
+                continue;
+            const QuadSetDistance da(pa, quads_of(a.tags, sa));
+            const double g = coincident_fraction(*b.input, quads_of(b.tags, sb), da, beta);
+            const double score = std::min(f, g);
+            if (score > best) {
+                best = score;
+                ba = sa;
+                bb = sb;
+            }
+        }
+    }
+    if (best < 0.9)
+        throw InputError(
+            "no boundary surface of A lies on one of B within beta = " + fmt(beta) +
+            " (best overlap " + fmt(100 * best) +
+            " %). Name the interfaces with --surface-a and --surface-b, or raise --beta. A's "
+            "surfaces: " +
+            list_surfaces(a.tags) + "; B's: " + list_surfaces(b.tags) + ".");
+    a.surface = ba;
+    b.surface = bb;
+}
+
+// ---- chords in a common frame ------------------------------------------------------------
+
+// Arc length along a polyline of the point nearest p.
+double arclength_of(const std::vector<Vec3>& line, Vec3 p) {
+    double best = inf, at = 0, run = 0;
+    for (std::size_t i = 1; i < line.size(); ++i) {
+        const Vec3 d = line[i] - line[i - 1];
+        const double len2 = dot(d, d), len = std::sqrt(len2);
+        double t = len2 > 0 ? dot(p - line[i - 1], d) / len2 : 0;
+        t = std::clamp(t, 0.0, 1.0);
+        const double dist = norm(line[i - 1] + t * d - p);
+        if (dist < best) {
+            best = dist;
+            at = run + t * len;
+        }
+        run += len;
+    }
+    return at;
+}
+
+std::vector<Vec3> positions(const EditableMesh& m, const std::vector<Index>& nodes) {
+    std::vector<Vec3> out;
+    out.reserve(nodes.size());
+    for (Index v : nodes)
+        out.push_back(m.point(v));
+    return out;
+}
+
+// Maps each segment of a's interface to the segment of b's it lies on (paper 4.1b).
+std::vector<int> segment_map(const EditableMesh& ma, const InterfaceMesh& a, const EditableMesh& mb,
+                             const InterfaceMesh& b) {
+    std::vector<PolylineDistance> bs;
+    for (const auto& seg : b.segments)
+        bs.emplace_back(positions(mb, seg));
+    std::vector<int> map(a.segments.size(), -1);
+    for (std::size_t s = 0; s < a.segments.size(); ++s) {
+        const auto& seg = a.segments[s];
+        const std::size_t mid = seg.size() / 2;
+        const Vec3 p = 0.5 * (ma.point(seg[mid - 1]) + ma.point(seg[mid]));
+        double best = inf;
+        for (std::size_t t = 0; t < bs.size(); ++t)
+            if (const double d = bs[t].distance(p); d < best) {
+                best = d;
+                map[s] = static_cast<int>(t);
+            }
+    }
+    return map;
+}
+
+struct FrameChord {
+    int index = -1;
+    std::array<int, 2> family{-1, -1}; // b's segment ids, sorted; closed: {-1, -1}
+    double position = 0;
+};
+
+std::vector<FrameChord> in_frame(const EditableMesh& m, const InterfaceMesh& I,
+                                 const std::vector<int>& to_b, const EditableMesh& mb,
+                                 const InterfaceMesh& b) {
+    std::vector<FrameChord> out;
+    for (int i = 0; i < static_cast<int>(I.chords.size()); ++i) {
+        const IChord& c = I.chords[i];
+        FrameChord f;
+        f.index = i;
+        if (!c.closed && c.segment[0] >= 0 && c.segment[1] >= 0) {
+            std::array<int, 2> s{to_b[c.segment[0]], to_b[c.segment[1]]};
+            std::array<Vec3, 2> p{c.polyline.front(), c.polyline.back()};
+            if (s[0] > s[1]) {
+                std::swap(s[0], s[1]);
+                std::swap(p[0], p[1]);
+            }
+            f.family = s;
+            const auto line0 = positions(mb, b.segments[s[0]]);
+            f.position = arclength_of(line0, p[0]);
+            if (s[0] == s[1])
+                f.position = std::min(f.position, arclength_of(line0, p[1]));
+        } else {
+            Vec3 c0{};
+            for (const Vec3& p : c.polyline)
+                c0 = c0 + p;
+            f.position = norm(c0);
+        }
+        out.push_back(f);
+        (void)m;
+    }
+    return out;
+}
+
+// Definition 1's distance: the largest distance from a dual vertex of either chord to the
+// other chord.
+double chord_gap(const std::vector<Vec3>& ci, const PolylineDistance& di,
+                 const std::vector<Vec3>& cj, const PolylineDistance& dj, double stop) {
+    double g = 0;
+    for (const Vec3& v : cj)
+        if ((g = std::max(g, di.distance(v))) >= stop)
+            return g;
+    for (const Vec3& v : ci)
+        if ((g = std::max(g, dj.distance(v))) >= stop)
+            return g;
+    return g;
+}
+
+// One step of a family's alignment: a pair, or a chord of one side alone (-1 on the other).
+struct Aligned {
+    int a = -1, b = -1;
+    double pos_a = 0, pos_b = 0;
+};
+
+struct Pairing {
+    std::vector<std::pair<int, int>> pairs;
+    std::vector<int> un_a, un_b;
+    Index strict = 0;
+    std::vector<std::vector<Aligned>> sequences; // per family, in order along it
+};
+
+// Strict pairs (delta) and the relaxed, order-preserving alignment (gamma) per family.
+Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const EditableMesh& mb,
+                    const InterfaceMesh& b, double delta, double gamma) {
+    const auto to_b = segment_map(ma, a, mb, b);
+    std::vector<int> identity(b.segments.size());
+    for (std::size_t i = 0; i < identity.size(); ++i)
+        identity[i] = static_cast<int>(i);
+    const auto fa = in_frame(ma, a, to_b, mb, b);
+    const auto fb = in_frame(mb, b, identity, mb, b);
+    std::vector<PolylineDistance> da, db;
+    for (const auto& c : a.chords)
+        da.emplace_back(c.polyline);
+    for (const auto& c : b.chords)
+        db.emplace_back(c.polyline);
+
+    std::map<std::array<int, 2>, std::pair<std::vector<FrameChord>, std::vector<FrameChord>>>
+        families;
+    for (const auto& f : fa)
+        families[f.family].first.push_back(f);
+    for (const auto& f : fb)
+        families[f.family].second.push_back(f);
+
+    Pairing out;
+    std::vector<char> used_a(a.chords.size(), 0), used_b(b.chords.size(), 0);
+    auto gap = [&](int i, int j, double stop) {
+        return chord_gap(a.chords[i].polyline, da[i], b.chords[j].polyline, db[j], stop);
+    };
+    for (auto& [key, lists] : families) {
+        auto& [la, lb] = lists;
+        auto by_pos = [](const FrameChord& x, const FrameChord& y) {
+            return x.position < y.position;
+        };
+        std::sort(la.begin(), la.end(), by_pos);
+        std::sort(lb.begin(), lb.end(), by_pos);
+        const std::size_t m = la.size(), n = lb.size();
+        if (m == 0 || n == 0)
+            continue;
+        // Monotone alignment: a gap costs gamma, a match its Definition-1 distance (< gamma).
+        std::vector<double> cost((m + 1) * (n + 1), inf);
+        std::vector<char> how((m + 1) * (n + 1), 0); // 1 match, 2 skip a, 3 skip b
+        auto at = [&](std::size_t i, std::size_t j) { return i * (n + 1) + j; };
+        cost[at(0, 0)] = 0;
+        for (std::size_t i = 0; i <= m; ++i)
+            for (std::size_t j = 0; j <= n; ++j) {
+                const double c = cost[at(i, j)];
+                if (c == inf)
+                    continue;
+                if (i < m && c + gamma < cost[at(i + 1, j)]) {
+                    cost[at(i + 1, j)] = c + gamma;
+                    how[at(i + 1, j)] = 2;
+                }
+                if (j < n && c + gamma < cost[at(i, j + 1)]) {
+                    cost[at(i, j + 1)] = c + gamma;
+                    how[at(i, j + 1)] = 3;
+                }
+                if (i < m && j < n && std::abs(la[i].position - lb[j].position) < 2 * gamma) {
+                    const double g = gap(la[i].index, lb[j].index, gamma);
+                    if (g < gamma && c + g < cost[at(i + 1, j + 1)]) {
+                        cost[at(i + 1, j + 1)] = c + g;
+                        how[at(i + 1, j + 1)] = 1;
+                    }
+                }
+            }
+        std::vector<Aligned> seq;
+        for (std::size_t i = m, j = n; i > 0 || j > 0;) {
+            const char h = how[at(i, j)];
+            if (h == 1) {
+                --i;
+                --j;
+                out.pairs.emplace_back(la[i].index, lb[j].index);
+                used_a[la[i].index] = used_b[lb[j].index] = 1;
+                if (gap(la[i].index, lb[j].index, inf) < delta)
+                    ++out.strict;
+                seq.push_back({la[i].index, lb[j].index, la[i].position, lb[j].position});
+            } else if (h == 2) {
+                --i;
+                seq.push_back({la[i].index, -1, la[i].position, 0});
+            } else {
+                --j;
+                seq.push_back({-1, lb[j].index, 0, lb[j].position});
+            }
+        }
+        std::reverse(seq.begin(), seq.end());
+        out.sequences.push_back(std::move(seq));
+    }
+    for (int i = 0; i < static_cast<int>(a.chords.size()); ++i)
+        if (!used_a[i])
+            out.un_a.push_back(i);
+    for (int j = 0; j < static_cast<int>(b.chords.size()); ++j)
+        if (!used_b[j])
+            out.un_b.push_back(j);
+    return out;
+}
+
+// ---- operations --------------------------------------------------------------------------
+
+struct Attempt {
+    bool done = false;
+    std::string kind, detail, refusal;
+};
+
+bool sheet_is_local(const Side& s, const LocalSheet& sheet) {
+    for (Index h : sheet.hexes)
+        for (Index v : s.mesh->hex(h))
+            if (s.is_cut(v))
+                return false;
+    return true;
+}
+
+OpOptions op_options(const MatchOptions& o) {
+    OpOptions op;
+    op.smooth = o.smooth;
+    op.smooth_iterations = 4;
+    return op;
+}
+
+// The edge string E on the interface of `side` that approximates polyline P (3.a.v.A):
+// a shortest path over interior edges between the boundary nodes nearest P's ends, each edge
+// costing length x (1 + (d / delta)^2), d its midpoint's distance to P.
+std::vector<Index> edge_string(const EditableMesh& m, const InterfaceMesh& I,
+                               const std::vector<Vec3>& P, double delta) {
+    const PolylineDistance dp(P);
+    auto nearest_boundary = [&](Vec3 p, Index avoid) {
+        Index best = -1;
+        double bd = inf;
+        for (const auto& [v, loop] : I.boundary_node) {
+            if (v == avoid || m.entity(v).dim == Dim::vertex)
+                continue;
+            const double d = norm(m.point(v) - p);
+            if (d < bd || (d == bd && v < best)) {
+                bd = d;
+                best = v;
+            }
+        }
+        return best;
+    };
+    const Index s = nearest_boundary(P.front(), -1);
+    const Index t = nearest_boundary(P.back(), s);
+    if (s < 0 || t < 0)
+        return {};
+    std::unordered_map<Index, std::vector<Index>> adj;
+    for (const auto& [key, qs] : I.edge_quads) {
+        if (qs[1] < 0)
+            continue;
+        const Index a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xffffffffu);
+        adj[a].push_back(b);
+        adj[b].push_back(a);
+    }
+    std::unordered_map<Index, double> dist;
+    std::unordered_map<Index, Index> prev;
+    using Item = std::pair<double, Index>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    dist[s] = 0;
+    queue.push({0, s});
+    while (!queue.empty()) {
+        const auto [d, v] = queue.top();
+        queue.pop();
+        if (d > dist[v])
+            continue;
+        if (v == t)
+            break;
+        if (v != s && I.is_boundary_node(v))
+            continue;
+        auto it = adj.find(v);
+        if (it == adj.end())
+            continue;
+        for (Index w : it->second) {
+            const Vec3 mid = 0.5 * (m.point(v) + m.point(w));
+            const double off = dp.distance(mid) / delta;
+            const double nd = d + norm(m.point(v) - m.point(w)) * (1 + off * off);
+            auto [jt, fresh] = dist.try_emplace(w, nd);
+            if (fresh || nd < jt->second) {
+                jt->second = nd;
+                prev[w] = v;
+                queue.push({nd, w});
+            }
+        }
+    }
+    if (!prev.count(t))
+        return {};
+    std::vector<Index> path{t};
+    while (path.back() != s)
+        path.push_back(prev.at(path.back()));
+    std::reverse(path.begin(), path.end());
+    return path;
+}
+
+// The quads on each side of the edge string (flood fill not crossing it).
+std::vector<std::vector<int>> split_by(const InterfaceMesh& I, const std::vector<Index>& E) {
+    std::unordered_set<std::uint64_t> cut;
+    for (std::size_t i = 1; i < E.size(); ++i)
+        cut.insert(edge_key(E[i - 1], E[i]));
+    const int n = static_cast<int>(I.quads.size());
+    std::vector<int> part(n, -1);
+    std::vector<std::vector<int>> parts;
+    for (int s = 0; s < n; ++s) {
+        if (part[s] >= 0)
+            continue;
+        parts.emplace_back();
+        std::vector<int> stack{s};
+        part[s] = static_cast<int>(parts.size()) - 1;
+        while (!stack.empty()) {
+            const int q = stack.back();
+            stack.pop_back();
+            parts.back().push_back(q);
+            for (int k = 0; k < 4; ++k) {
+                const Index a = I.quads[q][k], b = I.quads[q][(k + 1) % 4];
+                const std::uint64_t key = edge_key(a, b);
+                if (cut.count(key))
+                    continue;
+                const auto& qs = I.edge_quads.at(key);
+                const int o = qs[0] == q ? qs[1] : qs[0];
+                if (o >= 0 && part[o] < 0) {
+                    part[o] = part[s];
+                    stack.push_back(o);
+                }
+            }
+        }
+    }
+    return parts;
+}
+
+// The hexes `depth` layers behind a set of interface quads: the first `depth` hexes of the
+// column through each quad.
+std::vector<Index> behind(const EditableMesh& m, const InterfaceMesh& I,
+                          const std::vector<int>& quads, int depth) {
+    std::unordered_set<Index> set;
+    for (int qi : quads) {
+        Index h = I.hexes[qi];
+        int f = m.local_face(h, I.quads[qi]);
+        for (int d = 0; d < depth && h >= 0 && f >= 0; ++d) {
+            set.insert(h);
+            const Quad back = m.face_nodes(h, hex::opposite_face(f));
+            Index next = -1;
+            for (Index o : m.hexes_of_face(back))
+                if (o != h)
+                    next = o;
+            if (next < 0)
+                break;
+            f = m.local_face(next, back);
+            h = next;
+        }
+    }
+    std::vector<Index> out(set.begin(), set.end());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+// Section 5.1, Figure 15: where chords of one side are unpaired next to a pair, dice the other
+// side's chord of that pair, so that one chord becomes as many as the unpaired run needs.
+// Returns (chord of the receiving side, copies), receiving side = 'A' or 'B'.
+std::vector<std::pair<int, int>> dice_plans(const Pairing& P, char receiver) {
+    std::map<int, int> extra;
+    for (const auto& seq : P.sequences) {
+        const int n = static_cast<int>(seq.size());
+        auto own = [&](const Aligned& e) { return receiver == 'A' ? e.a : e.b; };
+        auto other = [&](const Aligned& e) { return receiver == 'A' ? e.b : e.a; };
+        auto other_pos = [&](const Aligned& e) { return receiver == 'A' ? e.pos_b : e.pos_a; };
+        for (int i = 0; i < n; ++i) {
+            if (own(seq[i]) >= 0 || other(seq[i]) < 0)
+                continue; // not an unpaired chord of the giving side
+            int l = i - 1, r = i + 1;
+            while (l >= 0 && !(own(seq[l]) >= 0 && other(seq[l]) >= 0))
+                --l;
+            while (r < n && !(own(seq[r]) >= 0 && other(seq[r]) >= 0))
+                ++r;
+            const double p = other_pos(seq[i]);
+            int pick = -1;
+            if (l >= 0 && r < n)
+                pick = p - other_pos(seq[l]) <= other_pos(seq[r]) - p ? l : r;
+            else if (l >= 0)
+                pick = l;
+            else if (r < n)
+                pick = r;
+            if (pick >= 0)
+                ++extra[own(seq[pick])];
+        }
+    }
+    std::vector<std::pair<int, int>> plans;
+    for (const auto& [chord, k] : extra)
+        plans.emplace_back(chord, k + 1);
+    std::sort(plans.begin(), plans.end(),
+              [](const auto& x, const auto& y) { return x.second > y.second; });
+    return plans;
+}
+
+// Dice the sheet of chord ci of `side` into k, if the sheet stays within the region.
+Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const MatchOptions& o) {
+    Attempt at;
+    EditableMesh& m = *side.mesh;
+    const auto e = I.chords[ci].edges.front();
+    const LocalSheet sheet = m.sheet(e[0], e[1]);
+    if (!sheet_is_local(side, sheet)) {
+        at.refusal = "its sheet reaches beyond the region";
+        return at;
+    }
+    if (auto r = ops::check_dice(m, e[0], e[1], k)) {
+        at.refusal = r->reason;
+        return at;
+    }
+    const Index before = m.num_live_hexes();
+    auto r = ops::dice_sheet(m, e[0], e[1], k, op_options(o));
+    if (!r) {
+        at.refusal = r.refusal->reason;
+        return at;
+    }
+    at.done = true;
+    at.kind = "dice";
+    at.detail = "sheet of " + std::to_string(sheet.hexes.size()) + " hexes into " +
+                std::to_string(k) + " (+" + std::to_string(m.num_live_hexes() - before) + ")";
+    return at;
+}
+
+// Insert the chord with polyline P (of the other side) into `side` (3.a.v).
+Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions& o, double delta,
+                     double gamma) {
+    Attempt at;
+    EditableMesh& m = *side.mesh;
+    const InterfaceMesh I = build_interface(m, side.surface);
+    std::vector<Vec3> P;
+    for (const Vec3& p : P0)
+        P.push_back(m.geometry().project_to_surface(side.surface, p));
+    const auto E = edge_string(m, I, P, delta);
+    if (E.size() < 2) {
+        at.refusal = "no edge string on the surface approximates it";
+        return at;
+    }
+    const auto EP = positions(m, E);
+    const PolylineDistance de(EP);
+    // B: dice when an existing chord lies within gamma of E and its sheet stays in the region.
+    int best = -1;
+    double best_gap = gamma;
+    for (int c = 0; c < static_cast<int>(I.chords.size()); ++c) {
+        const PolylineDistance dc(I.chords[c].polyline);
+        const double g = chord_gap(I.chords[c].polyline, dc, EP, de, best_gap);
+        if (g < best_gap) {
+            best_gap = g;
+            best = c;
+        }
+    }
+    if (best >= 0) {
+        const auto e = I.chords[best].edges.front();
+        const LocalSheet sheet = m.sheet(e[0], e[1]);
+        if (sheet_is_local(side, sheet) && !ops::check_dice(m, e[0], e[1], 2)) {
+            const Index before = m.num_live_hexes();
+            auto r = ops::dice_sheet(m, e[0], e[1], 2, op_options(o));
+            if (r) {
+                at.done = true;
+                at.kind = "dice";
+                at.detail = "sheet of " + std::to_string(sheet.hexes.size()) + " hexes (+" +
+                            std::to_string(m.num_live_hexes() - before) + ")";
+                return at;
+            }
+            at.refusal = "dice: " + r.refusal->reason;
+        }
+    }
+    // C: pillow the hexes behind the smaller side of E.
+    auto parts = split_by(I, E);
+    if (parts.size() < 2) {
+        at.refusal = "the edge string does not split the surface in two";
+        return at;
+    }
+    std::sort(parts.begin(), parts.end(),
+              [](const auto& x, const auto& y) { return x.size() < y.size(); });
+    for (int d = o.depth; d >= 1; --d)
+        for (std::size_t p = 0; p < parts.size(); ++p) {
+            const auto shrink = behind(m, I, parts[p], d);
+            bool local = true;
+            for (Index h : shrink)
+                for (Index v : m.hex(h))
+                    local = local && !side.is_cut(v);
+            if (!local)
+                continue;
+            if (auto refusal = ops::check_pillow(m, shrink)) {
+                at.refusal = "pillow: " + refusal->reason;
+                continue;
+            }
+            const Index before = m.num_live_hexes();
+            auto r = ops::pillow(m, shrink, op_options(o));
+            if (!r) {
+                at.refusal = "pillow: " + r.refusal->reason;
+                continue;
+            }
+            at.done = true;
+            at.kind = "pillow";
+            at.detail = "shrink set of " + std::to_string(shrink.size()) + " hexes, depth " +
+                        std::to_string(d) + " (+" + std::to_string(m.num_live_hexes() - before) +
+                        ")";
+            return at;
+        }
+    if (at.refusal.empty())
+        at.refusal = "no shrink set behind the edge string stays within the region";
+    return at;
+}
+
+// The node of hex h joined by an edge to corner v of its face f, on the other side of h.
+Index across(const EditableMesh& m, Index h, int f, Index v) {
+    const int c = m.local_corner(h, v);
+    const auto& face = hex::faces[f];
+    auto in_face = [&](int k) { return std::find(face.begin(), face.end(), k) != face.end(); };
+    for (const auto& e : hex::edges) {
+        if (e[0] == c && !in_face(e[1]))
+            return m.hex(h)[e[1]];
+        if (e[1] == c && !in_face(e[0]))
+            return m.hex(h)[e[0]];
+    }
+    return -1;
+}
+
+Index other_hex(const EditableMesh& m, Index h, const Quad& q) {
+    for (Index o : m.hexes_of_face(q))
+        if (o != h)
+            return o;
+    return -1;
+}
+
+// A fresh layer sheet L on the floor of the part that matching changes: a pillow of every hex
+// above the original hexes of layer depth + 1 (the first `depth` layers and whatever the
+// operations have put there). It touches no interface quad, so it changes no chord; it is the
+// local sheet that Figure 17 redirects a global sheet into. Both its halves are local, which
+// an older, partly used layer sheet no longer guarantees: one half of it joins the lower part
+// of the sheet it helped to extract.
+Attempt add_layer(Side& side, const MatchOptions& o) {
+    Attempt at;
+    EditableMesh& m = *side.mesh;
+    std::vector<Index> slab;
+    const Index original = static_cast<Index>(side.hex_layer.size());
+    for (Index h = 0; h < m.num_hex_slots(); ++h)
+        if (m.alive(h) && (h >= original || side.hex_layer[h] <= o.depth))
+            slab.push_back(h);
+    for (Index h : slab)
+        for (Index v : m.hex(h))
+            if (side.is_cut(v)) {
+                at.refusal = "the region is too thin for a local layer sheet; raise --depth";
+                return at;
+            }
+    auto r = ops::pillow(m, slab, op_options(o));
+    if (!r) {
+        at.refusal = "no local layer sheet could be pillowed below the interface (" +
+                     r.refusal->reason + ")";
+        return at;
+    }
+    side.layer_hexes.clear();
+    side.layer_hexes.insert(r.created_hexes.begin(), r.created_hexes.end());
+    at.done = true;
+    at.kind = "pillow";
+    at.detail = "layer sheet below the first " + std::to_string(o.depth) +
+                " layers, for a local extraction (" + std::to_string(slab.size()) +
+                " hexes above it)";
+    return at;
+}
+
+// Extract the chord's sheet from `side` (rules 3.a.i-ii). A sheet S that leaves the region is
+// first made local (paper Figure 17): a fresh layer sheet L goes in below the changed layers,
+// the column where S crosses L is collapsed, which joins S's part above L to L's half on the
+// chord's smaller side, and that local sheet is extracted.
+Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const MatchOptions& o,
+                      MatchReport& rep, std::vector<MatchOperation>& log) {
+    Attempt at;
+    EditableMesh& m = *side.mesh;
+    const auto e = c.edges.front();
+    auto extract = [&](const LocalSheet& sheet) {
+        if (auto refusal = ops::check_extract(m, e[0], e[1])) {
+            at.refusal = "extract: " + refusal->reason;
+            return at;
+        }
+        auto r = ops::extract_sheet(m, e[0], e[1], op_options(o));
+        if (!r) {
+            at.refusal = "extract: " + r.refusal->reason;
+            return at;
+        }
+        at.done = true;
+        at.kind = "extract";
+        at.detail = "sheet of " + std::to_string(sheet.hexes.size()) + " hexes";
+        return at;
+    };
+    const LocalSheet sheet = m.sheet(e[0], e[1]);
+    if (sheet_is_local(side, sheet))
+        return extract(sheet);
+    if (c.closed) {
+        at.refusal = "its sheet leaves the region and the chord is closed";
+        return at;
+    }
+    // Down the column of the chord's first quad to L.
+    const Quad& q1 = I.quads[c.quads.front()];
+    auto down_to_layer = [&](Index& h, int& f, Index& a, Index& b) {
+        h = I.hexes[c.quads.front()];
+        f = m.local_face(h, q1);
+        a = e[0];
+        b = e[1];
+        for (int d = 0; d < 64 && h >= 0 && f >= 0; ++d) {
+            if (side.layer_hexes.count(h) && m.alive(h))
+                return true;
+            a = across(m, h, f, a);
+            b = across(m, h, f, b);
+            const Quad back = m.face_nodes(h, hex::opposite_face(f));
+            const Index next = other_hex(m, h, back);
+            f = next >= 0 ? m.local_face(next, back) : -1;
+            h = next;
+        }
+        return false;
+    };
+    Index h = -1, a = -1, b = -1;
+    int f = -1;
+    {
+        const Index before = m.num_live_hexes();
+        Attempt layer = add_layer(side, o);
+        if (!layer.done) {
+            at.refusal = "its sheet leaves the region, and " + layer.refusal;
+            return at;
+        }
+        ++rep.operations[layer.kind];
+        log.push_back({layer.kind, side.name, layer.detail, before, m.num_live_hexes()});
+        if (!down_to_layer(h, f, a, b)) {
+            at.refusal = "the column below it does not reach the local layer sheet";
+            return at;
+        }
+    }
+    const Index a2 = across(m, h, f, a), b2 = across(m, h, f, b);
+    Quad q{};
+    bool found = false;
+    for (int g = 0; g < 6 && !found; ++g) {
+        const Quad fq = m.face_nodes(h, g);
+        int hits = 0;
+        for (Index v : fq)
+            hits += v == a || v == b || v == a2 || v == b2;
+        if (hits == 4) {
+            q = fq;
+            found = true;
+        }
+    }
+    if (!found) {
+        at.refusal = "no face of the layer sheet lies below the chord's end";
+        return at;
+    }
+    // The chord's smaller side: the interface nodes reachable from e[0] without crossing it.
+    std::unordered_set<std::uint64_t> crossed;
+    for (const auto& x : c.edges)
+        crossed.insert(edge_key(x[0], x[1]));
+    std::unordered_map<Index, std::vector<Index>> adj;
+    for (const auto& [key, qs] : I.edge_quads) {
+        if (crossed.count(key))
+            continue;
+        const Index u = static_cast<Index>(key >> 32), w = static_cast<Index>(key & 0xffffffffu);
+        adj[u].push_back(w);
+        adj[w].push_back(u);
+    }
+    std::unordered_set<Index> side0{e[0]};
+    for (std::vector<Index> stack{e[0]}; !stack.empty();) {
+        const Index v = stack.back();
+        stack.pop_back();
+        for (Index w : adj[v])
+            if (side0.insert(w).second)
+                stack.push_back(w);
+    }
+    const bool e0_small = 2 * side0.size() <= I.nodes.size();
+    // Merging a with b2 joins S above L to L's half on e[1]'s side (edge a-b becomes b2-b);
+    // merging b with a2, to the half on e[0]'s side. Give up the half on the smaller side, so
+    // most of L stays for the next extraction.
+    const Index ma = e0_small ? b : a, mb = e0_small ? a2 : b2;
+    if (auto refusal = ops::check_collapse(m, q, ma, mb)) {
+        at.refusal = "column collapse: " + refusal->reason;
+        return at;
+    }
+    const Index before = m.num_live_hexes();
+    auto col = ops::collapse_column(m, q, ma, mb, op_options(o));
+    if (!col) {
+        at.refusal = "column collapse: " + col.refusal->reason;
+        return at;
+    }
+    ++rep.operations["column_collapse"];
+    log.push_back({"column_collapse", side.name, "where the chord's sheet crosses the layer sheet",
+                   before, m.num_live_hexes()});
+    const LocalSheet local = m.sheet(e[0], e[1]);
+    if (!sheet_is_local(side, local)) {
+        at.refusal = "its sheet still leaves the region after the column collapse";
+        return at;
+    }
+    return extract(local);
+}
+
+// ---- checks 4.1 --------------------------------------------------------------------------
+
+void check_requirements(const Side& a, const InterfaceMesh& ia, const Side& b,
+                        const InterfaceMesh& ib, double beta) {
+    const std::string la = "A's interface (" + surface_label(a.surface, a.tags.names) + ")";
+    const std::string lb = "B's interface (" + surface_label(b.surface, b.tags.names) + ")";
+    const std::string fix = " The two surfaces must have the same boundary (paper 4.1a-b); "
+                            "imprint one onto the other first, or check --surface-a/-b.";
+    if (ia.quads.empty() || ib.quads.empty())
+        throw InputError((ia.quads.empty() ? la : lb) + " has no boundary quads.");
+    if (ia.loops.size() != ib.loops.size())
+        throw InputError(la + " has " + std::to_string(ia.loops.size()) + " boundary loop(s), " +
+                         lb + " has " + std::to_string(ib.loops.size()) + "." + fix);
+    if (ia.corners.size() != ib.corners.size())
+        throw InputError(la + " has " + std::to_string(ia.corners.size()) + " corner(s), " + lb +
+                         " has " + std::to_string(ib.corners.size()) + "." + fix);
+    const EditableMesh& ma = *a.mesh;
+    const EditableMesh& mb = *b.mesh;
+    std::unordered_set<Index> taken;
+    for (Index ca : ia.corners) {
+        Index best = -1;
+        double bd = inf;
+        for (Index cb : ib.corners)
+            if (const double d = norm(ma.point(ca) - mb.point(cb)); d < bd) {
+                bd = d;
+                best = cb;
+            }
+        if (bd > beta || !taken.insert(best).second)
+            throw InputError(la + " has a corner at " + fmt(ma.point(ca)) + " with no corner of " +
+                             lb + " within beta = " + fmt(beta) + " (nearest: " + fmt(bd) + ")." +
+                             fix);
+    }
+    const auto to_b = segment_map(ma, ia, mb, ib);
+    std::vector<int> hit(ib.segments.size(), 0);
+    for (int t : to_b)
+        if (t >= 0)
+            ++hit[t];
+    for (std::size_t t = 0; t < hit.size(); ++t)
+        if (hit[t] != 1)
+            throw InputError(lb + "'s boundary curve from " +
+                             fmt(mb.point(ib.segments[t].front())) + " to " +
+                             fmt(mb.point(ib.segments[t].back())) + " matches " +
+                             std::to_string(hit[t]) + " curves of " + la + "." + fix);
+    // Every node of each surface within beta of the other surface.
+    auto far_node = [&](const EditableMesh& m, const InterfaceMesh& I, const EditableMesh& other,
+                        const InterfaceMesh& J) -> std::optional<std::pair<Vec3, double>> {
+        std::vector<Vec3> pts(other.num_nodes());
+        for (Index v : J.nodes)
+            pts[v] = other.point(v);
+        const QuadSetDistance d(pts, J.quads);
+        for (Index v : I.nodes)
+            if (const double x = d.distance(m.point(v)); x > beta)
+                return std::pair{m.point(v), x};
+        return std::nullopt;
+    };
+    if (auto f = far_node(ma, ia, mb, ib))
+        throw InputError(la + " has a node at " + fmt(f->first) + " that is " + fmt(f->second) +
+                         " from " + lb + " (beta = " + fmt(beta) +
+                         "): the surfaces do not coincide. Move the meshes together or raise "
+                         "--beta.");
+    if (auto f = far_node(mb, ib, ma, ia))
+        throw InputError(lb + " has a node at " + fmt(f->first) + " that is " + fmt(f->second) +
+                         " from " + la + " (beta = " + fmt(beta) +
+                         "): the surfaces do not coincide. Move the meshes together or raise "
+                         "--beta.");
+}
+
+double min_sj(const HexMesh& m) {
+    return m.num_hexes() ? scaled_jacobian_stats(m).min : 0;
+}
+
+// Nodes within `layers` node layers of the interface (excluding it and the cut).
+std::vector<Index> near_interface(const Side& s, const InterfaceMesh& I, int layers) {
+    const EditableMesh& m = *s.mesh;
+    std::unordered_set<Index> seen(I.nodes.begin(), I.nodes.end());
+    std::vector<Index> front(I.nodes.begin(), I.nodes.end()), out;
+    for (int l = 0; l < layers; ++l) {
+        std::vector<Index> next;
+        for (Index v : front)
+            for (Index h : m.hexes_of_node(v))
+                for (Index w : m.hex(h))
+                    if (seen.insert(w).second) {
+                        next.push_back(w);
+                        if (!s.is_cut(w))
+                            out.push_back(w);
+                    }
+        front = std::move(next);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+} // namespace
+
+HexMesh block_mesh(const HexMesh& model, std::int32_t block, std::vector<Index>* node_map) {
+    HexMesh out;
+    std::vector<Index> to(model.num_points(), -1);
+    std::vector<Index> from;
+    for (Index h = 0; h < model.num_hexes(); ++h) {
+        if (model.block[h] != block)
+            continue;
+        Hex o;
+        for (int k = 0; k < 8; ++k) {
+            Index& t = to[model.hexes[h][k]];
+            if (t < 0) {
+                t = static_cast<Index>(from.size());
+                from.push_back(model.hexes[h][k]);
+                out.points.push_back(model.points[model.hexes[h][k]]);
+            }
+            o[k] = t;
+        }
+        out.add_hex(o, block);
+    }
+    if (out.num_hexes() == 0)
+        throw InputError("the model has no hexes in block " + std::to_string(block) + ".");
+    if (auto it = model.block_names.find(block); it != model.block_names.end())
+        out.block_names[block] = it->second;
+    out.surface_names = model.surface_names;
+    if (!model.surface_quads.empty()) {
+        std::unordered_map<QuadKey, int, QuadKeyHash> count;
+        for (const Hex& h : out.hexes)
+            for (int f = 0; f < 6; ++f) {
+                Quad q;
+                for (int k = 0; k < 4; ++k)
+                    q[k] = h[hex::faces[f][k]];
+                ++count[QuadKey(q)];
+            }
+        std::unordered_set<QuadKey, QuadKeyHash> tagged;
+        std::int32_t next = 1;
+        for (const SurfaceQuad& sq : model.surface_quads) {
+            next = std::max(next, sq.surface + 1);
+            Quad q;
+            bool inside = true;
+            for (int k = 0; k < 4; ++k) {
+                q[k] = to[sq.nodes[k]];
+                inside = inside && q[k] >= 0;
+            }
+            if (!inside)
+                continue;
+            auto it = count.find(QuadKey(q));
+            if (it == count.end() || it->second != 1)
+                continue;
+            if (tagged.insert(QuadKey(q)).second)
+                out.surface_quads.push_back({q, sq.surface});
+        }
+        for (const auto& [id, name] : model.surface_names)
+            next = std::max(next, id + 1);
+        bool untagged = false;
+        for (const Hex& h : out.hexes)
+            for (int f = 0; f < 6; ++f) {
+                Quad q;
+                for (int k = 0; k < 4; ++k)
+                    q[k] = h[hex::faces[f][k]];
+                if (count.at(QuadKey(q)) == 1 && !tagged.count(QuadKey(q))) {
+                    out.surface_quads.push_back({q, next});
+                    untagged = true;
+                }
+            }
+        if (untagged)
+            out.surface_names[next] = "block " + std::to_string(block) + " boundary";
+    }
+    if (node_map)
+        *node_map = std::move(from);
+    return out;
+}
+
+namespace {
+
+MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& o,
+                      bool one_model) {
+    const auto t_start = Clock::now();
+    auto t_step = t_start;
+    MatchResult result;
+    MatchReport& rep = result.report;
+    auto lap = [&](const std::string& step) {
+        const auto now = Clock::now();
+        rep.seconds.emplace_back(step, std::chrono::duration<double>(now - t_step).count());
+        t_step = now;
+    };
+    auto progress = [&](const std::string& step, double f) {
+        if (o.progress)
+            o.progress(step, f);
+    };
+    if (o.depth < 1)
+        throw InputError("--depth must be at least 1 (got " + std::to_string(o.depth) + ")");
+    check_indices(a_in);
+    check_indices(b_in);
+
+    Side a, b;
+    a.name = 'A';
+    b.name = 'B';
+    a.input = &a_in;
+    b.input = &b_in;
+    a.modifiable = o.modify != Modify::b;
+    b.modifiable = o.modify != Modify::a;
+    progress("reading surfaces", 0);
+    a.tags = tags_of(a_in);
+    b.tags = tags_of(b_in);
+    const double h0 = std::min(mean_edge(a_in, a.tags), mean_edge(b_in, b.tags));
+    rep.beta = o.beta > 0 ? o.beta : 0.1 * h0;
+    if (!o.surface_a.empty())
+        a.surface = find_surface(a, o.surface_a);
+    if (!o.surface_b.empty())
+        b.surface = find_surface(b, o.surface_b);
+    if (a.surface < 0 || b.surface < 0)
+        detect_surfaces(a, b, rep.beta);
+    rep.surface_a = a.surface;
+    rep.surface_b = b.surface;
+    if (auto it = a.tags.names.find(a.surface); it != a.tags.names.end())
+        rep.surface_a_name = it->second;
+    if (auto it = b.tags.names.find(b.surface); it != b.tags.names.end())
+        rep.surface_b_name = it->second;
+    rep.before.elements_a = a_in.num_hexes();
+    rep.before.elements_b = b_in.num_hexes();
+    rep.before.elements = a_in.num_hexes() + b_in.num_hexes();
+    rep.before.min_a = min_sj(a_in);
+    rep.before.min_b = min_sj(b_in);
+    rep.before.min_scaled_jacobian = std::min(rep.before.min_a, rep.before.min_b);
+    lap("surfaces");
+
+    progress("cutting out the interface regions", 0);
+    const int layers = o.depth + 3;
+    build_region(a, layers);
+    build_region(b, layers);
+    lap("regions");
+
+    InterfaceMesh ia = build_interface(*a.mesh, a.surface);
+    InterfaceMesh ib = build_interface(*b.mesh, b.surface);
+    check_requirements(a, ia, b, ib, rep.beta);
+    const double h = std::min(ia.mean_edge, ib.mean_edge);
+    rep.delta = o.delta > 0 ? o.delta : 0.2 * h;
+    rep.gamma = o.gamma > 0 ? o.gamma : 0.75 * h;
+    const Index quads_a0 = static_cast<Index>(ia.quads.size());
+    const Index quads_b0 = static_cast<Index>(ib.quads.size());
+    rep.chords_a = static_cast<Index>(ia.chords.size());
+    rep.chords_b = static_cast<Index>(ib.chords.size());
+    lap("checks");
+
+    const int max_ops =
+        o.max_operations > 0 ? o.max_operations : 4 * (rep.chords_a + rep.chords_b) + 16;
+    for (const char* k : {"pillow", "dice", "extract", "column_collapse", "inflate"})
+        rep.operations[k] = 0;
+    struct Stuck {
+        char side;
+        std::vector<Vec3> polyline;
+        PolylineDistance distance;
+        std::string reason;
+    };
+    std::vector<Stuck> stuck;
+    auto is_stuck = [&](char side, const IChord& c) {
+        for (const Stuck& s : stuck) {
+            if (s.side != side)
+                continue;
+            const PolylineDistance dc(c.polyline);
+            if (chord_gap(s.polyline, s.distance, c.polyline, dc, rep.delta) < rep.delta)
+                return true;
+        }
+        return false;
+    };
+    // With both sides free, the coarser interface takes the insertions (like the corner plate of
+    // Section 5.2, which receives the stiffener's finer chords).
+    const char primary = o.modify == Modify::a   ? 'A'
+                         : o.modify == Modify::b ? 'B'
+                         : quads_a0 <= quads_b0  ? 'A'
+                                                 : 'B';
+    int ops_done = 0;
+    std::size_t first_unpaired = 0;
+    double pairing_seconds = 0, op_seconds = 0;
+    for (bool first = true;; first = false) {
+        const auto tp = Clock::now();
+        if (!first) {
+            ia = build_interface(*a.mesh, a.surface);
+            ib = build_interface(*b.mesh, b.surface);
+        }
+        const Pairing P = pair_chords(*a.mesh, ia, *b.mesh, ib, rep.delta, rep.gamma);
+        pairing_seconds += std::chrono::duration<double>(Clock::now() - tp).count();
+        if (first) {
+            rep.pairs_initial = P.strict;
+            rep.pairs_relaxed = static_cast<Index>(P.pairs.size());
+            first_unpaired = P.un_a.size() + P.un_b.size();
+        }
+        if (P.un_a.empty() && P.un_b.empty())
+            break;
+        progress("matching chords",
+                 first_unpaired ? std::min(0.99, double(ops_done) / double(first_unpaired)) : 0);
+        const auto to = Clock::now();
+        bool progressed = false;
+        // First the aligned families: dice where a chord faces a run of unpaired ones.
+        for (Side* t : {&a, &b}) {
+            if (progressed || ops_done >= max_ops || !t->modifiable)
+                break;
+            if (o.modify == Modify::both && t->name != primary)
+                continue;
+            const InterfaceMesh& it = t == &a ? ia : ib;
+            for (const auto& [ci, k] : dice_plans(P, t->name)) {
+                const Index before = t->mesh->num_live_hexes();
+                Attempt at = dice_chord(*t, it, ci, k, o);
+                if (!at.done)
+                    continue;
+                ++rep.operations[at.kind];
+                result.operations.push_back(
+                    {at.kind, t->name, at.detail, before, t->mesh->num_live_hexes()});
+                ++ops_done;
+                progressed = true;
+                break;
+            }
+        }
+        if (!progressed && ops_done < max_ops) {
+            // Each unpaired chord with the operations to try, in order (rules 3.a.i-iv): when
+            // both sides may change, the coarser side takes insertions and gives up its own
+            // unpaired chords by extraction first. Insertions are done before extractions, so
+            // a side is never thinned out before it has received the other side's chords.
+            struct Todo {
+                char side;
+                int chord;
+                std::vector<char> order;
+            };
+            std::vector<Todo> todo;
+            auto plan = [&](char sname, int ci) {
+                const Side& x = sname == 'A' ? a : b;
+                const Side& y = sname == 'A' ? b : a;
+                const InterfaceMesh& ix = sname == 'A' ? ia : ib;
+                const InterfaceMesh& iy = sname == 'A' ? ib : ia;
+                const IChord& c = ix.chords[ci];
+                const double dens_x =
+                    double(ix.quads.size()) / double(sname == 'A' ? quads_a0 : quads_b0);
+                const double dens_y =
+                    double(iy.quads.size()) / double(sname == 'A' ? quads_b0 : quads_a0);
+                const bool can_insert = y.modifiable && !c.closed;
+                const bool can_extract = x.modifiable && dens_x > o.min_density_ratio;
+                bool extract_first = can_extract && dens_y >= o.max_density_increase;
+                if (x.modifiable && y.modifiable && x.name == primary)
+                    extract_first = can_extract;
+                Todo t{sname, ci, {}};
+                for (char op : extract_first ? std::array{'x', 'i'} : std::array{'i', 'x'})
+                    if ((op == 'i' && can_insert) || (op == 'x' && can_extract))
+                        t.order.push_back(op);
+                todo.push_back(std::move(t));
+            };
+            for (int i : P.un_a)
+                plan('A', i);
+            for (int j : P.un_b)
+                plan('B', j);
+            std::stable_sort(todo.begin(), todo.end(), [](const Todo& p, const Todo& q) {
+                const char fp = p.order.empty() ? 'z' : p.order.front();
+                const char fq = q.order.empty() ? 'z' : q.order.front();
+                return fp < fq; // 'i' before 'x'
+            });
+            for (const Todo& t : todo) {
+                const char sname = t.side;
+                Side& x = sname == 'A' ? a : b;
+                Side& y = sname == 'A' ? b : a;
+                const InterfaceMesh& ix = sname == 'A' ? ia : ib;
+                const IChord& c = ix.chords[t.chord];
+                if (is_stuck(sname, c))
+                    continue;
+                const auto& order = t.order;
+                std::string why;
+                for (char op : order) {
+                    const Index before = (op == 'i' ? y : x).mesh->num_live_hexes();
+                    Attempt at = op == 'i' ? insert_chord(y, c.polyline, o, rep.delta, rep.gamma)
+                                           : extract_chord(x, ix, c, o, rep, result.operations);
+                    if (!at.done) {
+                        why += std::string(why.empty() ? "" : "; ") +
+                               (op == 'i' ? "insertion into " : "extraction from ") +
+                               (op == 'i' ? y.name : x.name) + ": " + at.refusal;
+                        continue;
+                    }
+                    if (std::getenv("HEXMATCH_DEBUG")) {
+                        const EditableMesh& dm = *(op == 'i' ? y : x).mesh;
+                        int bad = 0;
+                        double worst = 1;
+                        for (Index hh = 0; hh < dm.num_hex_slots(); ++hh)
+                            if (dm.alive(hh)) {
+                                auto q = dm.scaled_jacobian(hh);
+                                if (!q || *q <= 0)
+                                    ++bad;
+                                else
+                                    worst = std::min(worst, *q);
+                            }
+                        std::fprintf(stderr, "[debug] %s on %c: %s; bad %d, min %.3f\n",
+                                     at.kind.c_str(), (op == 'i' ? y : x).name, at.detail.c_str(),
+                                     bad, worst);
+                    }
+                    ++rep.operations[at.kind];
+                    MatchOperation rec;
+                    rec.kind = at.kind;
+                    rec.side = op == 'i' ? y.name : x.name;
+                    rec.detail = at.detail;
+                    rec.hexes_before = before;
+                    rec.hexes_after = (op == 'i' ? y : x).mesh->num_live_hexes();
+                    result.operations.push_back(rec);
+                    ++ops_done;
+                    progressed = true;
+                    break;
+                }
+                if (progressed)
+                    break;
+                if (why.empty())
+                    why = std::string("neither side that may change can take it (--modify ") +
+                          (o.modify == Modify::a   ? "a"
+                           : o.modify == Modify::b ? "b"
+                                                   : "both") +
+                          ")";
+                stuck.push_back({sname, c.polyline, PolylineDistance(c.polyline), why});
+            }
+        }
+        op_seconds += std::chrono::duration<double>(Clock::now() - to).count();
+        if (!progressed) {
+            std::string list;
+            for (int i : P.un_a)
+                rep.unmatched.push_back({'A', i, ia.chords[i].polyline, ""});
+            for (int j : P.un_b)
+                rep.unmatched.push_back({'B', j, ib.chords[j].polyline, ""});
+            for (auto& u : rep.unmatched) {
+                const IChord& c = (u.side == 'A' ? ia : ib).chords[u.chord];
+                for (const Stuck& s : stuck)
+                    if (s.side == u.side) {
+                        const PolylineDistance dc(c.polyline);
+                        if (chord_gap(s.polyline, s.distance, c.polyline, dc, rep.delta) <
+                            rep.delta)
+                            u.reason = s.reason;
+                    }
+                if (u.reason.empty())
+                    u.reason = ops_done >= max_ops ? "operation limit reached" : "not attempted";
+            }
+            rep.seconds_total = std::chrono::duration<double>(Clock::now() - t_start).count();
+            throw MatchError(
+                "the interface cannot be matched: " + std::to_string(rep.unmatched.size()) +
+                    " chord(s) remain unpaired after " + std::to_string(ops_done) + " operation(s)",
+                rep, result.operations);
+        }
+    }
+    rep.seconds.emplace_back("pairing", pairing_seconds);
+    rep.seconds.emplace_back("operations", op_seconds);
+    t_step = Clock::now();
+
+    // Step 6: identical quad meshes, then snap, smooth and merge.
+    progress("checking the interfaces", 0.99);
+    auto map = identical(*a.mesh, ia, *b.mesh, ib);
+    if (!map) {
+        for (std::size_t i = 0; i < ia.chords.size(); ++i)
+            rep.unmatched.push_back({'A', static_cast<Index>(i), ia.chords[i].polyline,
+                                     "every chord is paired but the quad meshes differ"});
+        throw MatchError("the interface cannot be matched: every chord is paired, but the two "
+                         "interface quad meshes are not identical (A has " +
+                             std::to_string(ia.quads.size()) + " quads, B " +
+                             std::to_string(ib.quads.size()) + ")",
+                         rep, result.operations);
+    }
+    rep.quads_after = static_cast<Index>(ia.quads.size());
+    std::unordered_map<Index, Index> b_to_a;
+    for (const auto& [u, w] : *map) {
+        b_to_a[w] = u;
+        const Vec3 pa = a.mesh->point(u), pb = b.mesh->point(w);
+        if (pa == pb)
+            continue;
+        if (o.modify == Modify::a) {
+            a.mesh->move_node(u, pb);
+            ++rep.nodes_moved_a;
+        } else if (o.modify == Modify::b) {
+            b.mesh->move_node(w, pa);
+            ++rep.nodes_moved_b;
+        } else {
+            const Vec3 mid = 0.5 * (pa + pb);
+            a.mesh->move_node(u, mid);
+            b.mesh->move_node(w, mid);
+            ++rep.nodes_moved_a;
+            ++rep.nodes_moved_b;
+        }
+    }
+    lap("snap");
+    progress("smoothing", 0.995);
+    if (o.smooth)
+        for (Side* s : {&a, &b}) {
+            if (!s->modifiable)
+                continue;
+            const auto nodes = near_interface(*s, s == &a ? ia : ib, o.depth + 1);
+            SmoothOptions so;
+            so.iterations = o.smooth_iterations;
+            smooth(*s->mesh, nodes, so);
+        }
+    lap("smooth");
+    progress("merging", 0.998);
+    Splice sp = splice(a, b, b_to_a, !one_model);
+    result.mesh = std::move(sp.mesh);
+    result.origin = std::move(sp.origin);
+    lap("merge");
+    for (const char from : result.origin)
+        (from == 'A' ? rep.after.elements_a : rep.after.elements_b)++;
+    rep.after.elements = result.mesh.num_hexes();
+    const auto sj = scaled_jacobians(result.mesh);
+    rep.after.min_a = rep.after.min_b = inf;
+    for (std::size_t i = 0; i < sj.size(); ++i) {
+        const double q = std::isnan(sj[i]) ? -1.0 : sj[i];
+        double& side_min = result.origin[i] == 'A' ? rep.after.min_a : rep.after.min_b;
+        side_min = std::min(side_min, q);
+    }
+    if (rep.after.min_a == inf)
+        rep.after.min_a = 0;
+    if (rep.after.min_b == inf)
+        rep.after.min_b = 0;
+    rep.after.min_scaled_jacobian = std::min(rep.after.min_a, rep.after.min_b);
+    rep.conforming = true;
+    lap("quality");
+    rep.seconds_total = std::chrono::duration<double>(Clock::now() - t_start).count();
+    progress("done", 1);
+    return result;
+}
+
+} // namespace
+
+MatchResult match_interface(const HexMesh& a, const HexMesh& b, const MatchOptions& options) {
+    return run_match(a, b, options, false);
+}
+
+MatchResult match_blocks(const HexMesh& model, std::int32_t block_a, std::int32_t block_b,
+                         const MatchOptions& options) {
+    if (block_a == block_b)
+        throw InputError("--block-a and --block-b are the same block (" + std::to_string(block_a) +
+                         ")");
+    std::vector<Index> na, nb;
+    const HexMesh a = block_mesh(model, block_a, &na);
+    const HexMesh b = block_mesh(model, block_b, &nb);
+    std::vector<char> used(model.num_points(), 0);
+    for (Index v : na)
+        used[v] = 1;
+    for (Index v : nb)
+        if (used[v] == 1)
+            throw InputError("blocks " + std::to_string(block_a) + " and " +
+                             std::to_string(block_b) + " share node " + std::to_string(v) +
+                             "; matching needs two blocks that meet only geometrically.");
+    for (Index v : nb)
+        used[v] = 1;
+    MatchResult r = run_match(a, b, options, true);
+    // Other blocks come through unchanged.
+    std::vector<Index> to(model.num_points(), -1);
+    for (Index h = 0; h < model.num_hexes(); ++h) {
+        const std::int32_t blk = model.block[h];
+        if (blk == block_a || blk == block_b)
+            continue;
+        Hex o;
+        for (int k = 0; k < 8; ++k) {
+            const Index v = model.hexes[h][k];
+            if (used[v])
+                throw InputError("block " + std::to_string(blk) + " shares node " +
+                                 std::to_string(v) + " with block " + std::to_string(block_a) +
+                                 " or " + std::to_string(block_b) +
+                                 "; match a model whose other blocks do not touch the two.");
+            if (to[v] < 0) {
+                to[v] = r.mesh.num_points();
+                r.mesh.points.push_back(model.points[v]);
+            }
+            o[k] = to[v];
+        }
+        r.mesh.add_hex(o, blk);
+        r.origin.push_back('-');
+        if (auto it = model.block_names.find(blk); it != model.block_names.end())
+            r.mesh.block_names[blk] = it->second;
+    }
+    return r;
+}
+
+} // namespace hexdual

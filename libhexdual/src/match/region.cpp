@@ -1,0 +1,313 @@
+#include "region.hpp"
+
+#include "hexdual/hex_tables.hpp"
+#include "hexdual/topology.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <unordered_set>
+
+namespace hexdual::match {
+
+Tags tags_of(const HexMesh& mesh) {
+    Tags t;
+    t.names = mesh.surface_names;
+    if (!mesh.surface_quads.empty()) {
+        t.quads = mesh.surface_quads;
+        return t;
+    }
+    const Topology topo(mesh);
+    const Classification cls = classify(mesh, topo);
+    for (Index q = 0; q < topo.num_quads(); ++q)
+        if (topo.is_boundary_quad(q) && cls.quad_surface[q] >= 0)
+            t.quads.push_back({topo.quad_nodes(q), cls.quad_surface[q]});
+    for (const auto& [id, name] : cls.surface_names)
+        t.names.emplace(id, name);
+    return t;
+}
+
+namespace {
+
+Quad face_of(const Hex& h, int f) {
+    Quad q;
+    for (int k = 0; k < 4; ++k)
+        q[k] = h[hex::faces[f][k]];
+    return q;
+}
+
+} // namespace
+
+void build_region(Side& side, int layers) {
+    const HexMesh& in = *side.input;
+    const Index nn = in.num_points(), nh = in.num_hexes();
+    // 0: not reached, 1: reached by an earlier layer, 2: reached by the current one.
+    std::vector<char> mark(nn, 0);
+    for (const SurfaceQuad& sq : side.tags.quads)
+        if (sq.surface == side.surface)
+            for (Index v : sq.nodes)
+                mark[v] = 1;
+    side.in_region.assign(nh, 0);
+    std::vector<int> layer_of(nh, 0);
+    for (int layer = 0; layer < layers; ++layer) {
+        std::vector<Index> fresh;
+        for (Index h = 0; h < nh; ++h) {
+            if (side.in_region[h])
+                continue;
+            for (Index v : in.hexes[h])
+                if (mark[v] == 1) {
+                    fresh.push_back(h);
+                    break;
+                }
+        }
+        if (fresh.empty())
+            break;
+        for (Index h : fresh) {
+            side.in_region[h] = 1;
+            layer_of[h] = layer + 1;
+            for (Index v : in.hexes[h])
+                if (mark[v] == 0)
+                    mark[v] = 2;
+        }
+        for (Index h : fresh)
+            for (Index v : in.hexes[h])
+                if (mark[v] == 2)
+                    mark[v] = 1;
+    }
+    side.region.clear();
+    side.hex_layer.clear();
+    for (Index h = 0; h < nh; ++h)
+        if (side.in_region[h]) {
+            side.region.push_back(h);
+            side.hex_layer.push_back(layer_of[h]);
+        }
+
+    HexMesh sub;
+    std::vector<Index> to_sub(nn, -1);
+    side.sub_to_input.clear();
+    for (Index h : side.region) {
+        Hex s;
+        for (int k = 0; k < 8; ++k) {
+            Index& t = to_sub[in.hexes[h][k]];
+            if (t < 0) {
+                t = static_cast<Index>(side.sub_to_input.size());
+                side.sub_to_input.push_back(in.hexes[h][k]);
+                sub.points.push_back(in.points[in.hexes[h][k]]);
+            }
+            s[k] = t;
+        }
+        sub.add_hex(s, in.block[h]);
+    }
+    side.sub_nodes = static_cast<Index>(side.sub_to_input.size());
+    sub.block_names = in.block_names;
+    sub.surface_names = side.tags.names;
+
+    std::unordered_map<QuadKey, std::int32_t, QuadKeyHash> tag;
+    tag.reserve(side.tags.quads.size());
+    for (const SurfaceQuad& sq : side.tags.quads)
+        tag.emplace(QuadKey(sq.nodes), sq.surface);
+    std::unordered_map<QuadKey, int, QuadKeyHash> count;
+    count.reserve(sub.hexes.size() * 4);
+    for (const Hex& h : sub.hexes)
+        for (int f = 0; f < 6; ++f)
+            ++count[QuadKey(face_of(h, f))];
+    std::int32_t next_id = 1;
+    for (const auto& [id, name] : side.tags.names)
+        next_id = std::max(next_id, id + 1);
+    for (const SurfaceQuad& sq : side.tags.quads)
+        next_id = std::max(next_id, sq.surface + 1);
+    side.cut.assign(side.sub_nodes, 0);
+    side.cut_surface = -1;
+    for (Index i = 0; i < sub.num_hexes(); ++i)
+        for (int f = 0; f < 6; ++f) {
+            const Quad q = face_of(sub.hexes[i], f);
+            if (count.at(QuadKey(q)) != 1)
+                continue;
+            Quad original;
+            for (int k = 0; k < 4; ++k)
+                original[k] = side.sub_to_input[q[k]];
+            auto it = tag.find(QuadKey(original));
+            if (it != tag.end()) {
+                sub.surface_quads.push_back({q, it->second});
+                continue;
+            }
+            side.cut_surface = next_id;
+            sub.surface_quads.push_back({q, next_id});
+            for (Index v : q)
+                side.cut[v] = 1;
+        }
+    if (side.cut_surface >= 0)
+        sub.surface_names[side.cut_surface] = "matching region boundary";
+    side.mesh = std::make_unique<EditableMesh>(std::move(sub));
+}
+
+namespace {
+
+// Builds one side's part of the output.
+class Appender {
+public:
+    Appender(Splice& out, const Side& side, std::int32_t block_shift, std::int32_t surface_shift)
+        : out_(out), side_(side), block_shift_(block_shift), surface_shift_(surface_shift),
+          from_input_(side.input->num_points(), -1) {}
+
+    // Sub-mesh node id (EditableMesh, before compact) that is already in the output elsewhere.
+    std::function<Index(Index)> shared = [](Index) { return Index{-1}; };
+
+    void run(std::vector<Index>* edit_to_out) {
+        const HexMesh& in = *side_.input;
+        EditableMesh::Numbering num;
+        const HexMesh sub = side_.mesh->compact(&num);
+        std::vector<Index> sub_to_edit(sub.num_points(), -1);
+        for (Index v = 0; v < static_cast<Index>(num.node.size()); ++v)
+            if (num.node[v] >= 0)
+                sub_to_edit[num.node[v]] = v;
+        from_sub_.assign(sub.num_points(), -1);
+        auto sub_node = [&](Index w) {
+            Index& o = from_sub_[w];
+            if (o >= 0)
+                return o;
+            const Index e = sub_to_edit[w];
+            if (const Index s = shared(e); s >= 0)
+                return o = s;
+            if (e < side_.sub_nodes) {
+                Index& oi = from_input_[side_.sub_to_input[e]];
+                if (oi < 0)
+                    oi = add_point(sub.points[w]);
+                return o = oi;
+            }
+            return o = add_point(sub.points[w]);
+        };
+        auto input_node = [&](Index v) {
+            Index& o = from_input_[v];
+            if (o < 0)
+                o = add_point(in.points[v]);
+            return o;
+        };
+        // Hexes in input order (a region hex where it was, if it survived), then new ones.
+        std::vector<char> emitted(sub.num_hexes(), 0);
+        Index r = 0;
+        for (Index h = 0; h < in.num_hexes(); ++h) {
+            if (!side_.in_region[h]) {
+                Hex o;
+                for (int k = 0; k < 8; ++k)
+                    o[k] = input_node(in.hexes[h][k]);
+                emit(o, in.block[h]);
+                continue;
+            }
+            const Index slot = r++;
+            const Index s = slot < static_cast<Index>(num.hex.size()) ? num.hex[slot] : -1;
+            if (s < 0)
+                continue;
+            Hex o;
+            for (int k = 0; k < 8; ++k)
+                o[k] = sub_node(sub.hexes[s][k]);
+            emit(o, sub.block[s]);
+            emitted[s] = 1;
+        }
+        for (Index s = 0; s < sub.num_hexes(); ++s) {
+            if (emitted[s])
+                continue;
+            Hex o;
+            for (int k = 0; k < 8; ++k)
+                o[k] = sub_node(sub.hexes[s][k]);
+            emit(o, sub.block[s]);
+        }
+        // Surfaces: the untouched ones from the input, the region's from the edited mesh.
+        std::unordered_set<QuadKey, QuadKeyHash> region_faces;
+        for (Index h : side_.region)
+            for (int f = 0; f < 6; ++f)
+                region_faces.insert(QuadKey(face_of(in.hexes[h], f)));
+        for (const SurfaceQuad& sq : side_.tags.quads) {
+            if (sq.surface == side_.surface || region_faces.count(QuadKey(sq.nodes)))
+                continue;
+            Quad o;
+            for (int k = 0; k < 4; ++k)
+                o[k] = input_node(sq.nodes[k]);
+            out_.mesh.surface_quads.push_back({o, sq.surface + surface_shift_});
+        }
+        for (const SurfaceQuad& sq : sub.surface_quads) {
+            if (sq.surface == side_.surface || sq.surface == side_.cut_surface)
+                continue;
+            Quad o;
+            for (int k = 0; k < 4; ++k)
+                o[k] = sub_node(sq.nodes[k]);
+            out_.mesh.surface_quads.push_back({o, sq.surface + surface_shift_});
+        }
+        for (const auto& [id, name] : in.block_names)
+            out_.mesh.block_names[id + block_shift_] = name;
+        for (const auto& [id, name] : side_.tags.names)
+            if (id != side_.surface)
+                out_.mesh.surface_names[id + surface_shift_] = name;
+        if (edit_to_out) {
+            edit_to_out->assign(num.node.size(), -1);
+            for (Index v = 0; v < static_cast<Index>(num.node.size()); ++v)
+                if (num.node[v] >= 0)
+                    (*edit_to_out)[v] = sub_node(num.node[v]);
+        }
+    }
+
+private:
+    Splice& out_;
+    const Side& side_;
+    std::int32_t block_shift_, surface_shift_;
+    std::vector<Index> from_input_, from_sub_;
+
+    Index add_point(Vec3 p) {
+        out_.mesh.points.push_back(p);
+        return out_.mesh.num_points() - 1;
+    }
+    void emit(const Hex& h, std::int32_t block) {
+        out_.mesh.add_hex(h, block + block_shift_);
+        out_.origin.push_back(side_.name);
+    }
+};
+
+std::int32_t shift_for(const std::vector<std::int32_t>& a, const std::vector<std::int32_t>& b) {
+    bool collide = false;
+    for (std::int32_t x : b)
+        collide = collide || std::find(a.begin(), a.end(), x) != a.end();
+    if (!collide || a.empty())
+        return 0;
+    const std::int32_t amax = *std::max_element(a.begin(), a.end());
+    const std::int32_t bmin = *std::min_element(b.begin(), b.end());
+    return amax + 1 - bmin;
+}
+
+std::vector<std::int32_t> block_ids(const HexMesh& m) {
+    std::vector<std::int32_t> ids(m.block.begin(), m.block.end());
+    for (const auto& [id, name] : m.block_names)
+        ids.push_back(id);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    return ids;
+}
+
+std::vector<std::int32_t> surface_ids(const Side& s) {
+    std::vector<std::int32_t> ids;
+    for (const SurfaceQuad& q : s.tags.quads)
+        ids.push_back(q.surface);
+    for (const auto& [id, name] : s.tags.names)
+        ids.push_back(id);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    return ids;
+}
+
+} // namespace
+
+Splice splice(const Side& a, const Side& b, const std::unordered_map<Index, Index>& b_to_a,
+              bool shift_ids) {
+    Splice out;
+    std::vector<Index> a_to_out;
+    Appender pa(out, a, 0, 0);
+    pa.run(&a_to_out);
+    Appender pb(out, b, shift_ids ? shift_for(block_ids(*a.input), block_ids(*b.input)) : 0,
+                shift_ids ? shift_for(surface_ids(a), surface_ids(b)) : 0);
+    pb.shared = [&](Index e) {
+        auto it = b_to_a.find(e);
+        return it == b_to_a.end() ? Index{-1} : a_to_out[it->second];
+    };
+    pb.run(nullptr);
+    return out;
+}
+
+} // namespace hexdual::match

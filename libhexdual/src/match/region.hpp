@@ -1,0 +1,60 @@
+// One side of a matching: its input mesh, its interface surface, and the region next to the
+// interface that matching edits — cut out into an EditableMesh and spliced back at the end, so
+// that nothing beyond depth + 3 layers is ever touched (or even indexed).
+#pragma once
+
+#include "hexdual/edit.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace hexdual::match {
+
+// Surface tags for every boundary quad: the file's, or, when it has none, classify()'s.
+struct Tags {
+    std::vector<SurfaceQuad> quads;
+    std::map<std::int32_t, std::string> names;
+};
+Tags tags_of(const HexMesh& mesh);
+
+struct Side {
+    char name = 'A';
+    const HexMesh* input = nullptr;
+    Tags tags;
+    std::int32_t surface = -1; // the interface
+    bool modifiable = true;
+
+    std::vector<char> in_region;     // per input hex
+    std::vector<Index> region;       // input hex ids, ascending
+    std::vector<Index> sub_to_input; // sub node -> input node
+    Index sub_nodes = 0;             // nodes of the region before any edit
+    std::vector<char> cut;           // per original sub node: on the region's cut
+    std::int32_t cut_surface = -1;   // tag of the cut faces (-1: the whole mesh is the region)
+    std::unique_ptr<EditableMesh> mesh;
+    std::vector<int> hex_layer;            // per original sub hex: its layer (1: at the interface)
+    std::unordered_set<Index> layer_hexes; // hexes of the last layer sheet added for extractions
+
+    bool is_cut(Index v) const { return v < sub_nodes && cut[v]; }
+};
+
+// Cuts out the hexes within `layers` layers (hexes sharing a node with the previous layer) of
+// the interface surface into side.mesh.
+void build_region(Side& side, int layers);
+
+// Output of splicing the sides back: the merged mesh and the origin of each hex.
+struct Splice {
+    HexMesh mesh;
+    std::vector<char> origin;
+};
+
+// Puts both sides' edited regions back into their untouched parts and joins them: b's interface
+// nodes become a's through `b_to_a` (EditableMesh ids). B's block and surface ids are shifted
+// when they collide with A's (and `shift_ids`); the interface and cut surfaces are dropped.
+Splice splice(const Side& a, const Side& b, const std::unordered_map<Index, Index>& b_to_a,
+              bool shift_ids);
+
+} // namespace hexdual::match

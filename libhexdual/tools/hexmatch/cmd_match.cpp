@@ -1,0 +1,305 @@
+// hexmatch match: make a non-conforming interface conforming (paper Section 4).
+#include "commands.hpp"
+
+#include "hexdual/io.hpp"
+#include "hexdual/match.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <unistd.h>
+
+namespace hexmatch {
+
+using namespace hexdual;
+
+namespace {
+
+struct MatchArgs {
+    std::vector<std::string> inputs;
+    std::string out, report, modify = "both", surface_a, surface_b;
+    int depth = 2;
+    double delta = 0, gamma = 0, beta = 0;
+    std::int32_t block_a = -1, block_b = -1;
+    bool no_smooth = false, quiet = false;
+    double msh_version = 4.1;
+};
+
+std::string point(Vec3 p) {
+    std::ostringstream s;
+    s << std::setprecision(5) << "(" << p.x << ", " << p.y << ", " << p.z << ")";
+    return s.str();
+}
+
+nlohmann::json counts_json(const MatchReport::Counts& c) {
+    return {{"elements", c.elements},           {"elements_a", c.elements_a},
+            {"elements_b", c.elements_b},       {"min_scaled_jacobian", c.min_scaled_jacobian},
+            {"min_scaled_jacobian_a", c.min_a}, {"min_scaled_jacobian_b", c.min_b}};
+}
+
+nlohmann::json report_json(const MatchReport& r, const std::vector<MatchOperation>& ops,
+                           const std::vector<std::pair<std::string, double>>& seconds,
+                           double total) {
+    nlohmann::json j;
+    j["conforming"] = r.conforming;
+    j["before"] = counts_json(r.before);
+    if (r.conforming)
+        j["after"] = counts_json(r.after);
+    j["interface"] = {{"surface_a", r.surface_a},         {"surface_a_name", r.surface_a_name},
+                      {"surface_b", r.surface_b},         {"surface_b_name", r.surface_b_name},
+                      {"chords_a", r.chords_a},           {"chords_b", r.chords_b},
+                      {"pairs_initial", r.pairs_initial}, {"pairs_relaxed", r.pairs_relaxed},
+                      {"quads_after", r.quads_after},     {"nodes_moved_a", r.nodes_moved_a},
+                      {"nodes_moved_b", r.nodes_moved_b}};
+    j["tolerances"] = {{"delta", r.delta}, {"gamma", r.gamma}, {"beta", r.beta}};
+    j["operations"] = r.operations;
+    auto& list = j["operation_list"] = nlohmann::json::array();
+    for (const auto& op : ops)
+        list.push_back({{"kind", op.kind},
+                        {"side", std::string(1, op.side)},
+                        {"detail", op.detail},
+                        {"hexes_before", op.hexes_before},
+                        {"hexes_after", op.hexes_after}});
+    auto& un = j["unmatched"] = nlohmann::json::array();
+    for (const auto& u : r.unmatched) {
+        nlohmann::json pts = nlohmann::json::array();
+        for (const Vec3& p : u.polyline)
+            pts.push_back({p.x, p.y, p.z});
+        un.push_back({{"side", std::string(1, u.side)},
+                      {"chord", u.chord},
+                      {"reason", u.reason},
+                      {"polyline", pts}});
+    }
+    j["seconds"] = total;
+    nlohmann::json steps = nlohmann::json::object();
+    for (const auto& [name, s] : seconds)
+        steps[name] = s;
+    j["seconds_by_step"] = steps;
+    return j;
+}
+
+// Written next to the target and renamed, like the meshes.
+void write_text(const std::string& file, const std::string& text) {
+    const std::filesystem::path target(file);
+    std::filesystem::path tmp = target;
+    tmp += ".tmp" + std::to_string(::getpid());
+    {
+        std::ofstream os(tmp);
+        os << text;
+        if (!os.good())
+            throw InputError("cannot write the report to " + file);
+    }
+    std::filesystem::rename(tmp, target);
+}
+
+class ProgressBar {
+public:
+    explicit ProgressBar(bool on) : on_(on) {}
+    ~ProgressBar() { finish(); }
+    void operator()(const std::string& step, double f) {
+        if (!on_)
+            return;
+        const int width = 30, fill = static_cast<int>(f * width + 0.5);
+        std::cerr << "\r  [" << std::string(fill, '#') << std::string(width - fill, ' ') << "] "
+                  << std::setw(3) << static_cast<int>(100 * f) << " %  " << std::left
+                  << std::setw(36) << step << std::right << std::flush;
+        shown_ = true;
+    }
+    void finish() {
+        if (shown_)
+            std::cerr << "\r" << std::string(80, ' ') << "\r" << std::flush;
+        shown_ = false;
+    }
+
+private:
+    bool on_, shown_ = false;
+};
+
+int run(const MatchArgs& args) {
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    std::vector<std::pair<std::string, double>> seconds;
+    auto lap = [&, t = t0](const std::string& step) mutable {
+        const auto now = Clock::now();
+        seconds.emplace_back(step, std::chrono::duration<double>(now - t).count());
+        t = now;
+    };
+    const bool blocks = args.block_a >= 0 || args.block_b >= 0;
+    if (blocks && (args.block_a < 0 || args.block_b < 0 || args.inputs.size() != 1))
+        throw InputError("two blocks of one file take one MODEL and both --block-a and "
+                         "--block-b: hexmatch match MODEL --block-a ID --block-b ID -o OUT");
+    if (!blocks && args.inputs.size() != 2)
+        throw InputError("give two meshes A and B (hexmatch match A B -o OUT), or one model "
+                         "with --block-a and --block-b");
+
+    MatchOptions o;
+    o.modify = args.modify == "a" ? Modify::a : args.modify == "b" ? Modify::b : Modify::both;
+    o.depth = args.depth;
+    o.delta = args.delta;
+    o.gamma = args.gamma;
+    o.beta = args.beta;
+    o.surface_a = args.surface_a;
+    o.surface_b = args.surface_b;
+    o.smooth = !args.no_smooth;
+    ProgressBar bar(!args.quiet && ::isatty(2));
+    o.progress = [&bar](const std::string& step, double f) { bar(step, f); };
+
+    auto read = [&](const std::string& f) {
+        io::ReadReport rep;
+        HexMesh m = io::read(f, &rep);
+        for (const auto& w : rep.warnings)
+            std::cerr << "hexmatch: note: " << f << ": " << w << "\n";
+        return m;
+    };
+    MatchResult result;
+    std::string label;
+    try {
+        if (blocks) {
+            const HexMesh model = read(args.inputs[0]);
+            lap("read");
+            label = args.inputs[0] + " blocks " + std::to_string(args.block_a) + " + " +
+                    std::to_string(args.block_b);
+            result = match_blocks(model, args.block_a, args.block_b, o);
+        } else {
+            const HexMesh a = read(args.inputs[0]);
+            const HexMesh b = read(args.inputs[1]);
+            lap("read");
+            label = args.inputs[0] + " + " + args.inputs[1];
+            result = match_interface(a, b, o);
+        }
+    } catch (const MatchError& e) {
+        bar.finish();
+        const MatchReport& r = e.report();
+        std::cerr << "hexmatch match: " << e.what() << ".\n";
+        int shown = 0;
+        for (const auto& u : r.unmatched) {
+            if (++shown > 20) {
+                std::cerr << "  ... and " << r.unmatched.size() - 20 << " more (see --report)\n";
+                break;
+            }
+            std::cerr << "  chord " << u.chord << " of " << u.side << ", from "
+                      << point(u.polyline.front()) << " to " << point(u.polyline.back()) << ": "
+                      << u.reason << "\n";
+        }
+        std::cerr << "No output was written. Try --modify both, a larger --depth, or a larger "
+                     "--gamma for chords that are almost paired.\n";
+        if (!args.report.empty())
+            write_text(args.report,
+                       report_json(r, e.operations(), seconds,
+                                   std::chrono::duration<double>(Clock::now() - t0).count())
+                               .dump(2) +
+                           "\n");
+        return Exit::cannot_match;
+    }
+    lap("match");
+    for (const auto& s : result.report.seconds)
+        seconds.emplace_back("match/" + s.first, s.second);
+    bar("writing " + args.out, 1);
+    io::write(result.mesh, args.out, {args.msh_version});
+    lap("write");
+    bar.finish();
+    const double total = std::chrono::duration<double>(Clock::now() - t0).count();
+    const MatchReport& r = result.report;
+    if (!args.report.empty())
+        write_text(args.report, report_json(r, result.operations, seconds, total).dump(2) + "\n");
+    if (!args.quiet) {
+        auto& os = std::cout;
+        os << "hexmatch match: " << label << " -> " << args.out << " (modify " << args.modify
+           << ", depth " << args.depth << ")\n";
+        os << "  interface     A: surface " << r.surface_a
+           << (r.surface_a_name.empty() ? "" : " '" + r.surface_a_name + "'") << "    B: surface "
+           << r.surface_b << (r.surface_b_name.empty() ? "" : " '" + r.surface_b_name + "'")
+           << "\n";
+        os << "  chords        A " << r.chords_a << ", B " << r.chords_b << "; pairs "
+           << r.pairs_initial << " within delta " << std::setprecision(3) << r.delta << ", "
+           << r.pairs_relaxed << " after alignment (gamma " << r.gamma << ")\n";
+        os << "  operations   ";
+        for (const auto& [k, n] : r.operations)
+            os << " " << k << " " << n;
+        os << "\n";
+        os << "  interface quads " << r.quads_after << " (nodes moved: A " << r.nodes_moved_a
+           << ", B " << r.nodes_moved_b << ")\n\n";
+        os << "                     elements    min scaled Jacobian\n";
+        auto row = [&](const char* name, const MatchReport::Counts& c) {
+            os << "  " << std::left << std::setw(18) << name << std::right << std::setw(9)
+               << c.elements << "    " << std::fixed << std::setprecision(4)
+               << c.min_scaled_jacobian << "   (A " << c.elements_a << " / " << c.min_a << ", B "
+               << c.elements_b << " / " << c.min_b << ")\n"
+               << std::defaultfloat;
+        };
+        row("before matching", r.before);
+        row("after matching", r.after);
+        os << "\n  time " << std::setprecision(3) << total << " s:";
+        for (const auto& [name, s] : seconds)
+            os << " " << name << " " << std::setprecision(2) << s << ";";
+        os << "\n";
+    }
+    return Exit::ok;
+}
+
+} // namespace
+
+Action add_match(CLI::App& app) {
+    auto args = std::make_shared<MatchArgs>();
+    auto* cmd = app.add_subcommand(
+        "match", "make a non-conforming interface between two hex meshes conforming");
+    cmd->description(
+        "Make the interface between two hex meshes conforming (Staten, Shepherd, Shimada, "
+        "Section 4): the quads of the two touching surfaces are made identical by changing the "
+        "hex topology next to them -- sheet insertion (dicing, pillowing), sheet extraction -- "
+        "and then merged into one all-hex mesh. Only hexes within --depth layers of the "
+        "interface change; the rest of each mesh is copied as it is.\n\n"
+        "The interface surfaces are found automatically (the boundary surfaces of A and B that "
+        "lie on each other within --beta) unless named. Chords (rows of quads) are paired "
+        "across the interface; unpaired ones are inserted into the other side or extracted. "
+        "Tolerances default to fractions of the interface's mean edge length h: delta 0.2 h, "
+        "gamma 0.75 h, beta 0.1 h. The output keeps each hex's block (B's block and surface ids "
+        "are shifted if they collide with A's).");
+    cmd->add_option("A B", args->inputs, "the two meshes (or one MODEL with --block-a/--block-b)")
+        ->required()
+        ->expected(1, 2);
+    cmd->add_option("-o,--output", args->out, "merged conforming mesh (.vtu .vtk .msh .exo .e)")
+        ->required();
+    cmd->add_option("--modify", args->modify, "which sides may change")
+        ->check(CLI::IsMember({"a", "b", "both"}))
+        ->default_val("both");
+    cmd->add_option("--depth", args->depth, "layers of hexes the changes may reach")
+        ->default_val(2)
+        ->check(CLI::Range(1, 1000));
+    cmd->add_option("--delta", args->delta, "chord equality tolerance (Definition 1); 0: 0.2 h")
+        ->default_val(0)
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--gamma", args->gamma, "relaxed pairing and dicing tolerance; 0: 0.75 h")
+        ->default_val(0)
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--beta", args->beta, "surface coincidence tolerance (4.1); 0: 0.1 h")
+        ->default_val(0)
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--surface-a", args->surface_a, "A's interface surface, id or name");
+    cmd->add_option("--surface-b", args->surface_b, "B's interface surface, id or name");
+    cmd->add_option("--block-a", args->block_a, "with one MODEL: the block id of A");
+    cmd->add_option("--block-b", args->block_b, "with one MODEL: the block id of B");
+    cmd->add_option("--report", args->report, "write the report as JSON to this file");
+    cmd->add_flag("--no-smooth", args->no_smooth, "do not smooth after the operations");
+    cmd->add_flag("-q,--quiet", args->quiet, "print nothing on success");
+    cmd->add_option("--msh-version", args->msh_version, "Gmsh format version to write")
+        ->default_val(4.1)
+        ->check(CLI::IsMember({2.2, 4.1}));
+    cmd->footer("\nExamples:\n"
+                "  hexmatch match plate.msh stiffener.msh -o joined.vtu --modify a\n"
+                "  hexmatch match assembly.exo --block-a 1 --block-b 2 -o joined.exo "
+                "--report report.json\n"
+                "Exit codes: 0 matched and written; 2 bad arguments or input (4.1 not met); "
+                "3 the interface cannot be matched (the unpaired chords are listed, nothing "
+                "is written).");
+    return [args] { return run(*args); };
+}
+
+} // namespace hexmatch
