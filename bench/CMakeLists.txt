@@ -10,3 +10,5 @@ target_link_libraries(bench_io PRIVATE hexdual::io benchmark::benchmark hexdual_
                       VTK::CommonDataModel VTK::IOXML)
 add_executable(bench_ops bench_ops.cpp)
 target_link_libraries(bench_ops PRIVATE hexdual::core benchmark::benchmark hexdual_warnings)
+add_executable(bench_match bench_match.cpp)
+target_link_libraries(bench_match PRIVATE hexdual::io benchmark::benchmark hexdual_warnings)

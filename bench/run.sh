@@ -6,3 +6,4 @@ echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 "$build/bench/bench_kernel" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 "$build/bench/bench_io" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 "$build/bench/bench_ops" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+"$build/bench/bench_match" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true

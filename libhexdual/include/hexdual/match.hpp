@@ -49,7 +49,7 @@ struct MatchOptions {
     double max_density_increase = 8.0;
     double min_density_ratio = 0.5;
     bool smooth = true;
-    int smooth_iterations = 6;
+    int smooth_iterations = 10;
     // Interface surface of each side, by id or name; empty: found automatically (the surface
     // of A whose quads lie within beta of B's boundary, and vice versa).
     std::string surface_a, surface_b;

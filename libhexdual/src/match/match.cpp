@@ -391,6 +391,19 @@ OpOptions op_options(const MatchOptions& o) {
     return op;
 }
 
+// Each operation first without smoothing (the final smoothing of step 6 covers the changed
+// layers anyway, and smoothing is most of an operation's cost), then, if that would leave an
+// inverted hex, again with its region smoothed.
+template <class F>
+EditResult carry(const MatchOptions& o, F&& op) {
+    OpOptions fast;
+    fast.smooth = false;
+    EditResult r = op(fast);
+    if (r || !o.smooth)
+        return r;
+    return op(op_options(o));
+}
+
 // The edge string E on the interface of `side` that approximates polyline P (3.a.v.A):
 // a shortest path over interior edges between the boundary nodes nearest P's ends, each edge
 // costing length x (1 + (d / delta)^2), d its midpoint's distance to P.
@@ -526,9 +539,17 @@ std::vector<Index> behind(const EditableMesh& m, const InterfaceMesh& I,
 // Section 5.1, Figure 15: where chords of one side are unpaired next to a pair, dice the other
 // side's chord of that pair, so that one chord becomes as many as the unpaired run needs.
 // Returns (chord of the receiving side, copies), receiving side = 'A' or 'B'.
-std::vector<std::pair<int, int>> dice_plans(const Pairing& P, char receiver) {
+// Only chords within `reach` of the pair's chord (along the family) count; at most 4 copies.
+struct DicePlan {
+    int family = -1, step = -1; // where the chord is in P.sequences
+    int chord = -1, copies = 2;
+};
+
+std::vector<DicePlan> dice_plans(const Pairing& P, char receiver, double reach) {
     std::map<int, int> extra;
-    for (const auto& seq : P.sequences) {
+    std::map<int, std::pair<int, int>> where;
+    for (int fam = 0; fam < static_cast<int>(P.sequences.size()); ++fam) {
+        const auto& seq = P.sequences[fam];
         const int n = static_cast<int>(seq.size());
         auto own = [&](const Aligned& e) { return receiver == 'A' ? e.a : e.b; };
         auto other = [&](const Aligned& e) { return receiver == 'A' ? e.b : e.a; };
@@ -549,17 +570,65 @@ std::vector<std::pair<int, int>> dice_plans(const Pairing& P, char receiver) {
                 pick = l;
             else if (r < n)
                 pick = r;
-            if (pick >= 0)
+            if (pick >= 0 && std::abs(p - other_pos(seq[pick])) <= reach) {
                 ++extra[own(seq[pick])];
+                where[own(seq[pick])] = {fam, pick};
+            }
         }
     }
-    std::vector<std::pair<int, int>> plans;
+    std::vector<DicePlan> plans;
     for (const auto& [chord, k] : extra)
-        plans.emplace_back(chord, k + 1);
-    std::sort(plans.begin(), plans.end(),
-              [](const auto& x, const auto& y) { return x.second > y.second; });
+        plans.push_back({where[chord].first, where[chord].second, chord, std::min(k, 3) + 1});
+    std::stable_sort(plans.begin(), plans.end(),
+                     [](const auto& x, const auto& y) { return x.copies > y.copies; });
     return plans;
 }
+
+// Where the sheets to dice leave the region, two extra chords come from one pillow instead:
+// the hexes `depth` layers behind a strip of the receiving side's chords, from one chord that
+// needs a neighbour to the next, get a new sheet whose chords run along both sides of the
+// strip (a local stand-in for dicing, paper Section 2.1).
+std::vector<std::vector<int>> strip_plans(const Pairing& P, const InterfaceMesh& I,
+                                          const std::vector<DicePlan>& plans, char receiver) {
+    std::map<int, std::vector<int>> needs; // family -> steps, one per extra chord
+    for (const DicePlan& d : plans)
+        for (int k = 1; k < d.copies; ++k)
+            needs[d.family].push_back(d.step);
+    std::vector<std::vector<int>> strips;
+    for (auto& [fam, steps] : needs) {
+        std::sort(steps.begin(), steps.end());
+        const auto& seq = P.sequences[fam];
+        const int n = static_cast<int>(seq.size());
+        auto strip = [&](int from, int to) {
+            std::vector<int> quads;
+            for (int st = from; st <= to; ++st) {
+                const int c = receiver == 'A' ? seq[st].a : seq[st].b;
+                if (c >= 0)
+                    quads.insert(quads.end(), I.chords[c].quads.begin(), I.chords[c].quads.end());
+            }
+            std::sort(quads.begin(), quads.end());
+            quads.erase(std::unique(quads.begin(), quads.end()), quads.end());
+            strips.push_back(std::move(quads));
+        };
+        // Two needs close together share a strip; a lone one gets a strip out to the nearer
+        // end of the family, where the boundary takes no chord.
+        for (std::size_t i = 0; i < steps.size();) {
+            if (i + 1 < steps.size() && steps[i + 1] - steps[i] <= 4) {
+                strip(steps[i], steps[i + 1]);
+                i += 2;
+            } else {
+                if (steps[i] < n - 1 - steps[i])
+                    strip(0, steps[i]);
+                else
+                    strip(steps[i], n - 1);
+                ++i;
+            }
+        }
+    }
+    return strips;
+}
+
+const std::string not_local = "its sheet reaches beyond the region";
 
 // Dice the sheet of chord ci of `side` into k, if the sheet stays within the region.
 Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const MatchOptions& o) {
@@ -568,7 +637,7 @@ Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const Matc
     const auto e = I.chords[ci].edges.front();
     const LocalSheet sheet = m.sheet(e[0], e[1]);
     if (!sheet_is_local(side, sheet)) {
-        at.refusal = "its sheet reaches beyond the region";
+        at.refusal = not_local;
         return at;
     }
     if (auto r = ops::check_dice(m, e[0], e[1], k)) {
@@ -576,7 +645,7 @@ Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const Matc
         return at;
     }
     const Index before = m.num_live_hexes();
-    auto r = ops::dice_sheet(m, e[0], e[1], k, op_options(o));
+    auto r = carry(o, [&](const OpOptions& x) { return ops::dice_sheet(m, e[0], e[1], k, x); });
     if (!r) {
         at.refusal = r.refusal->reason;
         return at;
@@ -620,7 +689,8 @@ Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions
         const LocalSheet sheet = m.sheet(e[0], e[1]);
         if (sheet_is_local(side, sheet) && !ops::check_dice(m, e[0], e[1], 2)) {
             const Index before = m.num_live_hexes();
-            auto r = ops::dice_sheet(m, e[0], e[1], 2, op_options(o));
+            auto r =
+                carry(o, [&](const OpOptions& x) { return ops::dice_sheet(m, e[0], e[1], 2, x); });
             if (r) {
                 at.done = true;
                 at.kind = "dice";
@@ -653,7 +723,7 @@ Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions
                 continue;
             }
             const Index before = m.num_live_hexes();
-            auto r = ops::pillow(m, shrink, op_options(o));
+            auto r = carry(o, [&](const OpOptions& x) { return ops::pillow(m, shrink, x); });
             if (!r) {
                 at.refusal = "pillow: " + r.refusal->reason;
                 continue;
@@ -711,7 +781,26 @@ Attempt add_layer(Side& side, const MatchOptions& o) {
                 at.refusal = "the region is too thin for a local layer sheet; raise --depth";
                 return at;
             }
-    auto r = ops::pillow(m, slab, op_options(o));
+    auto r = carry(o, [&](const OpOptions& x) { return ops::pillow(m, slab, x); });
+    if (!r && std::getenv("HEXMATCH_DEBUG")) {
+        const std::unordered_set<Index> in_slab(slab.begin(), slab.end());
+        for (Index x : r.refusal->elements) {
+            if (x < 0 || x >= m.num_hex_slots())
+                continue;
+            Vec3 c{};
+            for (Index v : m.hex(x))
+                c = c + 0.125 * m.point(v);
+            const auto q = m.scaled_jacobian(x);
+            std::fprintf(
+                stderr,
+                "[debug] layer pillow refused at hex %d %s, in slab %d, layer %d, sj %.3f\n", x,
+                fmt(c).c_str(), int(in_slab.count(x)), x < original ? side.hex_layer[x] : -1,
+                q ? *q : -9.0);
+            for (Index v : m.hex(x))
+                std::fprintf(stderr, "   node %d %s entity %d/%d\n", v, fmt(m.point(v)).c_str(),
+                             int(m.entity(v).dim), m.entity(v).id);
+        }
+    }
     if (!r) {
         at.refusal = "no local layer sheet could be pillowed below the interface (" +
                      r.refusal->reason + ")";
@@ -741,7 +830,7 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
             at.refusal = "extract: " + refusal->reason;
             return at;
         }
-        auto r = ops::extract_sheet(m, e[0], e[1], op_options(o));
+        auto r = carry(o, [&](const OpOptions& x) { return ops::extract_sheet(m, e[0], e[1], x); });
         if (!r) {
             at.refusal = "extract: " + r.refusal->reason;
             return at;
@@ -758,16 +847,27 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         at.refusal = "its sheet leaves the region and the chord is closed";
         return at;
     }
-    // Down the column of the chord's first quad to L.
+    // Down the column of the chord's first quad to the first local sheet crossing it there
+    // (a layer parallel to the interface, such as a sweep layer), below the top hex.
     const Quad& q1 = I.quads[c.quads.front()];
+    const Index top = I.hexes[c.quads.front()];
     auto down_to_layer = [&](Index& h, int& f, Index& a, Index& b) {
-        h = I.hexes[c.quads.front()];
+        h = top;
         f = m.local_face(h, q1);
         a = e[0];
         b = e[1];
         for (int d = 0; d < 64 && h >= 0 && f >= 0; ++d) {
-            if (side.layer_hexes.count(h) && m.alive(h))
-                return true;
+            if (d > 0) {
+                const Index a2 = across(m, h, f, a);
+                const LocalSheet layer = m.sheet(a, a2);
+                bool on_interface = false;
+                for (const auto& x : layer.edges)
+                    on_interface = on_interface || (on_surface(m, x[0], side.surface) &&
+                                                    on_surface(m, x[1], side.surface));
+                if (!on_interface && sheet_is_local(side, layer) &&
+                    std::find(layer.hexes.begin(), layer.hexes.end(), top) == layer.hexes.end())
+                    return true;
+            }
             a = across(m, h, f, a);
             b = across(m, h, f, b);
             const Quad back = m.face_nodes(h, hex::opposite_face(f));
@@ -777,21 +877,46 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         }
         return false;
     };
+    auto log_op = [&](const Attempt& x, Index before) {
+        ++rep.operations[x.kind];
+        log.push_back({x.kind, side.name, x.detail, before, m.num_live_hexes()});
+    };
     Index h = -1, a = -1, b = -1;
     int f = -1;
-    {
+    bool found_layer = down_to_layer(h, f, a, b);
+    if (!found_layer) {
+        // None (the region has no layer structure, or it is used up): pillow one.
         const Index before = m.num_live_hexes();
         Attempt layer = add_layer(side, o);
         if (!layer.done) {
             at.refusal = "its sheet leaves the region, and " + layer.refusal;
             return at;
         }
-        ++rep.operations[layer.kind];
-        log.push_back({layer.kind, side.name, layer.detail, before, m.num_live_hexes()});
-        if (!down_to_layer(h, f, a, b)) {
-            at.refusal = "the column below it does not reach the local layer sheet";
-            return at;
+        log_op(layer, before);
+        found_layer = down_to_layer(h, f, a, b);
+    } else if (side.layers_wanted > 1) {
+        // Each local extraction uses up a layer sheet (half of it goes with the extracted
+        // sheet, the other half joins the global rest of it), so the first one found is diced
+        // into as many thin layers as extractions are expected.
+        const Index a2 = across(m, h, f, a);
+        const int k = std::min(side.layers_wanted, 64);
+        side.layers_wanted = 0;
+        Attempt x;
+        if (!ops::check_dice(m, a, a2, k)) {
+            const Index before = m.num_live_hexes();
+            auto r =
+                carry(o, [&](const OpOptions& opt) { return ops::dice_sheet(m, a, a2, k, opt); });
+            if (r) {
+                x.kind = "dice";
+                x.detail = "a layer sheet into " + std::to_string(k) + ", for local extractions";
+                log_op(x, before);
+            }
         }
+        found_layer = down_to_layer(h, f, a, b);
+    }
+    if (!found_layer) {
+        at.refusal = "the column below it crosses no local layer sheet";
+        return at;
     }
     const Index a2 = across(m, h, f, a), b2 = across(m, h, f, b);
     Quad q{};
@@ -840,7 +965,7 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         return at;
     }
     const Index before = m.num_live_hexes();
-    auto col = ops::collapse_column(m, q, ma, mb, op_options(o));
+    auto col = carry(o, [&](const OpOptions& x) { return ops::collapse_column(m, q, ma, mb, x); });
     if (!col) {
         at.refusal = "column collapse: " + col.refusal->reason;
         return at;
@@ -1136,6 +1261,8 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
             rep.pairs_initial = P.strict;
             rep.pairs_relaxed = static_cast<Index>(P.pairs.size());
             first_unpaired = P.un_a.size() + P.un_b.size();
+            a.layers_wanted = static_cast<int>(P.un_a.size()) + 2;
+            b.layers_wanted = static_cast<int>(P.un_b.size()) + 2;
         }
         if (P.un_a.empty() && P.un_b.empty())
             break;
@@ -1145,22 +1272,75 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
         bool progressed = false;
         // First the aligned families: dice where a chord faces a run of unpaired ones.
         for (Side* t : {&a, &b}) {
-            if (progressed || ops_done >= max_ops || !t->modifiable)
+            if (progressed || ops_done >= max_ops)
                 break;
-            if (o.modify == Modify::both && t->name != primary)
+            if (!t->modifiable || (o.modify == Modify::both && t->name != primary))
                 continue;
             const InterfaceMesh& it = t == &a ? ia : ib;
-            for (const auto& [ci, k] : dice_plans(P, t->name)) {
+            const auto plans = dice_plans(P, t->name, 1.5 * it.mean_edge);
+            std::vector<DicePlan> global;
+            for (const DicePlan& d : plans) {
                 const Index before = t->mesh->num_live_hexes();
-                Attempt at = dice_chord(*t, it, ci, k, o);
-                if (!at.done)
+                Attempt at = dice_chord(*t, it, d.chord, d.copies, o);
+                if (!at.done) {
+                    if (at.refusal == not_local)
+                        global.push_back(d);
                     continue;
+                }
                 ++rep.operations[at.kind];
                 result.operations.push_back(
                     {at.kind, t->name, at.detail, before, t->mesh->num_live_hexes()});
                 ++ops_done;
                 progressed = true;
                 break;
+            }
+            if (progressed)
+                break;
+            auto strips = strip_plans(P, it, global, t->name);
+            std::stable_sort(strips.begin(), strips.end(),
+                             [](const auto& x, const auto& y) { return x.size() < y.size(); });
+            std::unordered_set<Index> touched; // nodes of strips pillowed in this round
+            for (const auto& strip : strips) {
+                bool apart = true;
+                for (int qi : strip)
+                    for (Index v : it.quads[qi])
+                        apart = apart && !touched.count(v);
+                if (!apart)
+                    continue;
+                const auto shrink = behind(*t->mesh, it, strip, o.depth);
+                bool local = true;
+                for (Index sh : shrink)
+                    for (Index v : t->mesh->hex(sh))
+                        local = local && !t->is_cut(v);
+                if (!local || ops::check_pillow(*t->mesh, shrink))
+                    continue;
+                const Index before = t->mesh->num_live_hexes();
+                auto r =
+                    carry(o, [&](const OpOptions& x) { return ops::pillow(*t->mesh, shrink, x); });
+                if (!r)
+                    continue;
+                ++rep.operations["pillow"];
+                result.operations.push_back(
+                    {"pillow", t->name,
+                     "strip of " + std::to_string(strip.size()) +
+                         " quads, for two chords (dicing would leave the region)",
+                     before, t->mesh->num_live_hexes()});
+                ++ops_done;
+                progressed = true;
+                // Strips apart from each other do not disturb each other: do them all now.
+                for (int qi : strip)
+                    for (Index v : it.quads[qi])
+                        touched.insert(v);
+                // ... including the nodes next to them, which the pillow may have copied.
+                for (int qi : strip)
+                    for (int k = 0; k < 4; ++k) {
+                        const auto& qs =
+                            it.edge_quads.at(edge_key(it.quads[qi][k], it.quads[qi][(k + 1) % 4]));
+                        for (int nq : qs)
+                            if (nq >= 0)
+                                for (Index v : it.quads[nq])
+                                    touched.insert(v);
+                    }
             }
         }
         if (!progressed && ops_done < max_ops) {
@@ -1333,7 +1513,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
         for (Side* s : {&a, &b}) {
             if (!s->modifiable)
                 continue;
-            const auto nodes = near_interface(*s, s == &a ? ia : ib, o.depth + 1);
+            const auto nodes = near_interface(*s, s == &a ? ia : ib, o.depth + 2);
             SmoothOptions so;
             so.iterations = o.smooth_iterations;
             smooth(*s->mesh, nodes, so);

@@ -1,0 +1,89 @@
+// Issue #4 goal: matching a 1M-hex block against a 250k-hex block (a 100x100 against a 70x70
+// mapped interface) costs at most twice reading and writing the same files, and the matching
+// itself does not grow with the blocks' depth (only `depth` + 3 layers are ever touched).
+#include "hexdual/io.hpp"
+#include "hexdual/match.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <sstream>
+
+using namespace hexdual;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A: n x n x depth_a unit-square columns below z = 0; B: m x m x depth_b above it.
+struct Files {
+    fs::path a, b, out;
+};
+
+Files blocks(Index n, Index depth_a, Index m, Index depth_b) {
+    // (std::ostringstream, not operator+: GCC 12 warns falsely about string concatenation.)
+    std::ostringstream tag;
+    tag << n << 'x' << depth_a << '-' << m << 'x' << depth_b << ".vtu";
+    const fs::path dir = fs::temp_directory_path();
+    Files f{dir / ("hexmatch-bench-a-" + tag.str()), dir / ("hexmatch-bench-b-" + tag.str()),
+            dir / ("hexmatch-bench-out-" + tag.str())};
+    if (!fs::exists(f.a))
+        io::write(
+            make_grid(n, n, depth_a, {1.0 / n, 1.0 / n, 1.0 / n}, {0, 0, -double(depth_a) / n}),
+            f.a);
+    if (!fs::exists(f.b)) {
+        HexMesh b = make_grid(m, m, depth_b, {1.0 / m, 1.0 / m, 1.0 / m});
+        for (auto& blk : b.block)
+            blk = 2;
+        io::write(b, f.b);
+    }
+    return f;
+}
+
+MatchOptions options() {
+    MatchOptions o;
+    o.modify = Modify::b; // the 1M-hex block stays as it is, like the I-beam of Section 5.2
+    o.surface_a = std::to_string(6); // z high (to_string: GCC 12 warns falsely on = "6")
+    o.surface_b = std::to_string(5); // z low
+    return o;
+}
+
+void read_write(benchmark::State& state, const Files& f) {
+    for (auto _ : state) {
+        const HexMesh a = io::read(f.a);
+        const HexMesh b = io::read(f.b);
+        io::write(a, f.out);
+        io::write(b, f.out);
+    }
+}
+
+void match_files(benchmark::State& state, const Files& f) {
+    for (auto _ : state) {
+        const HexMesh a = io::read(f.a);
+        const HexMesh b = io::read(f.b);
+        const MatchResult r = match_interface(a, b, options());
+        io::write(r.mesh, f.out);
+        state.counters["ops"] = r.report.operations.at("dice") + r.report.operations.at("pillow") +
+                                r.report.operations.at("extract");
+        state.counters["matching_s"] = r.report.seconds_total;
+    }
+}
+
+void BM_ReadWrite_1M_250k(benchmark::State& state) {
+    read_write(state, blocks(100, 100, 70, 51));
+}
+BENCHMARK(BM_ReadWrite_1M_250k)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_Match_1M_250k(benchmark::State& state) {
+    match_files(state, blocks(100, 100, 70, 51));
+}
+BENCHMARK(BM_Match_1M_250k)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The same interface with blocks a tenth as deep: the matching time should not change.
+void BM_Match_shallow(benchmark::State& state) {
+    match_files(state, blocks(100, 10, 70, 6));
+}
+BENCHMARK(BM_Match_shallow)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+} // namespace
+
+BENCHMARK_MAIN();
