@@ -48,3 +48,6 @@ add_test(NAME install.consumer_project_links_hexdual_core
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 endif()
+hexdual_test(test_match hexdual::io)
+hexdual_test(test_cli_match hexdual::io nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_match hexmatch)

@@ -31,7 +31,7 @@ Result run_shell(const std::string& cmd) {
 Result run(const std::string& args) {
     return run_shell(std::string(HEXMATCH_EXE) + " " + args + " 2>&1");
 }
-Result run_stdout(const std::string& args) {
+[[maybe_unused]] Result run_stdout(const std::string& args) {
     return run_shell(std::string(HEXMATCH_EXE) + " " + args + " 2>/dev/null");
 }
 

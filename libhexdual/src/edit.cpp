@@ -326,18 +326,30 @@ void EditableMesh::set_entity(Index v, Entity e) {
 }
 
 void EditableMesh::begin_edit() {
-    journal_.clear();
+    if (marks_.empty())
+        journal_.clear();
+    marks_.push_back(journal_.size());
     journaling_ = true;
 }
 
 void EditableMesh::commit() {
-    journal_.clear();
-    journaling_ = false;
+    if (marks_.empty())
+        return;
+    marks_.pop_back();
+    if (marks_.empty()) {
+        journal_.clear();
+        journaling_ = false;
+    }
 }
 
 void EditableMesh::rollback() {
+    const std::size_t mark = marks_.empty() ? 0 : marks_.back();
+    if (!marks_.empty())
+        marks_.pop_back();
+    const bool outer = !marks_.empty();
     journaling_ = false;
-    for (auto it = journal_.rbegin(); it != journal_.rend(); ++it) {
+    for (auto it = journal_.rbegin(); it != journal_.rend() - static_cast<std::ptrdiff_t>(mark);
+         ++it) {
         switch (it->kind) {
         case Undo::added_node:
             points_.pop_back();
@@ -369,7 +381,8 @@ void EditableMesh::rollback() {
             break;
         }
     }
-    journal_.clear();
+    journal_.resize(mark);
+    journaling_ = outer;
 }
 
 Vec3 EditableMesh::project(Entity e, Vec3 p) const {

@@ -55,6 +55,9 @@ struct Refusal {
 struct OpOptions {
     bool smooth = true; // smooth the changed region afterwards (smooth.hpp)
     int smooth_iterations = 4;
+    // Refuse (and roll back) when a hex around the region is left inverted. Off only for a
+    // step of a composite edit whose caller checks (and can roll back) the end result.
+    bool refuse_inverted = true;
 };
 
 // The smallest scaled Jacobian around the changed region before and after smoothing.
@@ -150,6 +153,8 @@ public:
     // Between begin_edit() and commit() every change is journalled, so rollback() restores the
     // mesh exactly (ids included) in time proportional to the edit. Operators use this to
     // refuse an edit whose result cannot be shaped without inverted hexes.
+    // Edits nest: an operator's begin_edit()/commit() inside a caller's keeps its changes in the
+    // caller's journal, so the caller can still roll back a sequence of operations as one.
     void begin_edit();
     void commit();
     void rollback();
@@ -186,6 +191,7 @@ private:
         Entity e{};
     };
     std::vector<Undo> journal_;
+    std::vector<std::size_t> marks_; // journal size at each open begin_edit()
     bool journaling_ = false;
     void unlink(Index h);
     void link(Index h);

@@ -87,6 +87,9 @@ struct MatchReport {
     Index pairs_initial = 0; // strict pairs (Definition 1, delta)
     Index pairs_relaxed = 0; // pairs after the relaxed alignment, before any operation
     Index quads_after = 0;   // interface quads once matched
+    // Chords each side gained or lost through the operations (a dice into k adds k - 1 chords,
+    // a strip pillow two, an edge-string pillow one).
+    Index inserted_a = 0, inserted_b = 0, extracted_a = 0, extracted_b = 0;
     Index nodes_moved_a = 0, nodes_moved_b = 0; // interface nodes snapped
     std::map<std::string, int> operations;      // pillow, dice, extract, column_collapse, inflate
     std::vector<std::pair<std::string, double>> seconds; // per step, in order

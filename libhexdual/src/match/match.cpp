@@ -312,7 +312,8 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
         const std::size_t m = la.size(), n = lb.size();
         if (m == 0 || n == 0)
             continue;
-        // Monotone alignment: a gap costs gamma, a match its Definition-1 distance (< gamma).
+        // Monotone alignment: a gap costs gamma, a match its Definition-1 distance, allowed up
+        // to 2 gamma (where it is cheaper than leaving both chords unpaired).
         std::vector<double> cost((m + 1) * (n + 1), inf);
         std::vector<char> how((m + 1) * (n + 1), 0); // 1 match, 2 skip a, 3 skip b
         auto at = [&](std::size_t i, std::size_t j) { return i * (n + 1) + j; };
@@ -330,9 +331,9 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
                     cost[at(i, j + 1)] = c + gamma;
                     how[at(i, j + 1)] = 3;
                 }
-                if (i < m && j < n && std::abs(la[i].position - lb[j].position) < 2 * gamma) {
-                    const double g = gap(la[i].index, lb[j].index, gamma);
-                    if (g < gamma && c + g < cost[at(i + 1, j + 1)]) {
+                if (i < m && j < n && std::abs(la[i].position - lb[j].position) < 3 * gamma) {
+                    const double g = gap(la[i].index, lb[j].index, 2 * gamma);
+                    if (g < 2 * gamma && c + g < cost[at(i + 1, j + 1)]) {
                         cost[at(i + 1, j + 1)] = c + g;
                         how[at(i + 1, j + 1)] = 1;
                     }
@@ -610,20 +611,21 @@ std::vector<std::vector<int>> strip_plans(const Pairing& P, const InterfaceMesh&
             quads.erase(std::unique(quads.begin(), quads.end()), quads.end());
             strips.push_back(std::move(quads));
         };
-        // Two needs close together share a strip; a lone one gets a strip out to the nearer
-        // end of the family, where the boundary takes no chord.
-        for (std::size_t i = 0; i < steps.size();) {
-            if (i + 1 < steps.size() && steps[i + 1] - steps[i] <= 4) {
-                strip(steps[i], steps[i + 1]);
-                i += 2;
+        // Needs pair up along the family, each pair sharing a strip; with an odd number, the
+        // one nearest an end of the family gets a strip out to it, where the boundary takes no
+        // chord.
+        std::size_t i = 0, last = steps.size();
+        if (steps.size() % 2 == 1) {
+            if (steps.front() + 1 <= n - steps.back()) {
+                strip(0, steps.front());
+                i = 1;
             } else {
-                if (steps[i] < n - 1 - steps[i])
-                    strip(0, steps[i]);
-                else
-                    strip(steps[i], n - 1);
-                ++i;
+                strip(steps.back(), n - 1);
+                last = steps.size() - 1;
             }
         }
+        for (; i + 1 < last; i += 2)
+            strip(steps[i], steps[i + 1]);
     }
     return strips;
 }
@@ -782,25 +784,6 @@ Attempt add_layer(Side& side, const MatchOptions& o) {
                 return at;
             }
     auto r = carry(o, [&](const OpOptions& x) { return ops::pillow(m, slab, x); });
-    if (!r && std::getenv("HEXMATCH_DEBUG")) {
-        const std::unordered_set<Index> in_slab(slab.begin(), slab.end());
-        for (Index x : r.refusal->elements) {
-            if (x < 0 || x >= m.num_hex_slots())
-                continue;
-            Vec3 c{};
-            for (Index v : m.hex(x))
-                c = c + 0.125 * m.point(v);
-            const auto q = m.scaled_jacobian(x);
-            std::fprintf(
-                stderr,
-                "[debug] layer pillow refused at hex %d %s, in slab %d, layer %d, sj %.3f\n", x,
-                fmt(c).c_str(), int(in_slab.count(x)), x < original ? side.hex_layer[x] : -1,
-                q ? *q : -9.0);
-            for (Index v : m.hex(x))
-                std::fprintf(stderr, "   node %d %s entity %d/%d\n", v, fmt(m.point(v)).c_str(),
-                             int(m.entity(v).dim), m.entity(v).id);
-        }
-    }
     if (!r) {
         at.refusal = "no local layer sheet could be pillowed below the interface (" +
                      r.refusal->reason + ")";
@@ -964,21 +947,74 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         at.refusal = "column collapse: " + refusal->reason;
         return at;
     }
+    // The collapse shears the hexes around the column; the extraction right after it takes
+    // them away again. So the two are one edit, checked (and rolled back) as a whole.
     const Index before = m.num_live_hexes();
-    auto col = carry(o, [&](const OpOptions& x) { return ops::collapse_column(m, q, ma, mb, x); });
+    m.begin_edit();
+    OpOptions step;
+    step.smooth = false;
+    step.refuse_inverted = false;
+    auto col = ops::collapse_column(m, q, ma, mb, step);
     if (!col) {
+        m.rollback();
         at.refusal = "column collapse: " + col.refusal->reason;
         return at;
     }
-    ++rep.operations["column_collapse"];
-    log.push_back({"column_collapse", side.name, "where the chord's sheet crosses the layer sheet",
-                   before, m.num_live_hexes()});
     const LocalSheet local = m.sheet(e[0], e[1]);
     if (!sheet_is_local(side, local)) {
+        m.rollback();
         at.refusal = "its sheet still leaves the region after the column collapse";
         return at;
     }
-    return extract(local);
+    if (auto refusal = ops::check_extract(m, e[0], e[1])) {
+        m.rollback();
+        at.refusal = "extract: " + refusal->reason;
+        return at;
+    }
+    auto ex = ops::extract_sheet(m, e[0], e[1], step);
+    if (!ex) {
+        m.rollback();
+        at.refusal = "extract: " + ex.refusal->reason;
+        return at;
+    }
+    at.done = true;
+    at.kind = "extract";
+    at.detail = "sheet of " + std::to_string(local.hexes.size()) + " hexes, made local";
+    // Anything inverted around the column and the extracted sheet?
+    std::unordered_set<Index> around;
+    for (const auto* region : {&col.region, &ex.region})
+        for (Index v : *region)
+            if (v < m.num_nodes())
+                around.insert(m.hexes_of_node(v).begin(), m.hexes_of_node(v).end());
+    std::vector<Index> nodes;
+    for (Index hx : around)
+        for (Index v : m.hex(hx))
+            nodes.push_back(v);
+    auto inverted = [&] {
+        for (Index hx : around)
+            if (m.alive(hx)) {
+                const auto qj = m.scaled_jacobian(hx);
+                if (!qj || *qj <= 0)
+                    return true;
+            }
+        return false;
+    };
+    if (inverted() && o.smooth) {
+        std::sort(nodes.begin(), nodes.end());
+        nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+        smooth(m, nodes, {4});
+    }
+    if (inverted()) {
+        m.rollback();
+        at = {};
+        at.refusal = "the column collapse and extraction would leave an inverted hex";
+        return at;
+    }
+    m.commit();
+    ++rep.operations["column_collapse"];
+    log.push_back({"column_collapse", side.name, "where the chord's sheet crosses a layer sheet",
+                   before, before - static_cast<Index>(col.removed_hexes.size())});
+    return at;
 }
 
 // ---- checks 4.1 --------------------------------------------------------------------------
@@ -1248,6 +1284,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
                                                  : 'B';
     int ops_done = 0;
     std::size_t first_unpaired = 0;
+    Index last_chords_a = 0, last_chords_b = 0;
     double pairing_seconds = 0, op_seconds = 0;
     for (bool first = true;; first = false) {
         const auto tp = Clock::now();
@@ -1255,6 +1292,14 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
             ia = build_interface(*a.mesh, a.surface);
             ib = build_interface(*b.mesh, b.surface);
         }
+        if (!first) {
+            const Index da = static_cast<Index>(ia.chords.size()) - last_chords_a;
+            const Index db = static_cast<Index>(ib.chords.size()) - last_chords_b;
+            (da > 0 ? rep.inserted_a : rep.extracted_a) += std::abs(da);
+            (db > 0 ? rep.inserted_b : rep.extracted_b) += std::abs(db);
+        }
+        last_chords_a = static_cast<Index>(ia.chords.size());
+        last_chords_b = static_cast<Index>(ib.chords.size());
         const Pairing P = pair_chords(*a.mesh, ia, *b.mesh, ib, rep.delta, rep.gamma);
         pairing_seconds += std::chrono::duration<double>(Clock::now() - tp).count();
         if (first) {
@@ -1403,22 +1448,6 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
                                (op == 'i' ? "insertion into " : "extraction from ") +
                                (op == 'i' ? y.name : x.name) + ": " + at.refusal;
                         continue;
-                    }
-                    if (std::getenv("HEXMATCH_DEBUG")) {
-                        const EditableMesh& dm = *(op == 'i' ? y : x).mesh;
-                        int bad = 0;
-                        double worst = 1;
-                        for (Index hh = 0; hh < dm.num_hex_slots(); ++hh)
-                            if (dm.alive(hh)) {
-                                auto q = dm.scaled_jacobian(hh);
-                                if (!q || *q <= 0)
-                                    ++bad;
-                                else
-                                    worst = std::min(worst, *q);
-                            }
-                        std::fprintf(stderr, "[debug] %s on %c: %s; bad %d, min %.3f\n",
-                                     at.kind.c_str(), (op == 'i' ? y : x).name, at.detail.c_str(),
-                                     bad, worst);
                     }
                     ++rep.operations[at.kind];
                     MatchOperation rec;

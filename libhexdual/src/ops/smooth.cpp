@@ -179,6 +179,10 @@ void finish_operation(EditableMesh& mesh, EditResult& r, const OpOptions& option
         const SmoothReport rep = smooth(mesh, r.region, {options.smooth_iterations});
         r.quality = {true, rep.min_before, rep.min_after, rep.inverted_after};
     }
+    if (!options.refuse_inverted) {
+        mesh.commit();
+        return;
+    }
     std::set<Index> around;
     for (Index v : r.region)
         around.insert(mesh.hexes_of_node(v).begin(), mesh.hexes_of_node(v).end());

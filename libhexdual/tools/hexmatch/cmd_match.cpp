@@ -25,7 +25,7 @@ namespace {
 struct MatchArgs {
     std::vector<std::string> inputs;
     std::string out, report, modify = "both", surface_a, surface_b;
-    int depth = 2;
+    int depth = 2, max_operations = 0;
     double delta = 0, gamma = 0, beta = 0;
     std::int32_t block_a = -1, block_b = -1;
     bool no_smooth = false, quiet = false;
@@ -52,11 +52,20 @@ nlohmann::json report_json(const MatchReport& r, const std::vector<MatchOperatio
     j["before"] = counts_json(r.before);
     if (r.conforming)
         j["after"] = counts_json(r.after);
-    j["interface"] = {{"surface_a", r.surface_a},         {"surface_a_name", r.surface_a_name},
-                      {"surface_b", r.surface_b},         {"surface_b_name", r.surface_b_name},
-                      {"chords_a", r.chords_a},           {"chords_b", r.chords_b},
-                      {"pairs_initial", r.pairs_initial}, {"pairs_relaxed", r.pairs_relaxed},
-                      {"quads_after", r.quads_after},     {"nodes_moved_a", r.nodes_moved_a},
+    j["interface"] = {{"surface_a", r.surface_a},
+                      {"surface_a_name", r.surface_a_name},
+                      {"surface_b", r.surface_b},
+                      {"surface_b_name", r.surface_b_name},
+                      {"chords_a", r.chords_a},
+                      {"chords_b", r.chords_b},
+                      {"pairs_initial", r.pairs_initial},
+                      {"pairs_relaxed", r.pairs_relaxed},
+                      {"quads_after", r.quads_after},
+                      {"chords_inserted_a", r.inserted_a},
+                      {"chords_inserted_b", r.inserted_b},
+                      {"chords_extracted_a", r.extracted_a},
+                      {"chords_extracted_b", r.extracted_b},
+                      {"nodes_moved_a", r.nodes_moved_a},
                       {"nodes_moved_b", r.nodes_moved_b}};
     j["tolerances"] = {{"delta", r.delta}, {"gamma", r.gamma}, {"beta", r.beta}};
     j["operations"] = r.operations;
@@ -148,6 +157,7 @@ int run(const MatchArgs& args) {
     o.surface_a = args.surface_a;
     o.surface_b = args.surface_b;
     o.smooth = !args.no_smooth;
+    o.max_operations = args.max_operations;
     ProgressBar bar(!args.quiet && ::isatty(2));
     o.progress = [&bar](const std::string& step, double f) { bar(step, f); };
 
@@ -220,6 +230,8 @@ int run(const MatchArgs& args) {
         os << "  chords        A " << r.chords_a << ", B " << r.chords_b << "; pairs "
            << r.pairs_initial << " within delta " << std::setprecision(3) << r.delta << ", "
            << r.pairs_relaxed << " after alignment (gamma " << r.gamma << ")\n";
+        os << "  chords added  A " << r.inserted_a << ", B " << r.inserted_b << "; removed A "
+           << r.extracted_a << ", B " << r.extracted_b << "\n";
         os << "  operations   ";
         for (const auto& [k, n] : r.operations)
             os << " " << k << " " << n;
@@ -287,6 +299,10 @@ Action add_match(CLI::App& app) {
     cmd->add_option("--block-a", args->block_a, "with one MODEL: the block id of A");
     cmd->add_option("--block-b", args->block_b, "with one MODEL: the block id of B");
     cmd->add_option("--report", args->report, "write the report as JSON to this file");
+    cmd->add_option("--max-operations", args->max_operations,
+                    "give up after this many sheet operations; 0: 4 per chord of both sides + 16")
+        ->default_val(0)
+        ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--no-smooth", args->no_smooth, "do not smooth after the operations");
     cmd->add_flag("-q,--quiet", args->quiet, "print nothing on success");
     cmd->add_option("--msh-version", args->msh_version, "Gmsh format version to write")

@@ -1,0 +1,121 @@
+// hexmatch match as a user runs it: the table, the JSON report, the output file, the exit codes,
+// and inputs that are never modified.
+#include "cli_support.hpp"
+
+#include "hexdual/io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+using namespace hexdual;
+
+namespace {
+
+const fs::path resources = HEXDUAL_RESOURCES;
+
+std::string contents(const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+nlohmann::json json_file(const std::string& f) {
+    std::ifstream in(f);
+    return nlohmann::json::parse(in);
+}
+
+TEST(CliMatch, PlateAndStiffenerWithReport) {
+    Dir dir;
+    const std::string plate = (resources / "plate-21x24.msh").string();
+    const std::string stiffener = (resources / "stiffener-29x30.msh").string();
+    const std::string before_a = contents(plate), before_b = contents(stiffener);
+    const auto r = run("match " + plate + " " + stiffener + " -o " + (dir / "joined.vtu") +
+                       " --modify a --report " + (dir / "report.json"));
+    ASSERT_EQ(r.code, 0) << r.out;
+    // The table: both rows, with the element counts.
+    EXPECT_NE(r.out.find("before matching"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("after matching"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("7236"), std::string::npos) << r.out;
+    const auto j = json_file(dir / "report.json");
+    EXPECT_TRUE(j["conforming"].get<bool>());
+    EXPECT_EQ(j["before"]["elements"].get<int>(), 2016 + 5220);
+    EXPECT_EQ(j["interface"]["chords_a"].get<int>(), 45);
+    EXPECT_EQ(j["interface"]["chords_b"].get<int>(), 59);
+    EXPECT_EQ(j["interface"]["quads_after"].get<int>(), 870);
+    EXPECT_EQ(j["interface"]["chords_inserted_a"].get<int>(), 14);
+    for (const char* k : {"pillow", "dice", "extract", "column_collapse", "inflate"})
+        EXPECT_TRUE(j["operations"].contains(k)) << k;
+    EXPECT_GE(j["after"]["min_scaled_jacobian"].get<double>(), 0.5872);
+    EXPECT_GT(j["seconds"].get<double>(), 0.0);
+    // The output is the merged mesh; the inputs are byte for byte as they were.
+    const HexMesh out = io::read(dir / "joined.vtu");
+    EXPECT_EQ(out.num_hexes(), j["after"]["elements"].get<int>());
+    EXPECT_EQ(contents(plate), before_a);
+    EXPECT_EQ(contents(stiffener), before_b);
+}
+
+TEST(CliMatch, TwoBlocksOfOneFile) {
+    Dir dir;
+    // One file holding both: convert each to .vtu, then join them without matching by hand.
+    HexMesh a = io::read(resources / "plate-21x24.msh");
+    const HexMesh b = io::read(resources / "stiffener-29x30.msh");
+    const Index base = a.num_points();
+    for (const Vec3& p : b.points)
+        a.points.push_back(p);
+    for (Index h = 0; h < b.num_hexes(); ++h) {
+        Hex x = b.hexes[h];
+        for (Index& v : x)
+            v += base;
+        a.add_hex(x, 2);
+    }
+    a.surface_quads.clear();
+    io::write(a, dir / "model.vtu");
+    const auto r = run("match " + (dir / "model.vtu") + " --block-a 1 --block-b 2 -o " +
+                       (dir / "joined.exo") + " --modify a -q");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_TRUE(r.out.empty()) << r.out; // -q
+    const HexMesh out = io::read(dir / "joined.exo");
+    EXPECT_EQ(out.num_hexes(), 3480 + 5220);
+}
+
+TEST(CliMatch, CannotMatchExitsThreeAndWritesNothing) {
+    Dir dir;
+    const auto r = run("match " + (resources / "plate-21x24.msh").string() + " " +
+                       (resources / "stiffener-29x30.msh").string() + " -o " + (dir / "out.vtu") +
+                       " --modify a --max-operations 2 --report " + (dir / "r.json"));
+    EXPECT_EQ(r.code, 3) << r.out;
+    EXPECT_NE(r.out.find("chord"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("No output was written"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir / "out.vtu"));
+    const auto j = json_file(dir / "r.json");
+    EXPECT_FALSE(j["conforming"].get<bool>());
+    EXPECT_FALSE(j["unmatched"].empty());
+}
+
+TEST(CliMatch, BadInputExitsTwo) {
+    Dir dir;
+    const std::string plate = (resources / "plate-21x24.msh").string();
+    EXPECT_EQ(run("match " + plate + " -o " + (dir / "o.vtu")).code, 2); // one mesh, no blocks
+    EXPECT_EQ(run("match " + plate + " " + plate + " -o " + (dir / "o.vtu") + " --modify c").code,
+              2);
+    const auto far = run("match " + plate + " " + (resources / "mapped-b.msh").string() + " -o " +
+                         (dir / "o.vtu"));
+    EXPECT_EQ(far.code, 2) << far.out; // the plate and mapped-b do not touch
+    EXPECT_NE(far.out.find("--surface-a"), std::string::npos) << far.out;
+    EXPECT_FALSE(fs::exists(dir / "o.vtu"));
+}
+
+TEST(CliMatch, HelpTeaches) {
+    const auto r = run("match --help");
+    EXPECT_EQ(r.code, 0);
+    for (const char* s : {"--modify", "--depth", "--delta", "--gamma", "--beta", "--surface-a",
+                          "--block-a", "--report", "Exit codes", "Example"})
+        EXPECT_NE(r.out.find(s), std::string::npos) << s;
+}
+
+} // namespace

@@ -1,0 +1,372 @@
+// Mesh matching (paper Section 4, issue #4): two blocks whose interface quads do not match come
+// out as one conforming all-hex mesh. Every result is checked by the validator below, written
+// here from scratch rather than taken from the library: faces counted by their sorted nodes,
+// corner Jacobians, trilinear volumes by Gauss quadrature, duplicate nodes by a hash grid.
+#include "hexdual/io.hpp"
+#include "hexdual/match.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+using namespace hexdual;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path resources = HEXDUAL_RESOURCES;
+
+// ---- the independent validator --------------------------------------------------------------
+
+constexpr int face_corners[6][4] = {{0, 4, 7, 3}, {1, 2, 6, 5}, {0, 1, 5, 4},
+                                    {3, 7, 6, 2}, {0, 3, 2, 1}, {4, 5, 6, 7}};
+
+std::array<Vec3, 8> corners_of(const HexMesh& m, Index h) {
+    std::array<Vec3, 8> c;
+    for (int k = 0; k < 8; ++k)
+        c[k] = m.points[m.hexes[h][k]];
+    return c;
+}
+
+// Jacobian determinant of the trilinear map at parametric (u, v, w) in [0,1]^3.
+double jacobian(const std::array<Vec3, 8>& x, double u, double v, double w) {
+    Vec3 du{}, dv{}, dw{};
+    const double su[8] = {-1, 1, 1, -1, -1, 1, 1, -1}, sv[8] = {-1, -1, 1, 1, -1, -1, 1, 1},
+                 sw[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
+    for (int k = 0; k < 8; ++k) {
+        const double fu = su[k] > 0 ? u : 1 - u, fv = sv[k] > 0 ? v : 1 - v,
+                     fw = sw[k] > 0 ? w : 1 - w;
+        du = du + (su[k] * fv * fw) * x[k];
+        dv = dv + (sv[k] * fu * fw) * x[k];
+        dw = dw + (sw[k] * fu * fv) * x[k];
+    }
+    return determinant(du, dv, dw);
+}
+
+double volume(const HexMesh& m) {
+    const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+    double sum = 0;
+    for (Index h = 0; h < m.num_hexes(); ++h) {
+        const auto x = corners_of(m, h);
+        for (double u : g)
+            for (double v : g)
+                for (double w : g)
+                    sum += 0.125 * jacobian(x, u, v, w);
+    }
+    return sum;
+}
+
+struct Validation {
+    Index overfull_faces = 0, inverted = 0, duplicate_nodes = 0, unused_nodes = 0;
+    Index boundary_quads_on_plane = 0; // boundary quads lying in the interface plane
+};
+
+// `plane_z`: the interface plane, and the interface's extent in x and y (strictly inside it a
+// boundary quad would be a leftover of the interface).
+Validation validate_conforming(const HexMesh& m, double plane_z, double x1, double y1) {
+    Validation r;
+    std::map<std::array<Index, 4>, int> faces;
+    for (Index h = 0; h < m.num_hexes(); ++h)
+        for (const auto& f : face_corners) {
+            std::array<Index, 4> q{m.hexes[h][f[0]], m.hexes[h][f[1]], m.hexes[h][f[2]],
+                                   m.hexes[h][f[3]]};
+            std::sort(q.begin(), q.end());
+            ++faces[q];
+        }
+    for (const auto& [q, n] : faces) {
+        if (n > 2)
+            ++r.overfull_faces;
+        if (n != 1)
+            continue;
+        bool on_plane = true;
+        Vec3 c{};
+        for (Index v : q) {
+            on_plane = on_plane && std::abs(m.points[v].z - plane_z) < 1e-9;
+            c = c + 0.25 * m.points[v];
+        }
+        if (on_plane && c.x > 1e-9 && c.x < x1 - 1e-9 && c.y > 1e-9 && c.y < y1 - 1e-9)
+            ++r.boundary_quads_on_plane;
+    }
+    const double t[2] = {0.0, 1.0};
+    for (Index h = 0; h < m.num_hexes(); ++h) {
+        const auto x = corners_of(m, h);
+        bool ok = true;
+        for (double u : t)
+            for (double v : t)
+                for (double w : t)
+                    ok = ok && jacobian(x, u, v, w) > 0;
+        r.inverted += !ok;
+    }
+    std::vector<char> used(m.num_points(), 0);
+    for (const Hex& h : m.hexes)
+        for (Index v : h)
+            used[v] = 1;
+    for (char u : used)
+        r.unused_nodes += !u;
+    std::map<std::array<long long, 3>, std::vector<Index>> grid;
+    const double cell = 1e-6;
+    for (Index v = 0; v < m.num_points(); ++v) {
+        const Vec3 p = m.points[v];
+        grid[{std::llround(p.x / cell), std::llround(p.y / cell), std::llround(p.z / cell)}]
+            .push_back(v);
+    }
+    for (const auto& [k, vs] : grid)
+        r.duplicate_nodes += static_cast<Index>(vs.size()) - 1;
+    return r;
+}
+
+void expect_conforming(const HexMesh& m, double plane_z, double x1, double y1) {
+    const Validation v = validate_conforming(m, plane_z, x1, y1);
+    EXPECT_EQ(v.overfull_faces, 0);
+    EXPECT_EQ(v.inverted, 0);
+    EXPECT_EQ(v.duplicate_nodes, 0);
+    EXPECT_EQ(v.unused_nodes, 0);
+    EXPECT_EQ(v.boundary_quads_on_plane, 0);
+}
+
+// The hexes of `side` in the output, as the sorted list of their corner positions: equal to
+// the input's exactly when that side came through untouched.
+std::vector<std::array<double, 24>> hex_positions(const HexMesh& m, const std::vector<char>* origin,
+                                                  char side) {
+    std::vector<std::array<double, 24>> out;
+    for (Index h = 0; h < m.num_hexes(); ++h) {
+        if (origin && (*origin)[h] != side)
+            continue;
+        std::array<double, 24> p;
+        for (int k = 0; k < 8; ++k) {
+            const Vec3 x = m.points[m.hexes[h][k]];
+            p[3 * k] = x.x;
+            p[3 * k + 1] = x.y;
+            p[3 * k + 2] = x.z;
+        }
+        out.push_back(p);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+int sheet_operations(const MatchReport& r) {
+    return r.operations.at("dice") + r.operations.at("pillow") + r.operations.at("extract") +
+           r.operations.at("column_collapse") + r.operations.at("inflate");
+}
+
+// A block of nx x ny x nz hexes over [0,lx] x [0,ly] x [z0, z0 + nz*dz], surfaces tagged 1..6
+// (x-, x+, y-, y+, z-, z+), all hexes in block `blk`.
+HexMesh block(Index nx, Index ny, Index nz, double lx, double ly, double dz, double z0,
+              std::int32_t blk) {
+    HexMesh m = make_grid(nx, ny, nz, {lx / nx, ly / ny, dz}, {0, 0, z0});
+    for (auto& b : m.block)
+        b = blk;
+    return m;
+}
+
+MatchOptions modify(Modify which) {
+    MatchOptions o;
+    o.modify = which;
+    return o;
+}
+
+// ---- the paper's Section 5.2 ---------------------------------------------------------------
+
+// 21 x 24 mapped plate against the 29 x 30 stiffener face, only the plate changing: exactly
+// 29 - 21 = 8 plus 30 - 24 = 6 chords are inserted (here by dicing, the plate being thin), the
+// stiffener is untouched, and the quality is at least the paper's 0.5872 (Table 2).
+TEST(Match, PlateAgainstStiffenerInsertsExactlyTheMissingChords) {
+    const HexMesh plate = io::read(resources / "plate-21x24.msh");
+    const HexMesh stiffener = io::read(resources / "stiffener-29x30.msh");
+    const MatchResult r = match_interface(plate, stiffener, modify(Modify::a));
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming);
+    EXPECT_EQ(rep.chords_a, 21 + 24);
+    EXPECT_EQ(rep.chords_b, 29 + 30);
+    EXPECT_EQ(rep.pairs_relaxed, 45); // every plate chord finds its place in the alignment
+    EXPECT_EQ(rep.inserted_a, 8 + 6);
+    EXPECT_EQ(rep.extracted_a, 0);
+    EXPECT_EQ(rep.inserted_b + rep.extracted_b, 0);
+    EXPECT_EQ(rep.operations.at("extract"), 0);
+    EXPECT_EQ(rep.quads_after, 29 * 30);
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.5872);
+    EXPECT_EQ(rep.after.elements_b, stiffener.num_hexes());
+    EXPECT_EQ(rep.after.elements, rep.after.elements_a + rep.after.elements_b);
+    // The stiffener, node for node and hex for hex.
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(stiffener, nullptr, 'B'));
+    expect_conforming(r.mesh, 0.0, 21, 24);
+    EXPECT_NEAR(volume(r.mesh), volume(plate) + volume(stiffener), 1e-9 * volume(r.mesh));
+    EXPECT_NEAR(volume(r.mesh), 21.0 * 24.0 * (4 + 6), 1e-10 * (21.0 * 24.0 * (4 + 6)));
+}
+
+// The same plate 8 layers deep: the plate's sheets now reach below the region matching may
+// change (depth 2 + 3 layers), so dicing is out and pairs of chords come from strip pillows.
+TEST(Match, DeepPlateGetsItsChordsFromPillowsWithinTheDepth) {
+    const HexMesh plate = block(21, 24, 8, 21, 24, 1, -8, 1);
+    const HexMesh stiffener = block(29, 30, 6, 21, 24, 1, 0, 2);
+    const MatchResult r = match_interface(plate, stiffener, modify(Modify::a));
+    ASSERT_TRUE(r.report.conforming);
+    EXPECT_EQ(r.report.operations.at("dice"), 0);
+    EXPECT_GT(r.report.operations.at("pillow"), 0);
+    EXPECT_EQ(r.report.inserted_a - r.report.extracted_a, 8 + 6);
+    EXPECT_EQ(r.report.quads_after, 29 * 30);
+    EXPECT_GE(r.report.after.min_scaled_jacobian, 0.5872);
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(stiffener, nullptr, 'B'));
+    expect_conforming(r.mesh, 0.0, 21, 24);
+    EXPECT_NEAR(volume(r.mesh), 21.0 * 24.0 * (8 + 6), 1e-10 * (21.0 * 24.0 * (8 + 6)));
+    // Only the top depth + 3 layers of the plate were touched: its bottom 3 layers (z <= -5)
+    // are exactly the input's.
+    auto low = [](const HexMesh& m, const std::vector<char>* origin) {
+        std::vector<std::array<double, 24>> out;
+        for (const auto& p : hex_positions(m, origin, 'A')) {
+            bool below = true;
+            for (int k = 0; k < 8; ++k)
+                below = below && p[3 * k + 2] <= -5 + 1e-9;
+            if (below)
+                out.push_back(p);
+        }
+        return out;
+    };
+    EXPECT_EQ(low(r.mesh, &r.origin), low(plate, nullptr));
+    EXPECT_EQ(low(plate, nullptr).size(), 21u * 24u * 3u);
+}
+
+// Table 2's fine stiffener: 2.3 : 1 (48 x 55 against 21 x 24), quality at least 0.4924.
+TEST(Match, DensityRatioOf2Point3) {
+    const HexMesh plate = io::read(resources / "plate-21x24.msh");
+    const HexMesh fine = block(48, 55, 3, 21, 24, 1, 0, 2);
+    const MatchResult r = match_interface(plate, fine, modify(Modify::a));
+    ASSERT_TRUE(r.report.conforming);
+    EXPECT_EQ(r.report.quads_after, 48 * 55);
+    EXPECT_GE(r.report.after.min_scaled_jacobian, 0.4924);
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(fine, nullptr, 'B'));
+    expect_conforming(r.mesh, 0.0, 21, 24);
+    EXPECT_NEAR(volume(r.mesh), 21.0 * 24.0 * (4 + 3), 1e-10 * (21.0 * 24.0 * (4 + 3)));
+}
+
+// Same chord counts, different spacing (one side graded): the chords pair by the alignment,
+// nodes move, and not a single sheet operation is done.
+TEST(Match, SameChordCountsNeedOnlyNodeMoves) {
+    const HexMesh a = block(12, 10, 3, 6, 5, 0.5, -1.5, 1);
+    HexMesh b = block(12, 10, 3, 6, 5, 0.5, 0, 2);
+    for (Vec3& p : b.points) { // graded in x and y, boundary kept
+        p.x = 6 * std::pow(p.x / 6, 1.15);
+        p.y = 5 * std::pow(p.y / 5, 0.9);
+    }
+    for (Modify which : {Modify::a, Modify::both}) {
+        const MatchResult r = match_interface(a, b, modify(which));
+        ASSERT_TRUE(r.report.conforming);
+        EXPECT_EQ(r.report.pairs_relaxed, 22);
+        EXPECT_EQ(sheet_operations(r.report), 0);
+        EXPECT_TRUE(r.operations.empty());
+        EXPECT_GT(r.report.nodes_moved_a, 0);
+        EXPECT_EQ(r.report.after.elements, a.num_hexes() + b.num_hexes());
+        expect_conforming(r.mesh, 0.0, 6, 5);
+        EXPECT_NEAR(volume(r.mesh), 6.0 * 5.0 * 3.0, 1e-10 * (6.0 * 5.0 * 3.0));
+        if (which == Modify::a) {
+            EXPECT_EQ(r.report.nodes_moved_b, 0);
+            EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(b, nullptr, 'B'));
+        } else {
+            EXPECT_GT(r.report.nodes_moved_b, 0); // both meet halfway
+        }
+    }
+}
+
+// With --modify b the plate (A) is the one left exactly as it was.
+TEST(Match, ModifyBLeavesAUntouched) {
+    const HexMesh plate = block(21, 24, 2, 21, 24, 1, -2, 1);
+    const HexMesh stiffener = block(16, 18, 2, 21, 24, 1, 0, 2);
+    const MatchResult r = match_interface(plate, stiffener, modify(Modify::b));
+    ASSERT_TRUE(r.report.conforming);
+    EXPECT_EQ(r.report.quads_after, 21 * 24);
+    EXPECT_EQ(r.report.inserted_b, (21 - 16) + (24 - 18));
+    EXPECT_EQ(r.report.extracted_b, 0);
+    EXPECT_EQ(r.report.inserted_a + r.report.extracted_a, 0);
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'A'), hex_positions(plate, nullptr, 'A'));
+    expect_conforming(r.mesh, 0.0, 21, 24);
+}
+
+// Two blocks of one model, and the interface found without naming it.
+TEST(Match, TwoBlocksOfOneModel) {
+    HexMesh model = block(8, 8, 2, 4, 4, 0.5, -1, 7);
+    const HexMesh top = block(6, 6, 2, 4, 4, 0.5, 0, 9);
+    const Index base = model.num_points();
+    for (const Vec3& p : top.points)
+        model.points.push_back(p);
+    for (Index h = 0; h < top.num_hexes(); ++h) {
+        Hex x = top.hexes[h];
+        for (Index& v : x)
+            v += base;
+        model.add_hex(x, 9);
+    }
+    model.surface_quads.clear(); // no tags: surfaces come from feature angles
+    const MatchResult r = match_blocks(model, 7, 9, modify(Modify::both));
+    ASSERT_TRUE(r.report.conforming);
+    EXPECT_EQ(r.report.quads_after, 8 * 8);
+    expect_conforming(r.mesh, 0.0, 4, 4);
+    EXPECT_NEAR(volume(r.mesh), 4.0 * 4.0 * 2.0, 1e-10 * (4.0 * 4.0 * 2.0));
+    std::set<std::int32_t> blocks(r.mesh.block.begin(), r.mesh.block.end());
+    EXPECT_EQ(blocks, (std::set<std::int32_t>{7, 9}));
+}
+
+// ---- what is refused -----------------------------------------------------------------------
+
+// 4.1: the interfaces must have corresponding corners within beta.
+TEST(Match, DifferentBoundariesAreRefusedNamingTheCorner) {
+    const HexMesh a = block(10, 10, 2, 5, 5, 0.5, -1, 1);
+    const HexMesh b = block(10, 12, 2, 5, 6, 0.5, 0, 2); // one side 1 longer
+    MatchOptions o;
+    o.surface_a = "6";
+    o.surface_b = "5";
+    try {
+        match_interface(a, b, o);
+        FAIL() << "different interfaces were matched";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("corner"), std::string::npos) << what;
+        EXPECT_NE(what.find("4.1"), std::string::npos) << what;
+    }
+}
+
+TEST(Match, SurfacesThatDoNotTouchAreRefused) {
+    const HexMesh a = block(4, 4, 2, 2, 2, 0.5, -1, 1);
+    const HexMesh b = block(4, 4, 2, 2, 2, 0.5, 3, 2); // 3 above A
+    EXPECT_THROW(match_interface(a, b), InputError);
+}
+
+TEST(Match, UnknownSurfaceNameIsRefusedListingTheSurfaces) {
+    const HexMesh a = block(4, 4, 2, 2, 2, 0.5, -1, 1);
+    const HexMesh b = block(4, 4, 2, 2, 2, 0.5, 0, 2);
+    MatchOptions o;
+    o.surface_a = "no-such-surface";
+    try {
+        match_interface(a, b, o);
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("zmax"), std::string::npos) << e.what();
+    }
+}
+
+// A matching that needs more operations than allowed stops with the unpaired chords listed.
+TEST(Match, OperationLimitReportsTheUnpairedChords) {
+    const HexMesh a = block(6, 6, 4, 6, 6, 0.5, -2, 1);
+    const HexMesh b = block(9, 9, 2, 6, 6, 0.5, 0, 2);
+    MatchOptions o = modify(Modify::a);
+    o.max_operations = 1;
+    try {
+        match_interface(a, b, o);
+        FAIL() << "matched within one operation";
+    } catch (const MatchError& e) {
+        EXPECT_FALSE(e.report().conforming);
+        EXPECT_FALSE(e.report().unmatched.empty());
+        for (const auto& u : e.report().unmatched) {
+            EXPECT_FALSE(u.polyline.empty());
+            EXPECT_FALSE(u.reason.empty());
+        }
+        EXPECT_EQ(e.operations().size(), 1u);
+    }
+}
+
+} // namespace
