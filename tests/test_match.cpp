@@ -67,9 +67,15 @@ struct Validation {
     Index boundary_quads_on_plane = 0; // boundary quads lying in the interface plane
 };
 
-// `plane_z`: the interface plane, and the interface's extent in x and y (strictly inside it a
-// boundary quad would be a leftover of the interface).
-Validation validate_conforming(const HexMesh& m, double plane_z, double x1, double y1) {
+// The interface is the surface z = plane_z + bend(x) over [0, x1] x [0, y1]: a boundary quad
+// strictly inside it would be a leftover of the interface.
+using Bend = double (*)(double);
+double flat(double) {
+    return 0;
+}
+
+Validation validate_conforming(const HexMesh& m, double plane_z, double x1, double y1,
+                               Bend bend = flat) {
     Validation r;
     std::map<std::array<Index, 4>, int> faces;
     for (Index h = 0; h < m.num_hexes(); ++h)
@@ -87,7 +93,8 @@ Validation validate_conforming(const HexMesh& m, double plane_z, double x1, doub
         bool on_plane = true;
         Vec3 c{};
         for (Index v : q) {
-            on_plane = on_plane && std::abs(m.points[v].z - plane_z) < 1e-9;
+            const Vec3 p = m.points[v];
+            on_plane = on_plane && std::abs(p.z - plane_z - bend(p.x)) < 1e-9;
             c = c + 0.25 * m.points[v];
         }
         if (on_plane && c.x > 1e-9 && c.x < x1 - 1e-9 && c.y > 1e-9 && c.y < y1 - 1e-9)
@@ -121,8 +128,8 @@ Validation validate_conforming(const HexMesh& m, double plane_z, double x1, doub
     return r;
 }
 
-void expect_conforming(const HexMesh& m, double plane_z, double x1, double y1) {
-    const Validation v = validate_conforming(m, plane_z, x1, y1);
+void expect_conforming(const HexMesh& m, double plane_z, double x1, double y1, Bend bend = flat) {
+    const Validation v = validate_conforming(m, plane_z, x1, y1, bend);
     EXPECT_EQ(v.overfull_faces, 0);
     EXPECT_EQ(v.inverted, 0);
     EXPECT_EQ(v.duplicate_nodes, 0);
@@ -272,6 +279,30 @@ TEST(Match, SameChordCountsNeedOnlyNodeMoves) {
             EXPECT_GT(r.report.nodes_moved_b, 0); // both meet halfway
         }
     }
+}
+
+// A curved interface, z = 0.8 sin(pi x / 6), 12 x 10 against 17 x 13: B's nodes lie on the
+// curve, and A's interface nodes are snapped onto them.
+double sine(double x) {
+    return 0.8 * std::sin(x / 6 * M_PI);
+}
+
+TEST(Match, CurvedInterface) {
+    HexMesh a = block(12, 10, 4, 6, 5, 0.5, -2, 1);
+    HexMesh b = block(17, 13, 3, 6, 5, 0.5, 0, 2);
+    for (HexMesh* m : {&a, &b})
+        for (Vec3& p : m->points)
+            p.z += sine(p.x);
+    const MatchResult r = match_interface(a, b, modify(Modify::a));
+    ASSERT_TRUE(r.report.conforming);
+    EXPECT_EQ(r.report.inserted_a, (17 - 12) + (13 - 10));
+    EXPECT_EQ(r.report.quads_after, 17 * 13);
+    EXPECT_GE(r.report.after.min_scaled_jacobian, 0.5);
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(b, nullptr, 'B'));
+    expect_conforming(r.mesh, 0.0, 6, 5, sine);
+    // The plate's interface moved onto B's discretisation of the curve: its volume changes by
+    // no more than the difference between the two bilinear approximations.
+    EXPECT_NEAR(volume(r.mesh), volume(a) + volume(b), 1e-3 * volume(r.mesh));
 }
 
 // With --modify b the plate (A) is the one left exactly as it was.
