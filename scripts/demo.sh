@@ -14,5 +14,5 @@ echo "    wrote $out/plate-stiffener.vtu (open it in ParaView, colour by 'block'
 echo "    and $out/plate-stiffener.json"
 echo
 echo "=== Section 5.1: paved-a (A) against mapped-b (B): not matched yet (paved interfaces)"
-"$hexmatch" info "$here/resources/paved-a.msh" | sed -n '1,6p'
-"$hexmatch" info "$here/resources/mapped-b.msh" | sed -n '1,6p'
+"$hexmatch" info "$here/resources/paved-a.msh" | sed -n '1,7p'
+"$hexmatch" info "$here/resources/mapped-b.msh" | sed -n '1,7p'
