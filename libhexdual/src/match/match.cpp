@@ -216,9 +216,8 @@ struct FrameChord {
     double position = 0;
 };
 
-std::vector<FrameChord> in_frame(const EditableMesh& m, const InterfaceMesh& I,
-                                 const std::vector<int>& to_b, const EditableMesh& mb,
-                                 const InterfaceMesh& b) {
+std::vector<FrameChord> in_frame(const InterfaceMesh& I, const std::vector<int>& to_b,
+                                 const EditableMesh& mb, const InterfaceMesh& b) {
     std::vector<FrameChord> out;
     for (int i = 0; i < static_cast<int>(I.chords.size()); ++i) {
         const IChord& c = I.chords[i];
@@ -243,7 +242,6 @@ std::vector<FrameChord> in_frame(const EditableMesh& m, const InterfaceMesh& I,
             f.position = norm(c0);
         }
         out.push_back(f);
-        (void)m;
     }
     return out;
 }
@@ -282,8 +280,8 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
     std::vector<int> identity(b.segments.size());
     for (std::size_t i = 0; i < identity.size(); ++i)
         identity[i] = static_cast<int>(i);
-    const auto fa = in_frame(ma, a, to_b, mb, b);
-    const auto fb = in_frame(mb, b, identity, mb, b);
+    const auto fa = in_frame(a, to_b, mb, b);
+    const auto fb = in_frame(b, identity, mb, b);
     std::vector<PolylineDistance> da, db;
     for (const auto& c : a.chords)
         da.emplace_back(c.polyline);
@@ -687,21 +685,11 @@ Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions
         }
     }
     if (best >= 0) {
-        const auto e = I.chords[best].edges.front();
-        const LocalSheet sheet = m.sheet(e[0], e[1]);
-        if (sheet_is_local(side, sheet) && !ops::check_dice(m, e[0], e[1], 2)) {
-            const Index before = m.num_live_hexes();
-            auto r =
-                carry(o, [&](const OpOptions& x) { return ops::dice_sheet(m, e[0], e[1], 2, x); });
-            if (r) {
-                at.done = true;
-                at.kind = "dice";
-                at.detail = "sheet of " + std::to_string(sheet.hexes.size()) + " hexes (+" +
-                            std::to_string(m.num_live_hexes() - before) + ")";
-                return at;
-            }
-            at.refusal = "dice: " + r.refusal->reason;
-        }
+        Attempt diced = dice_chord(side, I, best, 2, o);
+        if (diced.done)
+            return diced;
+        if (diced.refusal != not_local)
+            at.refusal = "dice: " + diced.refusal;
     }
     // C: pillow the hexes behind the smaller side of E.
     auto parts = split_by(I, E);
@@ -789,8 +777,6 @@ Attempt add_layer(Side& side, const MatchOptions& o) {
                      r.refusal->reason + ")";
         return at;
     }
-    side.layer_hexes.clear();
-    side.layer_hexes.insert(r.created_hexes.begin(), r.created_hexes.end());
     at.done = true;
     at.kind = "pillow";
     at.detail = "layer sheet below the first " + std::to_string(o.depth) +

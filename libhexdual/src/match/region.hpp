@@ -35,9 +35,8 @@ struct Side {
     std::vector<char> cut;           // per original sub node: on the region's cut
     std::int32_t cut_surface = -1;   // tag of the cut faces (-1: the whole mesh is the region)
     std::unique_ptr<EditableMesh> mesh;
-    std::vector<int> hex_layer;            // per original sub hex: its layer (1: at the interface)
-    std::unordered_set<Index> layer_hexes; // hexes of the last layer sheet added for extractions
-    int layers_wanted = 0; // local extractions expected: layer sheets to make by dicing
+    std::vector<int> hex_layer; // per original sub hex: its layer (1: at the interface)
+    int layers_wanted = 0;      // local extractions expected: layer sheets to make by dicing
 
     bool is_cut(Index v) const { return v < sub_nodes && cut[v]; }
 };
