@@ -225,8 +225,11 @@ std::optional<std::unordered_map<Index, Index>> identical(const EditableMesh& ma
                                                           const InterfaceMesh& b) {
     if (a.quads.size() != b.quads.size() || a.nodes.size() != b.nodes.size() || a.quads.empty())
         return std::nullopt;
-    // The start: a corner of a and the corner of b nearest it (any boundary node without corners).
-    Index ca = a.corners.empty() ? a.loops.front().front() : a.corners.front();
+    // The start: a corner of a and the corner of b nearest it; without corners, a boundary
+    // node (or, on a closed surface, any node) and the nearest of the same kind in b.
+    const Index ca = !a.corners.empty() ? a.corners.front()
+                     : !a.loops.empty() ? a.loops.front().front()
+                                        : a.nodes.front();
     Index cb = -1;
     double best = std::numeric_limits<double>::infinity();
     auto consider = [&](Index v) {
@@ -236,12 +239,15 @@ std::optional<std::unordered_map<Index, Index>> identical(const EditableMesh& ma
             cb = v;
         }
     };
-    if (b.corners.empty()) {
+    if (!b.corners.empty()) {
+        for (Index v : b.corners)
+            consider(v);
+    } else if (!b.loops.empty()) {
         for (const auto& loop : b.loops)
             for (Index v : loop)
                 consider(v);
     } else {
-        for (Index v : b.corners)
+        for (Index v : b.nodes)
             consider(v);
     }
     if (cb < 0)
