@@ -10,12 +10,14 @@
 //      nodes, not by sheet operations;
 //   3. an unpaired chord is inserted into the other side or extracted from its own, following
 //      rules 3.a.i-iv and which sides may change;
-//   4. insertion: the chord is projected onto the other surface, an edge string E approximates
-//      it (shortest path, cost length x (1 + (d/delta)^2)); dice when an existing chord lies
-//      within gamma of E and its sheet stays within the region that may change, else pillow the
-//      hexes `depth` layers behind the smaller side of E;
-//   5. extraction: refused where associativity or doublets forbid it, or where the sheet leaves
-//      the region that may change;
+//   4. insertion: where a run of unpaired chords sits next to a pair, dice that pair's chord on
+//      the receiving side (Figure 15); where its sheet leaves the region that may change, pillow
+//      a strip of chords instead (two new chords, one on each side of the strip); otherwise
+//      project the chord, find an edge string E approximating it (shortest path, cost
+//      length x (1 + (d/delta)^2)) and pillow the hexes `depth` layers behind E's smaller side;
+//   5. extraction: refused where associativity or doublets forbid it; a sheet that leaves the
+//      region is first redirected (Figure 17) by collapsing the column where it crosses a local
+//      layer sheet, collapse and extraction checked and rolled back as one edit;
 //   6. repeat until every chord is paired; check the two quad meshes combinatorially identical
 //      by walking both from a matched corner; snap node pairs (a fixed side keeps its positions);
 //      smooth the changed layers; merge.
