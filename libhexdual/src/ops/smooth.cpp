@@ -4,27 +4,44 @@
 #include "hexdual/quality.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <set>
 
 namespace hexdual {
 
 namespace {
-
 double quality(const std::optional<double>& q) {
     return q ? *q : -1.0;
 }
 
 struct Smoother {
     EditableMesh& mesh;
+    std::vector<Index> nb;  // scratch: the edge neighbours of the node being moved
+    std::vector<double> qh; // cached scaled Jacobian per hex at the current positions; NaN: stale
 
-    // Smallest scaled Jacobian of the hexes at v with v placed at p.
-    double local(Index v, Vec3 p, Index* worst = nullptr) const {
+    explicit Smoother(EditableMesh& m)
+        : mesh(m), qh(static_cast<std::size_t>(m.num_hex_slots()), std::nan("")) {}
+
+    double hex_quality(Index h) {
+        double& q = qh[h];
+        if (std::isnan(q))
+            q = quality(scaled_jacobian(mesh.corners(h)));
+        return q;
+    }
+
+    double with(Index h, Index v, Vec3 p) const {
+        auto c = mesh.corners(h);
+        c[mesh.local_corner(h, v)] = p;
+        return quality(scaled_jacobian(c));
+    }
+
+    // Smallest scaled Jacobian of the hexes at v as they are.
+    double local(Index v, Index* worst = nullptr) {
         double m = 2;
         for (Index h : mesh.hexes_of_node(v)) {
-            auto c = mesh.corners(h);
-            c[mesh.local_corner(h, v)] = p;
-            const double q = quality(scaled_jacobian(c));
+            const double q = hex_quality(h);
             if (q < m) {
                 m = q;
                 if (worst)
@@ -34,22 +51,42 @@ struct Smoother {
         return m;
     }
 
-    std::vector<Index> neighbours(Index v) const {
-        std::set<Index> out;
+    // Whether every hex at v, with v placed at p, has a scaled Jacobian above `floor`; stops at
+    // the first that does not, trying hex `first` (v's worst, the likeliest to fail) before the
+    // others.
+    bool all_above(Index v, Vec3 p, double floor, Index first) const {
+        if (first >= 0 && !(with(first, v, p) > floor))
+            return false;
+        for (Index h : mesh.hexes_of_node(v))
+            if (h != first && !(with(h, v, p) > floor))
+                return false;
+        return true;
+    }
+
+    void move(Index v, Vec3 p) {
+        mesh.move_node(v, p);
+        for (Index h : mesh.hexes_of_node(v))
+            qh[h] = std::nan("");
+    }
+
+    const std::vector<Index>& neighbours(Index v) {
+        nb.clear();
         for (Index h : mesh.hexes_of_node(v)) {
             const int c = mesh.local_corner(h, v);
             for (int n : hex::corner_frames[c])
-                out.insert(mesh.hex(h)[n]);
+                nb.push_back(mesh.hex(h)[n]);
         }
-        return {out.begin(), out.end()};
+        std::sort(nb.begin(), nb.end());
+        nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+        return nb;
     }
 
-    double mean_edge(Index v) const {
+    double mean_edge(Index v) {
         double sum = 0;
-        const auto nb = neighbours(v);
-        for (Index n : nb)
-            sum += norm(mesh.point(n) - mesh.point(v));
-        return nb.empty() ? 0 : sum / static_cast<double>(nb.size());
+        const auto& n = neighbours(v);
+        for (Index w : n)
+            sum += norm(mesh.point(w) - mesh.point(v));
+        return n.empty() ? 0 : sum / static_cast<double>(n.size());
     }
 
     Vec3 onto(Index v, Vec3 p) const {
@@ -57,28 +94,33 @@ struct Smoother {
         return e.dim == Dim::volume ? p : mesh.project(e, p);
     }
 
-    // Moves v to p if that does not lower its local minimum (strictly raises it if `strict`).
-    bool try_move(Index v, Vec3 p, bool strict) {
-        const double before = local(v, mesh.point(v));
-        const double after = local(v, p);
-        if (after > before + 1e-12 || (!strict && after >= before)) {
-            mesh.move_node(v, p);
-            return true;
-        }
-        return false;
+    // Moves v to p if that raises its local minimum `before` by more than `gain`.
+    bool try_move(Index v, Vec3 p, double before, double gain, Index worst) {
+        if (!all_above(v, p, before + gain, worst))
+            return false;
+        move(v, p);
+        return true;
     }
 
     bool laplace(Index v) {
-        const auto nb = neighbours(v);
-        if (nb.empty())
+        Index worst = -1;
+        const double before = local(v, &worst);
+        const auto& n = neighbours(v);
+        if (n.empty())
             return false;
         Vec3 c{};
-        for (Index n : nb)
-            c = c + mesh.point(n);
-        c = (1.0 / static_cast<double>(nb.size())) * c;
+        double len = 0;
+        for (Index w : n) {
+            c = c + mesh.point(w);
+            len += norm(mesh.point(w) - mesh.point(v));
+        }
+        c = (1.0 / static_cast<double>(n.size())) * c;
         const Vec3 p = mesh.point(v);
+        // Already at the centre of its neighbours (to a millionth of an edge): nothing to gain.
+        if (norm(c - p) <= 1e-6 * len / static_cast<double>(n.size()))
+            return false;
         for (double t : {1.0, 0.5, 0.25})
-            if (try_move(v, onto(v, p + t * (c - p)), true))
+            if (try_move(v, onto(v, p + t * (c - p)), before, 1e-12, worst))
                 return true;
         return false;
     }
@@ -86,18 +128,14 @@ struct Smoother {
     bool climb(Index v) {
         Index worst = -1;
         const Vec3 p = mesh.point(v);
-        const double f0 = local(v, p, &worst);
+        const double f0 = local(v, &worst);
         if (worst < 0 || f0 >= 1 - 1e-12)
             return false;
         const double L = mean_edge(v);
         if (!(L > 0))
             return false;
         const double h = 1e-4 * L;
-        auto q = [&](Vec3 x) {
-            auto c = mesh.corners(worst);
-            c[mesh.local_corner(worst, v)] = x;
-            return quality(scaled_jacobian(c));
-        };
+        auto q = [&](Vec3 x) { return with(worst, v, x); };
         const Vec3 g{(q(p + Vec3{h, 0, 0}) - q(p - Vec3{h, 0, 0})) / (2 * h),
                      (q(p + Vec3{0, h, 0}) - q(p - Vec3{0, h, 0})) / (2 * h),
                      (q(p + Vec3{0, 0, h}) - q(p - Vec3{0, 0, h})) / (2 * h)};
@@ -105,8 +143,10 @@ struct Smoother {
         if (!(gn > 0))
             return false;
         const Vec3 d = (1.0 / gn) * g;
+        // A step must gain at least 1e-6 in scaled Jacobian: smaller gains are invisible in any
+        // report and would keep every node of a converged region moving forever.
         for (double t : {0.2, 0.1, 0.05, 0.02, 0.005})
-            if (try_move(v, onto(v, p + (t * L) * d), true))
+            if (try_move(v, onto(v, p + (t * L) * d), f0, 1e-6, worst))
                 return true;
         return false;
     }
@@ -142,7 +182,37 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
     };
     measure(rep.min_before, rep.inverted_before);
     // Only the region's own nodes move, so only hexes around them can change.
-    const std::set<Index> in_region(movable.begin(), movable.end());
+    std::vector<char> in_region(static_cast<std::size_t>(mesh.num_nodes()), 0);
+    for (Index v : movable)
+        in_region[v] = 1;
+    // Culling: a node whose move was refused is tried again (by the same pass) only once a node
+    // of its hexes has moved since; until then the pass would see exactly the same geometry.
+    // `stamp` counts moves; moved[v] is the stamp of v's last move, idle[pass][v] the stamp at
+    // which that pass last refused to move v (-1: not refused since it last moved).
+    std::int64_t stamp = 0;
+    const auto nn = static_cast<std::size_t>(mesh.num_nodes());
+    std::vector<std::int64_t> moved(nn, -1);
+    std::array<std::vector<std::int64_t>, 2> idle{std::vector<std::int64_t>(nn, -1),
+                                                  std::vector<std::int64_t>(nn, -1)};
+    auto settled = [&](int pass, Index v) {
+        const std::int64_t since = idle[pass][v];
+        if (since < 0)
+            return false;
+        for (Index h : mesh.hexes_of_node(v))
+            for (Index w : mesh.hex(h))
+                if (moved[w] >= since)
+                    return false;
+        return true;
+    };
+    auto record = [&](int pass, Index v, bool did_move) {
+        if (did_move) {
+            moved[v] = stamp++;
+            idle[0][v] = idle[1][v] = -1;
+        } else if (pass >= 0) {
+            idle[pass][v] = stamp;
+        }
+        return did_move;
+    };
     Smoother s{mesh};
     for (int it = 0; it < options.iterations; ++it) {
         Index moves = 0;
@@ -151,16 +221,18 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
             if (!mesh.alive(h) || min_corner_jacobian(mesh.corners(h)) > 0)
                 continue;
             for (Index v : mesh.hex(h))
-                if (in_region.count(v))
-                    for (int k = 0; k < 4 && s.climb(v); ++k)
+                if (in_region[v])
+                    for (int k = 0; k < 4 && record(-1, v, s.climb(v)); ++k)
                         ++moves;
         }
         // 2. Laplacian, guarded.
         for (Index v : movable)
-            moves += s.laplace(v) ? 1 : 0;
+            if (!settled(0, v))
+                moves += record(0, v, s.laplace(v)) ? 1 : 0;
         // 3. Optimisation of the worst hex at each node.
         for (Index v : movable)
-            moves += s.climb(v) ? 1 : 0;
+            if (!settled(1, v))
+                moves += record(1, v, s.climb(v)) ? 1 : 0;
         rep.moves += moves;
         if (moves == 0)
             break;
