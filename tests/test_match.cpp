@@ -4,6 +4,7 @@
 // corner Jacobians, trilinear volumes by Gauss quadrature, duplicate nodes by a hash grid.
 #include "hexdual/io.hpp"
 #include "hexdual/match.hpp"
+#include "hexdual/quality.hpp"
 
 #include <gtest/gtest.h>
 
@@ -238,6 +239,37 @@ TEST(Match, DeepPlateGetsItsChordsFromPillowsWithinTheDepth) {
     };
     EXPECT_EQ(low(r.mesh, &r.origin), low(plate, nullptr));
     EXPECT_EQ(low(plate, nullptr).size(), 21u * 24u * 3u);
+}
+
+// The report's qualities are those of the meshes: before, of each input; after, of each side's
+// hexes in the output, including the ones outside the region matching changed. A plate 8 layers
+// deep with one skewed hex near its bottom, far below the region: that hex is the plate's worst
+// before and after.
+TEST(Match, ReportedQualityIsThatOfTheMeshes) {
+    HexMesh plate = block(21, 24, 8, 21, 24, 1, -8, 1);
+    const Index skewed = 10 + 22 * (12 + 25 * 1); // node (10, 12) one layer above the bottom
+    ASSERT_NEAR(plate.points[skewed].z, -7, 1e-12);
+    plate.points[skewed].x += 0.7;
+    plate.points[skewed].y += 0.6;
+    const HexMesh stiffener = block(29, 30, 6, 21, 24, 1, 0, 2);
+    const MatchResult r = match_interface(plate, stiffener, modify(Modify::a));
+    ASSERT_TRUE(r.report.conforming);
+    auto min_sj = [](const HexMesh& m, const std::vector<char>* origin, char side) {
+        double mn = 2;
+        for (Index h = 0; h < m.num_hexes(); ++h)
+            if (!origin || (*origin)[h] == side)
+                mn = std::min(mn, scaled_jacobian(m.corners(h)).value_or(-1.0));
+        return mn;
+    };
+    const double plate_before = min_sj(plate, nullptr, 'A');
+    EXPECT_LT(plate_before, 0.5); // the skewed hex, worse than anything matching makes
+    EXPECT_DOUBLE_EQ(r.report.before.min_a, plate_before);
+    EXPECT_DOUBLE_EQ(r.report.before.min_b, min_sj(stiffener, nullptr, 'B'));
+    EXPECT_DOUBLE_EQ(r.report.after.min_a, min_sj(r.mesh, &r.origin, 'A'));
+    EXPECT_DOUBLE_EQ(r.report.after.min_b, min_sj(r.mesh, &r.origin, 'B'));
+    EXPECT_DOUBLE_EQ(r.report.after.min_a, plate_before);
+    EXPECT_DOUBLE_EQ(r.report.after.min_scaled_jacobian,
+                     std::min(r.report.after.min_a, r.report.after.min_b));
 }
 
 // Table 2's fine stiffener: 2.3 : 1 (48 x 55 against 21 x 24), quality at least 0.4924.

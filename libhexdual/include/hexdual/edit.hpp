@@ -49,6 +49,9 @@ inline std::uint64_t edge_key(Index a, Index b) {
 struct Refusal {
     std::string reason;
     std::vector<Index> elements;
+    // The preconditions held, but the result would have had an inverted or degenerate hex:
+    // trying again with smoothing on (or after making room) may succeed.
+    bool inverted = false;
 };
 
 // What every operator takes besides its own arguments.

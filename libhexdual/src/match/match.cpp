@@ -392,13 +392,14 @@ OpOptions op_options(const MatchOptions& o) {
 
 // Each operation first without smoothing (the final smoothing of step 6 covers the changed
 // layers anyway, and smoothing is most of an operation's cost), then, if that would leave an
-// inverted hex, again with its region smoothed.
+// inverted hex, again with its region smoothed. (An operation whose preconditions fail is not
+// tried twice: the operator checks them itself, so no separate check_*() call is needed first.)
 template <class F>
 EditResult carry(const MatchOptions& o, F&& op) {
     OpOptions fast;
     fast.smooth = false;
     EditResult r = op(fast);
-    if (r || !o.smooth)
+    if (r || !o.smooth || !r.refusal->inverted)
         return r;
     return op(op_options(o));
 }
@@ -1070,8 +1071,38 @@ void check_requirements(const Side& a, const InterfaceMesh& ia, const Side& b,
                          "--beta.");
 }
 
-double min_sj(const HexMesh& m) {
-    return m.num_hexes() ? scaled_jacobian_stats(m).min : 0;
+// Smallest scaled Jacobian (a degenerate hex counts as -1) of a side's input hexes outside its
+// region and inside it: one pass over the input, so that after matching only the region's hexes
+// need measuring again.
+struct SideQuality {
+    double outside = inf, inside = inf;
+};
+
+double sj_or_minus_one(const std::array<Vec3, 8>& c) {
+    const auto q = scaled_jacobian(c);
+    return q ? *q : -1.0;
+}
+
+SideQuality side_quality(const Side& s) {
+    SideQuality sq;
+    const HexMesh& in = *s.input;
+    for (Index h = 0; h < in.num_hexes(); ++h) {
+        double& m = s.in_region[h] ? sq.inside : sq.outside;
+        m = std::min(m, sj_or_minus_one(in.corners(h)));
+    }
+    return sq;
+}
+
+double region_min_sj(const EditableMesh& m) {
+    double mn = inf;
+    for (Index h = 0; h < m.num_hex_slots(); ++h)
+        if (m.alive(h))
+            mn = std::min(mn, sj_or_minus_one(m.corners(h)));
+    return mn;
+}
+
+double or_zero(double x) {
+    return x == inf ? 0 : x;
 }
 
 // Nodes within `layers` node layers of the interface (excluding it and the cut).
@@ -1218,15 +1249,16 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     rep.before.elements_a = a_in.num_hexes();
     rep.before.elements_b = b_in.num_hexes();
     rep.before.elements = a_in.num_hexes() + b_in.num_hexes();
-    rep.before.min_a = min_sj(a_in);
-    rep.before.min_b = min_sj(b_in);
-    rep.before.min_scaled_jacobian = std::min(rep.before.min_a, rep.before.min_b);
     lap("surfaces");
 
     progress("cutting out the interface regions", 0);
     const int layers = o.depth + 3;
     build_region(a, layers);
     build_region(b, layers);
+    const SideQuality qa = side_quality(a), qb = side_quality(b);
+    rep.before.min_a = or_zero(std::min(qa.outside, qa.inside));
+    rep.before.min_b = or_zero(std::min(qb.outside, qb.inside));
+    rep.before.min_scaled_jacobian = std::min(rep.before.min_a, rep.before.min_b);
     lap("regions");
 
     InterfaceMesh ia = build_interface(*a.mesh, a.surface);
@@ -1343,7 +1375,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
                 for (Index sh : shrink)
                     for (Index v : t->mesh->hex(sh))
                         local = local && !t->is_cut(v);
-                if (!local || ops::check_pillow(*t->mesh, shrink))
+                if (!local)
                     continue;
                 const Index before = t->mesh->num_live_hexes();
                 auto r =
@@ -1542,17 +1574,9 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     for (const char from : result.origin)
         (from == 'A' ? rep.after.elements_a : rep.after.elements_b)++;
     rep.after.elements = result.mesh.num_hexes();
-    const auto sj = scaled_jacobians(result.mesh);
-    rep.after.min_a = rep.after.min_b = inf;
-    for (std::size_t i = 0; i < sj.size(); ++i) {
-        const double q = std::isnan(sj[i]) ? -1.0 : sj[i];
-        double& side_min = result.origin[i] == 'A' ? rep.after.min_a : rep.after.min_b;
-        side_min = std::min(side_min, q);
-    }
-    if (rep.after.min_a == inf)
-        rep.after.min_a = 0;
-    if (rep.after.min_b == inf)
-        rep.after.min_b = 0;
+    // Hexes outside the regions were copied unchanged; the regions' hexes are the edited meshes'.
+    rep.after.min_a = or_zero(std::min(qa.outside, region_min_sj(*a.mesh)));
+    rep.after.min_b = or_zero(std::min(qb.outside, region_min_sj(*b.mesh)));
     rep.after.min_scaled_jacobian = std::min(rep.after.min_a, rep.after.min_b);
     rep.conforming = true;
     lap("quality");

@@ -101,15 +101,33 @@ void build_region(Side& side, int layers) {
     sub.block_names = in.block_names;
     sub.surface_names = side.tags.names;
 
-    std::unordered_map<QuadKey, std::int32_t, QuadKeyHash> tag;
-    tag.reserve(side.tags.quads.size());
-    for (const SurfaceQuad& sq : side.tags.quads)
-        tag.emplace(QuadKey(sq.nodes), sq.surface);
-    std::unordered_map<QuadKey, int, QuadKeyHash> count;
-    count.reserve(sub.hexes.size() * 4);
-    for (const Hex& h : sub.hexes)
+    // The input's tags, only those on the region's nodes, in sub-mesh numbering.
+    std::unordered_map<QuadKey, std::size_t, QuadKeyHash> tag; // -> index into tags.quads
+    side.tag_in_region.assign(side.tags.quads.size(), 0);
+    for (std::size_t t = 0; t < side.tags.quads.size(); ++t) {
+        const SurfaceQuad& sq = side.tags.quads[t];
+        Quad q;
+        bool inside = true;
+        for (int k = 0; k < 4 && inside; ++k) {
+            q[k] = to_sub[sq.nodes[k]];
+            inside = q[k] >= 0;
+        }
+        if (inside)
+            tag.emplace(QuadKey(q), t);
+    }
+    // The sub-mesh's boundary faces: those that occur once in the sorted list of all faces.
+    struct Face {
+        QuadKey key;
+        Index hex;
+        int face;
+    };
+    std::vector<Face> faces;
+    faces.reserve(static_cast<std::size_t>(sub.num_hexes()) * 6);
+    for (Index i = 0; i < sub.num_hexes(); ++i)
         for (int f = 0; f < 6; ++f)
-            ++count[QuadKey(face_of(h, f))];
+            faces.push_back({QuadKey(face_of(sub.hexes[i], f)), i, f});
+    std::sort(faces.begin(), faces.end(),
+              [](const Face& x, const Face& y) { return x.key.n < y.key.n; });
     std::int32_t next_id = 1;
     for (const auto& [id, name] : side.tags.names)
         next_id = std::max(next_id, id + 1);
@@ -117,24 +135,31 @@ void build_region(Side& side, int layers) {
         next_id = std::max(next_id, sq.surface + 1);
     side.cut.assign(side.sub_nodes, 0);
     side.cut_surface = -1;
-    for (Index i = 0; i < sub.num_hexes(); ++i)
-        for (int f = 0; f < 6; ++f) {
-            const Quad q = face_of(sub.hexes[i], f);
-            if (count.at(QuadKey(q)) != 1)
-                continue;
-            Quad original;
-            for (int k = 0; k < 4; ++k)
-                original[k] = side.sub_to_input[q[k]];
-            auto it = tag.find(QuadKey(original));
-            if (it != tag.end()) {
-                sub.surface_quads.push_back({q, it->second});
-                continue;
-            }
-            side.cut_surface = next_id;
-            sub.surface_quads.push_back({q, next_id});
-            for (Index v : q)
-                side.cut[v] = 1;
+    std::vector<std::size_t> once; // (hex, face) order, as the hexes are numbered
+    for (std::size_t i = 0; i < faces.size();) {
+        std::size_t j = i + 1;
+        while (j < faces.size() && faces[j].key == faces[i].key)
+            ++j;
+        if (j == i + 1)
+            once.push_back(i);
+        i = j;
+    }
+    std::sort(once.begin(), once.end(), [&](std::size_t x, std::size_t y) {
+        return std::pair(faces[x].hex, faces[x].face) < std::pair(faces[y].hex, faces[y].face);
+    });
+    for (std::size_t i : once) {
+        const Quad q = face_of(sub.hexes[faces[i].hex], faces[i].face);
+        if (auto it = tag.find(faces[i].key); it != tag.end()) {
+            // An input boundary quad is a face of one hex at most, so this one is the region's.
+            side.tag_in_region[it->second] = 1;
+            sub.surface_quads.push_back({q, side.tags.quads[it->second].surface});
+            continue;
         }
+        side.cut_surface = next_id;
+        sub.surface_quads.push_back({q, next_id});
+        for (Index v : q)
+            side.cut[v] = 1;
+    }
     if (side.cut_surface >= 0)
         sub.surface_names[side.cut_surface] = "matching region boundary";
     side.mesh = std::make_unique<EditableMesh>(std::move(sub));
@@ -212,12 +237,9 @@ public:
             emit(o, sub.block[s]);
         }
         // Surfaces: the untouched ones from the input, the region's from the edited mesh.
-        std::unordered_set<QuadKey, QuadKeyHash> region_faces;
-        for (Index h : side_.region)
-            for (int f = 0; f < 6; ++f)
-                region_faces.insert(QuadKey(face_of(in.hexes[h], f)));
-        for (const SurfaceQuad& sq : side_.tags.quads) {
-            if (sq.surface == side_.surface || region_faces.count(QuadKey(sq.nodes)))
+        for (std::size_t t = 0; t < side_.tags.quads.size(); ++t) {
+            const SurfaceQuad& sq = side_.tags.quads[t];
+            if (sq.surface == side_.surface || side_.tag_in_region[t])
                 continue;
             Quad o;
             for (int k = 0; k < 4; ++k)
@@ -297,6 +319,18 @@ std::vector<std::int32_t> surface_ids(const Side& s) {
 Splice splice(const Side& a, const Side& b, const std::unordered_map<Index, Index>& b_to_a,
               bool shift_ids) {
     Splice out;
+    // Room for everything up front: the output is the size of both inputs, and growing vectors
+    // of a million hexes costs more than filling them.
+    Index hexes = 0, points = 0;
+    for (const Side* s : {&a, &b}) {
+        hexes += s->input->num_hexes() - static_cast<Index>(s->region.size()) +
+                 s->mesh->num_live_hexes();
+        points += s->input->num_points() - s->sub_nodes + s->mesh->num_nodes();
+    }
+    out.mesh.hexes.reserve(hexes);
+    out.mesh.block.reserve(hexes);
+    out.origin.reserve(hexes);
+    out.mesh.points.reserve(points);
     std::vector<Index> a_to_out;
     Appender pa(out, a, 0, 0);
     pa.run(&a_to_out);

@@ -29,6 +29,7 @@ struct Side {
     bool modifiable = true;
 
     std::vector<char> in_region;     // per input hex
+    std::vector<char> tag_in_region; // per tags.quads entry: a face of a region hex
     std::vector<Index> region;       // input hex ids, ascending
     std::vector<Index> sub_to_input; // sub node -> input node
     Index sub_nodes = 0;             // nodes of the region before any edit

@@ -273,7 +273,8 @@ void finish_operation(EditableMesh& mesh, EditResult& r, const OpOptions& option
                                 : " (smoothing was off; try again without --no-smooth)") +
                 ". Nothing was changed. Insert a sheet nearby first to give the region more "
                 "room, or choose another operation.",
-            {h}};
+            {h},
+            true};
         r = std::move(refused);
         return;
     }
