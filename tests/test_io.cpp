@@ -129,17 +129,28 @@ TEST(RoundTrip, ThroughEveryFormatInTurnKeepsTheSummary) {
     }
 }
 
-TEST(Read, MirroredHexesAreReorientedOnRead) {
+// A mirrored hex (corners in reversed order) is refused by default, naming it and the option
+// that fixes it; Mirrored::fix re-orients it and says so; Mirrored::keep leaves it for inspection.
+TEST(Read, MirroredHexesAreRefusedFixedOrKeptAsAsked) {
     TempDir dir;
     HexMesh m = make_grid(2, 2, 1);
     const Hex h = m.hexes[3];
     for (int i = 0; i < 8; ++i)
         m.hexes[3][i] = h[hex::mirror[i]];
     io::write(m, dir / "mirrored.vtu");
+    const std::string refused = error_of(dir / "mirrored.vtu");
+    EXPECT_NE(refused.find("1 of 4 hexes are mirrored"), std::string::npos) << refused;
+    EXPECT_NE(refused.find("hex 3."), std::string::npos) << refused;
+    EXPECT_NE(refused.find("--fix-orientation"), std::string::npos) << refused;
     io::ReadReport rep;
-    const HexMesh r = io::read(dir / "mirrored.vtu", &rep);
+    const HexMesh fixed = io::read(dir / "mirrored.vtu", &rep, {io::Mirrored::fix});
     EXPECT_EQ(rep.reoriented_hexes, std::vector<Index>{3});
-    EXPECT_GT(scaled_jacobian(r.corners(3)).value(), 0.99);
+    EXPECT_GT(scaled_jacobian(fixed.corners(3)).value(), 0.99);
+    io::ReadReport kept_rep;
+    const HexMesh kept = io::read(dir / "mirrored.vtu", &kept_rep, {io::Mirrored::keep});
+    EXPECT_TRUE(kept_rep.reoriented_hexes.empty());
+    EXPECT_EQ(kept.hexes[3], m.hexes[3]);
+    EXPECT_EQ(mirrored_hexes(kept), std::vector<Index>{3});
 }
 
 TEST(ReadErrors, MissingEmptyUnknownAndGarbageFilesNameTheFile) {

@@ -31,8 +31,8 @@ void check_indices(const HexMesh& mesh) {
                                  std::to_string(n) + " nodes");
 }
 
-std::vector<Index> fix_mirrored_hexes(HexMesh& mesh) {
-    std::vector<Index> flipped;
+std::vector<Index> mirrored_hexes(const HexMesh& mesh) {
+    std::vector<Index> out;
     for (Index h = 0; h < mesh.num_hexes(); ++h) {
         const auto c = mesh.corners(h);
         bool all_negative = true; // the first positive corner ends the test: usually corner 0
@@ -40,12 +40,18 @@ std::vector<Index> fix_mirrored_hexes(HexMesh& mesh) {
             const auto& f = hex::corner_frames[k];
             all_negative = determinant(c[f[0]] - c[k], c[f[1]] - c[k], c[f[2]] - c[k]) < 0;
         }
-        if (!all_negative)
-            continue;
+        if (all_negative)
+            out.push_back(h);
+    }
+    return out;
+}
+
+std::vector<Index> fix_mirrored_hexes(HexMesh& mesh) {
+    std::vector<Index> flipped = mirrored_hexes(mesh);
+    for (Index h : flipped) {
         const Hex old = mesh.hexes[h];
         for (int i = 0; i < 8; ++i)
             mesh.hexes[h][i] = old[hex::mirror[i]];
-        flipped.push_back(h);
     }
     return flipped;
 }

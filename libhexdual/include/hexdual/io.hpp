@@ -24,11 +24,22 @@ struct ReadReport {
     std::vector<std::string> warnings;   // e.g. lower-dimensional cells that were skipped
 };
 
+// Mirrored hexes: all eight corner Jacobians negative, i.e. the file lists the corners in the
+// opposite order. `refuse` throws InputError naming them; `fix` reverses their corner order and
+// lists them in ReadReport::reoriented_hexes; `keep` leaves them as they are (for inspection:
+// `hexmatch info` reports them).
+enum class Mirrored { refuse, fix, keep };
+
+struct ReadOptions {
+    Mirrored mirrored = Mirrored::refuse;
+};
+
 struct WriteOptions {
     double msh_version = 4.1; // 2.2 or 4.1
 };
 
-HexMesh read(const std::filesystem::path& file, ReadReport* report = nullptr);
+HexMesh read(const std::filesystem::path& file, ReadReport* report = nullptr,
+             const ReadOptions& options = {});
 void write(const HexMesh& mesh, const std::filesystem::path& file,
            const WriteOptions& options = {});
 

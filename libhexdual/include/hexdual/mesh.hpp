@@ -91,8 +91,11 @@ public:
 // point, or a block array of the wrong size. Every other algorithm may assume this holds.
 void check_indices(const HexMesh& mesh);
 
-// Flips every hex whose eight corner Jacobians are all negative (a mirrored hex) to positive
-// orientation, and returns the ids of the flipped hexes.
+// The hexes whose eight corner Jacobians are all negative (mirrored: corners listed in the
+// opposite order), ascending.
+std::vector<Index> mirrored_hexes(const HexMesh& mesh);
+
+// Flips every mirrored hex to positive orientation, and returns the ids of the flipped hexes.
 std::vector<Index> fix_mirrored_hexes(HexMesh& mesh);
 
 // An nx x ny x nz grid of unit-spaced (times `spacing`) hexes, node (i,j,k) at index

@@ -41,7 +41,7 @@ Format format_of(const fs::path& file) {
                      supported_extensions());
 }
 
-HexMesh read(const fs::path& file, ReadReport* report) {
+HexMesh read(const fs::path& file, ReadReport* report, const ReadOptions& options) {
     const Format format = format_of(file);
     std::error_code ec;
     if (!fs::exists(file, ec))
@@ -77,6 +77,25 @@ HexMesh read(const fs::path& file, ReadReport* report) {
         throw InputError(file.string() + ": the file declares more data than fits in memory "
                                          "(a corrupt or hostile header?)");
     }
+    if (options.mirrored == Mirrored::refuse) {
+        if (const auto m = mirrored_hexes(mesh); !m.empty()) {
+            std::string ids;
+            for (std::size_t i = 0; i < m.size() && i < 10; ++i)
+                ids += (i ? ", " : "") + std::to_string(m[i]);
+            if (m.size() > 10)
+                ids += " and " + std::to_string(m.size() - 10) + " more";
+            throw InputError(file.string() + ": " + std::to_string(m.size()) + " of " +
+                             std::to_string(mesh.num_hexes()) +
+                             " hexes are mirrored (corners listed in reversed order: all eight "
+                             "corner Jacobians negative): hex " +
+                             ids +
+                             ". Rerun with --fix-orientation to re-orient them (library: "
+                             "io::ReadOptions::mirrored = Mirrored::fix).");
+        }
+        return mesh;
+    }
+    if (options.mirrored == Mirrored::keep)
+        return mesh;
     rep.reoriented_hexes = fix_mirrored_hexes(mesh);
     if (!rep.reoriented_hexes.empty())
         rep.warnings.push_back(std::to_string(rep.reoriented_hexes.size()) +

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -90,6 +91,13 @@ void print_text(const hexdual::MeshSummary& s, const std::string& file,
     if (shown < s.problems.size())
         std::cout << "    ... and " << s.problems.size() - shown
                   << " more (use --json for the full list)\n";
+    const bool mirrored =
+        std::any_of(s.problems.begin(), s.problems.end(), [](const hexdual::Problem& p) {
+            return p.kind == hexdual::ProblemKind::mirrored_hex;
+        });
+    if (mirrored)
+        std::cout << "  Mirrored hexes only have their corners in reversed order: the other "
+                     "subcommands re-orient them with --fix-orientation.\n";
 }
 
 } // namespace
@@ -108,7 +116,9 @@ Action add_info(CLI::App& app) {
         ->check(CLI::Range(0.0, 180.0));
     return [args] {
         hexdual::io::ReadReport rep;
-        const hexdual::HexMesh mesh = hexdual::io::read(args->file, &rep);
+        // Mirrored hexes are kept as they are: info lists them among the problems.
+        const hexdual::HexMesh mesh =
+            hexdual::io::read(args->file, &rep, {hexdual::io::Mirrored::keep});
         const auto summary = hexdual::summarize(mesh, {args->feature_angle});
         if (args->json)
             std::cout << to_json(summary, args->file, rep).dump(2) << "\n";

@@ -28,7 +28,7 @@ struct MatchArgs {
     int depth = 2, max_operations = 0;
     double delta = 0, gamma = 0, beta = 0;
     std::int32_t block_a = -1, block_b = -1;
-    bool no_smooth = false, quiet = false;
+    bool no_smooth = false, quiet = false, fix_orientation = false;
     double msh_version = 4.1;
 };
 
@@ -161,13 +161,7 @@ int run(const MatchArgs& args) {
     ProgressBar bar(!args.quiet && ::isatty(2));
     o.progress = [&bar](const std::string& step, double f) { bar(step, f); };
 
-    auto read = [&](const std::string& f) {
-        io::ReadReport rep;
-        HexMesh m = io::read(f, &rep);
-        for (const auto& w : rep.warnings)
-            std::cerr << "hexmatch: note: " << f << ": " << w << "\n";
-        return m;
-    };
+    auto read = [&](const std::string& f) { return read_input(f, args.fix_orientation); };
     MatchResult result;
     std::string label;
     try {
@@ -305,6 +299,7 @@ Action add_match(CLI::App& app) {
         ->default_val(0)
         ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--no-smooth", args->no_smooth, "do not smooth after the operations");
+    add_fix_orientation(cmd, args->fix_orientation);
     cmd->add_flag("-q,--quiet", args->quiet, "print nothing on success");
     cmd->add_option("--msh-version", args->msh_version, "Gmsh format version to write")
         ->default_val(4.1)

@@ -1,6 +1,8 @@
 // hexmatch subcommands: each adds itself to the app and returns the action to run when chosen.
 #pragma once
 
+#include "hexdual/io.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -12,6 +14,11 @@ namespace hexmatch {
 enum Exit : int { ok = 0, internal_error = 1, bad_input = 2, cannot_match = 3 };
 
 using Action = std::function<int()>;
+
+// Adds --fix-orientation to a subcommand that reads meshes.
+void add_fix_orientation(CLI::App* cmd, bool& flag);
+// Reads a mesh: mirrored hexes refused (exit 2) unless fix_orientation; notes on stderr.
+hexdual::HexMesh read_input(const std::string& file, bool fix_orientation);
 
 Action add_info(CLI::App& app);
 Action add_convert(CLI::App& app);
