@@ -97,7 +97,8 @@ TEST(CliMatch, CannotMatchExitsThreeAndWritesNothing) {
     EXPECT_FALSE(j["unmatched"].empty());
 }
 
-TEST(CliMatch, BadInputExitsTwo) {
+// Bad usage exits 2; two meshes that do not touch cannot be matched: exit 3.
+TEST(CliMatch, BadInputExitsTwoAndMeshesApartThree) {
     Dir dir;
     const std::string plate = (resources / "plate-21x24.msh").string();
     EXPECT_EQ(run("match " + plate + " -o " + (dir / "o.vtu")).code, 2); // one mesh, no blocks
@@ -105,8 +106,9 @@ TEST(CliMatch, BadInputExitsTwo) {
               2);
     const auto far = run("match " + plate + " " + (resources / "mapped-b.msh").string() + " -o " +
                          (dir / "o.vtu"));
-    EXPECT_EQ(far.code, 2) << far.out; // the plate and mapped-b do not touch
-    EXPECT_NE(far.out.find("--surface-a"), std::string::npos) << far.out;
+    EXPECT_EQ(far.code, 3) << far.out; // the plate and mapped-b do not touch
+    EXPECT_NE(far.out.find("do not touch"), std::string::npos) << far.out;
+    EXPECT_NE(far.out.find("apart"), std::string::npos) << far.out;
     EXPECT_FALSE(fs::exists(dir / "o.vtu"));
 }
 

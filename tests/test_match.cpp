@@ -249,8 +249,8 @@ TEST(Match, ReportedQualityIsThatOfTheMeshes) {
     HexMesh plate = block(21, 24, 8, 21, 24, 1, -8, 1);
     const Index skewed = 10 + 22 * (12 + 25 * 1); // node (10, 12) one layer above the bottom
     ASSERT_NEAR(plate.points[skewed].z, -7, 1e-12);
-    plate.points[skewed].x += 0.7;
-    plate.points[skewed].y += 0.6;
+    plate.points[skewed].x += 0.5;
+    plate.points[skewed].y += 0.4;
     const HexMesh stiffener = block(29, 30, 6, 21, 24, 1, 0, 2);
     const MatchResult r = match_interface(plate, stiffener, modify(Modify::a));
     ASSERT_TRUE(r.report.conforming);
@@ -262,6 +262,7 @@ TEST(Match, ReportedQualityIsThatOfTheMeshes) {
         return mn;
     };
     const double plate_before = min_sj(plate, nullptr, 'A');
+    EXPECT_GT(plate_before, 0.0);
     EXPECT_LT(plate_before, 0.5); // the skewed hex, worse than anything matching makes
     EXPECT_DOUBLE_EQ(r.report.before.min_a, plate_before);
     EXPECT_DOUBLE_EQ(r.report.before.min_b, min_sj(stiffener, nullptr, 'B'));
@@ -376,7 +377,8 @@ TEST(Match, TwoBlocksOfOneModel) {
 
 // ---- what is refused -----------------------------------------------------------------------
 
-// 4.1: the interfaces must have corresponding corners within beta.
+// 4.1: the interfaces must have corresponding corners within beta. An interface whose footprints
+// differ cannot be matched (MatchError: exit 3), and the refusal says which corner and how far.
 TEST(Match, DifferentBoundariesAreRefusedNamingTheCorner) {
     const HexMesh a = block(10, 10, 2, 5, 5, 0.5, -1, 1);
     const HexMesh b = block(10, 12, 2, 5, 6, 0.5, 0, 2); // one side 1 longer
@@ -386,17 +388,47 @@ TEST(Match, DifferentBoundariesAreRefusedNamingTheCorner) {
     try {
         match_interface(a, b, o);
         FAIL() << "different interfaces were matched";
-    } catch (const InputError& e) {
+    } catch (const MatchError& e) {
         const std::string what = e.what();
-        EXPECT_NE(what.find("corner"), std::string::npos) << what;
+        EXPECT_NE(what.find("has a corner at (5, 5, 0)"), std::string::npos) << what;
+        EXPECT_NE(what.find("nearest: 1)"), std::string::npos) << what;
         EXPECT_NE(what.find("4.1"), std::string::npos) << what;
+        EXPECT_TRUE(e.report().unmatched.empty());
     }
 }
 
-TEST(Match, SurfacesThatDoNotTouchAreRefused) {
-    const HexMesh a = block(4, 4, 2, 2, 2, 0.5, -1, 1);
-    const HexMesh b = block(4, 4, 2, 2, 2, 0.5, 3, 2); // 3 above A
-    EXPECT_THROW(match_interface(a, b), InputError);
+// Two blocks 3 apart: nothing to match (exit 3), and the refusal gives the gap and the two
+// surfaces that face each other across it.
+TEST(Match, SurfacesThatDoNotTouchAreRefusedWithTheGap) {
+    const HexMesh a = block(4, 4, 2, 2, 2, 0.5, -1, 1); // top at z = 0
+    const HexMesh b = block(4, 4, 2, 2, 2, 0.5, 3, 2);  // bottom at z = 3
+    try {
+        match_interface(a, b);
+        FAIL() << "blocks 3 apart were matched";
+    } catch (const MatchError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("do not touch"), std::string::npos) << what;
+        EXPECT_NE(what.find("A's surface 6 'zmax' and B's surface 5 'zmin', are 3 apart"),
+                  std::string::npos)
+            << what;
+    }
+}
+
+// An inverted hex in an input is refused before anything is done, by its id.
+TEST(Match, InvertedInputHexesAreRefusedByTheirIds) {
+    HexMesh a = block(4, 4, 2, 2, 2, 0.5, -1, 1);
+    const HexMesh b = block(6, 6, 2, 2, 2, 0.5, 0, 2);
+    std::swap(a.hexes[5][0], a.hexes[5][6]); // corner 0 and 6 exchanged: tangled
+    try {
+        match_interface(a, b);
+        FAIL() << "a tangled mesh was matched";
+    } catch (const MatchError&) {
+        FAIL() << "refused as unmatchable instead of invalid";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("A has 1 inverted or degenerate hex(es)"), std::string::npos) << what;
+        EXPECT_NE(what.find("hex 5."), std::string::npos) << what;
+    }
 }
 
 TEST(Match, UnknownSurfaceNameIsRefusedListingTheSurfaces) {

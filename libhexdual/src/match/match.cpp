@@ -125,7 +125,30 @@ double coincident_fraction(const HexMesh& m, const std::vector<Quad>& qs,
 }
 
 // The interface surfaces when not named: the pair of surfaces that lie on each other.
-void detect_surfaces(Side& a, Side& b, double beta) {
+// The smallest and the mean distance from sampled nodes of one surface to the other, both ways
+// (of two surfaces equally near, the facing ones have the smaller mean).
+std::pair<double, double> surface_gap(const Side& a, std::int32_t sa, const Side& b,
+                                      std::int32_t sb) {
+    const auto qa = quads_of(a.tags, sa), qb = quads_of(b.tags, sb);
+    const QuadSetDistance da(all_points(*a.input), qa), db(all_points(*b.input), qb);
+    double gap = inf, sum = 0;
+    std::size_t n = 0;
+    auto sample = [&](const HexMesh& m, const std::vector<Quad>& qs, const QuadSetDistance& to) {
+        const std::size_t step = std::max<std::size_t>(1, qs.size() / 400);
+        for (std::size_t i = 0; i < qs.size(); i += step)
+            for (Index v : qs[i]) {
+                const double d = to.distance(m.points[v]);
+                gap = std::min(gap, d);
+                sum += d;
+                ++n;
+            }
+    };
+    sample(*a.input, qa, db);
+    sample(*b.input, qb, da);
+    return {gap, n ? sum / static_cast<double>(n) : inf};
+}
+
+void detect_surfaces(Side& a, Side& b, double beta, const MatchReport& rep) {
     const auto sa_ids = surfaces_in(a.tags), sb_ids = surfaces_in(b.tags);
     const auto pa = all_points(*a.input), pb = all_points(*b.input);
     double best = 0;
@@ -150,13 +173,34 @@ void detect_surfaces(Side& a, Side& b, double beta) {
             }
         }
     }
-    if (best < 0.9)
-        throw InputError(
-            "no boundary surface of A lies on one of B within beta = " + fmt(beta) +
-            " (best overlap " + fmt(100 * best) +
-            " %). Name the interfaces with --surface-a and --surface-b, or raise --beta. A's "
-            "surfaces: " +
-            list_surfaces(a.tags) + "; B's: " + list_surfaces(b.tags) + ".");
+    if (best == 0) {
+        // Nothing touches: say how far apart the nearest surfaces are.
+        std::pair<double, double> gap{inf, inf};
+        for (std::int32_t sb : sb_ids) {
+            if (b.surface >= 0 && sb != b.surface)
+                continue;
+            for (std::int32_t sa : sa_ids) {
+                if (a.surface >= 0 && sa != a.surface)
+                    continue;
+                if (const auto g = surface_gap(a, sa, b, sb);
+                    g.first < gap.first - 1e-12 * (1 + g.first) ||
+                    (g.first <= gap.first + 1e-12 * (1 + g.first) && g.second < gap.second)) {
+                    gap = g;
+                    ba = sa;
+                    bb = sb;
+                }
+            }
+        }
+        throw MatchError("A and B do not touch: the nearest of their boundary surfaces, A's " +
+                             surface_label(ba, a.tags.names) + " and B's " +
+                             surface_label(bb, b.tags.names) + ", are " + fmt(gap.first) +
+                             " apart, more than beta = " + fmt(beta) +
+                             ". Move the meshes together, or raise --beta if the gap is a "
+                             "tolerance of the mesh generator (A's surfaces: " +
+                             list_surfaces(a.tags) + "; B's: " + list_surfaces(b.tags) + ")",
+                         rep, {});
+    }
+    // A partial overlap is an interface whose footprints differ: the checks of 4.1 say where.
     a.surface = ba;
     b.surface = bb;
 }
@@ -1006,8 +1050,11 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
 
 // ---- checks 4.1 --------------------------------------------------------------------------
 
+// The requirements of 4.1; a failure is an interface that cannot be matched (MatchError, exit 3)
+// naming the loop, corner, curve or node that differs and by how much.
 void check_requirements(const Side& a, const InterfaceMesh& ia, const Side& b,
-                        const InterfaceMesh& ib, double beta) {
+                        const InterfaceMesh& ib, double beta, const MatchReport& rep) {
+    auto fail = [&](const std::string& what) { throw MatchError(what, rep, {}); };
     const std::string la = "A's interface (" + surface_label(a.surface, a.tags.names) + ")";
     const std::string lb = "B's interface (" + surface_label(b.surface, b.tags.names) + ")";
     const std::string fix = " The two surfaces must have the same boundary (paper 4.1a-b); "
@@ -1015,11 +1062,11 @@ void check_requirements(const Side& a, const InterfaceMesh& ia, const Side& b,
     if (ia.quads.empty() || ib.quads.empty())
         throw InputError((ia.quads.empty() ? la : lb) + " has no boundary quads.");
     if (ia.loops.size() != ib.loops.size())
-        throw InputError(la + " has " + std::to_string(ia.loops.size()) + " boundary loop(s), " +
-                         lb + " has " + std::to_string(ib.loops.size()) + "." + fix);
+        fail(la + " has " + std::to_string(ia.loops.size()) + " boundary loop(s), " + lb + " has " +
+             std::to_string(ib.loops.size()) + "." + fix);
     if (ia.corners.size() != ib.corners.size())
-        throw InputError(la + " has " + std::to_string(ia.corners.size()) + " corner(s), " + lb +
-                         " has " + std::to_string(ib.corners.size()) + "." + fix);
+        fail(la + " has " + std::to_string(ia.corners.size()) + " corner(s), " + lb + " has " +
+             std::to_string(ib.corners.size()) + "." + fix);
     const EditableMesh& ma = *a.mesh;
     const EditableMesh& mb = *b.mesh;
     std::unordered_set<Index> taken;
@@ -1032,9 +1079,8 @@ void check_requirements(const Side& a, const InterfaceMesh& ia, const Side& b,
                 best = cb;
             }
         if (bd > beta || !taken.insert(best).second)
-            throw InputError(la + " has a corner at " + fmt(ma.point(ca)) + " with no corner of " +
-                             lb + " within beta = " + fmt(beta) + " (nearest: " + fmt(bd) + ")." +
-                             fix);
+            fail(la + " has a corner at " + fmt(ma.point(ca)) + " with no corner of " + lb +
+                 " within beta = " + fmt(beta) + " (nearest: " + fmt(bd) + ")." + fix);
     }
     const auto to_b = segment_map(ma, ia, mb, ib);
     std::vector<int> hit(ib.segments.size(), 0);
@@ -1043,10 +1089,9 @@ void check_requirements(const Side& a, const InterfaceMesh& ia, const Side& b,
             ++hit[t];
     for (std::size_t t = 0; t < hit.size(); ++t)
         if (hit[t] != 1)
-            throw InputError(lb + "'s boundary curve from " +
-                             fmt(mb.point(ib.segments[t].front())) + " to " +
-                             fmt(mb.point(ib.segments[t].back())) + " matches " +
-                             std::to_string(hit[t]) + " curves of " + la + "." + fix);
+            fail(lb + "'s boundary curve from " + fmt(mb.point(ib.segments[t].front())) + " to " +
+                 fmt(mb.point(ib.segments[t].back())) + " matches " + std::to_string(hit[t]) +
+                 " curves of " + la + "." + fix);
     // Every node of each surface within beta of the other surface.
     auto far_node = [&](const EditableMesh& m, const InterfaceMesh& I, const EditableMesh& other,
                         const InterfaceMesh& J) -> std::optional<std::pair<Vec3, double>> {
@@ -1060,15 +1105,15 @@ void check_requirements(const Side& a, const InterfaceMesh& ia, const Side& b,
         return std::nullopt;
     };
     if (auto f = far_node(ma, ia, mb, ib))
-        throw InputError(la + " has a node at " + fmt(f->first) + " that is " + fmt(f->second) +
-                         " from " + lb + " (beta = " + fmt(beta) +
-                         "): the surfaces do not coincide. Move the meshes together or raise "
-                         "--beta.");
+        fail(la + " has a node at " + fmt(f->first) + " that is " + fmt(f->second) + " from " + lb +
+             " (beta = " + fmt(beta) +
+             "): the surfaces do not coincide. Move the meshes together or raise "
+             "--beta.");
     if (auto f = far_node(mb, ib, ma, ia))
-        throw InputError(lb + " has a node at " + fmt(f->first) + " that is " + fmt(f->second) +
-                         " from " + la + " (beta = " + fmt(beta) +
-                         "): the surfaces do not coincide. Move the meshes together or raise "
-                         "--beta.");
+        fail(lb + " has a node at " + fmt(f->first) + " that is " + fmt(f->second) + " from " + la +
+             " (beta = " + fmt(beta) +
+             "): the surfaces do not coincide. Move the meshes together or raise "
+             "--beta.");
 }
 
 // Smallest scaled Jacobian (a degenerate hex counts as -1) of a side's input hexes outside its
@@ -1083,13 +1128,35 @@ double sj_or_minus_one(const std::array<Vec3, 8>& c) {
     return q ? *q : -1.0;
 }
 
+// InputError naming `who`'s inverted or degenerate hexes, if there are any.
+void refuse_invalid_hexes(const std::vector<Index>& bad, const std::string& who) {
+    if (bad.empty())
+        return;
+    std::string ids;
+    for (std::size_t i = 0; i < bad.size() && i < 10; ++i)
+        ids += (i ? ", " : "") + std::to_string(bad[i]);
+    if (bad.size() > 10)
+        ids += " and " + std::to_string(bad.size() - 10) + " more";
+    throw InputError(who + " has " + std::to_string(bad.size()) +
+                     " inverted or degenerate hex(es) (a corner Jacobian <= 0): hex " + ids +
+                     ". Matching needs valid hexes: untangle them first (hexmatch smooth), fix "
+                     "them in the mesh generator, or, if they are only mirrored, read with "
+                     "--fix-orientation.");
+}
+
+// Refuses a side with inverted or degenerate hexes (scaled Jacobian <= 0), naming them.
 SideQuality side_quality(const Side& s) {
     SideQuality sq;
     const HexMesh& in = *s.input;
+    std::vector<Index> bad;
     for (Index h = 0; h < in.num_hexes(); ++h) {
+        const double q = sj_or_minus_one(in.corners(h));
         double& m = s.in_region[h] ? sq.inside : sq.outside;
-        m = std::min(m, sj_or_minus_one(in.corners(h)));
+        m = std::min(m, q);
+        if (!(q > 0))
+            bad.push_back(h);
     }
+    refuse_invalid_hexes(bad, std::string(1, s.name));
     return sq;
 }
 
@@ -1239,7 +1306,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     if (!o.surface_b.empty())
         b.surface = find_surface(b, o.surface_b);
     if (a.surface < 0 || b.surface < 0)
-        detect_surfaces(a, b, rep.beta);
+        detect_surfaces(a, b, rep.beta, rep);
     rep.surface_a = a.surface;
     rep.surface_b = b.surface;
     if (auto it = a.tags.names.find(a.surface); it != a.tags.names.end())
@@ -1263,7 +1330,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
 
     InterfaceMesh ia = build_interface(*a.mesh, a.surface);
     InterfaceMesh ib = build_interface(*b.mesh, b.surface);
-    check_requirements(a, ia, b, ib, rep.beta);
+    check_requirements(a, ia, b, ib, rep.beta, rep);
     const double h = std::min(ia.mean_edge, ib.mean_edge);
     rep.delta = o.delta > 0 ? o.delta : 0.2 * h;
     rep.gamma = o.gamma > 0 ? o.gamma : 0.75 * h;
@@ -1609,6 +1676,15 @@ MatchResult match_blocks(const HexMesh& model, std::int32_t block_a, std::int32_
                              "; matching needs two blocks that meet only geometrically.");
     for (Index v : nb)
         used[v] = 1;
+    // Invalid hexes named by their ids in the model (run_match would name them in A or B).
+    for (const std::int32_t blk : {block_a, block_b}) {
+        std::vector<Index> bad;
+        for (Index h = 0; h < model.num_hexes(); ++h)
+            if (model.block[h] == blk && !(sj_or_minus_one(model.corners(h)) > 0))
+                bad.push_back(h);
+        refuse_invalid_hexes(bad, "block " + std::to_string(blk) + " (" +
+                                      (blk == block_a ? "A" : "B") + ")");
+    }
     MatchResult r = run_match(a, b, options, true);
     // Other blocks come through unchanged.
     std::vector<Index> to(model.num_points(), -1);

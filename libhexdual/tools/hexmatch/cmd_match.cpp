@@ -164,24 +164,43 @@ int run(const MatchArgs& args) {
     auto read = [&](const std::string& f) { return read_input(f, args.fix_orientation); };
     MatchResult result;
     std::string label;
+    // Which files A and B are, for the library's messages (which say A and B).
+    auto sides = [&]() -> std::string {
+        if (blocks)
+            return " (A is block " + std::to_string(args.block_a) + ", B block " +
+                   std::to_string(args.block_b) + " of " + args.inputs[0] + ")";
+        return " (A is " + args.inputs[0] + ", B " + args.inputs[1] + ")";
+    };
+    auto match = [&](auto&& call) {
+        try {
+            result = call();
+        } catch (const MatchError&) {
+            throw;
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            throw InputError(what + sides());
+        }
+    };
     try {
         if (blocks) {
             const HexMesh model = read(args.inputs[0]);
             lap("read");
             label = args.inputs[0] + " blocks " + std::to_string(args.block_a) + " + " +
                     std::to_string(args.block_b);
-            result = match_blocks(model, args.block_a, args.block_b, o);
+            match([&] { return match_blocks(model, args.block_a, args.block_b, o); });
         } else {
             const HexMesh a = read(args.inputs[0]);
             const HexMesh b = read(args.inputs[1]);
             lap("read");
             label = args.inputs[0] + " + " + args.inputs[1];
-            result = match_interface(a, b, o);
+            match([&] { return match_interface(a, b, o); });
         }
     } catch (const MatchError& e) {
         bar.finish();
         const MatchReport& r = e.report();
-        std::cerr << "hexmatch match: " << e.what() << ".\n";
+        const std::string what = e.what();
+        std::cerr << "hexmatch match: " << what << (what.ends_with('.') ? "" : ".") << sides()
+                  << "\n";
         int shown = 0;
         for (const auto& u : r.unmatched) {
             if (++shown > 20) {
@@ -192,8 +211,11 @@ int run(const MatchArgs& args) {
                       << point(u.polyline.front()) << " to " << point(u.polyline.back()) << ": "
                       << u.reason << "\n";
         }
-        std::cerr << "No output was written. Try --modify both, a larger --depth, or a larger "
-                     "--gamma for chords that are almost paired.\n";
+        std::cerr << "No output was written.";
+        if (!r.unmatched.empty())
+            std::cerr << " Try --modify both, a larger --depth, or a larger --gamma for chords "
+                         "that are almost paired.";
+        std::cerr << "\n";
         if (!args.report.empty())
             write_text(args.report,
                        report_json(r, e.operations(), seconds,
