@@ -38,6 +38,17 @@ struct WriteOptions {
     double msh_version = 4.1; // 2.2 or 4.1
 };
 
+// InputError unless `file` could be written: a known extension, an existing folder in which a
+// file can be created. Tools call it before long work, so that a bad output path is found first.
+void check_output(const std::filesystem::path& file);
+
+// Installs handlers for SIGINT, SIGTERM and SIGHUP (where none is installed) that delete the
+// temporary files of outputs still being written, then let the signal end the process as it
+// would have: an interrupted write leaves the target as it was and nothing else behind. The
+// hexmatch tool calls it; a host application with its own handlers need not. (SIGKILL cannot be
+// caught: the target is still intact, but a hidden ".NAME.hexmatch-PID-N" file may remain.)
+void clean_up_on_signals();
+
 HexMesh read(const std::filesystem::path& file, ReadReport* report = nullptr,
              const ReadOptions& options = {});
 void write(const HexMesh& mesh, const std::filesystem::path& file,

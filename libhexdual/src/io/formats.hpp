@@ -39,6 +39,8 @@ public:
 
 private:
     std::filesystem::path target_, temp_;
+    std::string temp_name_; // what the signal handler unlinks (see clean_up_on_signals)
+    int slot_ = -1;
     bool committed_ = false;
 };
 

@@ -29,6 +29,7 @@ Action add_convert(CLI::App& app) {
         ->check(CLI::IsMember({2.2, 4.1}));
     add_fix_orientation(cmd, args->fix_orientation);
     return [args] {
+        hexdual::io::check_output(args->out);
         const auto mesh = read_input(args->in, args->fix_orientation);
         hexdual::io::write(mesh, args->out, {args->msh_version});
         std::cerr << "wrote " << args->out << ": " << mesh.num_points() << " nodes, "

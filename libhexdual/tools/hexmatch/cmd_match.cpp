@@ -95,6 +95,7 @@ nlohmann::json report_json(const MatchReport& r, const std::vector<MatchOperatio
 }
 
 // Written next to the target and renamed, like the meshes.
+// The report, like a mesh, goes to a temporary file that is renamed when complete.
 void write_text(const std::string& file, const std::string& text) {
     const std::filesystem::path target(file);
     std::filesystem::path tmp = target;
@@ -102,10 +103,22 @@ void write_text(const std::string& file, const std::string& text) {
     {
         std::ofstream os(tmp);
         os << text;
-        if (!os.good())
-            throw InputError("cannot write the report to " + file);
+        os.close();
+        if (!os.good()) {
+            std::error_code ec;
+            std::filesystem::remove(tmp, ec);
+            throw InputError("cannot write the report to " + file +
+                             ": check that its folder exists and is writable");
+        }
     }
     std::filesystem::rename(tmp, target);
+}
+
+// Whether the report could be written, before the work rather than after it.
+void check_report_path(const std::string& file) {
+    write_text(file + ".probe", "");
+    std::error_code ec;
+    std::filesystem::remove(file + ".probe", ec);
 }
 
 class ProgressBar {
@@ -161,6 +174,9 @@ int run(const MatchArgs& args) {
     ProgressBar bar(!args.quiet && ::isatty(2));
     o.progress = [&bar](const std::string& step, double f) { bar(step, f); };
 
+    io::check_output(args.out); // a bad output path is found before the work, not after
+    if (!args.report.empty())
+        check_report_path(args.report);
     auto read = [&](const std::string& f) { return read_input(f, args.fix_orientation); };
     MatchResult result;
     std::string label;

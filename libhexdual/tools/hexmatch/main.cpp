@@ -1,12 +1,15 @@
 // hexmatch: make non-conforming hex-to-hex interfaces conforming (Staten, Shepherd, Shimada).
 #include "commands.hpp"
 
+#include "hexdual/io.hpp"
 #include "hexdual/mesh.hpp"
 
 #include <iostream>
 #include <map>
 
 int main(int argc, char** argv) {
+    // Ctrl-C or a kill while an output is written leaves no temporary file behind.
+    hexdual::io::clean_up_on_signals();
     CLI::App app{
         "hexmatch — inspect, convert and match hexahedral meshes.\n"
         "Formats by extension: .vtu .vtk .msh (Gmsh 2.2/4.1) .exo .e (Exodus II).\n"

@@ -74,6 +74,7 @@ std::vector<Index> renumber(const std::vector<Index>& ids, const std::vector<Ind
 
 int run_op(const std::string& name, const OpArgs& args, const Operation& op) {
     const auto t0 = std::chrono::steady_clock::now();
+    io::check_output(args.out);
     HexMesh input = read_input(args.in, args.fix_orientation);
     const Counts before = count(input);
     EditableMesh mesh(std::move(input));
