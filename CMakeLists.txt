@@ -20,6 +20,8 @@ option(HEXDUAL_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(HEXDUAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HEXDUAL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HEXDUAL_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# libFuzzer targets (clang only): the libraries are instrumented for coverage, with ASan+UBSan.
+option(HEXDUAL_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
@@ -36,6 +38,14 @@ target_compile_options(hexdual_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
                        -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual)
 if(HEXDUAL_WERROR)
   target_compile_options(hexdual_warnings INTERFACE -Werror)
+endif()
+if(HEXDUAL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HEXDUAL_FUZZ needs clang: configure with CXX=clang++ CC=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 if(HEXDUAL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -80,6 +90,9 @@ if(HEXDUAL_BUILD_TESTS)
 endif()
 if(HEXDUAL_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(HEXDUAL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # --- install and package config --------------------------------------------------------------

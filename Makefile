@@ -1,14 +1,17 @@
 # The two set-up commands of the README:
 #   make demo   installs what is missing, builds, and runs hexmatch on the bundled examples
 #   make test   installs what is missing, builds, and runs the whole test suite (release, then
-#               debug with AddressSanitizer + UndefinedBehaviorSanitizer)
+#               debug with AddressSanitizer + UndefinedBehaviorSanitizer, then a short run of
+#               every libFuzzer target)
+#   make fuzz   the libFuzzer targets for longer, with random seeds (FUZZ_SECONDS each, 600)
 BUILD      ?= build
 ASAN_BUILD ?= build-asan
+FUZZ_BUILD ?= build-fuzz
 JOBS       ?= $(shell nproc)
 # CI=true turns compiler warnings into errors.
 WERROR     := $(if $(filter true,$(CI)),ON,OFF)
 
-.PHONY: all deps configure build demo test test-release test-sanitize bench format clean
+.PHONY: all deps configure build demo test test-release test-sanitize fuzz-build test-fuzz fuzz bench format clean
 
 all: build
 
@@ -24,7 +27,7 @@ build: configure
 demo: build
 	@scripts/demo.sh
 
-test: test-release test-sanitize
+test: test-release test-sanitize test-fuzz
 
 test-release: build
 	ctest --test-dir $(BUILD) -j$(JOBS) --output-on-failure
@@ -38,6 +41,21 @@ test-sanitize: deps
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(ASAN_BUILD) -j$(JOBS) --output-on-failure
 
+# libFuzzer needs clang; the libraries are built again, instrumented, in $(FUZZ_BUILD).
+fuzz-build: deps
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DHEXDUAL_FUZZ=ON -DHEXDUAL_BUILD_TESTS=OFF -DHEXDUAL_BUILD_BENCH=OFF \
+	  -DHEXDUAL_WERROR=$(WERROR)
+	cmake --build $(FUZZ_BUILD) -j$(JOBS)
+
+# The smoke run: deterministic (seed 1, a fixed number of inputs per target, ~30 s each).
+test-fuzz: fuzz-build
+	tests/fuzz/run.sh $(FUZZ_BUILD)
+
+FUZZ_SECONDS ?= 600
+fuzz: fuzz-build
+	tests/fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
 bench: build
 	@bench/run.sh $(BUILD)
 
@@ -45,4 +63,4 @@ format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)

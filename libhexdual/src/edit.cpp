@@ -279,7 +279,7 @@ Index EditableMesh::add_node(Vec3 p, Entity e) {
     entity_.push_back(e);
     node_hexes_.emplace_back();
     if (journaling_)
-        journal_.push_back({Undo::added_node, num_nodes() - 1});
+        journal_.push_back({Undo::node_added, num_nodes() - 1});
     return num_nodes() - 1;
 }
 
@@ -291,7 +291,7 @@ Index EditableMesh::add_hex(const Hex& nodes, std::int32_t block) {
     ++live_hexes_;
     link(h);
     if (journaling_)
-        journal_.push_back({Undo::added_hex, h});
+        journal_.push_back({Undo::hex_added, h});
     return h;
 }
 
@@ -302,12 +302,12 @@ void EditableMesh::remove_hex(Index h) {
     alive_[h] = 0;
     --live_hexes_;
     if (journaling_)
-        journal_.push_back({Undo::removed_hex, h});
+        journal_.push_back({Undo::hex_removed, h});
 }
 
 void EditableMesh::set_hex(Index h, const Hex& nodes) {
     if (journaling_)
-        journal_.push_back({Undo::set_hex, h, hexes_[h]});
+        journal_.push_back({Undo::hex_changed, h, hexes_[h]});
     unlink(h);
     hexes_[h] = nodes;
     link(h);
@@ -315,13 +315,13 @@ void EditableMesh::set_hex(Index h, const Hex& nodes) {
 
 void EditableMesh::move_node(Index v, Vec3 p) {
     if (journaling_)
-        journal_.push_back({Undo::moved, v, {}, points_[v]});
+        journal_.push_back({Undo::node_moved, v, {}, points_[v]});
     points_[v] = p;
 }
 
 void EditableMesh::set_entity(Index v, Entity e) {
     if (journaling_)
-        journal_.push_back({Undo::entity, v, {}, {}, entity_[v]});
+        journal_.push_back({Undo::entity_changed, v, {}, {}, entity_[v]});
     entity_[v] = e;
 }
 
@@ -351,32 +351,32 @@ void EditableMesh::rollback() {
     for (auto it = journal_.rbegin(); it != journal_.rend() - static_cast<std::ptrdiff_t>(mark);
          ++it) {
         switch (it->kind) {
-        case Undo::added_node:
+        case Undo::node_added:
             points_.pop_back();
             entity_.pop_back();
             node_hexes_.pop_back();
             break;
-        case Undo::added_hex:
+        case Undo::hex_added:
             unlink(it->id);
             hexes_.pop_back();
             block_.pop_back();
             alive_.pop_back();
             --live_hexes_;
             break;
-        case Undo::removed_hex:
+        case Undo::hex_removed:
             alive_[it->id] = 1;
             ++live_hexes_;
             link(it->id);
             break;
-        case Undo::set_hex:
+        case Undo::hex_changed:
             unlink(it->id);
             hexes_[it->id] = it->hex;
             link(it->id);
             break;
-        case Undo::moved:
+        case Undo::node_moved:
             points_[it->id] = it->p;
             break;
-        case Undo::entity:
+        case Undo::entity_changed:
             entity_[it->id] = it->e;
             break;
         }

@@ -186,7 +186,14 @@ private:
     bool had_surface_tags_ = false;
 
     struct Undo {
-        enum Kind : std::uint8_t { added_node, added_hex, removed_hex, set_hex, moved, entity };
+        enum Kind : std::uint8_t {
+            node_added,
+            hex_added,
+            hex_removed,
+            hex_changed,
+            node_moved,
+            entity_changed
+        };
         Kind kind;
         Index id;
         Hex hex{};

@@ -246,8 +246,17 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
               "reading hex connectivity");
         for (int e = 0; e < num_el; ++e) {
             Hex h;
-            for (int k = 0; k < 8; ++k)
-                h[k] = conn[8 * e + k] - 1;
+            for (int k = 0; k < 8; ++k) {
+                // Exodus numbers nodes from 1; anything outside 1..num_nodes is refused here,
+                // before it can overflow an index.
+                const long long node = conn[static_cast<std::size_t>(8 * e + k)];
+                if (node < 1 || node > par.num_nodes)
+                    throw InputError("element " + std::to_string(e + 1) + " of element block " +
+                                     std::to_string(b) + " refers to node " + std::to_string(node) +
+                                     ", but the file has " + std::to_string(par.num_nodes) +
+                                     " nodes");
+                h[k] = static_cast<Index>(node - 1);
+            }
             mesh.add_hex(h, static_cast<std::int32_t>(b));
         }
         if (auto name = entity_name(exo.id(), EX_ELEM_BLOCK, b); !name.empty())

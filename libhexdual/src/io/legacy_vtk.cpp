@@ -240,6 +240,27 @@ std::size_t attribute_width(const std::string& kw) {
 
 } // namespace
 
+namespace {
+
+// An index, offset or cell type read as a number: refused if it is not an integer that fits.
+long long integral(double x, const std::string& where) {
+    if (!(x >= -9.0e18 && x <= 9.0e18) || x != static_cast<double>(static_cast<long long>(x)))
+        throw InputError(where + " holds " + std::to_string(x) + ", which is not an integer");
+    return static_cast<long long>(x);
+}
+long long integral(double x, std::size_t cell) {
+    return integral(x, "cell " + std::to_string(cell) + " of CELLS");
+}
+std::vector<long long> integers(const std::vector<double>& xs, const std::string& where) {
+    std::vector<long long> out;
+    out.reserve(xs.size());
+    for (double x : xs)
+        out.push_back(integral(x, where));
+    return out;
+}
+
+} // namespace
+
 HexMesh read_legacy_vtk(const std::filesystem::path& file, ReadReport& report) {
     std::ifstream in(file, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), {});
@@ -306,8 +327,8 @@ HexMesh read_legacy_vtk(const std::filesystem::path& file, ReadReport& report) {
                 if (p.word() != "CONNECTIVITY")
                     throw InputError("OFFSETS must be followed by CONNECTIVITY");
                 const auto c = p.values(b, p.word());
-                offsets.assign(o.begin(), o.end());
-                conn.assign(c.begin(), c.end());
+                offsets = integers(o, "OFFSETS");
+                conn = integers(c, "CONNECTIVITY");
             } else {
                 const auto list = p.values(b, "int");
                 offsets.push_back(0);
@@ -316,13 +337,12 @@ HexMesh read_legacy_vtk(const std::filesystem::path& file, ReadReport& report) {
                     if (at >= list.size())
                         throw InputError("CELLS declares " + std::to_string(a) + " cells in " +
                                          std::to_string(b) + " integers, but they do not fit");
-                    const auto k = static_cast<long long>(list[at]);
+                    const auto k = integral(list[at], cell);
                     if (k < 0 || static_cast<std::size_t>(k) > list.size() - at - 1)
                         throw InputError("cell " + std::to_string(cell) + " of CELLS runs past " +
                                          "the declared size");
                     for (long long i = 0; i < k; ++i)
-                        conn.push_back(
-                            static_cast<long long>(list[at + 1 + static_cast<std::size_t>(i)]));
+                        conn.push_back(integral(list[at + 1 + static_cast<std::size_t>(i)], cell));
                     at += static_cast<std::size_t>(k) + 1;
                     offsets.push_back(static_cast<long long>(conn.size()));
                 }
@@ -333,7 +353,7 @@ HexMesh read_legacy_vtk(const std::filesystem::path& file, ReadReport& report) {
             }
         } else if (kw == "CELL_TYPES") {
             const auto t = p.values(p.count("CELL_TYPES"), "int");
-            types.assign(t.begin(), t.end());
+            types = integers(t, "CELL_TYPES");
         } else if (kw == "CELL_DATA" || kw == "POINT_DATA") {
             in_cell_data = kw == "CELL_DATA";
             cell_data_n = p.count(kw.c_str());

@@ -419,6 +419,7 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
     std::vector<ArrayRef> arrays;
     std::string section;
     int pieces = 0;
+    bool not_ours = false; // a layout this reader does not take: VTK's reader will
     for (const Tag& t : *tags) {
         if (t.name == "VTKFile")
             vtkfile = &t;
@@ -432,18 +433,44 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
                 auto it = t.attributes.find(k);
                 return it == t.attributes.end() ? std::string() : it->second;
             };
-            if (get("format") != "appended")
-                return std::nullopt;
+            // An array that is not (declared) appended is VTK's to read; one with an offset
+            // is still checked below, as VTK may read it from the appended data after all.
+            if (get("format") != "appended") {
+                not_ours = true;
+                if (get("offset").empty())
+                    continue;
+            }
             const std::string comps = get("NumberOfComponents");
             arrays.push_back({section, get("type"), get("Name"), to_size(get("offset")),
                               comps.empty() ? 1 : to_size(comps)});
         } else if (t.name == "AppendedData") {
             if (t.attributes.count("encoding") && t.attributes.at("encoding") != "raw")
-                return std::nullopt;
+                return std::nullopt; // base64: VTK decodes it
         }
     }
-    if (!vtkfile || !piece || pieces != 1)
+    // Before VTK's reader gets a file this reader does not take, every array header it can
+    // check is checked: VTK trusts them, and allocates whatever a corrupt one claims.
+    auto fallback = [&]() -> std::optional<HexMesh> {
+        const std::string comp = vtkfile ? vtkfile->attributes.count("compressor")
+                                               ? vtkfile->attributes.at("compressor")
+                                               : std::string()
+                                         : std::string();
+        const std::string ht = vtkfile && vtkfile->attributes.count("header_type")
+                                   ? vtkfile->attributes.at("header_type")
+                                   : std::string();
+        const std::size_t mark = view.find('_', appended);
+        if ((comp.empty() || comp == "vtkLZ4DataCompressor" || comp == "vtkZLibDataCompressor") &&
+            (ht.empty() || ht == "UInt32" || ht == "UInt64") && mark != std::string_view::npos) {
+            const AppendedReader check(bytes, mark + 1, ht == "UInt64", comp);
+            for (const auto& a : arrays)
+                if (check.decoded_size(a.offset) > 64 * bytes.size() + (std::uint64_t{1} << 24))
+                    throw InputError("the appended array '" + a.name +
+                                     "' claims more data than the file can hold");
+        }
         return std::nullopt;
+    };
+    if (!vtkfile || !piece || pieces != 1 || not_ours)
+        return fallback();
     auto attr = [](const Tag* t, const char* k) {
         auto it = t->attributes.find(k);
         return it == t->attributes.end() ? std::string() : it->second;
@@ -454,10 +481,10 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
         (attr(vtkfile, "version") != "0.1" && attr(vtkfile, "version") != "1.0") ||
         (!compressor.empty() && compressor != "vtkLZ4DataCompressor" &&
          compressor != "vtkZLibDataCompressor"))
-        return std::nullopt;
+        return fallback();
     const std::string header_type = attr(vtkfile, "header_type");
     if (!header_type.empty() && header_type != "UInt32" && header_type != "UInt64")
-        return std::nullopt;
+        return fallback();
     const std::size_t underscore = view.find('_', appended);
     if (underscore == std::string_view::npos)
         throw InputError("the appended data section has no '_' marker (truncated file?)");
@@ -479,7 +506,7 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
     if (!pts || !conn || !offs || !types || pts->components != 3 || types->type != "UInt8" ||
         (pts->type != "Float64" && pts->type != "Float32") || type_size(conn->type) == 0 ||
         type_size(offs->type) == 0 || pts->type.empty())
-        return std::nullopt;
+        return fallback();
     const std::size_t np = to_size(attr(piece, "NumberOfPoints"));
     const std::size_t nc = to_size(attr(piece, "NumberOfCells"));
     if (np > bytes.size() * 64 || nc > bytes.size() * 64)
@@ -543,7 +570,7 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
     const ArrayRef* entity_ref = find("CellData", "CellEntityIds");
     if ((block_ref && type_size(block_ref->type) == 0) ||
         (entity_ref && type_size(entity_ref->type) == 0))
-        return std::nullopt;
+        return fallback();
     const std::vector<long long> entity =
         entity_ref ? as_integers(reader.decode(entity_ref->offset), entity_ref->type)
                    : std::vector<long long>();

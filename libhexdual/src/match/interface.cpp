@@ -265,7 +265,8 @@ std::optional<std::unordered_map<Index, Index>> identical(const EditableMesh& ma
         std::deque<std::array<int, 3>> queue{{qa0, qb0, off0}};
         int mapped = 0;
         while (!queue.empty()) {
-            const auto [qa, qb, off] = queue.front();
+            // (Plain variables: clang 14 cannot capture structured bindings in a lambda.)
+            const int qa = queue.front()[0], qb = queue.front()[1], off = queue.front()[2];
             queue.pop_front();
             if (qmap[qa] >= 0) {
                 if (qmap[qa] != qb || qoff[qa] != off)

@@ -1,0 +1,40 @@
+// Every input with which fuzzing once crashed a reader (tests/fuzz/regressions/FORMAT/) is read
+// again in the ordinary test suite, under the release and the sanitizer builds alike: it must be
+// refused with InputError, or read into a mesh whose indices are valid. Never a crash.
+#include "hexdual/io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace hexdual;
+
+namespace {
+
+const fs::path regressions = fs::path(HEXDUAL_RESOURCES).parent_path() / "tests/fuzz/regressions";
+
+TEST(FuzzRegressions, EveryCrashInputIsReadOrRefused) {
+    int replayed = 0;
+    for (const std::string ext : {"vtk", "vtu", "msh", "exo"}) {
+        if (!fs::is_directory(regressions / ext))
+            continue;
+        for (const auto& e : fs::directory_iterator(regressions / ext)) {
+            // The reader goes by extension; the fuzzer's file names have none.
+            const fs::path f = fs::temp_directory_path() /
+                               ("hexdual-regression-" + std::to_string(::getpid()) + "." + ext);
+            fs::copy_file(e.path(), f, fs::copy_options::overwrite_existing);
+            try {
+                const HexMesh m = io::read(f, nullptr, {io::Mirrored::fix});
+                check_indices(m);
+            } catch (const InputError&) {
+            }
+            fs::remove(f);
+            ++replayed;
+        }
+    }
+    EXPECT_GE(replayed, 5); // the inputs of the crashes fixed so far are all still here
+}
+
+} // namespace
