@@ -1,7 +1,8 @@
-// Invariants under load: seeded random sequences of operators (pillow, dice, extract, collapse,
-// inflate, smooth) on small grids. After every operation the mesh is valid and the editor's
-// incidences agree with its hexes; a refused operation leaves the mesh exactly as it was;
-// inflating a set and extracting the new sheet gives back the same hexes.
+// Invariants under load (issue #6): 3,000 seeded random operations (pillow, dice, extract,
+// collapse, inflate, smooth) in sequences on small grids. After every operation the mesh is
+// valid and the editor's incidences agree with its hexes; a refused operation leaves the mesh
+// exactly as it was; and every time a set is inflated and its new sheets extracted, each
+// extraction succeeds and gives back the same hexes.
 #include "hexdual/hex_tables.hpp"
 #include "hexdual/ops/collapse.hpp"
 #include "hexdual/ops/dice.hpp"
@@ -57,7 +58,8 @@ std::set<Index> blob(const EditableMesh& m, Index h, std::size_t size) {
 
 TEST(RandomOperators, EveryResultIsValidAndEveryRefusalChangesNothing) {
     int applied = 0, refused = 0, restored = 0;
-    for (unsigned run = 0; run < 30; ++run) {
+    for (unsigned run = 0; run < 120; ++run) { // 3,000 operations
+
         std::mt19937 rng(run);
         auto pick = [&](std::size_t n) { return static_cast<int>(rng() % n); };
         const Index nx = 2 + pick(4), ny = 2 + pick(4), nz = 1 + pick(4); // in this order
@@ -115,20 +117,18 @@ TEST(RandomOperators, EveryResultIsValidAndEveryRefusalChangesNothing) {
                 if (r && pick(2) == 0) {
                     // The set may inflate into several sheets (a T makes two): extract each,
                     // through the thickness edge (corners 0-4) of a new hex still alive.
-                    bool all = true;
+                    // Every time: each extraction succeeds and the hexes are the old ones.
                     for (Index c : r.created_hexes) {
                         if (!m.alive(c))
                             continue;
-                        if (!ops::extract_sheet(m, m.hex(c)[0], m.hex(c)[4])) {
-                            all = false;
-                            break;
-                        }
+                        const EditResult x = ops::extract_sheet(m, m.hex(c)[0], m.hex(c)[4]);
+                        ASSERT_TRUE(x)
+                            << "run " << run << " step " << step
+                            << ": the inflated sheet could not be extracted: " << x.refusal->reason;
                     }
-                    if (all) {
-                        ++restored;
-                        EXPECT_EQ(hex_set(snapshot(m).mesh), hex_set(before.mesh))
-                            << "run " << run << " step " << step;
-                    }
+                    ++restored;
+                    EXPECT_EQ(hex_set(snapshot(m).mesh), hex_set(before.mesh))
+                        << "run " << run << " step " << step;
                 }
                 break;
             }
@@ -147,7 +147,7 @@ TEST(RandomOperators, EveryResultIsValidAndEveryRefusalChangesNothing) {
         }
     }
     // The sequences exercise both outcomes and the round trip.
-    EXPECT_GT(applied, 200);
-    EXPECT_GT(refused, 50);
-    EXPECT_GT(restored, 20);
+    EXPECT_GT(applied, 800);
+    EXPECT_GT(refused, 200);
+    EXPECT_GT(restored, 80);
 }
