@@ -16,6 +16,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <string_view>
 
 namespace hexdual::io::detail {
@@ -400,6 +401,71 @@ void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file) {
         throw InputError("cannot write " + file.string() + " (disk full?)");
 }
 
+namespace {
+
+// What VTK's XML reader needs to find in the tags without crashing (fuzzing showed it
+// dereferencing a missing type, for one): InputError naming the first thing that is off.
+void check_structure_for_vtk(const std::string_view xml, std::size_t file_size) {
+    const std::size_t end = xml.find("<AppendedData");
+    const auto tags = scan_tags(
+        std::string(xml.substr(0, end == std::string_view::npos ? xml.size() : end + 64)));
+    if (!tags)
+        throw InputError("the XML is malformed (an unterminated tag or attribute)");
+    static const std::set<std::string> types = {"Int8",   "UInt8", "Int16",  "UInt16",  "Int32",
+                                                "UInt32", "Int64", "UInt64", "Float32", "Float64",
+                                                "String", "Bit",   "IdType"};
+    static const std::set<std::string> formats = {"ascii", "binary", "appended"};
+    static const std::set<std::string> compressors = {
+        "", "vtkZLibDataCompressor", "vtkLZ4DataCompressor", "vtkLZMADataCompressor"};
+    auto get = [](const Tag& t, const char* k) {
+        auto it = t.attributes.find(k);
+        return it == t.attributes.end() ? std::optional<std::string>() : it->second;
+    };
+    auto count = [&](const Tag& t, const char* k, std::size_t most) {
+        const auto v = get(t, k);
+        if (!v || v->empty() || v->size() > 19 ||
+            v->find_first_not_of("0123456789") != std::string::npos || std::stoull(*v) > most)
+            throw InputError("<" + t.name + "> has " + k + "=\"" + v.value_or("") +
+                             "\", which is not a count this file can hold");
+    };
+    int files = 0, pieces = 0;
+    for (const Tag& t : *tags) {
+        if (t.name == "VTKFile") {
+            ++files;
+            if (get(t, "type") != std::optional<std::string>("UnstructuredGrid"))
+                throw InputError("<VTKFile> is not of type \"UnstructuredGrid\"");
+            if (const auto c = get(t, "compressor"); c && !compressors.count(*c))
+                throw InputError("<VTKFile> names an unknown compressor \"" + *c + "\"");
+            if (const auto h = get(t, "header_type"); h && *h != "UInt32" && *h != "UInt64")
+                throw InputError("<VTKFile> has header_type \"" + *h + "\"");
+            if (const auto b = get(t, "byte_order"); b && *b != "LittleEndian" && *b != "BigEndian")
+                throw InputError("<VTKFile> has byte_order \"" + *b + "\"");
+        } else if (t.name == "Piece") {
+            ++pieces;
+            count(t, "NumberOfPoints", 64 * file_size);
+            count(t, "NumberOfCells", 64 * file_size);
+        } else if (t.name == "DataArray" || t.name == "Array") {
+            const auto type = get(t, "type");
+            if (!type || !types.count(*type))
+                throw InputError("<" + t.name + " Name=\"" + get(t, "Name").value_or("") +
+                                 "\"> has no known type");
+            if (const auto f = get(t, "format"); f && !formats.count(*f))
+                throw InputError("<" + t.name + " Name=\"" + get(t, "Name").value_or("") +
+                                 "\"> has an unknown format \"" + *f + "\"");
+            if (get(t, "NumberOfComponents"))
+                count(t, "NumberOfComponents", 1024);
+            if (get(t, "NumberOfTuples"))
+                count(t, "NumberOfTuples", 64 * file_size);
+            if (get(t, "offset"))
+                count(t, "offset", file_size);
+        }
+    }
+    if (files != 1 || pieces < 1)
+        throw InputError("the file does not hold one <VTKFile> with a <Piece>");
+}
+
+} // namespace
+
 std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadReport& report) {
     std::ifstream in(file, std::ios::binary);
     Bytes bytes(static_cast<std::size_t>(std::filesystem::file_size(file)));
@@ -409,11 +475,15 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
     // The XML header ends at <AppendedData ...>; binary data follows it.
     const std::string_view view(bytes.data(), bytes.size());
     const std::size_t appended = view.find("<AppendedData");
-    if (appended == std::string_view::npos)
+    if (appended == std::string_view::npos) {
+        check_structure_for_vtk(view, bytes.size()); // VTK's reader takes it from here
         return std::nullopt;
+    }
     const auto tags = scan_tags(std::string(view.substr(0, appended + 64)));
-    if (!tags || tags->empty())
+    if (!tags || tags->empty()) {
+        check_structure_for_vtk(view, bytes.size());
         return std::nullopt;
+    }
     const Tag* vtkfile = nullptr;
     const Tag* piece = nullptr;
     std::vector<ArrayRef> arrays;
@@ -444,13 +514,16 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
             arrays.push_back({section, get("type"), get("Name"), to_size(get("offset")),
                               comps.empty() ? 1 : to_size(comps)});
         } else if (t.name == "AppendedData") {
-            if (t.attributes.count("encoding") && t.attributes.at("encoding") != "raw")
+            if (t.attributes.count("encoding") && t.attributes.at("encoding") != "raw") {
+                check_structure_for_vtk(view, bytes.size());
                 return std::nullopt; // base64: VTK decodes it
+            }
         }
     }
     // Before VTK's reader gets a file this reader does not take, every array header it can
     // check is checked: VTK trusts them, and allocates whatever a corrupt one claims.
     auto fallback = [&]() -> std::optional<HexMesh> {
+        check_structure_for_vtk(view, bytes.size());
         const std::string comp = vtkfile ? vtkfile->attributes.count("compressor")
                                                ? vtkfile->attributes.at("compressor")
                                                : std::string()
