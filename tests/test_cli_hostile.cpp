@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <set>
@@ -210,7 +211,20 @@ TEST_F(Hostile, HugeDeclaredSizesInTinyFilesAreRefused) {
     expect_refused(match(dir / "huge.vtk", b), 2, {"huge.vtk", "2000000000"});
     std::ofstream(dir / "huge.msh") << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n"
                                        "1 2000000000 1 2000000000\n3 1 0 2000000000\n1\n2\n";
-    expect_refused(match(dir / "huge.msh", b), 2, {"huge.msh"});
+    expect_refused(match(dir / "huge.msh", b), 2,
+                   {"huge.msh", "$Nodes declares 2000000000 entries"});
+    {
+        // Binary 4.1: the counts after $Nodes are four size_t.
+        std::ofstream o(dir / "huge-binary.msh", std::ios::binary);
+        o << "$MeshFormat\n4.1 1 8\n";
+        const int one = 1;
+        o.write(reinterpret_cast<const char*>(&one), sizeof one);
+        o << "\n$EndMeshFormat\n$Nodes\n";
+        const std::uint64_t counts[4] = {1, 3000000000ULL, 1, 3000000000ULL};
+        o.write(reinterpret_cast<const char*>(counts), sizeof counts);
+    }
+    expect_refused(match(dir / "huge-binary.msh", b), 2,
+                   {"huge-binary.msh", "$Nodes declares 3000000000 entries"});
     std::ofstream(dir / "huge.vtu")
         << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
            "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid><Piece "

@@ -6,9 +6,12 @@
 #include <gmsh.h>
 
 #include <algorithm>
+#include <cstring>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <numeric>
+#include <sstream>
 
 namespace hexdual::io::detail {
 
@@ -138,9 +141,63 @@ HexMesh read_model(ReadReport& report) {
     return mesh;
 }
 
+// Gmsh sizes its arrays by the counts a section header declares before reading a single entry,
+// so a tiny file declaring two billion nodes makes it allocate 32 GB. The counts of $Nodes and
+// $Elements (ASCII in 2.2 and in ASCII 4.1; four size_t in binary 4.1) are checked against the
+// file size first: every entry takes at least one byte.
+void check_declared_counts(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    const auto size = static_cast<unsigned long long>(text.size());
+    bool binary41 = false;
+    if (const auto f = text.find("$MeshFormat"); f != std::string::npos) {
+        std::istringstream line(text.substr(f + 11, 64));
+        double version = 0;
+        int type = 0;
+        line >> version >> type;
+        binary41 = version >= 4 && type == 1;
+    }
+    for (const char* section : {"$Nodes", "$Elements"}) {
+        const std::string tag = std::string(section) + "\n";
+        const auto at = text.find(tag);
+        if (at == std::string::npos)
+            continue;
+        const std::size_t from = at + tag.size();
+        std::vector<unsigned long long> counts; // 2.2: n; 4.1: blocks, n, min tag, max tag
+        if (binary41) {
+            for (int k = 0; k < 4 && from + 8 * (k + 1) <= text.size(); ++k) {
+                unsigned long long v = 0;
+                std::memcpy(&v, text.data() + from + 8 * k, 8);
+                counts.push_back(v);
+            }
+        } else {
+            std::istringstream line(text.substr(from, 128));
+            std::string first;
+            std::getline(line, first);
+            std::istringstream words(first);
+            long double v = 0;
+            while (words >> v && counts.size() < 4)
+                counts.push_back(v < 0         ? ~0ULL
+                                 : v > 1.8e19L ? ~0ULL
+                                               : static_cast<unsigned long long>(v));
+        }
+        const std::size_t n = counts.size() == 1 ? 0 : 1; // which one is the entry count
+        for (std::size_t k = 0; k < counts.size() && k < 2; ++k)
+            if (counts[k] > size)
+                throw InputError(std::string(section) + " declares " + std::to_string(counts[k]) +
+                                 (k == n ? " entries" : " entity blocks") + " in a file of " +
+                                 std::to_string(size) + " bytes (a corrupt or hostile header)");
+        if (counts.size() == 4 && counts[3] > 64 * size + 100000000ULL)
+            throw InputError(std::string(section) + " declares tags up to " +
+                             std::to_string(counts[3]) + " in a file of " + std::to_string(size) +
+                             " bytes (a corrupt or hostile header)");
+    }
+}
+
 } // namespace
 
 HexMesh read_msh(const std::filesystem::path& file, ReadReport& report) {
+    check_declared_counts(file);
     std::lock_guard lock(gmsh_mutex());
     ensure_gmsh();
     gmsh::clear();
