@@ -295,9 +295,12 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
             mesh.surface_names[static_cast<std::int32_t>(s)] = name;
     }
 
-    // Restore the HexMesh order that write_exodus recorded in the element number map.
-    std::vector<int> map(mesh.hexes.size());
-    if (!map.empty() && ex_get_id_map(exo.id(), EX_ELEM_MAP, map.data()) >= 0) {
+    // Restore the HexMesh order that write_exodus recorded in the element number map. The map
+    // has an entry for each of the file's num_elem elements (the library writes them all), so it
+    // is read only when every element was a hex.
+    std::vector<int> map(static_cast<std::size_t>(par.num_elem));
+    if (!map.empty() && map.size() == mesh.hexes.size() &&
+        ex_get_id_map(exo.id(), EX_ELEM_MAP, map.data()) >= 0) {
         std::vector<char> seen(map.size(), 0);
         bool permutation = true;
         for (int m : map) {
