@@ -215,7 +215,11 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
     const auto nn = static_cast<std::size_t>(par.num_nodes);
     std::vector<double> x(nn), y(nn), z(nn);
     if (nn > 0)
-        check(ex_get_coord(exo.id(), x.data(), y.data(), par.num_dim >= 3 ? z.data() : nullptr),
+        // Every read below asks for exactly the count it has room for (the partial reads):
+        // the whole-variable reads trust the file's own dimensions, which fuzzing showed can
+        // disagree with the header, and then overrun the buffer.
+        check(ex_get_partial_coord(exo.id(), 1, par.num_nodes, x.data(), y.data(),
+                                   par.num_dim >= 3 ? z.data() : nullptr),
               "reading node coordinates");
     mesh.points.resize(nn);
     for (std::size_t i = 0; i < nn; ++i)
@@ -242,7 +246,8 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
                              " claims more elements than "
                              "the file header");
         std::vector<int> conn(static_cast<std::size_t>(num_el * 8));
-        check(ex_get_conn(exo.id(), EX_ELEM_BLOCK, b, conn.data(), nullptr, nullptr),
+        check(ex_get_partial_conn(exo.id(), EX_ELEM_BLOCK, b, 1, num_el, conn.data(), nullptr,
+                                  nullptr),
               "reading hex connectivity");
         for (int e = 0; e < num_el; ++e) {
             Hex h;
@@ -278,8 +283,9 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
             continue;
         std::vector<int> elems(static_cast<std::size_t>(num_sides)),
             sides(static_cast<std::size_t>(num_sides));
-        check(ex_get_set(exo.id(), EX_SIDE_SET, s, elems.data(), sides.data()),
-              "reading side set members");
+        check(
+            ex_get_partial_set(exo.id(), EX_SIDE_SET, s, 1, num_sides, elems.data(), sides.data()),
+            "reading side set members");
         for (int i = 0; i < num_sides; ++i) {
             const int e = elems[i] - 1, f = face_of_side(sides[i]);
             if (e < 0 || e >= static_cast<int>(file_order_hexes.size()) || f < 0)
@@ -300,7 +306,8 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
     // is read only when every element was a hex.
     std::vector<int> map(static_cast<std::size_t>(par.num_elem));
     if (!map.empty() && map.size() == mesh.hexes.size() &&
-        ex_get_id_map(exo.id(), EX_ELEM_MAP, map.data()) >= 0) {
+        ex_get_partial_id_map(exo.id(), EX_ELEM_MAP, 1, static_cast<std::int64_t>(map.size()),
+                              map.data()) >= 0) {
         std::vector<char> seen(map.size(), 0);
         bool permutation = true;
         for (int m : map) {
