@@ -51,8 +51,9 @@ void check_hex_shape(const HexMesh& mesh, Index h, std::vector<Problem>& out) {
     }
     if (negative == 8)
         out.push_back({ProblemKind::mirrored_hex, h,
-                       hex_name(h) + " is mirrored (all eight corner Jacobians negative); "
-                                     "its corner order is reversed (--fix-orientation re-orients it)"});
+                       hex_name(h) +
+                           " is mirrored (all eight corner Jacobians negative); "
+                           "its corner order is reversed (--fix-orientation re-orients it)"});
     else if (negative > 0)
         out.push_back({ProblemKind::inverted_hex, h,
                        hex_name(h) + " is inverted at " + std::to_string(negative) +

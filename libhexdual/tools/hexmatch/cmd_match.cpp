@@ -94,8 +94,7 @@ nlohmann::json report_json(const MatchReport& r, const std::vector<MatchOperatio
     return j;
 }
 
-// Written next to the target and renamed, like the meshes.
-// The report, like a mesh, goes to a temporary file that is renamed when complete.
+// The report, like a mesh, goes to a temporary file next to the target, renamed when complete.
 void write_text(const std::string& file, const std::string& text) {
     const std::filesystem::path target(file);
     std::filesystem::path tmp = target;
