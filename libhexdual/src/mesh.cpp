@@ -31,6 +31,15 @@ void check_indices(const HexMesh& mesh) {
                                  std::to_string(n) + " nodes");
 }
 
+std::string id_list(const std::vector<Index>& ids, std::size_t shown) {
+    std::string out;
+    for (std::size_t i = 0; i < ids.size() && i < shown; ++i)
+        out += (i ? ", " : "") + std::to_string(ids[i]);
+    if (ids.size() > shown)
+        out += " and " + std::to_string(ids.size() - shown) + " more";
+    return out;
+}
+
 std::vector<Index> mirrored_hexes(const HexMesh& mesh) {
     std::vector<Index> out;
     for (Index h = 0; h < mesh.num_hexes(); ++h) {

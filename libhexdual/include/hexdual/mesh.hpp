@@ -91,6 +91,9 @@ public:
 // point, or a block array of the wrong size. Every other algorithm may assume this holds.
 void check_indices(const HexMesh& mesh);
 
+// "3, 7, 12" for messages: the first `shown` ids, then " and N more".
+std::string id_list(const std::vector<Index>& ids, std::size_t shown = 10);
+
 // The hexes whose eight corner Jacobians are all negative (mirrored: corners listed in the
 // opposite order), ascending.
 std::vector<Index> mirrored_hexes(const HexMesh& mesh);

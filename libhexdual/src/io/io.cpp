@@ -79,16 +79,11 @@ HexMesh read(const fs::path& file, ReadReport* report, const ReadOptions& option
     }
     if (options.mirrored == Mirrored::refuse) {
         if (const auto m = mirrored_hexes(mesh); !m.empty()) {
-            std::string ids;
-            for (std::size_t i = 0; i < m.size() && i < 10; ++i)
-                ids += (i ? ", " : "") + std::to_string(m[i]);
-            if (m.size() > 10)
-                ids += " and " + std::to_string(m.size() - 10) + " more";
             throw InputError(file.string() + ": " + std::to_string(m.size()) + " of " +
                              std::to_string(mesh.num_hexes()) +
                              " hexes are mirrored (corners listed in reversed order: all eight "
                              "corner Jacobians negative): hex " +
-                             ids +
+                             id_list(m) +
                              ". Rerun with --fix-orientation to re-orient them (library: "
                              "io::ReadOptions::mirrored = Mirrored::fix).");
         }

@@ -522,15 +522,15 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
     }
     // Before VTK's reader gets a file this reader does not take, every array header it can
     // check is checked: VTK trusts them, and allocates whatever a corrupt one claims.
+    auto attr = [](const Tag* t, const char* k) {
+        if (!t)
+            return std::string();
+        auto it = t->attributes.find(k);
+        return it == t->attributes.end() ? std::string() : it->second;
+    };
     auto fallback = [&]() -> std::optional<HexMesh> {
         check_structure_for_vtk(view, bytes.size());
-        const std::string comp = vtkfile ? vtkfile->attributes.count("compressor")
-                                               ? vtkfile->attributes.at("compressor")
-                                               : std::string()
-                                         : std::string();
-        const std::string ht = vtkfile && vtkfile->attributes.count("header_type")
-                                   ? vtkfile->attributes.at("header_type")
-                                   : std::string();
+        const std::string comp = attr(vtkfile, "compressor"), ht = attr(vtkfile, "header_type");
         const std::size_t mark = view.find('_', appended);
         if ((comp.empty() || comp == "vtkLZ4DataCompressor" || comp == "vtkZLibDataCompressor") &&
             (ht.empty() || ht == "UInt32" || ht == "UInt64") && mark != std::string_view::npos) {
@@ -544,10 +544,6 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
     };
     if (!vtkfile || !piece || pieces != 1 || not_ours)
         return fallback();
-    auto attr = [](const Tag* t, const char* k) {
-        auto it = t->attributes.find(k);
-        return it == t->attributes.end() ? std::string() : it->second;
-    };
     const std::string compressor = attr(vtkfile, "compressor");
     if (attr(vtkfile, "type") != "UnstructuredGrid" ||
         attr(vtkfile, "byte_order") != "LittleEndian" ||

@@ -1132,13 +1132,9 @@ double sj_or_minus_one(const std::array<Vec3, 8>& c) {
 void refuse_invalid_hexes(const std::vector<Index>& bad, const std::string& who) {
     if (bad.empty())
         return;
-    std::string ids;
-    for (std::size_t i = 0; i < bad.size() && i < 10; ++i)
-        ids += (i ? ", " : "") + std::to_string(bad[i]);
-    if (bad.size() > 10)
-        ids += " and " + std::to_string(bad.size() - 10) + " more";
     throw InputError(who + " has " + std::to_string(bad.size()) +
-                     " inverted or degenerate hex(es) (a corner Jacobian <= 0): hex " + ids +
+                     " inverted or degenerate hex(es) (a corner Jacobian <= 0): hex " +
+                     id_list(bad) +
                      ". Matching needs valid hexes: untangle them first (hexmatch smooth), fix "
                      "them in the mesh generator, or, if they are only mirrored, read with "
                      "--fix-orientation.");
