@@ -22,6 +22,9 @@ option(HEXDUAL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HEXDUAL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # libFuzzer targets (clang only): the libraries are instrumented for coverage, with ASan+UBSan.
 option(HEXDUAL_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+# The ParaView plugin, when the ParaView SDK is found (never in sanitizer or fuzzing builds: an
+# instrumented plugin cannot be loaded into Debian's ParaView).
+option(HEXDUAL_BUILD_PLUGIN "Build the ParaView plugin HexMatch when the ParaView SDK is found" ON)
 
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
@@ -58,6 +61,22 @@ find_package(OpenMesh REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL 5 REQUIRED)
 
+# The ParaView SDK first: it brings its own VTK (with every dependency it needs), which is then
+# the VTK that hexdual::io uses too.
+set(HEXDUAL_HAVE_PLUGIN OFF)
+if(HEXDUAL_BUILD_PLUGIN AND NOT HEXDUAL_SANITIZE AND NOT HEXDUAL_FUZZ)
+  # VTK's imported target VTK::libxml2 names LibXml2::LibXml2 without finding it first.
+  find_package(LibXml2 QUIET)
+  find_package(ParaView QUIET COMPONENTS RemotingServerManager RemotingCore
+               OPTIONAL_COMPONENTS pqApplicationComponents pqCore)
+  if(ParaView_FOUND)
+    message(STATUS "hexdual: ParaView ${ParaView_VERSION} found: building the HexMatch plugin")
+    set(HEXDUAL_HAVE_PLUGIN ON)
+  else()
+    message(STATUS "hexdual: no ParaView SDK (paraview-dev): the HexMatch plugin is not built")
+  endif()
+endif()
+
 # VTK: ParaView's bundled VTK when the ParaView SDK is installed (Debian cannot install a second
 # VTK next to it, and ParaView must never load two), else a standalone VTK 9.
 if(NOT VTK_DIR)
@@ -83,6 +102,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(libhexdual)
+if(HEXDUAL_HAVE_PLUGIN)
+  add_subdirectory(plugin)
+endif()
 
 if(HEXDUAL_BUILD_TESTS)
   enable_testing()

@@ -21,7 +21,8 @@ add_library(hexdual_core
   src/ops/smooth.cpp
   src/match/interface.cpp
   src/match/region.cpp
-  src/match/match.cpp)
+  src/match/match.cpp
+  src/match/report.cpp)
 add_library(hexdual::core ALIAS hexdual_core)
 set_target_properties(hexdual_core PROPERTIES OUTPUT_NAME hexdual EXPORT_NAME core
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
@@ -29,7 +30,7 @@ target_include_directories(hexdual_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(hexdual_core PUBLIC OpenMeshCore PRIVATE hexdual_warnings Eigen3::Eigen
-                      CGAL::CGAL)
+                      CGAL::CGAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_definitions(hexdual_core PUBLIC _USE_MATH_DEFINES)
 target_compile_features(hexdual_core PUBLIC cxx_std_20)
 

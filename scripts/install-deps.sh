@@ -13,6 +13,8 @@ packages=(
   # what find_package(ParaView) needs on Debian 12 (see DESIGN.md "Dependencies")
   python3-paraview libqt5svg5-dev qttools5-dev libqt5x11extras5-dev libqt5opengl5-dev
   libhdf5-openmpi-dev qtxmlpatterns5-dev-tools
+  # what ParaView's VTK targets name when the plugin is configured (measured on a fresh Debian 12)
+  libutfcpp-dev libdouble-conversion-dev libglew-dev libtiff-dev libxml2-dev
   # tests and benchmarks; Xvfb for GUI tests; clang's libFuzzer (and symbolizer) for fuzzing
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth clang libclang-rt-14-dev llvm-14
 )

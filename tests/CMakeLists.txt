@@ -56,3 +56,27 @@ add_dependencies(test_cli_hostile hexmatch)
 hexdual_test(test_atomic_output hexdual::io)
 add_dependencies(test_atomic_output hexmatch)
 hexdual_test(test_fuzz_regressions hexdual::io)
+
+# The ParaView plugin (issue #5): pvpython scripts that compare the plugin with the CLI, and the
+# GUI under Xvfb. The CLI is the reference, so the tests need it built.
+if(HEXDUAL_HAVE_PLUGIN)
+  find_program(HEXDUAL_PVPYTHON pvpython REQUIRED)
+  find_program(HEXDUAL_PARAVIEW paraview)
+  set(_plugin_args ${HEXMATCH_PLUGIN_FILE} $<TARGET_FILE:hexmatch>
+                   ${PROJECT_SOURCE_DIR}/resources)
+  foreach(script test_match_interface test_dual_filters test_bad_inputs)
+    add_test(NAME plugin.${script}
+             COMMAND ${HEXDUAL_PVPYTHON} --force-offscreen-rendering
+                     ${CMAKE_CURRENT_SOURCE_DIR}/plugin/${script}.py ${_plugin_args}
+                     ${CMAKE_CURRENT_BINARY_DIR}/plugin-work/${script})
+    set_tests_properties(plugin.${script} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/plugin" TIMEOUT 900)
+  endforeach()
+  if(HEXDUAL_PARAVIEW)
+    add_test(NAME plugin.gui_applies_match_interface
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugin/run_gui.sh ${HEXDUAL_PARAVIEW}
+                     ${HEXDUAL_PVPYTHON} ${_plugin_args}
+                     ${CMAKE_CURRENT_BINARY_DIR}/plugin-work/gui)
+    set_tests_properties(plugin.gui_applies_match_interface PROPERTIES TIMEOUT 900)
+  endif()
+endif()

@@ -105,6 +105,8 @@ struct MatchResult {
     std::vector<MatchOperation> operations;
     // Where each hex came from: 'A' or 'B' (B's block ids are shifted when they collide).
     std::vector<char> origin;
+    // 1 for a hex that matching created or changed (other nodes, or its nodes moved), else 0.
+    std::vector<char> modified;
 };
 
 // The interface cannot be matched: no output. `report.unmatched` lists the chords.
@@ -120,6 +122,23 @@ private:
     MatchReport report_;
     std::vector<MatchOperation> operations_;
 };
+
+// The chords of both interface surfaces and how they pair before any operation: what matching
+// starts from (steps 1 and 2 above), for looking at, as in the paper's Figures 13 and 14.
+struct InterfaceChord {
+    std::vector<Vec3> polyline; // end-edge midpoint, quad centroids, end-edge midpoint
+    bool closed = false;
+    Index partner = -1;  // the paired chord of the other side, or -1: unpaired
+    bool strict = false; // paired within delta (Definition 1), not only by the alignment
+};
+struct InterfaceChords {
+    std::int32_t surface_a = -1, surface_b = -1;
+    double delta = 0, gamma = 0, beta = 0;
+    std::vector<InterfaceChord> a, b;
+};
+// Throws InputError and MatchError as match_interface() does for inputs that fail 4.1.
+InterfaceChords interface_chords(const HexMesh& a, const HexMesh& b,
+                                 const MatchOptions& options = {});
 
 // A and B are two meshes. Throws InputError when the inputs do not meet 4.1 (the message names
 // the surface, loop or corner that differs), MatchError when they cannot be matched.

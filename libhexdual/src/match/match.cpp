@@ -1265,34 +1265,19 @@ HexMesh block_mesh(const HexMesh& model, std::int32_t block, std::vector<Index>*
 
 namespace {
 
-MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& o,
-                      bool one_model) {
-    const auto t_start = Clock::now();
-    auto t_step = t_start;
-    MatchResult result;
-    MatchReport& rep = result.report;
-    auto lap = [&](const std::string& step) {
-        const auto now = Clock::now();
-        rep.seconds.emplace_back(step, std::chrono::duration<double>(now - t_step).count());
-        t_step = now;
-    };
-    auto progress = [&](const std::string& step, double f) {
-        if (o.progress)
-            o.progress(step, f);
-    };
+// The two sides and their interface surfaces (given, or found); tolerance beta.
+void find_interface(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& o, Side& a,
+                    Side& b, MatchReport& rep) {
     if (o.depth < 1)
         throw InputError("--depth must be at least 1 (got " + std::to_string(o.depth) + ")");
     check_indices(a_in);
     check_indices(b_in);
-
-    Side a, b;
     a.name = 'A';
     b.name = 'B';
     a.input = &a_in;
     b.input = &b_in;
     a.modifiable = o.modify != Modify::b;
     b.modifiable = o.modify != Modify::a;
-    progress("reading surfaces", 0);
     a.tags = tags_of(a_in);
     b.tags = tags_of(b_in);
     const double h0 = std::min(mean_edge(a_in, a.tags), mean_edge(b_in, b.tags));
@@ -1309,6 +1294,26 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
         rep.surface_a_name = it->second;
     if (auto it = b.tags.names.find(b.surface); it != b.tags.names.end())
         rep.surface_b_name = it->second;
+}
+
+MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& o,
+                      bool one_model) {
+    const auto t_start = Clock::now();
+    auto t_step = t_start;
+    MatchResult result;
+    MatchReport& rep = result.report;
+    auto lap = [&](const std::string& step) {
+        const auto now = Clock::now();
+        rep.seconds.emplace_back(step, std::chrono::duration<double>(now - t_step).count());
+        t_step = now;
+    };
+    auto progress = [&](const std::string& step, double f) {
+        if (o.progress)
+            o.progress(step, f);
+    };
+    progress("reading surfaces", 0);
+    Side a, b;
+    find_interface(a_in, b_in, o, a, b, rep);
     rep.before.elements_a = a_in.num_hexes();
     rep.before.elements_b = b_in.num_hexes();
     rep.before.elements = a_in.num_hexes() + b_in.num_hexes();
@@ -1633,6 +1638,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     Splice sp = splice(a, b, b_to_a, !one_model);
     result.mesh = std::move(sp.mesh);
     result.origin = std::move(sp.origin);
+    result.modified = std::move(sp.modified);
     lap("merge");
     for (const char from : result.origin)
         (from == 'A' ? rep.after.elements_a : rep.after.elements_b)++;
@@ -1649,6 +1655,37 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
 }
 
 } // namespace
+
+InterfaceChords interface_chords(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& o) {
+    MatchReport rep;
+    Side a, b;
+    find_interface(a_in, b_in, o, a, b, rep);
+    build_region(a, o.depth + 3); // as matching cuts it, so the chords are matching's
+    build_region(b, o.depth + 3);
+    const InterfaceMesh ia = build_interface(*a.mesh, a.surface);
+    const InterfaceMesh ib = build_interface(*b.mesh, b.surface);
+    check_requirements(a, ia, b, ib, rep.beta, rep);
+    InterfaceChords out;
+    out.surface_a = a.surface;
+    out.surface_b = b.surface;
+    const double h = std::min(ia.mean_edge, ib.mean_edge);
+    out.beta = rep.beta;
+    out.delta = o.delta > 0 ? o.delta : 0.2 * h;
+    out.gamma = o.gamma > 0 ? o.gamma : 0.75 * h;
+    for (const auto& [I, list] : {std::pair{&ia, &out.a}, std::pair{&ib, &out.b}})
+        for (const IChord& c : I->chords)
+            list->push_back({c.polyline, c.closed, -1, false});
+    const Pairing P = pair_chords(*a.mesh, ia, *b.mesh, ib, out.delta, out.gamma);
+    for (const auto& [i, j] : P.pairs) {
+        const PolylineDistance di(ia.chords[i].polyline), dj(ib.chords[j].polyline);
+        const bool strict =
+            chord_gap(ia.chords[i].polyline, di, ib.chords[j].polyline, dj, out.delta) < out.delta;
+        out.a[i].partner = j;
+        out.b[j].partner = i;
+        out.a[i].strict = out.b[j].strict = strict;
+    }
+    return out;
+}
 
 MatchResult match_interface(const HexMesh& a, const HexMesh& b, const MatchOptions& options) {
     return run_match(a, b, options, false);
@@ -1704,6 +1741,7 @@ MatchResult match_blocks(const HexMesh& model, std::int32_t block_a, std::int32_
         }
         r.mesh.add_hex(o, blk);
         r.origin.push_back('-');
+        r.modified.push_back(0);
         if (auto it = model.block_names.find(blk); it != model.block_names.end())
             r.mesh.block_names[blk] = it->second;
     }

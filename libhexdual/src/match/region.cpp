@@ -215,7 +215,7 @@ public:
                 Hex o;
                 for (int k = 0; k < 8; ++k)
                     o[k] = input_node(in.hexes[h][k]);
-                emit(o, in.block[h]);
+                emit(o, in.block[h], false);
                 continue;
             }
             const Index slot = r++;
@@ -223,9 +223,16 @@ public:
             if (s < 0)
                 continue;
             Hex o;
-            for (int k = 0; k < 8; ++k)
-                o[k] = sub_node(sub.hexes[s][k]);
-            emit(o, sub.block[s]);
+            bool changed = false;
+            for (int k = 0; k < 8; ++k) {
+                const Index w = sub.hexes[s][k], v = in.hexes[h][k];
+                o[k] = sub_node(w);
+                // The same input node at the same place, or the hex was changed.
+                const Index e = sub_to_edit[w];
+                changed = changed || e >= side_.sub_nodes || side_.sub_to_input[e] != v ||
+                          !(out_.mesh.points[o[k]] == in.points[v]);
+            }
+            emit(o, sub.block[s], changed);
             emitted[s] = 1;
         }
         for (Index s = 0; s < sub.num_hexes(); ++s) {
@@ -234,7 +241,7 @@ public:
             Hex o;
             for (int k = 0; k < 8; ++k)
                 o[k] = sub_node(sub.hexes[s][k]);
-            emit(o, sub.block[s]);
+            emit(o, sub.block[s], true);
         }
         // Surfaces: the untouched ones from the input, the region's from the edited mesh.
         for (std::size_t t = 0; t < side_.tags.quads.size(); ++t) {
@@ -277,9 +284,10 @@ private:
         out_.mesh.points.push_back(p);
         return out_.mesh.num_points() - 1;
     }
-    void emit(const Hex& h, std::int32_t block) {
+    void emit(const Hex& h, std::int32_t block, bool modified) {
         out_.mesh.add_hex(h, block + block_shift_);
         out_.origin.push_back(side_.name);
+        out_.modified.push_back(modified ? 1 : 0);
     }
 };
 
@@ -330,6 +338,7 @@ Splice splice(const Side& a, const Side& b, const std::unordered_map<Index, Inde
     out.mesh.hexes.reserve(hexes);
     out.mesh.block.reserve(hexes);
     out.origin.reserve(hexes);
+    out.modified.reserve(hexes);
     out.mesh.points.reserve(points);
     std::vector<Index> a_to_out;
     Appender pa(out, a, 0, 0);

@@ -50,6 +50,7 @@ void build_region(Side& side, int layers);
 struct Splice {
     HexMesh mesh;
     std::vector<char> origin;
+    std::vector<char> modified; // 1 for a hex created or changed (nodes or their positions)
 };
 
 // Puts both sides' edited regions back into their untouched parts and joins them: b's interface

@@ -3,8 +3,7 @@
 
 #include "hexdual/io.hpp"
 #include "hexdual/match.hpp"
-
-#include <nlohmann/json.hpp>
+#include "hexdual/match_report.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -31,68 +30,6 @@ struct MatchArgs {
     bool no_smooth = false, quiet = false, fix_orientation = false;
     double msh_version = 4.1;
 };
-
-std::string point(Vec3 p) {
-    std::ostringstream s;
-    s << std::setprecision(5) << "(" << p.x << ", " << p.y << ", " << p.z << ")";
-    return s.str();
-}
-
-nlohmann::json counts_json(const MatchReport::Counts& c) {
-    return {{"elements", c.elements},           {"elements_a", c.elements_a},
-            {"elements_b", c.elements_b},       {"min_scaled_jacobian", c.min_scaled_jacobian},
-            {"min_scaled_jacobian_a", c.min_a}, {"min_scaled_jacobian_b", c.min_b}};
-}
-
-nlohmann::json report_json(const MatchReport& r, const std::vector<MatchOperation>& ops,
-                           const std::vector<std::pair<std::string, double>>& seconds,
-                           double total) {
-    nlohmann::json j;
-    j["conforming"] = r.conforming;
-    j["before"] = counts_json(r.before);
-    if (r.conforming)
-        j["after"] = counts_json(r.after);
-    j["interface"] = {{"surface_a", r.surface_a},
-                      {"surface_a_name", r.surface_a_name},
-                      {"surface_b", r.surface_b},
-                      {"surface_b_name", r.surface_b_name},
-                      {"chords_a", r.chords_a},
-                      {"chords_b", r.chords_b},
-                      {"pairs_initial", r.pairs_initial},
-                      {"pairs_relaxed", r.pairs_relaxed},
-                      {"quads_after", r.quads_after},
-                      {"chords_inserted_a", r.inserted_a},
-                      {"chords_inserted_b", r.inserted_b},
-                      {"chords_extracted_a", r.extracted_a},
-                      {"chords_extracted_b", r.extracted_b},
-                      {"nodes_moved_a", r.nodes_moved_a},
-                      {"nodes_moved_b", r.nodes_moved_b}};
-    j["tolerances"] = {{"delta", r.delta}, {"gamma", r.gamma}, {"beta", r.beta}};
-    j["operations"] = r.operations;
-    auto& list = j["operation_list"] = nlohmann::json::array();
-    for (const auto& op : ops)
-        list.push_back({{"kind", op.kind},
-                        {"side", std::string(1, op.side)},
-                        {"detail", op.detail},
-                        {"hexes_before", op.hexes_before},
-                        {"hexes_after", op.hexes_after}});
-    auto& un = j["unmatched"] = nlohmann::json::array();
-    for (const auto& u : r.unmatched) {
-        nlohmann::json pts = nlohmann::json::array();
-        for (const Vec3& p : u.polyline)
-            pts.push_back({p.x, p.y, p.z});
-        un.push_back({{"side", std::string(1, u.side)},
-                      {"chord", u.chord},
-                      {"reason", u.reason},
-                      {"polyline", pts}});
-    }
-    j["seconds"] = total;
-    nlohmann::json steps = nlohmann::json::object();
-    for (const auto& [name, s] : seconds)
-        steps[name] = s;
-    j["seconds_by_step"] = steps;
-    return j;
-}
 
 // The report, like a mesh, goes to a temporary file next to the target, renamed when complete.
 void write_text(const std::string& file, const std::string& text) {
@@ -213,29 +150,11 @@ int run(const MatchArgs& args) {
     } catch (const MatchError& e) {
         bar.finish();
         const MatchReport& r = e.report();
-        const std::string what = e.what();
-        std::cerr << "hexmatch match: " << what << (what.ends_with('.') ? "" : ".") << sides()
-                  << "\n";
-        int shown = 0;
-        for (const auto& u : r.unmatched) {
-            if (++shown > 20) {
-                std::cerr << "  ... and " << r.unmatched.size() - 20 << " more (see --report)\n";
-                break;
-            }
-            std::cerr << "  chord " << u.chord << " of " << u.side << ", from "
-                      << point(u.polyline.front()) << " to " << point(u.polyline.back()) << ": "
-                      << u.reason << "\n";
-        }
-        std::cerr << "No output was written.";
-        if (!r.unmatched.empty())
-            std::cerr << " Try --modify both, a larger --depth, or a larger --gamma for chords "
-                         "that are almost paired.";
-        std::cerr << "\n";
+        std::cerr << "hexmatch match: " << failure_text(e, sides());
         if (!args.report.empty())
             write_text(args.report,
                        report_json(r, e.operations(), seconds,
-                                   std::chrono::duration<double>(Clock::now() - t0).count())
-                               .dump(2) +
+                                   std::chrono::duration<double>(Clock::now() - t0).count()) +
                            "\n");
         return Exit::cannot_match;
     }
@@ -249,36 +168,12 @@ int run(const MatchArgs& args) {
     const double total = std::chrono::duration<double>(Clock::now() - t0).count();
     const MatchReport& r = result.report;
     if (!args.report.empty())
-        write_text(args.report, report_json(r, result.operations, seconds, total).dump(2) + "\n");
+        write_text(args.report, report_json(r, result.operations, seconds, total) + "\n");
     if (!args.quiet) {
         auto& os = std::cout;
         os << "hexmatch match: " << label << " -> " << args.out << " (modify " << args.modify
            << ", depth " << args.depth << ")\n";
-        os << "  interface     A: surface " << r.surface_a
-           << (r.surface_a_name.empty() ? "" : " '" + r.surface_a_name + "'") << "    B: surface "
-           << r.surface_b << (r.surface_b_name.empty() ? "" : " '" + r.surface_b_name + "'")
-           << "\n";
-        os << "  chords        A " << r.chords_a << ", B " << r.chords_b << "; pairs "
-           << r.pairs_initial << " within delta " << std::setprecision(3) << r.delta << ", "
-           << r.pairs_relaxed << " after alignment (gamma " << r.gamma << ")\n";
-        os << "  chords added  A " << r.inserted_a << ", B " << r.inserted_b << "; removed A "
-           << r.extracted_a << ", B " << r.extracted_b << "\n";
-        os << "  operations   ";
-        for (const auto& [k, n] : r.operations)
-            os << " " << k << " " << n;
-        os << "\n";
-        os << "  interface quads " << r.quads_after << " (nodes moved: A " << r.nodes_moved_a
-           << ", B " << r.nodes_moved_b << ")\n\n";
-        os << "                     elements    min scaled Jacobian\n";
-        auto row = [&](const char* name, const MatchReport::Counts& c) {
-            os << "  " << std::left << std::setw(18) << name << std::right << std::setw(9)
-               << c.elements << "    " << std::fixed << std::setprecision(4)
-               << c.min_scaled_jacobian << "   (A " << c.elements_a << " / " << c.min_a << ", B "
-               << c.elements_b << " / " << c.min_b << ")\n"
-               << std::defaultfloat;
-        };
-        row("before matching", r.before);
-        row("after matching", r.after);
+        os << report_text(r);
         os << "\n  time " << std::setprecision(3) << total << " s:";
         for (const auto& [name, s] : seconds)
             os << " " << name << " " << std::setprecision(2) << s << ";";

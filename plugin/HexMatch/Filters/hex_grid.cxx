@@ -1,0 +1,161 @@
+// vtkUnstructuredGrid <-> HexMesh (hex_grid.h).
+#include "hex_grid.h"
+
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkCellTypes.h>
+#include <vtkDataArray.h>
+#include <vtkDataSet.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkGenericCell.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <map>
+
+namespace hexmatch_plugin {
+
+using hexdual::Index;
+
+namespace {
+
+void read_names(vtkFieldData* fd, const char* name, std::map<std::int32_t, std::string>& out) {
+    auto* arr = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
+    if (!arr)
+        return;
+    for (vtkIdType i = 0; i < arr->GetNumberOfValues(); ++i) {
+        const std::string v = arr->GetValue(i);
+        const auto colon = v.find(':');
+        if (colon == std::string::npos || colon == 0)
+            continue;
+        try {
+            out[std::stoi(v.substr(0, colon))] = v.substr(colon + 1);
+        } catch (const std::exception&) {
+            // a malformed entry only loses a name
+        }
+    }
+}
+
+void add_names(vtkFieldData* fd, const char* name, const std::map<std::int32_t, std::string>& in) {
+    if (in.empty())
+        return;
+    vtkNew<vtkStringArray> arr;
+    arr->SetName(name);
+    for (const auto& [id, n] : in)
+        arr->InsertNextValue(std::to_string(id) + ":" + n);
+    fd->AddArray(arr);
+}
+
+std::int32_t value(vtkDataArray* a, vtkIdType c, std::int32_t fallback) {
+    return a ? static_cast<std::int32_t>(a->GetComponent(c, 0)) : fallback;
+}
+
+} // namespace
+
+hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what) {
+    if (!grid)
+        throw hexdual::InputError(what + " is not connected: give Match Interface two hex meshes");
+    hexdual::HexMesh mesh;
+    const vtkIdType np = grid->GetNumberOfPoints();
+    mesh.points.resize(static_cast<std::size_t>(np));
+    for (vtkIdType i = 0; i < np; ++i) {
+        double p[3];
+        grid->GetPoint(i, p);
+        mesh.points[i] = {p[0], p[1], p[2]};
+    }
+    vtkDataArray* entity = grid->GetCellData()->GetArray("CellEntityIds");
+    vtkDataArray* block = grid->GetCellData()->GetArray("block");
+    if (!block)
+        block = entity;
+    std::map<int, vtkIdType> others; // cell type -> count
+    vtkIdType first_other = -1;
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
+        const int type = grid->GetCellType(c);
+        if (type != VTK_HEXAHEDRON && type != VTK_VOXEL && type != VTK_QUAD) {
+            // Vertices and lines (a mesh's feature edges, say) are harmless; volumes and faces of
+            // other kinds mean this is not an all-hex mesh.
+            if (vtkCellTypes::GetDimension(static_cast<unsigned char>(type)) >= 2) {
+                ++others[type];
+                if (first_other < 0)
+                    first_other = c;
+            }
+            continue;
+        }
+        grid->GetCellPoints(c, ids);
+        auto id = [&](int k) { return static_cast<Index>(ids->GetId(k)); };
+        if (type == VTK_QUAD) {
+            if (ids->GetNumberOfIds() == 4)
+                mesh.surface_quads.push_back({{id(0), id(1), id(2), id(3)}, value(entity, c, 1)});
+            continue;
+        }
+        if (ids->GetNumberOfIds() != 8)
+            continue;
+        hexdual::Hex h;
+        for (int k = 0; k < 8; ++k)
+            h[k] = id(k);
+        if (type == VTK_VOXEL)
+            h = {id(0), id(1), id(3), id(2), id(4), id(5), id(7), id(6)};
+        mesh.add_hex(h, value(block, c, 1));
+    }
+    if (!others.empty()) {
+        std::string kinds;
+        vtkIdType total = 0;
+        for (const auto& [type, n] : others) {
+            kinds += (kinds.empty() ? "" : ", ") + std::to_string(n) + " " +
+                     vtkCellTypes::GetClassNameFromTypeId(type);
+            total += n;
+        }
+        throw hexdual::InputError(what + " is not an all-hex mesh: it has " +
+                                  std::to_string(total) +
+                                  " cells that are neither hexahedra nor boundary quads (" + kinds +
+                                  "; the first is cell " + std::to_string(first_other) +
+                                  "). Give Match Interface hexahedral meshes only.");
+    }
+    if (mesh.hexes.empty())
+        throw hexdual::InputError(what + " has no hexahedra (" +
+                                  std::to_string(grid->GetNumberOfCells()) +
+                                  " cells): give Match Interface two hex meshes");
+    read_names(grid->GetFieldData(), "BlockNames", mesh.block_names);
+    read_names(grid->GetFieldData(), "SurfaceNames", mesh.surface_names);
+    try {
+        hexdual::check_indices(mesh);
+    } catch (const hexdual::InputError& e) {
+        throw hexdual::InputError(what + ": " + e.what());
+    }
+    return mesh;
+}
+
+void to_grid(const hexdual::HexMesh& mesh, vtkUnstructuredGrid* out) {
+    vtkNew<vtkDoubleArray> coords;
+    coords->SetNumberOfComponents(3);
+    coords->SetNumberOfTuples(mesh.num_points());
+    for (Index i = 0; i < mesh.num_points(); ++i) {
+        const hexdual::Vec3& p = mesh.points[i];
+        coords->SetTypedTuple(i, &p.x);
+    }
+    vtkNew<vtkPoints> points;
+    points->SetData(coords);
+    out->SetPoints(points);
+    out->Allocate(mesh.num_hexes());
+    vtkNew<vtkIntArray> entity;
+    entity->SetName("CellEntityIds");
+    entity->SetNumberOfValues(mesh.num_hexes());
+    for (Index h = 0; h < mesh.num_hexes(); ++h) {
+        vtkIdType ids[8];
+        for (int k = 0; k < 8; ++k)
+            ids[k] = mesh.hexes[h][k];
+        out->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
+        entity->SetValue(h, mesh.block[h]);
+    }
+    out->GetCellData()->AddArray(entity);
+    add_names(out->GetFieldData(), "BlockNames", mesh.block_names);
+    add_names(out->GetFieldData(), "SurfaceNames", mesh.surface_names);
+}
+
+} // namespace hexmatch_plugin

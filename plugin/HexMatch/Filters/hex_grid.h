@@ -1,0 +1,26 @@
+// vtkUnstructuredGrid <-> hexdual::HexMesh for the plugin's filters. The plugin links
+// hexdual::core only (never hexdual::io, which would bring a second copy of the VTK readers into
+// ParaView), so the conversion lives here, with the same conventions as hexdual's .vtu files:
+// hexahedra (and voxels) are the mesh; quads tag boundary surfaces; `CellEntityIds` is a hex's
+// block (a `block` array wins) and a quad's surface; field data `BlockNames` and
+// `SurfaceNames` hold "id:name" strings.
+#pragma once
+
+#include "hexdual/mesh.hpp"
+
+#include <string>
+
+class vtkDataSet;
+class vtkUnstructuredGrid;
+
+namespace hexmatch_plugin {
+
+// Throws hexdual::InputError, naming `what` (e.g. "InputA"), for a grid holding cells that are
+// neither hexahedra nor boundary quads (a tetrahedral mesh, say), or no hexahedra at all.
+hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what);
+
+// Points and hexes (the surface quads are not written: the output is for viewing and for
+// saving as a volume mesh), `CellEntityIds` = block, and the names as field data.
+void to_grid(const hexdual::HexMesh& mesh, vtkUnstructuredGrid* out);
+
+} // namespace hexmatch_plugin

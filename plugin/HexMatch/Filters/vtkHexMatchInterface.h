@@ -1,0 +1,59 @@
+// Match Interface: the ParaView face of hexdual::match_interface (paper Section 4). Two hex
+// meshes A and B whose touching surfaces do not match go in; one conforming all-hex mesh comes
+// out, with cell arrays `block` (1 from A, 2 from B), `ScaledJacobian` and `Modified` (1 for the
+// hexes matching created or changed), `CellEntityIds` (the files' block ids), and the report as
+// field data (`MatchReport`, JSON; `MatchReportText`, the CLI's table). A refusal is an error
+// with the CLI's text, and an empty output.
+#pragma once
+
+#include "HexMatchFiltersModule.h"
+
+#include <vtkUnstructuredGridAlgorithm.h>
+
+class HEXMATCHFILTERS_EXPORT vtkHexMatchInterface : public vtkUnstructuredGridAlgorithm {
+public:
+    static vtkHexMatchInterface* New();
+    vtkTypeMacro(vtkHexMatchInterface, vtkUnstructuredGridAlgorithm);
+    void PrintSelf(ostream& os, vtkIndent indent) override;
+
+    // Which sides may change: 0 both, 1 only A, 2 only B (the CLI's --modify).
+    vtkSetClampMacro(Modify, int, 0, 2);
+    vtkGetMacro(Modify, int);
+    // Layers of hexes the changes may reach (--depth).
+    vtkSetClampMacro(Depth, int, 1, 1000);
+    vtkGetMacro(Depth, int);
+    // Tolerances as lengths; 0 derives them from the interface's mean edge length h.
+    vtkSetClampMacro(Delta, double, 0.0, VTK_DOUBLE_MAX);
+    vtkGetMacro(Delta, double);
+    vtkSetClampMacro(Gamma, double, 0.0, VTK_DOUBLE_MAX);
+    vtkGetMacro(Gamma, double);
+    vtkSetClampMacro(Beta, double, 0.0, VTK_DOUBLE_MAX);
+    vtkGetMacro(Beta, double);
+    // Smooth the changed layers after the operations (the CLI's default; --no-smooth turns off).
+    vtkSetMacro(Smooth, vtkTypeBool);
+    vtkGetMacro(Smooth, vtkTypeBool);
+    vtkBooleanMacro(Smooth, vtkTypeBool);
+    // Re-orient mirrored hexes (corners listed in reversed order) instead of refusing them (the
+    // CLI's --fix-orientation).
+    vtkSetMacro(FixOrientation, vtkTypeBool);
+    vtkGetMacro(FixOrientation, vtkTypeBool);
+    vtkBooleanMacro(FixOrientation, vtkTypeBool);
+
+protected:
+    vtkHexMatchInterface();
+    ~vtkHexMatchInterface() override = default;
+    int FillInputPortInformation(int port, vtkInformation* info) override;
+    int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+    vtkHexMatchInterface(const vtkHexMatchInterface&) = delete;
+    void operator=(const vtkHexMatchInterface&) = delete;
+
+    int Modify = 0;
+    int Depth = 2;
+    double Delta = 0;
+    double Gamma = 0;
+    double Beta = 0;
+    vtkTypeBool Smooth = 1;
+    vtkTypeBool FixOrientation = 0;
+};

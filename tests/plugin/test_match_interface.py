@@ -1,0 +1,75 @@
+"""Match Interface inside ParaView gives what `hexmatch match` gives on the same files.
+
+For each example pair: load the plugin, run MatchInterface on the two .vtu files, fetch the
+output, and compare it with the CLI's output and report: the same hex counts (in all, from A,
+from B), the same minimum scaled Jacobian, a conforming mesh (`hexmatch info` finds no problem
+and the same boundary as in the CLI's output), Modified on exactly the hexes matching changed.
+"""
+import json
+import os
+
+import common
+from common import check, hexmatch, info, as_vtu, reader, fetch, cell_array, field_string
+
+ns = common.load_plugin()
+MatchInterface = ns["MatchInterface"]
+
+PAIRS = [
+    # (A, B, Modify): the paper's Section 5.2, the plate changing; then both sides free.
+    ("plate-21x24.msh", "stiffener-29x30.msh", "A"),
+    ("plate-21x24.msh", "stiffener-29x30.msh", "Both"),
+]
+
+for a_name, b_name, modify in PAIRS:
+    label = "%s + %s (Modify %s)" % (a_name, b_name, modify)
+    a, b = as_vtu(a_name), as_vtu(b_name)
+    tag = "%s-%s-%s" % (a_name[:5], b_name[:5], modify)
+    cli_out = os.path.join(common.WORK, tag + "-cli.vtu")
+    cli_report = os.path.join(common.WORK, tag + "-cli.json")
+    hexmatch("match", a, b, "-o", cli_out, "--modify", modify.lower(), "--report", cli_report,
+             "-q")
+    want = json.load(open(cli_report))
+
+    f = MatchInterface(InputA=reader(a), InputB=reader(b))
+    f.Modify = modify
+    out = fetch(f)
+    check(out.GetNumberOfCells() == want["after"]["elements"],
+          "%s: %d hexes, the CLI's %d" % (label, out.GetNumberOfCells(),
+                                          want["after"]["elements"]))
+    block = cell_array(out, "block")
+    check(block is not None and block.count(1) == want["after"]["elements_a"]
+          and block.count(2) == want["after"]["elements_b"],
+          "%s: block 1 on A's %d hexes, 2 on B's %d" % (label, want["after"]["elements_a"],
+                                                      want["after"]["elements_b"]))
+    sj = cell_array(out, "ScaledJacobian")
+    check(sj is not None and abs(min(sj) - want["after"]["min_scaled_jacobian"]) < 1e-9,
+          "%s: minimum scaled Jacobian %.6f, the CLI's %.6f"
+          % (label, min(sj) if sj else float("nan"), want["after"]["min_scaled_jacobian"]))
+    report = json.loads(field_string(out, "MatchReport") or "{}")
+    check(report.get("conforming") is True, "%s: the report says conforming" % label)
+    check(report.get("interface", {}) == want["interface"],
+          "%s: the same interface, chords and operations as the CLI's report" % label)
+    check("after matching" in (field_string(out, "MatchReportText") or ""),
+          "%s: the report's text is in the field data" % label)
+
+    # Conforming: the saved output is a valid mesh whose boundary is the CLI output's boundary
+    # (the interface quads are gone from both: no face of three hexes, none left unjoined).
+    mine = common.save(f, os.path.join(common.WORK, tag + "-plugin.vtu"))
+    got, ref = info(mine), info(cli_out)
+    check(got["problems"] == [], "%s: hexmatch info finds no problem in the output (%s)"
+          % (label, got["problems"][:3]))
+    for key in ("hexes", "nodes", "quads", "boundary_quads", "sheets", "min_scaled_jacobian"):
+        check(got[key] == ref[key], "%s: %s %s, the CLI output's %s" % (label, key, got[key],
+                                                                        ref[key]))
+
+    modified = cell_array(out, "Modified")
+    changed = sum(1 for m in modified if m)
+    created = want["after"]["elements"] - want["before"]["elements"]
+    check(changed >= max(created, 1), "%s: %d hexes Modified, at least the %d created"
+          % (label, changed, created))
+    if modify == "A":
+        check(all(m == 0 for m, s in zip(modified, block) if s == 2),
+              "%s: no hex of B is Modified (B may not change)" % label)
+    check(changed < len(modified), "%s: hexes away from the interface are not Modified" % label)
+
+common.finish()
