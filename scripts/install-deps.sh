@@ -15,6 +15,8 @@ packages=(
   libhdf5-openmpi-dev qtxmlpatterns5-dev-tools
   # what ParaView's VTK targets name when the plugin is configured (measured on a fresh Debian 12)
   libutfcpp-dev libdouble-conversion-dev libglew-dev libtiff-dev libxml2-dev
+  # the GUI test presses the plugin's toolbar action through ParaView's own Qt
+  python3-pyqt5
   # tests and benchmarks; Xvfb for GUI tests; clang's libFuzzer (and symbolizer) for fuzzing
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth clang libclang-rt-14-dev llvm-14
 )

@@ -72,6 +72,12 @@ if(HEXDUAL_HAVE_PLUGIN)
     set_tests_properties(plugin.${script} PROPERTIES
       ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/plugin" TIMEOUT 900)
   endforeach()
+  add_test(NAME plugin.installed_plugin_loads_through_PV_PLUGIN_PATH
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugin/installed.sh ${PROJECT_BINARY_DIR}
+                   ${HEXDUAL_PVPYTHON} $<TARGET_FILE:hexmatch> ${PROJECT_SOURCE_DIR}/resources
+                   ${CMAKE_CURRENT_BINARY_DIR}/plugin-work/installed)
+  set_tests_properties(plugin.installed_plugin_loads_through_PV_PLUGIN_PATH PROPERTIES
+                       TIMEOUT 900)
   if(HEXDUAL_PARAVIEW)
     add_test(NAME plugin.gui_applies_match_interface
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugin/run_gui.sh ${HEXDUAL_PARAVIEW}

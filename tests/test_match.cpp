@@ -241,6 +241,77 @@ TEST(Match, DeepPlateGetsItsChordsFromPillowsWithinTheDepth) {
     EXPECT_EQ(low(plate, nullptr).size(), 21u * 24u * 3u);
 }
 
+// `modified` marks exactly the hexes matching changed: on the deep plate (only it may change),
+// a hex not marked has the very corners of an input hex of its side, every hex of the stiffener
+// and of the plate's bottom three layers (below the region) is unmarked, and at least the hexes
+// the operations added are marked.
+TEST(Match, ModifiedMarksTheHexesMatchingCreatedOrChanged) {
+    const HexMesh plate = block(21, 24, 8, 21, 24, 1, -8, 1);
+    const HexMesh stiffener = block(29, 30, 6, 21, 24, 1, 0, 2);
+    const MatchResult r = match_interface(plate, stiffener, modify(Modify::a));
+    ASSERT_TRUE(r.report.conforming);
+    ASSERT_EQ(r.modified.size(), static_cast<std::size_t>(r.mesh.num_hexes()));
+    const auto input_a = hex_positions(plate, nullptr, 'A');
+    const auto input_b = hex_positions(stiffener, nullptr, 'B');
+    Index marked = 0, marked_b = 0, marked_low = 0;
+    for (Index h = 0; h < r.mesh.num_hexes(); ++h) {
+        HexMesh one;
+        one.points.assign(r.mesh.points.begin(), r.mesh.points.end());
+        one.add_hex(r.mesh.hexes[h]);
+        const auto p = hex_positions(one, nullptr, 'A').front();
+        bool low = true;
+        for (int k = 0; k < 8; ++k)
+            low = low && p[3 * k + 2] <= -5 + 1e-9;
+        if (r.modified[h]) {
+            ++marked;
+            marked_b += r.origin[h] == 'B';
+            marked_low += low;
+            continue;
+        }
+        const auto& input = r.origin[h] == 'A' ? input_a : input_b;
+        EXPECT_TRUE(std::binary_search(input.begin(), input.end(), p))
+            << "hex " << h << " is not marked but is not an input hex of " << r.origin[h];
+    }
+    EXPECT_EQ(marked_b, 0);
+    EXPECT_EQ(marked_low, 0);
+    EXPECT_GE(marked, r.report.after.elements - r.report.before.elements);
+    EXPECT_LT(marked, r.report.after.elements_a);
+}
+
+// interface_chords() is the pairing matching starts from: the plate's 21 + 24 chords against the
+// stiffener's 29 + 30, every plate chord paired (the report's pairs_relaxed), partners mutual,
+// the strict pairs those of Definition 1.
+TEST(Match, InterfaceChordsAreThePairingMatchingStartsFrom) {
+    const HexMesh plate = io::read(resources / "plate-21x24.msh");
+    const HexMesh stiffener = io::read(resources / "stiffener-29x30.msh");
+    const InterfaceChords ic = interface_chords(plate, stiffener, modify(Modify::a));
+    const MatchResult r = match_interface(plate, stiffener, modify(Modify::a));
+    EXPECT_EQ(ic.surface_a, r.report.surface_a);
+    EXPECT_EQ(ic.surface_b, r.report.surface_b);
+    EXPECT_DOUBLE_EQ(ic.delta, r.report.delta);
+    EXPECT_DOUBLE_EQ(ic.gamma, r.report.gamma);
+    ASSERT_EQ(static_cast<Index>(ic.a.size()), 21 + 24);
+    ASSERT_EQ(static_cast<Index>(ic.b.size()), 29 + 30);
+    Index paired = 0, strict = 0;
+    for (std::size_t i = 0; i < ic.a.size(); ++i) {
+        const InterfaceChord& c = ic.a[i];
+        EXPECT_GE(c.polyline.size(), 2u);
+        if (c.partner < 0)
+            continue;
+        ++paired;
+        strict += c.strict;
+        ASSERT_LT(c.partner, static_cast<Index>(ic.b.size()));
+        EXPECT_EQ(ic.b[c.partner].partner, static_cast<Index>(i));
+        EXPECT_EQ(ic.b[c.partner].strict, c.strict);
+    }
+    EXPECT_EQ(paired, r.report.pairs_relaxed);
+    EXPECT_EQ(strict, r.report.pairs_initial);
+    Index unpaired_b = 0;
+    for (const InterfaceChord& c : ic.b)
+        unpaired_b += c.partner < 0;
+    EXPECT_EQ(unpaired_b, (29 + 30) - (21 + 24));
+}
+
 // The report's qualities are those of the meshes: before, of each input; after, of each side's
 // hexes in the output, including the ones outside the region matching changed. A plate 8 layers
 // deep with one skewed hex near its bottom, far below the region: that hex is the plate's worst

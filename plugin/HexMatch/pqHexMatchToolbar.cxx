@@ -38,11 +38,16 @@ void pqHexMatchToolbar::matchSelected() {
             ports.push_back(source->getOutputPort(0));
     }
     if (ports.size() != 2) {
-        QMessageBox::warning(
-            pqCoreUtilities::mainWidget(), tr("Match Interface"),
+        // Window-modal and not blocking: the user reads it, closes it, selects and tries again.
+        auto* box = new QMessageBox(
+            QMessageBox::Warning, tr("Match Interface"),
             tr("Match Interface needs two hex meshes: select exactly two sources in the Pipeline "
                "Browser (Ctrl+click), then press Match Interface again. %1 selected now.")
-                .arg(ports.size()));
+                .arg(ports.size()),
+            QMessageBox::Ok, pqCoreUtilities::mainWidget());
+        box->setObjectName("HexMatchSelectTwoSources");
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->open();
         return;
     }
     // A is the source that was created first, so the choice does not depend on click order.
