@@ -11,7 +11,7 @@ JOBS       ?= $(shell nproc)
 # CI=true turns compiler warnings into errors.
 WERROR     := $(if $(filter true,$(CI)),ON,OFF)
 
-.PHONY: all deps configure build demo test test-release test-sanitize fuzz-build test-fuzz fuzz bench format clean
+.PHONY: all deps configure build demo test test-release test-sanitize fuzz-build test-fuzz fuzz bench figures format clean
 
 all: build
 
@@ -58,6 +58,13 @@ fuzz: fuzz-build
 
 bench: build
 	@bench/run.sh $(BUILD)
+
+# The README's pictures, rendered by the plugin (pvbatch needs an X display: Xvfb if none).
+figures: build
+	$(if $(DISPLAY),,xvfb-run -a -s "-screen 0 1280x1024x24") pvbatch plugin/figures.py \
+	  $(BUILD)/lib/paraview-5.11/plugins/HexMatch/HexMatch.so \
+	  $(BUILD)/libhexdual/tools/hexmatch/hexmatch resources resources/figures
+	rm -rf resources/figures/.work
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -78,6 +78,13 @@ if(HEXDUAL_HAVE_PLUGIN)
                    ${CMAKE_CURRENT_BINARY_DIR}/plugin-work/installed)
   set_tests_properties(plugin.installed_plugin_loads_through_PV_PLUGIN_PATH PROPERTIES
                        TIMEOUT 900)
+  find_program(HEXDUAL_PVBATCH pvbatch)
+  if(HEXDUAL_PVBATCH)
+    add_test(NAME plugin.readme_figures_render
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugin/figures.sh ${HEXDUAL_PVBATCH}
+                     ${_plugin_args} ${CMAKE_CURRENT_BINARY_DIR}/plugin-work/figures)
+    set_tests_properties(plugin.readme_figures_render PROPERTIES TIMEOUT 900)
+  endif()
   if(HEXDUAL_PARAVIEW)
     add_test(NAME plugin.gui_applies_match_interface
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugin/run_gui.sh ${HEXDUAL_PARAVIEW}

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The README's pictures still render: plugin/figures.py (pvbatch) writes every expected PNG, each
+# a real picture. Usage: figures.sh PVBATCH PLUGIN HEXMATCH RESOURCES WORK
+set -euo pipefail
+pvbatch=$1 plugin=$2 hexmatch=$3 resources=$4 work=$5
+here=$(cd "$(dirname "$0")" && pwd)
+rm -rf "$work" && mkdir -p "$work"
+run=("$pvbatch" "$here/../../plugin/figures.py" "$plugin" "$hexmatch" "$resources" "$work")
+if [ -z "${DISPLAY:-}" ]; then
+  run=(xvfb-run -a -s "-screen 0 1280x1024x24" "${run[@]}")
+fi
+timeout 600 "${run[@]}" >"$work/figures.log" 2>&1 || { cat "$work/figures.log"; exit 1; }
+for f in plate-stiffener-{before,after,sheets} deep-plate-stiffener-{before,after,sheets} \
+         paved-mapped-before; do
+  png=$work/$f.png
+  [ -s "$png" ] || { echo "missing $png"; cat "$work/figures.log"; exit 1; }
+  [ "$(head -c 4 "$png" | tail -c 3)" = PNG ] || { echo "$png is not a PNG"; exit 1; }
+  size=$(stat -c %s "$png")
+  [ "$size" -gt 20000 ] || { echo "$png is only $size bytes: an empty view?"; exit 1; }
+done
+echo "figures: all 7 rendered"
