@@ -80,11 +80,18 @@ def save(view, name):
     simple.Delete(view)
 
 
-def modified_lut():
+def show_modified(source):
+    """A new view of `source` with its hex edges, coloured by Modified (blue 0, red 1)."""
+    view = new_view()
+    d = simple.Show(source, view)
+    d.SetRepresentationType("Surface With Edges")
+    simple.ColorBy(d, ("CELLS", "Modified"))
     lut = simple.GetColorTransferFunction("Modified")
     lut.ApplyPreset("Cool to Warm", True)
     lut.RescaleTransferFunction(0.0, 1.0)
-    return lut
+    d.LookupTable = lut
+    d.SetScalarBarVisibility(view, False)
+    return view
 
 
 for tag, a_file, b_file, modify in PAIRS:
@@ -125,12 +132,7 @@ for tag, a_file, b_file, modify in PAIRS:
     # After: A's side, from above: the interface quads it now shares with B.
     a_side = simple.Threshold(Input=match, Scalars=["CELLS", "block"])
     a_side.LowerThreshold, a_side.UpperThreshold = 1, 1
-    view = new_view()
-    d = simple.Show(a_side, view)
-    d.SetRepresentationType("Surface With Edges")
-    simple.ColorBy(d, ("CELLS", "Modified"))
-    d.LookupTable = modified_lut()
-    d.SetScalarBarVisibility(view, False)
+    view = show_modified(a_side)
     view_from_above(view, a_side.GetDataInformation().GetBounds())
     simple.Render(view)
     save(view, tag + "-after.png")
@@ -140,12 +142,7 @@ for tag, a_file, b_file, modify in PAIRS:
     section = simple.Clip(Input=match, ClipType="Plane", Crinkleclip=1)
     section.ClipType.Origin = [(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, 0]
     section.ClipType.Normal = [1, 0, 0]
-    view = new_view()
-    d = simple.Show(section, view)
-    d.SetRepresentationType("Surface With Edges")
-    simple.ColorBy(d, ("CELLS", "Modified"))
-    d.LookupTable = modified_lut()
-    d.SetScalarBarVisibility(view, False)
+    view = show_modified(section)
     cx, cy = (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2
     view.CameraPosition = [cx + 45, cy - 40, 25]
     view.CameraFocalPoint = [cx, cy, -1]

@@ -52,10 +52,10 @@ fi
 [ -d "$seeds/vtu_vtk" ] || cp -r "$seeds/vtu" "$seeds/vtu_vtk"
 
 status=0
-# fuzz_exo and fuzz_vtu_vtk run only with SECONDS (make fuzz): each has an open finding in the
-# libraries under it (tests/fuzz/open/, README "Reliability"), which a smoke run would hit.
-declare -A smoke_runs=([vtk]=50000 [vtu]=50000 [msh]=40000 [match]=250)
-targets=(vtk vtu msh match)
+# fuzz_vtu_vtk runs only with SECONDS (make fuzz): VTK's XML reader under it allocates whatever
+# a damaged offsets array claims (README "Reliability"), which a smoke run would hit.
+declare -A smoke_runs=([vtk]=50000 [vtu]=50000 [msh]=40000 [exo]=40000 [match]=250)
+targets=(vtk vtu msh exo match)
 [ -z "$seconds" ] || targets=(vtk vtu msh exo match vtu_vtk)
 for target in "${targets[@]}"; do
   exe="$build/tests/fuzz/fuzz_$target"

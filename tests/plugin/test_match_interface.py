@@ -72,4 +72,35 @@ for a_name, b_name, modify in PAIRS:
               "%s: no hex of B is Modified (B may not change)" % label)
     check(changed < len(modified), "%s: hexes away from the interface are not Modified" % label)
 
+# Progress: ParaView's progress bar follows the library's steps, from 0 to 1.
+a, b = as_vtu("plate-21x24.msh"), as_vtu("stiffener-29x30.msh")
+f = MatchInterface(InputA=reader(a), InputB=reader(b), Modify="A")
+seen = []
+alg = f.GetClientSideObject()
+alg.AddObserver("ProgressEvent",
+                lambda o, e: seen.append((o.GetProgress(), o.GetProgressText() or "")))
+fetch(f)
+steps = [t for _, t in seen]
+check(len(seen) >= 4 and seen[-1][0] == 1.0, "progress: %d reports, ending at 1 (%s)"
+      % (len(seen), seen[-1] if seen else None))
+check(all(x <= y for (x, _), (y, _) in zip(seen, seen[1:])), "progress never goes back")
+check("matching chords" in steps and "merging" in steps,
+      "progress names the library's steps (%s)" % sorted(set(steps)))
+
+# The paper's Section 5.1 pair, which hexmatch cannot match yet: the plugin refuses it with the
+# CLI's words, and no output passes for a result.
+a, b = as_vtu("paved-a.msh"), as_vtu("mapped-b.msh")
+_, cli_err = hexmatch("match", a, b, "-o", os.path.join(common.WORK, "never.vtu"), expect=3)
+f = MatchInterface(InputA=reader(a), InputB=reader(b))
+errors = common.Errors(f)
+out = fetch(f)
+check(out is None or out.GetNumberOfCells() == 0, "5.1 paved: the output is empty")
+mine = next((m for m in errors.messages if "Match Interface: " in m), "")
+mine = mine[mine.find("Match Interface: ") + len("Match Interface: "):].replace(
+    " (A is InputA, B InputB)", "").strip()
+cli = cli_err[cli_err.index("hexmatch match: ") + len("hexmatch match: "):].replace(
+    " (A is %s, B %s)" % (a, b), "").strip()
+check(bool(mine) and mine == cli, "5.1 paved: the plugin's refusal is the CLI's, chord by chord "
+      "(%d lines)" % len(cli.splitlines()))
+
 common.finish()

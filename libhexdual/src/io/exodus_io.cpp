@@ -203,6 +203,12 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
     ExodusFile exo(ex_open(file.c_str(), EX_READ, &cpu_ws, &io_ws, &version));
     if (exo.id() < 0)
         throw InputError("not a readable Exodus II file");
+    // Every buffer below holds 32-bit ints. A file written through the 64-bit API (SEACAS tools
+    // do this, and so may damage) carries an int64_status attribute that ex_open() turns into a
+    // 64-bit API for this handle: ids, maps and connectivity would then be written as 8 bytes
+    // into 4-byte slots. Ask for the 32-bit API whatever the file says; netCDF converts, and
+    // refuses values that do not fit.
+    ex_set_int64_status(exo.id(), 0);
     ex_init_params par{};
     check(ex_get_init_ext(exo.id(), &par), "reading the header");
     const std::uintmax_t capacity = data_capacity(file);

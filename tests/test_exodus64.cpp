@@ -1,0 +1,94 @@
+// Exodus II files with 64-bit integers. A file stored with 64-bit ids and connectivity reads
+// like any other; and a file whose int64_status attribute claims the 64-bit *API* (a damaged
+// file the fuzzer found, which made ex_open() write ids as 8 bytes into hexdual's 4-byte
+// buffers: a heap overflow) reads with 32-bit buffers all the same.
+#include "hexdual/io.hpp"
+#include "meshes.hpp"
+
+#include <gtest/gtest.h>
+#include <netcdf.h>
+#include <vtk_exodusII.h>
+
+#include <filesystem>
+#include <unistd.h>
+#include <vector>
+
+using namespace hexdual;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A 2 x 1 x 1 grid (12 nodes, 2 hexes) in element block 5, with side set 3 on the two x- and
+// x+ faces, all ids and connectivity stored and passed as 64-bit ints.
+void write_int64_exodus(const fs::path& file) {
+    int cpu_ws = 8, io_ws = 8;
+    const int id =
+        ex_create(file.c_str(), EX_CLOBBER | EX_ALL_INT64_DB | EX_ALL_INT64_API, &cpu_ws, &io_ws);
+    ASSERT_GE(id, 0);
+    ASSERT_EQ(ex_int64_status(id) & EX_ALL_INT64_API, EX_ALL_INT64_API);
+    ASSERT_EQ(ex_put_init(id, "int64", 3, 12, 2, 1, 0, 1), 0);
+    std::vector<double> x, y, z;
+    for (int k = 0; k < 2; ++k)
+        for (int j = 0; j < 2; ++j)
+            for (int i = 0; i < 3; ++i) {
+                x.push_back(i);
+                y.push_back(j);
+                z.push_back(k);
+            }
+    ASSERT_EQ(ex_put_coord(id, x.data(), y.data(), z.data()), 0);
+    ASSERT_EQ(ex_put_block(id, EX_ELEM_BLOCK, 5, "HEX8", 2, 8, 0, 0, 0), 0);
+    auto n = [](int i, int j, int k) { return std::int64_t{1} + i + 3 * (j + 2 * k); };
+    std::vector<std::int64_t> conn;
+    for (int i = 0; i < 2; ++i)
+        for (const std::int64_t v : {n(i, 0, 0), n(i + 1, 0, 0), n(i + 1, 1, 0), n(i, 1, 0),
+                                     n(i, 0, 1), n(i + 1, 0, 1), n(i + 1, 1, 1), n(i, 1, 1)})
+            conn.push_back(v);
+    ASSERT_EQ(ex_put_conn(id, EX_ELEM_BLOCK, 5, conn.data(), nullptr, nullptr), 0);
+    ASSERT_EQ(ex_put_set_param(id, EX_SIDE_SET, 3, 2, 0), 0);
+    const std::vector<std::int64_t> elems{1, 2}, sides{4, 2}; // Exodus hex faces: 4 x-, 2 x+
+    ASSERT_EQ(ex_put_set(id, EX_SIDE_SET, 3, elems.data(), sides.data()), 0);
+    ASSERT_EQ(ex_close(id), 0);
+}
+
+} // namespace
+
+TEST(Exodus, AFileWrittenThroughThe64BitApiReadsLikeAnyOther) {
+    const fs::path dir = fs::temp_directory_path() / ("hexdual-exo64-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    const fs::path file = dir / "int64.exo";
+    write_int64_exodus(file);
+    const HexMesh m = io::read(file);
+    fs::remove_all(dir);
+    ASSERT_EQ(m.num_points(), 12);
+    ASSERT_EQ(m.num_hexes(), 2);
+    EXPECT_EQ(m.block[0], 5);
+    EXPECT_EQ(m.block[1], 5);
+    EXPECT_EQ(m.hexes[1], (Hex{1, 2, 5, 4, 7, 8, 11, 10}));
+    EXPECT_EQ(m.points[11].x, 2);
+    EXPECT_EQ(m.points[11].z, 1);
+    ASSERT_EQ(m.surface_quads.size(), 2u);
+    for (const SurfaceQuad& q : m.surface_quads)
+        EXPECT_EQ(q.surface, 3);
+}
+
+TEST(Exodus, AnInt64StatusAttributeClaimingThe64BitApiDoesNotOverflowTheReader) {
+    const fs::path dir = fs::temp_directory_path() / ("hexdual-exoapi-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    const fs::path file = dir / "api.exo";
+    HexMesh want = make_grid(3, 2, 2);
+    io::write(want, file);
+    // What a damaged file can say: "this handle uses the 64-bit API for ids, maps and bulk data".
+    int nc = -1;
+    ASSERT_EQ(nc_open(file.c_str(), NC_WRITE, &nc), NC_NOERR);
+    ASSERT_EQ(nc_redef(nc), NC_NOERR);
+    const int api = EX_ALL_INT64_API;
+    ASSERT_EQ(nc_put_att_int(nc, NC_GLOBAL, "int64_status", NC_INT, 1, &api), NC_NOERR);
+    ASSERT_EQ(nc_close(nc), NC_NOERR);
+    const HexMesh got = io::read(file);
+    fs::remove_all(dir);
+    ASSERT_EQ(got.num_points(), want.num_points());
+    ASSERT_EQ(got.num_hexes(), want.num_hexes());
+    for (Index h = 0; h < want.num_hexes(); ++h)
+        EXPECT_EQ(got.hexes[h], want.hexes[h]) << "hex " << h;
+    EXPECT_EQ(got.surface_quads.size(), want.surface_quads.size());
+}
