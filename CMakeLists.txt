@@ -88,8 +88,8 @@ if(NOT VTK_DIR)
     set(VTK_DIR "${_pv_vtk_dir}" CACHE PATH "VTK (ParaView's bundled VTK)")
   endif()
 endif()
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy exodusII
-             FiltersVerdict)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOCore IOXML IOXMLParser
+             IOLegacy exodusII FiltersVerdict)
 message(STATUS "hexdual: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
 find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)

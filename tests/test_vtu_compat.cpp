@@ -187,6 +187,55 @@ TEST(VtuCompat, HugeDeclaredCountsInATinyFileAreRefused) {
     fs::remove(f);
 }
 
+// An ASCII .vtu goes to VTK's reader, which sizes the connectivity from the last cell offset
+// and once aborted the process on a one-cell file whose offset said 4e9. Such offsets, and
+// offsets that go down, are refused by cell; the same file with its true offset reads.
+std::string one_hex_ascii_vtu(const std::string& offsets) {
+    return R"(<?xml version="1.0"?>
+<VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian" header_type="UInt64">
+  <UnstructuredGrid>
+    <Piece NumberOfPoints="8" NumberOfCells="2">
+      <Points>
+        <DataArray type="Float64" NumberOfComponents="3" format="ascii">
+          0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1
+        </DataArray>
+      </Points>
+      <Cells>
+        <DataArray type="Int64" Name="connectivity" format="ascii">0 1 2 3 4 5 6 7 4 5 6 7</DataArray>
+        <DataArray type="Int64" Name="offsets" format="ascii">)" +
+           offsets + R"(</DataArray>
+        <DataArray type="UInt8" Name="types" format="ascii">12 9</DataArray>
+      </Cells>
+    </Piece>
+  </UnstructuredGrid>
+</VTKFile>
+)";
+}
+
+TEST(VtuCompat, CellOffsetsBeyondTheConnectivityAreRefusedBeforeVtkAllocates) {
+    const fs::path f = temp("offsets.vtu");
+    std::ofstream(f) << one_hex_ascii_vtu("8 12");
+    const HexMesh good = io::read(f);
+    EXPECT_EQ(good.num_hexes(), 1);
+    EXPECT_EQ(good.surface_quads.size(), 1u);
+    for (const auto& [offsets, words] :
+         {std::pair<std::string, std::string>{"8 4000000000", "claim 4000000000"},
+          {"8 400000000000000", "claim 400000000000000"},
+          {"8 13", "claim 13"},
+          {"8 4", "cell 1: its cell offset 4 is below the one before it (8)"},
+          {"-3 12", "cell 0: its cell offset -3 is below the one before it (0)"}}) {
+        std::ofstream(f) << one_hex_ascii_vtu(offsets);
+        try {
+            io::read(f);
+            ADD_FAILURE() << "read offsets " << offsets;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(words), std::string::npos)
+                << "offsets " << offsets << ": " << e.what();
+        }
+    }
+    fs::remove(f);
+}
+
 TEST(VtuCompat, WedgesAndTetsAreRefusedWithTypeAndCount) {
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();

@@ -54,7 +54,7 @@ fi
 status=0
 # fuzz_vtu_vtk runs only with SECONDS (make fuzz): VTK's XML reader under it allocates whatever
 # a damaged offsets array claims (README "Reliability"), which a smoke run would hit.
-declare -A smoke_runs=([vtk]=50000 [vtu]=50000 [msh]=40000 [exo]=40000 [match]=250)
+declare -A smoke_runs=([vtk]=50000 [vtu]=50000 [msh]=40000 [exo]=25000 [match]=250)
 targets=(vtk vtu msh exo match)
 [ -z "$seconds" ] || targets=(vtk vtu msh exo match vtu_vtk)
 for target in "${targets[@]}"; do

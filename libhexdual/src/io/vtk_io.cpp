@@ -13,6 +13,8 @@
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
+#include <vtkLZ4DataCompressor.h>
+#include <vtkLZMADataCompressor.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkObject.h>
@@ -26,8 +28,11 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkUnstructuredGridWriter.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
+#include <vtkZLibDataCompressor.h>
 
 #include <cstring>
 #include <fstream>
@@ -275,6 +280,131 @@ vtkUnstructuredGrid* run_reader(Reader* reader, ErrorCollector* errors) {
     return grid;
 }
 
+// Words [start, start + n) of a DataArray as integers, read by VTK's own parser (which bounds
+// what it reads by what the file holds); fewer when the array is shorter or not integral.
+std::vector<long long> read_words(vtkXMLDataParser* parser, vtkXMLDataElement* array,
+                                  long long start, long long n) {
+    int type = 0;
+    if (!array->GetWordTypeAttribute("type", type))
+        return {};
+    const std::size_t width = parser->GetWordTypeSize(type);
+    if (width == 0 || width > 8 || n <= 0)
+        return {};
+    std::vector<unsigned char> buffer(static_cast<std::size_t>(n) * width);
+    const char* format = array->GetAttribute("format");
+    std::size_t got = 0;
+    if (format && std::strcmp(format, "appended") == 0) {
+        long long offset = 0;
+        if (!array->GetScalarAttribute("offset", offset))
+            return {};
+        got = parser->ReadAppendedData(offset, buffer.data(), static_cast<vtkTypeUInt64>(start),
+                                       static_cast<std::size_t>(n), type);
+    } else {
+        const bool ascii = format && std::strcmp(format, "ascii") == 0;
+        got = parser->ReadInlineData(array, ascii, buffer.data(), static_cast<vtkTypeUInt64>(start),
+                                     static_cast<std::size_t>(n), type);
+    }
+    std::vector<long long> out(got);
+    auto convert = [&](auto sample) {
+        using T = decltype(sample);
+        for (std::size_t k = 0; k < got; ++k) {
+            T v;
+            std::memcpy(&v, buffer.data() + k * sizeof(T), sizeof(T));
+            out[k] = static_cast<long long>(v);
+        }
+    };
+    switch (type) {
+    case VTK_TYPE_INT8:
+        convert(std::int8_t{});
+        break;
+    case VTK_TYPE_UINT8:
+        convert(std::uint8_t{});
+        break;
+    case VTK_TYPE_INT16:
+        convert(std::int16_t{});
+        break;
+    case VTK_TYPE_UINT16:
+        convert(std::uint16_t{});
+        break;
+    case VTK_TYPE_INT32:
+        convert(std::int32_t{});
+        break;
+    case VTK_TYPE_UINT32:
+        convert(std::uint32_t{});
+        break;
+    case VTK_TYPE_INT64:
+        convert(std::int64_t{});
+        break;
+    case VTK_TYPE_UINT64: // a value above 2^63 becomes negative, and is refused as such
+        convert(std::int64_t{});
+        break;
+    default:
+        return {}; // offsets that are not integers: the reader refuses them
+    }
+    return out;
+}
+
+// VTK's XML reader sizes each piece's connectivity array from the piece's last cell offset and
+// allocates it unchecked: one damaged offset in a one-cell ASCII file made it allocate
+// terabytes and abort the process. So, before a file goes to that reader, each piece's offsets
+// (NumberOfCells of them, a count already checked against the file size) are read with VTK's
+// own parser, and must rise from 0 with the connectivity array holding as many ids as the last
+// one says (read as the one id at that index: nothing is allocated for the rest).
+void check_cell_offsets(const std::filesystem::path& file) {
+    // The parser reads inline and appended data from this stream after parsing the tags.
+    std::ifstream stream(file, std::ios::binary);
+    vtkNew<vtkXMLDataParser> parser;
+    parser->SetStream(&stream);
+    if (!stream || !parser->Parse())
+        return; // the reader says what is wrong
+    vtkXMLDataElement* root = parser->GetRootElement();
+    vtkXMLDataElement* grid = root ? root->FindNestedElementWithName("UnstructuredGrid") : nullptr;
+    if (!grid)
+        return;
+    if (const char* c = root->GetAttribute("compressor")) {
+        vtkSmartPointer<vtkDataCompressor> compressor;
+        if (std::strcmp(c, "vtkZLibDataCompressor") == 0)
+            compressor = vtkSmartPointer<vtkZLibDataCompressor>::New();
+        else if (std::strcmp(c, "vtkLZ4DataCompressor") == 0)
+            compressor = vtkSmartPointer<vtkLZ4DataCompressor>::New();
+        else if (std::strcmp(c, "vtkLZMADataCompressor") == 0)
+            compressor = vtkSmartPointer<vtkLZMADataCompressor>::New();
+        parser->SetCompressor(compressor);
+    }
+    int piece = -1;
+    for (int i = 0; i < grid->GetNumberOfNestedElements(); ++i) {
+        vtkXMLDataElement* p = grid->GetNestedElement(i);
+        if (!p->GetName() || std::strcmp(p->GetName(), "Piece") != 0)
+            continue;
+        ++piece;
+        long long cells = 0;
+        vtkXMLDataElement* c = p->FindNestedElementWithName("Cells");
+        if (!c || !p->GetScalarAttribute("NumberOfCells", cells) || cells <= 0)
+            continue;
+        vtkXMLDataElement* offsets =
+            c->FindNestedElementWithNameAndAttribute("DataArray", "Name", "offsets");
+        vtkXMLDataElement* conn =
+            c->FindNestedElementWithNameAndAttribute("DataArray", "Name", "connectivity");
+        if (!offsets || !conn)
+            continue;
+        const std::vector<long long> off = read_words(parser, offsets, 0, cells);
+        if (static_cast<long long>(off.size()) < cells)
+            continue; // a short or non-integral offsets array: the reader refuses it
+        const std::string where = "piece " + std::to_string(piece) + ", cell ";
+        for (std::size_t k = 0; k < off.size(); ++k)
+            if (off[k] < (k ? off[k - 1] : 0))
+                throw InputError(where + std::to_string(k) + ": its cell offset " +
+                                 std::to_string(off[k]) + " is below the one before it (" +
+                                 std::to_string(k ? off[k - 1] : 0) +
+                                 "); the offsets array is damaged");
+        if (off.back() > 0 && read_words(parser, conn, off.back() - 1, 1).size() != 1)
+            throw InputError(where + std::to_string(off.size() - 1) + ": the cell offsets claim " +
+                             std::to_string(off.back()) +
+                             " connectivity entries, but the connectivity array holds fewer; the "
+                             "file is damaged");
+    }
+}
+
 } // namespace
 
 void tally_vtk_cells(const std::map<int, long long>& unsupported,
@@ -305,6 +435,7 @@ HexMesh read_vtk(const std::filesystem::path& file, Format format, ReadReport& r
         vtkNew<vtkXMLUnstructuredGridReader> reader;
         if (!reader->CanReadFile(file.c_str()))
             throw InputError("not a VTK XML unstructured grid (.vtu) file");
+        check_cell_offsets(file);
         reader->SetFileName(file.c_str());
         return from_grid(run_reader(reader.Get(), errors), report);
     }
