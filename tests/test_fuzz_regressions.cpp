@@ -7,6 +7,8 @@
 
 #include <filesystem>
 #include <unistd.h>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace hexdual;
@@ -17,10 +19,12 @@ const fs::path regressions = fs::path(HEXDUAL_RESOURCES).parent_path() / "tests/
 
 TEST(FuzzRegressions, EveryCrashInputIsReadOrRefused) {
     int replayed = 0;
-    for (const std::string ext : {"vtk", "vtu", "msh", "exo"}) {
-        if (!fs::is_directory(regressions / ext))
+    // Folder (fuzz target) and the extension its inputs are read as.
+    for (const auto& [target, ext] : std::vector<std::pair<std::string, std::string>>{
+             {"vtk", "vtk"}, {"vtu", "vtu"}, {"vtu_vtk", "vtu"}, {"msh", "msh"}, {"exo", "exo"}}) {
+        if (!fs::is_directory(regressions / target))
             continue;
-        for (const auto& e : fs::directory_iterator(regressions / ext)) {
+        for (const auto& e : fs::directory_iterator(regressions / target)) {
             // The reader goes by extension; the fuzzer's file names have none.
             const fs::path f = fs::temp_directory_path() /
                                ("hexdual-regression-" + std::to_string(::getpid()) + "." + ext);
@@ -34,7 +38,7 @@ TEST(FuzzRegressions, EveryCrashInputIsReadOrRefused) {
             ++replayed;
         }
     }
-    EXPECT_GE(replayed, 5); // the inputs of the crashes fixed so far are all still here
+    EXPECT_GE(replayed, 9); // the inputs of the crashes fixed so far are all still here
 }
 
 } // namespace

@@ -49,13 +49,19 @@ PY
   head -c 64 /dev/urandom > "$seeds/match/random"
 fi
 
-[ -d "$seeds/vtu_vtk" ] || cp -r "$seeds/vtu" "$seeds/vtu_vtk"
+# VTK's reader gets the layouts hexmatch's own does not read: ASCII and inline base64, plain
+# and compressed (seeds kept in tests/fuzz/seeds/vtu_vtk/).
+if [ ! -d "$seeds/vtu_vtk" ]; then
+  cp -r "$seeds/vtu" "$seeds/vtu_vtk"
+  cp "$here"/seeds/vtu_vtk/* "$seeds/vtu_vtk/"
+fi
 
 status=0
-# fuzz_vtu_vtk runs only with SECONDS (make fuzz): VTK's XML reader under it allocates whatever
-# a damaged offsets array claims (README "Reliability"), which a smoke run would hit.
-declare -A smoke_runs=([vtk]=50000 [vtu]=50000 [msh]=40000 [exo]=25000 [match]=250)
-targets=(vtk vtu msh exo match)
+# fuzz_vtu is hexmatch's own .vtu reader; fuzz_vtu_vtk the whole .vtu path, with VTK's reader
+# for the layouts hexmatch's does not read.
+declare -A smoke_runs=([vtk]=50000 [vtu]=50000 [vtu_vtk]=40000 [msh]=40000 [exo]=25000
+                       [match]=250)
+targets=(vtk vtu vtu_vtk msh exo match)
 [ -z "$seconds" ] || targets=(vtk vtu msh exo match vtu_vtk)
 for target in "${targets[@]}"; do
   exe="$build/tests/fuzz/fuzz_$target"

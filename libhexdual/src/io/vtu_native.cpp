@@ -11,12 +11,14 @@
 #include <lz4.h>
 #include <zlib.h>
 
+#include <array>
 #include <cstring>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 #include <string_view>
 
 namespace hexdual::io::detail {
@@ -403,6 +405,87 @@ void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file) {
 
 namespace {
 
+// The first bytes of a base64 text (at most out.size(), whole groups of 4 characters).
+std::size_t base64_prefix(std::string_view text, std::span<unsigned char> out) {
+    auto value = [](char c) -> int {
+        if (c >= 'A' && c <= 'Z')
+            return c - 'A';
+        if (c >= 'a' && c <= 'z')
+            return c - 'a' + 26;
+        if (c >= '0' && c <= '9')
+            return c - '0' + 52;
+        return c == '+' ? 62 : c == '/' ? 63 : -1;
+    };
+    std::size_t n = 0;
+    for (std::size_t i = 0; i + 4 <= text.size() && n + 3 <= out.size(); i += 4) {
+        int v[4];
+        for (int k = 0; k < 4; ++k)
+            v[k] = value(text[i + k]);
+        if (v[0] < 0 || v[1] < 0 || v[2] < 0 || v[3] < 0)
+            break;
+        const unsigned bits = (v[0] << 18) | (v[1] << 12) | (v[2] << 6) | v[3];
+        out[n++] = static_cast<unsigned char>(bits >> 16);
+        out[n++] = static_cast<unsigned char>(bits >> 8);
+        out[n++] = static_cast<unsigned char>(bits);
+    }
+    return n;
+}
+
+// VTK's parser reads the compression header of an inline (base64) array -- number of blocks,
+// block size, last block size, then one compressed size per block -- and allocates what it
+// says before reading on: a damaged one asked for 16 GB. Each such header must describe blocks
+// that the array's own text can hold.
+void check_inline_headers(std::string_view xml, std::size_t file_size) {
+    const std::size_t appended = xml.find("<AppendedData");
+    const std::string_view head = xml.substr(0, appended);
+    const std::size_t file_tag = head.find("<VTKFile");
+    if (file_tag == std::string_view::npos)
+        return;
+    const std::string_view vtkfile = head.substr(file_tag, head.find('>', file_tag) - file_tag);
+    if (vtkfile.find("compressor=") == std::string_view::npos)
+        return; // uncompressed inline data: its one-word header sizes nothing
+    const std::size_t word =
+        vtkfile.find("header_type=\"UInt64\"") != std::string_view::npos ? 8 : 4;
+    for (std::size_t at = head.find("<DataArray"); at != std::string_view::npos;
+         at = head.find("<DataArray", at + 1)) {
+        const std::size_t close = head.find('>', at);
+        if (close == std::string_view::npos)
+            return; // malformed tags were refused before this
+        const std::string_view tag = head.substr(at, close - at);
+        if (tag.find("format=\"binary\"") == std::string_view::npos || tag.back() == '/')
+            continue;
+        std::string_view text = head.substr(close + 1);
+        text = text.substr(0, text.find('<'));
+        const std::size_t start = text.find_first_not_of(" \t\r\n");
+        if (start == std::string_view::npos)
+            continue;
+        text = text.substr(start);
+        std::array<unsigned char, 24> bytes{};
+        if (base64_prefix(text, std::span(bytes.data(), 3 * word)) < 3 * word)
+            continue; // too short to hold a header: VTK's parser finds nothing to read
+        auto at_word = [&](int k) {
+            std::uint64_t v = 0;
+            std::memcpy(&v, bytes.data() + k * word, word); // little-endian, as VTK writes
+            return v;
+        };
+        const std::uint64_t blocks = at_word(0), size = at_word(1), last = at_word(2);
+        // The header alone is (3 + blocks) words, 4 base64 characters for every 3 bytes.
+        const std::uint64_t header_chars = ((3 + blocks) * word + 2) / 3 * 4;
+        const std::uint64_t most = 1100 * static_cast<std::uint64_t>(file_size) + (1u << 16);
+        if (blocks > text.size() || header_chars > text.size() || size > most || last > most) {
+            const auto name_at = tag.find("Name=\"");
+            const std::string name =
+                name_at == std::string_view::npos
+                    ? std::string("?")
+                    : std::string(
+                          tag.substr(name_at + 6, tag.find('"', name_at + 6) - name_at - 6));
+            throw InputError("the compression header of the inline array '" + name + "' claims " +
+                             std::to_string(blocks) + " blocks of " + std::to_string(size) +
+                             " bytes, more than the file holds; the file is damaged");
+        }
+    }
+}
+
 // What VTK's XML reader needs to find in the tags without crashing (fuzzing showed it
 // dereferencing a missing type, for one): InputError naming the first thing that is off.
 void check_structure_for_vtk(const std::string_view xml, std::size_t file_size) {
@@ -462,6 +545,7 @@ void check_structure_for_vtk(const std::string_view xml, std::size_t file_size) 
     }
     if (files != 1 || pieces < 1)
         throw InputError("the file does not hold one <VTKFile> with a <Piece>");
+    check_inline_headers(xml, file_size);
 }
 
 } // namespace
