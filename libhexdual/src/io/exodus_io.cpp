@@ -14,6 +14,7 @@
 #include <fstream>
 #include <map>
 #include <numeric>
+#include <vector>
 
 namespace hexdual::io::detail {
 
@@ -96,18 +97,29 @@ public:
         if (version_ != 1 && version_ != 2 && version_ != 5)
             fail("unknown netCDF version");
         pos_ = 4;
-        count();                              // numrecs
-        list(0x0A, [&] { name(), count(); }); // dimensions
-        list(0x0C, [&] { attribute(); });     // global attributes
-        list(0x0B, [&] {                      // variables
+        count(); // numrecs
+        std::vector<std::uint64_t> dims;
+        list(0x0A, [&] { name(), dims.push_back(count()); }); // dimensions
+        list(0x0C, [&] { attribute(); });                     // global attributes
+        list(0x0B, [&] {                                      // variables
             name();
             const std::uint64_t ndims = count();
             need(ndims, version_ == 5 ? 8 : 4);
-            for (std::uint64_t d = 0; d < ndims; ++d)
-                count();
+            for (std::uint64_t d = 0; d < ndims; ++d) {
+                // libnetcdf divides by the product of a variable's dimension lengths before
+                // it checks them: a dimension that does not exist, or the record dimension
+                // (length 0) anywhere but first, made that product 0 (a division by zero).
+                const std::uint64_t id = count();
+                if (id >= dims.size())
+                    fail("a variable names a dimension that does not exist");
+                if (dims[id] == 0 && d > 0)
+                    fail("a variable has the record dimension other than first");
+            }
             list(0x0C, [&] { attribute(); });
-            word32(); // type
-            count();  // vsize
+            const std::uint64_t type = word32();
+            if (type == 0 || type > (version_ == 5 ? 11u : 6u))
+                fail("a variable has an unknown type");
+            count(); // vsize
             if (version_ == 1)
                 word32();
             else
