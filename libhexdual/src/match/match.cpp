@@ -314,6 +314,7 @@ struct Pairing {
     std::vector<std::pair<int, int>> pairs;
     std::vector<int> un_a, un_b;
     Index strict = 0;
+    std::vector<char> is_strict;                 // per pair: within delta (Definition 1)
     std::vector<std::vector<Aligned>> sequences; // per family, in order along it
 };
 
@@ -389,8 +390,8 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
                 --j;
                 out.pairs.emplace_back(la[i].index, lb[j].index);
                 used_a[la[i].index] = used_b[lb[j].index] = 1;
-                if (gap(la[i].index, lb[j].index, inf) < delta)
-                    ++out.strict;
+                out.is_strict.push_back(gap(la[i].index, lb[j].index, inf) < delta);
+                out.strict += out.is_strict.back();
                 seq.push_back({la[i].index, lb[j].index, la[i].position, lb[j].position});
             } else if (h == 2) {
                 --i;
@@ -1296,6 +1297,12 @@ void find_interface(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions
         rep.surface_b_name = it->second;
 }
 
+// Delta and gamma, given or derived from h, the smaller mean edge of the two interfaces.
+void set_tolerances(const MatchOptions& o, double h, MatchReport& rep) {
+    rep.delta = o.delta > 0 ? o.delta : 0.2 * h;
+    rep.gamma = o.gamma > 0 ? o.gamma : 0.75 * h;
+}
+
 MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& o,
                       bool one_model) {
     const auto t_start = Clock::now();
@@ -1333,8 +1340,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     InterfaceMesh ib = build_interface(*b.mesh, b.surface);
     check_requirements(a, ia, b, ib, rep.beta, rep);
     const double h = std::min(ia.mean_edge, ib.mean_edge);
-    rep.delta = o.delta > 0 ? o.delta : 0.2 * h;
-    rep.gamma = o.gamma > 0 ? o.gamma : 0.75 * h;
+    set_tolerances(o, h, rep);
     const Index quads_a0 = static_cast<Index>(ia.quads.size());
     const Index quads_b0 = static_cast<Index>(ib.quads.size());
     rep.chords_a = static_cast<Index>(ia.chords.size());
@@ -1665,24 +1671,22 @@ InterfaceChords interface_chords(const HexMesh& a_in, const HexMesh& b_in, const
     const InterfaceMesh ia = build_interface(*a.mesh, a.surface);
     const InterfaceMesh ib = build_interface(*b.mesh, b.surface);
     check_requirements(a, ia, b, ib, rep.beta, rep);
+    set_tolerances(o, std::min(ia.mean_edge, ib.mean_edge), rep);
     InterfaceChords out;
     out.surface_a = a.surface;
     out.surface_b = b.surface;
-    const double h = std::min(ia.mean_edge, ib.mean_edge);
     out.beta = rep.beta;
-    out.delta = o.delta > 0 ? o.delta : 0.2 * h;
-    out.gamma = o.gamma > 0 ? o.gamma : 0.75 * h;
+    out.delta = rep.delta;
+    out.gamma = rep.gamma;
     for (const auto& [I, list] : {std::pair{&ia, &out.a}, std::pair{&ib, &out.b}})
         for (const IChord& c : I->chords)
             list->push_back({c.polyline, c.closed, -1, false});
     const Pairing P = pair_chords(*a.mesh, ia, *b.mesh, ib, out.delta, out.gamma);
-    for (const auto& [i, j] : P.pairs) {
-        const PolylineDistance di(ia.chords[i].polyline), dj(ib.chords[j].polyline);
-        const bool strict =
-            chord_gap(ia.chords[i].polyline, di, ib.chords[j].polyline, dj, out.delta) < out.delta;
+    for (std::size_t k = 0; k < P.pairs.size(); ++k) {
+        const auto [i, j] = P.pairs[k];
         out.a[i].partner = j;
         out.b[j].partner = i;
-        out.a[i].strict = out.b[j].strict = strict;
+        out.a[i].strict = out.b[j].strict = P.is_strict[k];
     }
     return out;
 }
