@@ -619,10 +619,23 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
         if ((comp.empty() || comp == "vtkLZ4DataCompressor" || comp == "vtkZLibDataCompressor") &&
             (ht.empty() || ht == "UInt32" || ht == "UInt64") && mark != std::string_view::npos) {
             const AppendedReader check(bytes, mark + 1, ht == "UInt64", comp);
-            for (const auto& a : arrays)
-                if (check.decoded_size(a.offset) > 64 * bytes.size() + (std::uint64_t{1} << 24))
+            const bool has_points = to_size(attr(piece, "NumberOfPoints")) > 0;
+            const bool has_cells = to_size(attr(piece, "NumberOfCells")) > 0;
+            for (const auto& a : arrays) {
+                const std::uint64_t size = check.decoded_size(a.offset);
+                if (size > 64 * bytes.size() + (std::uint64_t{1} << 24))
                     throw InputError("the appended array '" + a.name +
                                      "' claims more data than the file can hold");
+                // VTK's parser reads block 0 of a compressed array with no blocks (a null
+                // dereference) when the piece needs values from it.
+                const bool needed =
+                    ((a.section == "Points" || a.section == "PointData") && has_points) ||
+                    ((a.section == "Cells" || a.section == "CellData") && has_cells);
+                if (size == 0 && needed && !comp.empty())
+                    throw InputError("the appended array '" + a.name + "' holds no data, but the " +
+                                     "piece has " + (has_cells ? "cells" : "points") +
+                                     " that need it");
+            }
         }
         return std::nullopt;
     };
