@@ -511,8 +511,17 @@ void check_structure_for_vtk(const std::string_view xml, std::size_t file_size) 
             throw InputError("<" + t.name + "> has " + k + "=\"" + v.value_or("") +
                              "\", which is not a count this file can hold");
     };
+    // What a .vtu holds; VTK's reader dereferenced the array it did not make of an unknown
+    // element inside <FieldData>.
+    static const std::set<std::string> elements = {
+        "VTKFile",      "UnstructuredGrid", "FieldData", "Piece",     "PointData",
+        "CellData",     "Points",           "Cells",     "DataArray", "Array",
+        "AppendedData", "InformationKey",   "Value"};
     int files = 0, pieces = 0;
     for (const Tag& t : *tags) {
+        if (!elements.count(t.name))
+            throw InputError("the file holds an element <" + t.name.substr(0, 40) +
+                             ">, which a VTK unstructured grid does not have");
         if (t.name == "VTKFile") {
             ++files;
             if (get(t, "type") != std::optional<std::string>("UnstructuredGrid"))
