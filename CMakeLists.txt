@@ -92,6 +92,8 @@ find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOCore IOXML I
              IOLegacy exodusII FiltersVerdict)
 message(STATUS "hexdual: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
+# netCDF itself (under exodusII): the Exodus reader checks some arrays through it first.
+find_library(HEXDUAL_NETCDF_LIBRARY netcdf REQUIRED)
 find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 add_library(hexdual_gmsh INTERFACE)

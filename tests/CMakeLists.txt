@@ -56,7 +56,6 @@ add_dependencies(test_cli_hostile hexmatch)
 hexdual_test(test_atomic_output hexdual::io)
 add_dependencies(test_atomic_output hexmatch)
 hexdual_test(test_fuzz_regressions hexdual::io)
-find_library(HEXDUAL_NETCDF_LIBRARY netcdf REQUIRED)
 hexdual_test(test_exodus64 hexdual::io VTK::exodusII ${HEXDUAL_NETCDF_LIBRARY})
 
 # The ParaView plugin (issue #5): pvpython scripts that compare the plugin with the CLI, and the

@@ -7,6 +7,7 @@
 #include "hexdual/hex_tables.hpp"
 #include "hexdual/topology.hpp"
 
+#include <netcdf.h>
 #include <vtk_exodusII.h>
 
 #include <algorithm>
@@ -185,6 +186,47 @@ private:
     }
 };
 
+// exodusII's id lookup frees its list of ids, but keeps the pointer, when an object type's
+// status array cannot be read, and frees it again in ex_close() (a double free the fuzzer
+// found). So the status and id arrays it looks up are read here first, through netCDF as it
+// reads them; one that cannot be read is refused by name.
+void check_lookup_arrays(const std::filesystem::path& file) {
+    int nc = -1;
+    if (nc_open(file.c_str(), NC_NOWRITE, &nc) != NC_NOERR)
+        return; // ex_open() fails on it too, and says so
+    std::string bad;
+    int nvars = 0;
+    nc_inq_nvars(nc, &nvars);
+    for (int v = 0; v < nvars && bad.empty(); ++v) {
+        char name[NC_MAX_NAME + 1] = {};
+        int ndims = 0;
+        int dims[NC_MAX_VAR_DIMS] = {};
+        if (nc_inq_varname(nc, v, name) != NC_NOERR || nc_inq_varndims(nc, v, &ndims) != NC_NOERR ||
+            ndims > NC_MAX_VAR_DIMS || nc_inq_vardimid(nc, v, dims) != NC_NOERR)
+            continue;
+        const std::string n = name;
+        if (!n.ends_with("_status") && !n.ends_with("_prop1"))
+            continue;
+        std::size_t values = 1;
+        for (int d = 0; d < ndims; ++d) {
+            std::size_t len = 0;
+            nc_inq_dimlen(nc, dims[d], &len);
+            values *= len;
+        }
+        if (values > (std::size_t{1} << 26)) {
+            bad = n;
+            break;
+        }
+        std::vector<int> buffer(std::max<std::size_t>(values, 1));
+        if (nc_get_var_int(nc, v, buffer.data()) != NC_NOERR)
+            bad = n;
+    }
+    nc_close(nc);
+    if (!bad.empty())
+        throw InputError("not a readable Exodus II file: its array '" + bad +
+                         "' (object ids or status) cannot be read as integers");
+}
+
 bool looks_like_netcdf(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     char magic[8] = {};
@@ -212,6 +254,7 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
     ex_opts(0); // no messages on stderr: every failure becomes an InputError
     int cpu_ws = 8, io_ws = 0;
     float version = 0;
+    check_lookup_arrays(file);
     ExodusFile exo(ex_open(file.c_str(), EX_READ, &cpu_ws, &io_ws, &version));
     if (exo.id() < 0)
         throw InputError("not a readable Exodus II file");

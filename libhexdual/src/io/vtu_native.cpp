@@ -11,6 +11,7 @@
 #include <lz4.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <fstream>
@@ -132,6 +133,7 @@ std::optional<std::vector<Tag>> scan_tags(const std::string& xml) {
 struct ArrayRef {
     std::string section, type, name;
     std::size_t offset = 0, components = 1;
+    std::string tuples; // NumberOfTuples, as written (string arrays need it)
 };
 
 std::size_t type_size(const std::string& type) {
@@ -605,7 +607,7 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
             }
             const std::string comps = get("NumberOfComponents");
             arrays.push_back({section, get("type"), get("Name"), to_size(get("offset")),
-                              comps.empty() ? 1 : to_size(comps)});
+                              comps.empty() ? 1 : to_size(comps), get("NumberOfTuples")});
         } else if (t.name == "AppendedData") {
             if (t.attributes.count("encoding") && t.attributes.at("encoding") != "raw") {
                 check_structure_for_vtk(view, bytes.size());
@@ -644,6 +646,17 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
                     throw InputError("the appended array '" + a.name + "' holds no data, but the " +
                                      "piece has " + (has_cells ? "cells" : "points") +
                                      " that need it");
+                // VTK's reader writes past a string array that holds more strings (each ended
+                // by a 0 byte) than its NumberOfTuples.
+                if (a.type == "String" && size > 0) {
+                    const Bytes data = check.decode(a.offset);
+                    const auto strings =
+                        static_cast<std::size_t>(std::count(data.begin(), data.end(), '\0'));
+                    if (to_size(a.tuples.empty() ? "1" : a.tuples) < strings + (data.back() != 0))
+                        throw InputError("the string array '" + a.name + "' holds " +
+                                         std::to_string(strings) + " strings, more than its " +
+                                         "NumberOfTuples (" + a.tuples + ")");
+                }
             }
         }
         return std::nullopt;
