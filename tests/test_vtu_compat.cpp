@@ -81,7 +81,8 @@ TEST(VtuCompat, VtkReadsWhatHexdualWrites) {
 class VtkWritten : public ::testing::TestWithParam<int> {};
 
 // 0: LZ4 + UInt32 headers (VTK's defaults with LZ4), 1: zlib, 2: raw + UInt64, 3: ASCII,
-// 4: base64 binary — the last two are read through VTK's reader.
+// 4: base64 binary, 5: big-endian appended zlib, 6: big-endian base64 LZ4 — 3 to 6 are read
+// through VTK's reader, after hexdual's checks of their headers (in the file's byte order).
 TEST_P(VtkWritten, HexdualReadsItBackExactly) {
     const HexMesh m = sample();
     const fs::path ours = temp("src.vtu");
@@ -110,6 +111,17 @@ TEST_P(VtkWritten, HexdualReadsItBackExactly) {
     case 4:
         w->SetDataModeToBinary();
         break;
+    case 5:
+        w->SetByteOrderToBigEndian();
+        w->SetCompressorTypeToZLib();
+        w->SetDataModeToAppended();
+        w->EncodeAppendedDataOff();
+        break;
+    case 6:
+        w->SetByteOrderToBigEndian();
+        w->SetCompressorTypeToLZ4();
+        w->SetDataModeToBinary();
+        break;
     }
     if (GetParam() <= 2) {
         w->SetDataModeToAppended();
@@ -128,7 +140,7 @@ TEST_P(VtkWritten, HexdualReadsItBackExactly) {
     fs::remove(f);
 }
 
-INSTANTIATE_TEST_SUITE_P(Layouts, VtkWritten, ::testing::Values(0, 1, 2, 3, 4));
+INSTANTIATE_TEST_SUITE_P(Layouts, VtkWritten, ::testing::Values(0, 1, 2, 3, 4, 5, 6));
 
 TEST(VtuCompat, CorruptCompressedBlocksAreRefusedNotTrusted) {
     const HexMesh m = make_grid(6, 6, 6);

@@ -183,8 +183,10 @@ std::vector<long long> as_integers(const Bytes& bytes, const std::string& type) 
 
 class AppendedReader {
 public:
-    AppendedReader(const Bytes& file_bytes, std::size_t base, bool header64, std::string compressor)
-        : data_(file_bytes), base_(base), header64_(header64), compressor_(std::move(compressor)) {}
+    AppendedReader(const Bytes& file_bytes, std::size_t base, bool header64, std::string compressor,
+                   bool big_endian = false)
+        : data_(file_bytes), base_(base), header64_(header64), big_endian_(big_endian),
+          compressor_(std::move(compressor)) {}
 
     // Decodes the array at `offset` straight into `dst`, which must take exactly `bytes`.
     void decode_into(std::size_t offset, void* dst, std::size_t bytes) const {
@@ -274,6 +276,7 @@ private:
         return total;
     }
     bool header64_;
+    bool big_endian_; // the file's byte order, for the headers of files VTK reads
     std::string compressor_;
 
     void need(std::size_t at, std::uint64_t n) const {
@@ -284,12 +287,9 @@ private:
         const std::size_t w = header64_ ? 8 : 4;
         need(at, w);
         std::uint64_t v = 0;
-        if (header64_) {
-            std::memcpy(&v, data_.data() + at, 8);
-        } else {
-            std::uint32_t v32;
-            std::memcpy(&v32, data_.data() + at, 4);
-            v = v32;
+        for (std::size_t k = 0; k < w; ++k) {
+            const auto byte = static_cast<std::uint64_t>(static_cast<unsigned char>(data_[at + k]));
+            v |= byte << (8 * (big_endian_ ? w - 1 - k : k));
         }
         at += w;
         return v;
@@ -448,6 +448,7 @@ void check_inline_headers(std::string_view xml, std::size_t file_size) {
         return; // uncompressed inline data: its one-word header sizes nothing
     const std::size_t word =
         vtkfile.find("header_type=\"UInt64\"") != std::string_view::npos ? 8 : 4;
+    const bool big_endian = vtkfile.find("byte_order=\"BigEndian\"") != std::string_view::npos;
     for (std::size_t at = head.find("<DataArray"); at != std::string_view::npos;
          at = head.find("<DataArray", at + 1)) {
         const std::size_t close = head.find('>', at);
@@ -467,7 +468,9 @@ void check_inline_headers(std::string_view xml, std::size_t file_size) {
             continue; // too short to hold a header: VTK's parser finds nothing to read
         auto at_word = [&](int k) {
             std::uint64_t v = 0;
-            std::memcpy(&v, bytes.data() + k * word, word); // little-endian, as VTK writes
+            for (std::size_t b = 0; b < word; ++b)
+                v |= static_cast<std::uint64_t>(bytes[k * word + b])
+                     << (8 * (big_endian ? word - 1 - b : b));
             return v;
         };
         const std::uint64_t blocks = at_word(0), size = at_word(1), last = at_word(2);
@@ -534,6 +537,11 @@ void check_structure_for_vtk(const std::string_view xml, std::size_t file_size) 
                 throw InputError("<VTKFile> has header_type \"" + *h + "\"");
             if (const auto b = get(t, "byte_order"); b && *b != "LittleEndian" && *b != "BigEndian")
                 throw InputError("<VTKFile> has byte_order \"" + *b + "\"");
+            // Without it VTK guesses the order of binary headers, and trusts what it decodes.
+            if (!get(t, "byte_order") &&
+                (xml.find("format=\"binary\"") != std::string_view::npos ||
+                 xml.find("format=\"appended\"") != std::string_view::npos))
+                throw InputError("<VTKFile> has no byte_order, which its binary data needs");
         } else if (t.name == "Piece") {
             ++pieces;
             count(t, "NumberOfPoints", 64 * file_size);
@@ -629,7 +637,8 @@ std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadRe
         const std::size_t mark = view.find('_', appended);
         if ((comp.empty() || comp == "vtkLZ4DataCompressor" || comp == "vtkZLibDataCompressor") &&
             (ht.empty() || ht == "UInt32" || ht == "UInt64") && mark != std::string_view::npos) {
-            const AppendedReader check(bytes, mark + 1, ht == "UInt64", comp);
+            const AppendedReader check(bytes, mark + 1, ht == "UInt64", comp,
+                                       attr(vtkfile, "byte_order") == "BigEndian");
             const bool has_points = to_size(attr(piece, "NumberOfPoints")) > 0;
             const bool has_cells = to_size(attr(piece, "NumberOfCells")) > 0;
             for (const auto& a : arrays) {
