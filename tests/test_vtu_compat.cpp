@@ -81,8 +81,9 @@ TEST(VtuCompat, VtkReadsWhatHexdualWrites) {
 class VtkWritten : public ::testing::TestWithParam<int> {};
 
 // 0: LZ4 + UInt32 headers (VTK's defaults with LZ4), 1: zlib, 2: raw + UInt64, 3: ASCII,
-// 4: base64 binary, 5: big-endian appended zlib, 6: big-endian base64 LZ4 — 3 to 6 are read
-// through VTK's reader, after hexdual's checks of their headers (in the file's byte order).
+// 4: base64 binary, 5: big-endian appended zlib, 6: big-endian base64 LZ4, 7: base64-encoded
+// appended zlib — 3 to 7 are read through VTK's reader, after hexdual's checks of their
+// headers (in the file's byte order).
 TEST_P(VtkWritten, HexdualReadsItBackExactly) {
     const HexMesh m = sample();
     const fs::path ours = temp("src.vtu");
@@ -122,6 +123,11 @@ TEST_P(VtkWritten, HexdualReadsItBackExactly) {
         w->SetCompressorTypeToLZ4();
         w->SetDataModeToBinary();
         break;
+    case 7:
+        w->SetCompressorTypeToZLib();
+        w->SetDataModeToAppended();
+        w->EncodeAppendedDataOn();
+        break;
     }
     if (GetParam() <= 2) {
         w->SetDataModeToAppended();
@@ -140,7 +146,7 @@ TEST_P(VtkWritten, HexdualReadsItBackExactly) {
     fs::remove(f);
 }
 
-INSTANTIATE_TEST_SUITE_P(Layouts, VtkWritten, ::testing::Values(0, 1, 2, 3, 4, 5, 6));
+INSTANTIATE_TEST_SUITE_P(Layouts, VtkWritten, ::testing::Values(0, 1, 2, 3, 4, 5, 6, 7));
 
 TEST(VtuCompat, CorruptCompressedBlocksAreRefusedNotTrusted) {
     const HexMesh m = make_grid(6, 6, 6);

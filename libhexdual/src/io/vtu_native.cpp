@@ -433,11 +433,39 @@ std::size_t base64_prefix(std::string_view text, std::span<unsigned char> out) {
     return n;
 }
 
-// VTK's parser reads the compression header of an inline (base64) array -- number of blocks,
-// block size, last block size, then one compressed size per block -- and allocates what it
-// says before reading on: a damaged one asked for 16 GB. Each such header must describe blocks
-// that the array's own text can hold.
-void check_inline_headers(std::string_view xml, std::size_t file_size) {
+// The compression header at the start of a base64 text (an inline array, or one in base64
+// appended data): it must describe blocks that the text can hold.
+void check_base64_header(std::string_view text, std::size_t word, bool big_endian,
+                         std::size_t file_size, const std::string& name) {
+    const std::size_t start = text.find_first_not_of(" \t\r\n");
+    if (start == std::string_view::npos)
+        return;
+    text = text.substr(start);
+    std::array<unsigned char, 24> bytes{};
+    if (base64_prefix(text, std::span(bytes.data(), 3 * word)) < 3 * word)
+        return; // too short to hold a header: VTK's parser finds nothing to read
+    auto at_word = [&](int k) {
+        std::uint64_t v = 0;
+        for (std::size_t b = 0; b < word; ++b)
+            v |= static_cast<std::uint64_t>(bytes[k * word + b])
+                 << (8 * (big_endian ? word - 1 - b : b));
+        return v;
+    };
+    const std::uint64_t blocks = at_word(0), size = at_word(1), last = at_word(2);
+    // The header alone is (3 + blocks) words, 4 base64 characters for every 3 bytes.
+    const std::uint64_t header_chars = ((3 + blocks) * word + 2) / 3 * 4;
+    const std::uint64_t most = 1100 * static_cast<std::uint64_t>(file_size) + (1u << 16);
+    if (blocks > text.size() || header_chars > text.size() || size > most || last > most)
+        throw InputError("the compression header of the array '" + name + "' claims " +
+                         std::to_string(blocks) + " blocks of " + std::to_string(size) +
+                         " bytes, more than the file holds; the file is damaged");
+}
+
+// VTK's parser reads the compression header of a base64 array -- number of blocks, block
+// size, last block size, then one compressed size per block -- and allocates what it says
+// before reading on: a damaged one asked for 16 GB. So every inline binary array's header, and
+// every header in base64 appended data, is checked first.
+void check_base64_headers(std::string_view xml, std::size_t file_size) {
     const std::size_t appended = xml.find("<AppendedData");
     const std::string_view head = xml.substr(0, appended);
     const std::size_t file_tag = head.find("<VTKFile");
@@ -445,48 +473,43 @@ void check_inline_headers(std::string_view xml, std::size_t file_size) {
         return;
     const std::string_view vtkfile = head.substr(file_tag, head.find('>', file_tag) - file_tag);
     if (vtkfile.find("compressor=") == std::string_view::npos)
-        return; // uncompressed inline data: its one-word header sizes nothing
+        return; // uncompressed data: its one-word header sizes nothing
     const std::size_t word =
         vtkfile.find("header_type=\"UInt64\"") != std::string_view::npos ? 8 : 4;
     const bool big_endian = vtkfile.find("byte_order=\"BigEndian\"") != std::string_view::npos;
+    // The base64 appended data, when there is some: after the '_' that follows the tag.
+    std::string_view encoded;
+    if (appended != std::string_view::npos) {
+        const std::size_t tag_end = xml.find('>', appended);
+        const std::string_view tag = xml.substr(appended, tag_end - appended);
+        if (tag_end != std::string_view::npos &&
+            tag.find("encoding=\"base64\"") != std::string_view::npos) {
+            const std::size_t mark = xml.find('_', tag_end);
+            if (mark != std::string_view::npos)
+                encoded = xml.substr(mark + 1);
+        }
+    }
     for (std::size_t at = head.find("<DataArray"); at != std::string_view::npos;
          at = head.find("<DataArray", at + 1)) {
         const std::size_t close = head.find('>', at);
         if (close == std::string_view::npos)
             return; // malformed tags were refused before this
         const std::string_view tag = head.substr(at, close - at);
-        if (tag.find("format=\"binary\"") == std::string_view::npos || tag.back() == '/')
-            continue;
-        std::string_view text = head.substr(close + 1);
-        text = text.substr(0, text.find('<'));
-        const std::size_t start = text.find_first_not_of(" \t\r\n");
-        if (start == std::string_view::npos)
-            continue;
-        text = text.substr(start);
-        std::array<unsigned char, 24> bytes{};
-        if (base64_prefix(text, std::span(bytes.data(), 3 * word)) < 3 * word)
-            continue; // too short to hold a header: VTK's parser finds nothing to read
-        auto at_word = [&](int k) {
-            std::uint64_t v = 0;
-            for (std::size_t b = 0; b < word; ++b)
-                v |= static_cast<std::uint64_t>(bytes[k * word + b])
-                     << (8 * (big_endian ? word - 1 - b : b));
-            return v;
+        const auto attribute = [&](std::string_view key) {
+            const std::size_t k = tag.find(key);
+            if (k == std::string_view::npos)
+                return std::string();
+            const std::size_t v = k + key.size();
+            return std::string(tag.substr(v, tag.find('"', v) - v));
         };
-        const std::uint64_t blocks = at_word(0), size = at_word(1), last = at_word(2);
-        // The header alone is (3 + blocks) words, 4 base64 characters for every 3 bytes.
-        const std::uint64_t header_chars = ((3 + blocks) * word + 2) / 3 * 4;
-        const std::uint64_t most = 1100 * static_cast<std::uint64_t>(file_size) + (1u << 16);
-        if (blocks > text.size() || header_chars > text.size() || size > most || last > most) {
-            const auto name_at = tag.find("Name=\"");
-            const std::string name =
-                name_at == std::string_view::npos
-                    ? std::string("?")
-                    : std::string(
-                          tag.substr(name_at + 6, tag.find('"', name_at + 6) - name_at - 6));
-            throw InputError("the compression header of the inline array '" + name + "' claims " +
-                             std::to_string(blocks) + " blocks of " + std::to_string(size) +
-                             " bytes, more than the file holds; the file is damaged");
+        const std::string name = attribute("Name=\"");
+        if (tag.find("format=\"binary\"") != std::string_view::npos && tag.back() != '/') {
+            std::string_view text = head.substr(close + 1);
+            check_base64_header(text.substr(0, text.find('<')), word, big_endian, file_size, name);
+        } else if (tag.find("format=\"appended\"") != std::string_view::npos && !encoded.empty()) {
+            const std::size_t offset = to_size(attribute("offset=\""));
+            if (offset < encoded.size())
+                check_base64_header(encoded.substr(offset), word, big_endian, file_size, name);
         }
     }
 }
@@ -564,7 +587,7 @@ void check_structure_for_vtk(const std::string_view xml, std::size_t file_size) 
     }
     if (files != 1 || pieces < 1)
         throw InputError("the file does not hold one <VTKFile> with a <Piece>");
-    check_inline_headers(xml, file_size);
+    check_base64_headers(xml, file_size);
 }
 
 } // namespace
