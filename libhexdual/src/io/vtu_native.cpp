@@ -434,17 +434,25 @@ std::size_t base64_prefix(std::string_view text, std::span<unsigned char> out) {
 }
 
 // The compression header at the start of a base64 text (an inline array, or one in base64
-// appended data): it must describe blocks that the text can hold.
+// appended data): number of blocks, block size, last block size, then each block's compressed
+// size. It must describe blocks that the text can hold, and, where VTK will read values from the
+// array (`needed`), at least one block: VTK reads block 0 of an array without blocks.
 void check_base64_header(std::string_view text, std::size_t word, bool big_endian,
-                         std::size_t file_size, const std::string& name) {
+                         std::size_t file_size, const std::string& name, bool needed) {
     const std::size_t start = text.find_first_not_of(" \t\r\n");
     if (start == std::string_view::npos)
         return;
     text = text.substr(start);
-    std::array<unsigned char, 24> bytes{};
-    if (base64_prefix(text, std::span(bytes.data(), 3 * word)) < 3 * word)
-        return; // too short to hold a header: VTK's parser finds nothing to read
-    auto at_word = [&](int k) {
+    std::vector<unsigned char> bytes(3 * word);
+    if (base64_prefix(text, bytes) < 3 * word) {
+        // Not base64 from here on (an offset into the middle of another array's text, say):
+        // VTK decodes it anyway and trusts the result.
+        if (needed)
+            throw InputError("the compression header of the array '" + name +
+                             "' is not base64 where the array starts; the file is damaged");
+        return;
+    }
+    auto at_word = [&](std::size_t k) {
         std::uint64_t v = 0;
         for (std::size_t b = 0; b < word; ++b)
             v |= static_cast<std::uint64_t>(bytes[k * word + b])
@@ -455,10 +463,25 @@ void check_base64_header(std::string_view text, std::size_t word, bool big_endia
     // The header alone is (3 + blocks) words, 4 base64 characters for every 3 bytes.
     const std::uint64_t header_chars = ((3 + blocks) * word + 2) / 3 * 4;
     const std::uint64_t most = 1100 * static_cast<std::uint64_t>(file_size) + (1u << 16);
+    auto refuse = [&](const std::string& what) {
+        throw InputError("the compression header of the array '" + name + "' " + what +
+                         "; the file is damaged");
+    };
     if (blocks > text.size() || header_chars > text.size() || size > most || last > most)
-        throw InputError("the compression header of the array '" + name + "' claims " +
-                         std::to_string(blocks) + " blocks of " + std::to_string(size) +
-                         " bytes, more than the file holds; the file is damaged");
+        refuse("claims " + std::to_string(blocks) + " blocks of " + std::to_string(size) +
+               " bytes, more than the file holds");
+    if (blocks == 0 && needed)
+        refuse("has no blocks, but the piece needs values from it");
+    bytes.assign(((3 + blocks) * word + 2) / 3 * 3, 0); // whole groups of 3 bytes
+    if (base64_prefix(text, bytes) < (3 + blocks) * word)
+        return; // the header is cut short: VTK's parser reads nothing more
+    // Each block's compressed bytes, within what the array's text holds.
+    std::uint64_t compressed = 0;
+    for (std::uint64_t k = 0; k < blocks; ++k) {
+        compressed += at_word(3 + k);
+        if (compressed > text.size())
+            refuse("claims compressed blocks longer than the array's text");
+    }
 }
 
 // VTK's parser reads the compression header of a base64 array -- number of blocks, block
@@ -489,6 +512,14 @@ void check_base64_headers(std::string_view xml, std::size_t file_size) {
                 encoded = xml.substr(mark + 1);
         }
     }
+    // A <DataArray> lies in a piece; VTK reads values from it when the piece has any points
+    // or cells (field data, the <Array>s, may be empty).
+    const std::size_t piece = head.find("<Piece");
+    const std::string_view piece_tag =
+        piece == std::string_view::npos ? std::string_view() : head.substr(piece, 200);
+    const bool pieces_have_values =
+        piece_tag.find("NumberOfPoints=\"0\"") == std::string_view::npos ||
+        piece_tag.find("NumberOfCells=\"0\"") == std::string_view::npos;
     for (std::size_t at = head.find("<DataArray"); at != std::string_view::npos;
          at = head.find("<DataArray", at + 1)) {
         const std::size_t close = head.find('>', at);
@@ -505,11 +536,13 @@ void check_base64_headers(std::string_view xml, std::size_t file_size) {
         const std::string name = attribute("Name=\"");
         if (tag.find("format=\"binary\"") != std::string_view::npos && tag.back() != '/') {
             std::string_view text = head.substr(close + 1);
-            check_base64_header(text.substr(0, text.find('<')), word, big_endian, file_size, name);
+            check_base64_header(text.substr(0, text.find('<')), word, big_endian, file_size, name,
+                                pieces_have_values);
         } else if (tag.find("format=\"appended\"") != std::string_view::npos && !encoded.empty()) {
             const std::size_t offset = to_size(attribute("offset=\""));
             if (offset < encoded.size())
-                check_base64_header(encoded.substr(offset), word, big_endian, file_size, name);
+                check_base64_header(encoded.substr(offset), word, big_endian, file_size, name,
+                                    pieces_have_values);
         }
     }
 }
