@@ -4,6 +4,7 @@
 #include <cctype>
 #include <fstream>
 #include <new>
+#include <stdexcept>
 
 namespace hexdual::io {
 
@@ -75,6 +76,10 @@ HexMesh read(const fs::path& file, ReadReport* report, const ReadOptions& option
         throw InputError(file.string() + ": " + e.what());
     } catch (const std::bad_alloc&) {
         throw InputError(file.string() + ": the file declares more data than fits in memory "
+                                         "(a corrupt or hostile header?)");
+    } catch (const std::length_error&) {
+        // A reader library sized a container from a damaged count (VTK's XML parser does).
+        throw InputError(file.string() + ": the file declares a size no container can hold "
                                          "(a corrupt or hostile header?)");
     }
     if (options.mirrored == Mirrored::refuse) {

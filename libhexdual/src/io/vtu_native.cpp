@@ -616,6 +616,11 @@ void check_structure_for_vtk(const std::string_view xml, std::size_t file_size) 
                 count(t, "NumberOfTuples", 64 * file_size);
             if (get(t, "offset"))
                 count(t, "offset", file_size);
+        } else if (t.name == "AppendedData") {
+            // VTK reads any other encoding as raw, whose headers hexdual has not checked.
+            if (const auto e = get(t, "encoding"); e && *e != "raw" && *e != "base64")
+                throw InputError("<AppendedData> has an unknown encoding \"" + e->substr(0, 20) +
+                                 "\"");
         }
     }
     if (files != 1 || pieces < 1)
