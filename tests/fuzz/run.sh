@@ -58,11 +58,22 @@ fi
 
 status=0
 # fuzz_vtu is hexmatch's own .vtu reader; fuzz_vtu_vtk the whole .vtu path, with VTK's reader
-# for the layouts hexmatch's does not read.
-declare -A smoke_runs=([vtk]=50000 [vtu]=50000 [vtu_vtk]=40000 [msh]=40000 [exo]=25000
-                       [match]=250)
-targets=(vtk vtu vtu_vtk msh exo match)
+# for the layouts hexmatch's does not read. fuzz_vtu_vtk runs only with SECONDS (make fuzz):
+# longer runs still find damaged files for which VTK's reader allocates gigabytes before it
+# refuses them (tests/fuzz/open/), which a smoke run in another build tree could hit. Its
+# fixed regressions are replayed in the smoke run all the same.
+declare -A smoke_runs=([vtk]=50000 [vtu]=50000 [msh]=40000 [exo]=25000 [match]=250)
+targets=(vtk vtu msh exo match)
 [ -z "$seconds" ] || targets=(vtk vtu msh exo match vtu_vtk)
+# The smoke run still replays fuzz_vtu_vtk's regressions (the test suite reads them too).
+if [ -z "$seconds" ] && [ -n "$(ls -A "$here/regressions/vtu_vtk" 2>/dev/null)" ]; then
+  echo "fuzz_vtu_vtk: replaying $(ls "$here/regressions/vtu_vtk" | wc -l) regression input(s)"
+  if ! "$build/tests/fuzz/fuzz_vtu_vtk" "$here/regressions/vtu_vtk"/* \
+      > "$work/vtu_vtk-regressions.log" 2>&1; then
+    echo "fuzz_vtu_vtk: a regression input fails again; see $work/vtu_vtk-regressions.log" >&2
+    status=1
+  fi
+fi
 for target in "${targets[@]}"; do
   exe="$build/tests/fuzz/fuzz_$target"
   regressions="$here/regressions/$target"
