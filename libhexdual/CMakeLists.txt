@@ -42,9 +42,8 @@ add_library(hexdual::io ALIAS hexdual_io)
 set_target_properties(hexdual_io PROPERTIES OUTPUT_NAME hexdual_io EXPORT_NAME io
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_link_libraries(hexdual_io PUBLIC hexdual_core
-  PRIVATE hexdual_warnings hexdual_gmsh VTK::CommonCore VTK::CommonDataModel VTK::IOXML
-          VTK::IOXMLParser VTK::IOCore VTK::IOLegacy VTK::exodusII ${HEXDUAL_NETCDF_LIBRARY}
-          lz4 z)
+  PRIVATE hexdual_warnings hexdual_gmsh VTK::CommonCore VTK::CommonDataModel VTK::IOCore
+          VTK::IOLegacy VTK::exodusII ${HEXDUAL_NETCDF_LIBRARY} lz4 z lzma)
 
 add_subdirectory(tools/hexmatch)
 

@@ -9,7 +9,7 @@ packages=(
   # libhexdual core and CLI
   libopenmesh-dev libeigen3-dev libcgal-dev libcli11-dev nlohmann-json3-dev
   # file formats: the Gmsh SDK, and ParaView's bundled VTK (with the exodusII library)
-  libgmsh-dev gmsh paraview-dev libnetcdf-dev liblz4-dev zlib1g-dev
+  libgmsh-dev gmsh paraview-dev libnetcdf-dev liblz4-dev zlib1g-dev liblzma-dev
   # what find_package(ParaView) needs on Debian 12 (see DESIGN.md "Dependencies")
   python3-paraview libqt5svg5-dev qttools5-dev libqt5x11extras5-dev libqt5opengl5-dev
   libhdf5-openmpi-dev qtxmlpatterns5-dev-tools

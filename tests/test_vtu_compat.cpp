@@ -1,6 +1,6 @@
-// hexdual's native .vtu path against VTK's own reader and writer: VTK (and so ParaView) must read
-// what hexdual writes, and hexdual must read what VTK writes, raw, LZ4 or zlib, UInt32 or
-// UInt64 headers, or in layouts it leaves to VTK (ASCII, base64).
+// hexdual's own .vtu reader and writer against VTK's: VTK (and so ParaView) must read what
+// hexdual writes, and hexdual must read whatever VTK writes: ASCII, base64 or raw, inline or
+// appended, no compressor, LZ4, zlib or LZMA, UInt32 or UInt64 headers, either byte order.
 #include "hexdual/io.hpp"
 
 #include "meshes.hpp"
@@ -80,10 +80,11 @@ TEST(VtuCompat, VtkReadsWhatHexdualWrites) {
 
 class VtkWritten : public ::testing::TestWithParam<int> {};
 
-// 0: LZ4 + UInt32 headers (VTK's defaults with LZ4), 1: zlib, 2: raw + UInt64, 3: ASCII,
-// 4: base64 binary, 5: big-endian appended zlib, 6: big-endian base64 LZ4, 7: base64-encoded
-// appended zlib — 3 to 7 are read through VTK's reader, after hexdual's checks of their
-// headers (in the file's byte order).
+// Every layout VTK's writer makes, all read by hexdual's own reader: 0: LZ4 + UInt32 headers
+// (VTK's defaults with LZ4), 1: zlib, 2: raw + UInt64, 3: ASCII, 4: base64 binary, 5: big-endian
+// appended zlib, 6: big-endian base64 LZ4, 7: base64-encoded appended zlib, 8: LZMA,
+// 9: uncompressed base64 with UInt64 headers, 10: uncompressed base64-encoded appended data,
+// 11: big-endian raw appended data with UInt64 headers, 12: big-endian ASCII.
 TEST_P(VtkWritten, HexdualReadsItBackExactly) {
     const HexMesh m = sample();
     const fs::path ours = temp("src.vtu");
@@ -128,25 +129,66 @@ TEST_P(VtkWritten, HexdualReadsItBackExactly) {
         w->SetDataModeToAppended();
         w->EncodeAppendedDataOn();
         break;
+    case 8:
+        w->SetCompressorTypeToLZMA();
+        w->SetDataModeToAppended();
+        w->EncodeAppendedDataOff();
+        break;
+    case 9:
+        w->SetCompressorTypeToNone();
+        w->SetHeaderTypeToUInt64();
+        w->SetDataModeToBinary();
+        break;
+    case 10:
+        w->SetCompressorTypeToNone();
+        w->SetDataModeToAppended();
+        w->EncodeAppendedDataOn();
+        break;
+    case 11:
+        w->SetByteOrderToBigEndian();
+        w->SetCompressorTypeToNone();
+        w->SetHeaderTypeToUInt64();
+        w->SetDataModeToAppended();
+        w->EncodeAppendedDataOff();
+        break;
+    case 12:
+        w->SetByteOrderToBigEndian();
+        w->SetDataModeToAscii();
+        break;
     }
     if (GetParam() <= 2) {
         w->SetDataModeToAppended();
         w->EncodeAppendedDataOff();
     }
     ASSERT_EQ(w->Write(), 1);
+    {
+        // The file really has the layout this case names.
+        static const char* const marks[] = {
+            "vtkLZ4DataCompressor",     "vtkZLibDataCompressor", "header_type=\"UInt64\"",
+            "format=\"ascii\"",         "format=\"binary\"",     "byte_order=\"BigEndian\"",
+            "byte_order=\"BigEndian\"", "encoding=\"base64\"",   "vtkLZMADataCompressor",
+            "header_type=\"UInt64\"",   "encoding=\"base64\"",   "encoding=\"raw\"",
+            "byte_order=\"BigEndian\""};
+        std::ifstream in(f, std::ios::binary);
+        const std::string text{std::istreambuf_iterator<char>(in), {}};
+        EXPECT_NE(text.find(marks[GetParam()]), std::string::npos) << marks[GetParam()];
+        if (GetParam() == 9 || GetParam() == 10 || GetParam() == 11) {
+            EXPECT_EQ(text.find("compressor="), std::string::npos);
+        }
+    }
     const HexMesh back = io::read(f);
     EXPECT_EQ(back.hexes, m.hexes);
     EXPECT_EQ(back.block, m.block);
     EXPECT_EQ(back.block_names, m.block_names);
     EXPECT_EQ(back.surface_quads.size(), m.surface_quads.size());
-    if (GetParam() != 3) { // VTK's ASCII output rounds coordinates
+    if (GetParam() != 3 && GetParam() != 12) { // VTK's ASCII output rounds coordinates
         EXPECT_EQ(back.points, m.points);
     }
     fs::remove(ours);
     fs::remove(f);
 }
 
-INSTANTIATE_TEST_SUITE_P(Layouts, VtkWritten, ::testing::Values(0, 1, 2, 3, 4, 5, 6, 7));
+INSTANTIATE_TEST_SUITE_P(Layouts, VtkWritten, ::testing::Range(0, 13));
 
 TEST(VtuCompat, CorruptCompressedBlocksAreRefusedNotTrusted) {
     const HexMesh m = make_grid(6, 6, 6);
@@ -205,9 +247,9 @@ TEST(VtuCompat, HugeDeclaredCountsInATinyFileAreRefused) {
     fs::remove(f);
 }
 
-// An ASCII .vtu goes to VTK's reader, which sizes the connectivity from the last cell offset
-// and once aborted the process on a one-cell file whose offset said 4e9. Such offsets, and
-// offsets that go down, are refused by cell; the same file with its true offset reads.
+// VTK's reader sized the connectivity from the last cell offset and once aborted the process on
+// a one-cell ASCII file whose offset said 4e9. hexdual's reader refuses such offsets, and
+// offsets that go down, by cell; the same file with its true offsets reads.
 std::string one_hex_ascii_vtu(const std::string& offsets) {
     return R"(<?xml version="1.0"?>
 <VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian" header_type="UInt64">
@@ -230,16 +272,17 @@ std::string one_hex_ascii_vtu(const std::string& offsets) {
 )";
 }
 
-TEST(VtuCompat, CellOffsetsBeyondTheConnectivityAreRefusedBeforeVtkAllocates) {
+TEST(VtuCompat, CellOffsetsBeyondTheConnectivityAreRefusedByCell) {
     const fs::path f = temp("offsets.vtu");
     std::ofstream(f) << one_hex_ascii_vtu("8 12");
     const HexMesh good = io::read(f);
     EXPECT_EQ(good.num_hexes(), 1);
     EXPECT_EQ(good.surface_quads.size(), 1u);
     for (const auto& [offsets, words] :
-         {std::pair<std::string, std::string>{"8 4000000000", "claim 4000000000"},
-          {"8 400000000000000", "claim 400000000000000"},
-          {"8 13", "claim 13"},
+         {std::pair<std::string, std::string>{
+              "8 4000000000", "cell 1: its cell offset 4000000000 goes past the 12 values"},
+          {"8 400000000000000", "cell 1: its cell offset 400000000000000 goes past the 12 values"},
+          {"8 13", "cell 1: its cell offset 13 goes past the 12 values"},
           {"8 4", "cell 1: its cell offset 4 is below the one before it (8)"},
           {"-3 12", "cell 0: its cell offset -3 is below the one before it (0)"}}) {
         std::ofstream(f) << one_hex_ascii_vtu(offsets);
@@ -251,6 +294,72 @@ TEST(VtuCompat, CellOffsetsBeyondTheConnectivityAreRefusedBeforeVtkAllocates) {
                 << "offsets " << offsets << ": " << e.what();
         }
     }
+    fs::remove(f);
+}
+
+// Pieces are joined, each with its own point numbering, as VTK's reader joins them; an empty
+// piece (parallel writers leave those) adds nothing.
+TEST(VtuCompat, PiecesAreJoinedWithTheirOwnPointNumbering) {
+    std::string one = one_hex_ascii_vtu("8 12");
+    const std::size_t from = one.find("    <Piece"), to = one.find("  </UnstructuredGrid>");
+    const std::string piece = one.substr(from, to - from);
+    one.insert(to, piece + "    <Piece NumberOfPoints=\"0\" NumberOfCells=\"0\"></Piece>\n");
+    const fs::path f = temp("pieces.vtu");
+    std::ofstream(f) << one;
+    const HexMesh m = io::read(f);
+    ASSERT_EQ(m.num_points(), 16);
+    ASSERT_EQ(m.num_hexes(), 2);
+    ASSERT_EQ(m.surface_quads.size(), 2u);
+    for (int k = 0; k < 8; ++k) {
+        EXPECT_EQ(m.hexes[1][k], m.hexes[0][k] + 8);
+        EXPECT_EQ(m.points[m.hexes[1][k]], m.points[m.hexes[0][k]]);
+    }
+    EXPECT_EQ(m.surface_quads[1].nodes[0], 12);
+    fs::remove(f);
+}
+
+// A base64 array cut short, or holding a character that is not base64, is refused by name of
+// the problem, never read past its text.
+TEST(VtuCompat, DamagedBase64ArraysAreRefused) {
+    const HexMesh m = sample();
+    const fs::path ours = temp("b64src.vtu");
+    io::write(m, ours);
+    vtkNew<vtkXMLUnstructuredGridReader> r;
+    r->SetFileName(ours.c_str());
+    r->Update();
+    const fs::path f = temp("b64.vtu");
+    vtkNew<vtkXMLUnstructuredGridWriter> w;
+    w->SetInputData(r->GetOutput());
+    w->SetFileName(f.c_str());
+    w->SetCompressorTypeToZLib();
+    w->SetDataModeToBinary();
+    ASSERT_EQ(w->Write(), 1);
+    std::string text;
+    {
+        std::ifstream in(f, std::ios::binary);
+        text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    // The Points array's text, from just after its tag to the next '<'.
+    const std::size_t tag = text.find("Name=\"Points\"");
+    ASSERT_NE(tag, std::string::npos);
+    const std::size_t start = text.find('>', tag) + 1;
+    const std::size_t end = text.find('<', start);
+    const std::size_t first = text.find_first_not_of(" \n", start);
+    for (const auto& [damaged, words] : {
+             std::pair{text.substr(0, first + (end - first) / 2) + "\n" + text.substr(end),
+                       std::string("base64 text ends before")},
+             std::pair{text.substr(0, first + 40) + "*" + text.substr(first + 41),
+                       std::string("not base64")},
+         }) {
+        std::ofstream(f, std::ios::binary) << damaged;
+        try {
+            io::read(f);
+            ADD_FAILURE() << "read a damaged base64 array";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+        }
+    }
+    fs::remove(ours);
     fs::remove(f);
 }
 

@@ -6,9 +6,8 @@ foreach(ext vtk vtu msh exo)
   target_link_libraries(fuzz_${ext} PRIVATE hexdual::io hexdual_warnings)
   target_link_options(fuzz_${ext} PRIVATE -fsanitize=fuzzer)
 endforeach()
-target_compile_definitions(fuzz_vtu PRIVATE HEXDUAL_FUZZ_VTU_NATIVE)
-# The whole .vtu path, VTK's XML reader included: not in the smoke run while that fallback is
-# known to crash on malformed XML (README, Reliability).
+# The same .vtu reader from seeds in the layouts VTK writes (ASCII, base64, big-endian, ...),
+# where fuzz_vtu starts from hexdual's own layout.
 add_executable(fuzz_vtu_vtk fuzz_read.cpp)
 target_compile_definitions(fuzz_vtu_vtk PRIVATE HEXDUAL_FUZZ_EXT=".vtu")
 target_link_libraries(fuzz_vtu_vtk PRIVATE hexdual::io hexdual_warnings)

@@ -3,9 +3,6 @@
 // valid or refuse it with InputError. Anything else (a crash, a sanitizer report, another
 // exception, a leak) is a bug.
 #include "hexdual/io.hpp"
-#ifdef HEXDUAL_FUZZ_VTU_NATIVE
-#include "../../libhexdual/src/io/formats.hpp" // detail::read_vtu_native
-#endif
 
 #include <cstdint>
 #include <cstdio>
@@ -34,19 +31,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::fclose(f);
     }
     try {
-#ifdef HEXDUAL_FUZZ_VTU_NATIVE
-        // .vtu: our own reader only. Files it does not take go to VTK's XML reader, which this
-        // fuzzing has shown to crash on malformed input (SEGV in
-        // vtkXMLReader::ReadXMLInformation, FPE in vtkXMLDataParser::ReadCompressedData): a
-        // known limit, kept out of the deterministic smoke run until that fallback is hardened.
-        hexdual::io::ReadReport rep;
-        if (auto m = hexdual::io::detail::read_vtu_native(scratch(), rep))
-            hexdual::check_indices(*m);
-#else
         const hexdual::HexMesh m =
             hexdual::io::read(scratch(), nullptr, {hexdual::io::Mirrored::fix});
         hexdual::check_indices(m); // what read promises
-#endif
     } catch (const hexdual::InputError&) {
         // refused with a message: fine
     }

@@ -49,31 +49,18 @@ PY
   head -c 64 /dev/urandom > "$seeds/match/random"
 fi
 
-# VTK's reader gets the layouts hexmatch's own does not read: ASCII and inline base64, plain
-# and compressed (seeds kept in tests/fuzz/seeds/vtu_vtk/).
+# The layouts VTK's writer makes, besides hexdual's own: ASCII and inline base64, plain and
+# compressed, big-endian (seeds kept in tests/fuzz/seeds/vtu_vtk/).
 if [ ! -d "$seeds/vtu_vtk" ]; then
   cp -r "$seeds/vtu" "$seeds/vtu_vtk"
   cp "$here"/seeds/vtu_vtk/* "$seeds/vtu_vtk/"
 fi
 
 status=0
-# fuzz_vtu is hexmatch's own .vtu reader; fuzz_vtu_vtk the whole .vtu path, with VTK's reader
-# for the layouts hexmatch's does not read. fuzz_vtu_vtk runs only with SECONDS (make fuzz):
-# longer runs still find damaged files for which VTK's reader allocates gigabytes before it
-# refuses them (tests/fuzz/open/), which a smoke run in another build tree could hit. Its
-# fixed regressions are replayed in the smoke run all the same.
-declare -A smoke_runs=([vtk]=50000 [vtu]=50000 [msh]=40000 [exo]=25000 [match]=250)
-targets=(vtk vtu msh exo match)
-[ -z "$seconds" ] || targets=(vtk vtu msh exo match vtu_vtk)
-# The smoke run still replays fuzz_vtu_vtk's regressions (the test suite reads them too).
-if [ -z "$seconds" ] && [ -n "$(ls -A "$here/regressions/vtu_vtk" 2>/dev/null)" ]; then
-  echo "fuzz_vtu_vtk: replaying $(ls "$here/regressions/vtu_vtk" | wc -l) regression input(s)"
-  if ! "$build/tests/fuzz/fuzz_vtu_vtk" "$here/regressions/vtu_vtk"/* \
-      > "$work/vtu_vtk-regressions.log" 2>&1; then
-    echo "fuzz_vtu_vtk: a regression input fails again; see $work/vtu_vtk-regressions.log" >&2
-    status=1
-  fi
-fi
+# fuzz_vtu and fuzz_vtu_vtk are the same .vtu reader, from hexdual's own layout and from the
+# layouts VTK writes (ASCII, base64, big-endian, other compressors) respectively.
+declare -A smoke_runs=([vtk]=50000 [vtu]=50000 [vtu_vtk]=50000 [msh]=40000 [exo]=25000 [match]=250)
+targets=(vtk vtu vtu_vtk msh exo match)
 for target in "${targets[@]}"; do
   exe="$build/tests/fuzz/fuzz_$target"
   regressions="$here/regressions/$target"

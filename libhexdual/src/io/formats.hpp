@@ -13,8 +13,8 @@ namespace hexdual::io::detail {
 HexMesh read_vtk(const std::filesystem::path& file, Format format, ReadReport& report);
 void write_vtk(const HexMesh& mesh, const std::filesystem::path& file, Format format);
 
-// The native .vtu path (vtu_native.cpp): nullopt when the file's layout is not one it reads.
-std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadReport& report);
+// .vtu, every layout VTK writes, parsed by hexdual itself (vtu_native.cpp).
+HexMesh read_vtu_native(const std::filesystem::path& file, ReadReport& report);
 void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file);
 
 // Legacy .vtk, parsed by hexdual itself (legacy_vtk.cpp).
@@ -45,6 +45,10 @@ private:
 };
 
 std::string vtk_cell_name(int vtk_type);
+
+// The dimension of a VTK cell type (0 to 3), or -1 for an id VTK does not define. (Not VTK's
+// vtkCellTypes::GetDimension, which builds a cell and logs an error for an unknown id.)
+int vtk_cell_dimension(long long type);
 
 // Throws the InputError for volume cells that are not linear hexes, by type name and count;
 // returns when `counts` is empty.

@@ -8,8 +8,6 @@
 // Writing stays with VTK's writer.
 #include "formats.hpp"
 
-#include <vtkCellTypes.h>
-
 #include <cctype>
 #include <cstring>
 #include <fstream>
@@ -426,9 +424,7 @@ HexMesh read_legacy_vtk(const std::filesystem::path& file, ReadReport& report) {
             mesh.surface_quads.push_back(
                 {{id(0), id(1), id(2), id(3)},
                  entity.empty() ? 1 : static_cast<std::int32_t>(entity[c])});
-        } else if (type == 12 ||
-                   (type >= 0 && type < 256 &&
-                    vtkCellTypes::GetDimension(static_cast<unsigned char>(type)) == 3)) {
+        } else if (vtk_cell_dimension(type) == 3) {
             ++unsupported[type];
         } else {
             ++skipped[type];

@@ -1,18 +1,21 @@
-// .vtu without an intermediate vtkUnstructuredGrid: the VTK XML layout that VTK itself writes
-// in appended binary mode (version 0.1, end offsets, block-compressed arrays behind a size
-// header), read and written straight from and into HexMesh arrays. The writer always uses LZ4
-// blocks with UInt64 headers; the reader takes raw, LZ4 or zlib data with UInt32 or UInt64
-// headers and numeric types of any width, and returns nothing for any other layout (ASCII,
-// base64, other compressors), which VTK's own reader then handles.
+// .vtu without an intermediate vtkUnstructuredGrid, read and written straight from and into
+// HexMesh arrays. The writer uses VTK's appended layout (version 0.1, end offsets, LZ4 blocks
+// behind UInt64 headers). The reader takes every layout VTK's XML writer makes: ASCII, inline
+// base64, raw or base64 appended data; no compressor, zlib, LZ4 or LZMA; UInt32 or UInt64
+// headers; either byte order; any number of pieces. It is hexdual's own because VTK's reader
+// trusts the sizes a file declares: fuzzing found it crashing or asking for gigabytes on
+// damaged files of a few kilobytes. Here every count and header is checked against what the
+// file holds before anything is sized by it.
 #include "formats.hpp"
 
-#include <vtkCellTypes.h>
-
 #include <lz4.h>
+#include <lzma.h>
 #include <zlib.h>
 
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <charconv>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -84,18 +87,19 @@ std::string joined_names(const std::map<std::int32_t, std::string>& names) {
 struct Tag {
     std::string name;
     std::map<std::string, std::string> attributes;
+    std::size_t text = 0, text_end = 0; // the character data after the tag, up to the next '<'
 };
 
-// The tags before <AppendedData>, in order, with their attributes (no nesting kept: the
-// section a DataArray belongs to is the last section tag before it).
-std::optional<std::vector<Tag>> scan_tags(const std::string& xml) {
+// The tags up to <AppendedData>, in order, with their attributes and the text that follows
+// each (no nesting kept: the section an array belongs to is the last section tag before it).
+std::optional<std::vector<Tag>> scan_tags(std::string_view xml) {
     std::vector<Tag> tags;
     std::size_t pos = 0;
-    while ((pos = xml.find('<', pos)) != std::string::npos) {
+    while ((pos = xml.find('<', pos)) != std::string_view::npos) {
         const std::size_t end = xml.find('>', pos);
-        if (end == std::string::npos)
+        if (end == std::string_view::npos)
             return std::nullopt;
-        std::string body = xml.substr(pos + 1, end - pos - 1);
+        const std::string_view body = xml.substr(pos + 1, end - pos - 1);
         pos = end + 1;
         if (body.empty() || body[0] == '/' || body[0] == '?' || body[0] == '!')
             continue;
@@ -118,11 +122,13 @@ std::optional<std::vector<Tag>> scan_tags(const std::string& xml) {
             if (i >= body.size() || body[i] != '"')
                 return std::nullopt;
             const std::size_t close = body.find('"', i + 1);
-            if (close == std::string::npos)
+            if (close == std::string_view::npos)
                 return std::nullopt;
-            t.attributes[key] = body.substr(i + 1, close - i - 1);
+            t.attributes[key] = std::string(body.substr(i + 1, close - i - 1));
             i = close + 1;
         }
+        t.text = end + 1;
+        t.text_end = std::min(xml.find('<', end + 1), xml.size());
         tags.push_back(std::move(t));
         if (tags.back().name == "AppendedData")
             break;
@@ -131,56 +137,81 @@ std::optional<std::vector<Tag>> scan_tags(const std::string& xml) {
 }
 
 struct ArrayRef {
-    std::string section, type, name;
+    int piece = -1;                                  // the grid's own <FieldData> is in no piece
+    std::string section, type, name, format, tuples; // tuples: NumberOfTuples, as written
     std::size_t offset = 0, components = 1;
-    std::string tuples; // NumberOfTuples, as written (string arrays need it)
+    std::size_t text = 0, text_end = 0; // where an inline (ascii, binary) array's text lies
 };
 
+// Bytes per value; 0 for types whose values hexdual does not read (Bit).
 std::size_t type_size(const std::string& type) {
-    if (type == "Int8" || type == "UInt8")
+    if (type == "Int8" || type == "UInt8" || type == "String")
         return 1;
     if (type == "Int16" || type == "UInt16")
         return 2;
     if (type == "Int32" || type == "UInt32" || type == "Float32")
         return 4;
-    if (type == "Int64" || type == "UInt64" || type == "Float64")
+    if (type == "Int64" || type == "UInt64" || type == "Float64" || type == "IdType")
         return 8;
     return 0;
+}
+
+bool is_float(const std::string& type) {
+    return type == "Float32" || type == "Float64";
+}
+
+// Calls f with a value of the C++ type that `type` names.
+template <class F>
+void with_type(const std::string& type, F&& f) {
+    if (type == "Int8")
+        f(std::int8_t{});
+    else if (type == "UInt8" || type == "String")
+        f(std::uint8_t{});
+    else if (type == "Int16")
+        f(std::int16_t{});
+    else if (type == "UInt16")
+        f(std::uint16_t{});
+    else if (type == "Int32")
+        f(std::int32_t{});
+    else if (type == "UInt32")
+        f(std::uint32_t{});
+    else if (type == "Int64" || type == "IdType")
+        f(std::int64_t{});
+    else if (type == "UInt64")
+        f(std::uint64_t{});
+    else if (type == "Float32")
+        f(float{});
+    else
+        f(double{});
 }
 
 // All values of an integer array as int64 (one switch on the type, then a plain loop).
 std::vector<long long> as_integers(const Bytes& bytes, const std::string& type) {
     const std::size_t w = type_size(type);
     std::vector<long long> r(w ? bytes.size() / w : 0);
-    auto convert = [&](auto v) {
+    with_type(type, [&](auto v) {
         for (std::size_t i = 0; i < r.size(); ++i) {
             std::memcpy(&v, bytes.data() + i * sizeof(v), sizeof(v));
             r[i] = static_cast<long long>(v);
         }
-    };
-    if (type == "Int8")
-        convert(std::int8_t{});
-    else if (type == "UInt8")
-        convert(std::uint8_t{});
-    else if (type == "Int16")
-        convert(std::int16_t{});
-    else if (type == "UInt16")
-        convert(std::uint16_t{});
-    else if (type == "Int32")
-        convert(std::int32_t{});
-    else if (type == "UInt32")
-        convert(std::uint32_t{});
-    else if (type == "Int64")
-        convert(std::int64_t{});
-    else if (type == "UInt64")
-        convert(std::uint64_t{});
-    else if (type == "Float32")
-        convert(float{});
-    else
-        convert(double{});
+    });
     return r;
 }
 
+// Compressed arrays are blocks behind a header: block count, block size, last block size, then
+// each block's compressed size. No valid stream expands more than its compressor allows (LZ4
+// 255 times, zlib 1032; xz's LZMA2 more, bounded here generously), so a header claiming more
+// is corrupt, whatever it says.
+std::uint64_t max_expansion(const std::string& compressor) {
+    if (compressor == "vtkLZ4DataCompressor")
+        return 256;
+    if (compressor == "vtkZLibDataCompressor")
+        return 1100;
+    return std::uint64_t{1} << 15;
+}
+
+// The raw layout of an array: a header of 4- or 8-byte words in the file's byte order, then the
+// data (compressed in blocks, or plain behind a byte count).
 class AppendedReader {
 public:
     AppendedReader(const Bytes& file_bytes, std::size_t base, bool header64, std::string compressor,
@@ -208,27 +239,17 @@ public:
             return Bytes(data_.begin() + static_cast<std::ptrdiff_t>(at),
                          data_.begin() + static_cast<std::ptrdiff_t>(at + n));
         }
-        const std::uint64_t nblocks = header(at), bsize = header(at), last = header(at);
-        if (nblocks > data_.size() || bsize == 0 || bsize > (std::uint64_t{1} << 31) ||
-            last > bsize)
-            throw InputError("corrupt compressed array header in the appended data");
-        std::vector<std::uint64_t> csize(nblocks);
-        for (auto& c : csize)
-            c = header(at);
-        const std::uint64_t total =
-            nblocks == 0 ? 0 : (nblocks - 1) * bsize + (last ? last : bsize);
-        if (total > 16 * data_.size() + (std::uint64_t{1} << 20) * 16)
-            throw InputError("a compressed array claims more data than the file can hold");
-        const bool direct = dst && dst_bytes == total && total > 0;
-        Bytes out(direct ? 0 : total);
+        const Blocks b = blocks(at);
+        const bool direct = dst && dst_bytes == b.total && b.total > 0;
+        Bytes out(direct ? 0 : b.total);
         char* target = direct ? static_cast<char*>(dst) : out.data();
-        std::size_t put = 0;
-        for (std::uint64_t b = 0; b < nblocks; ++b) {
-            const std::uint64_t n = b + 1 == nblocks ? total - put : bsize;
-            need(at, csize[b]);
-            if (!inflate(data_.data() + at, csize[b], target + put, n))
-                throw InputError("a compressed block of the appended data does not decompress");
-            at += csize[b];
+        std::uint64_t put = 0;
+        for (std::size_t k = 0; k < b.compressed.size(); ++k) {
+            const std::uint64_t n = k + 1 == b.compressed.size() ? b.total - put : b.size;
+            need(at, b.compressed[k]);
+            if (!inflate(data_.data() + at, b.compressed[k], target + put, n))
+                throw InputError("a compressed block of an array does not decompress");
+            at += b.compressed[k];
             put += n;
         }
         return out;
@@ -237,51 +258,53 @@ public:
     // The decoded size of the array at `offset`, from its header alone.
     std::uint64_t decoded_size(std::size_t offset) const {
         std::size_t at = start(offset);
-        if (compressor_.empty())
-            return header(at);
-        std::vector<std::uint64_t> csize;
-        return compressed_layout(at, csize);
+        return compressor_.empty() ? header(at) : blocks(at).total;
     }
 
 private:
+    struct Blocks {
+        std::uint64_t total = 0, size = 0;
+        std::vector<std::uint64_t> compressed;
+    };
     const Bytes& data_;
     std::size_t base_;
+    bool header64_;
+    bool big_endian_;
+    std::string compressor_;
 
     std::size_t start(std::size_t offset) const {
-        if (offset > data_.size() - base_)
-            throw InputError("an array's offset points past the end of the file");
+        if (base_ > data_.size() || offset > data_.size() - base_)
+            throw InputError("an array's offset points past the end of its data");
         return base_ + offset;
     }
-    // Reads a compressed array's header at `at` (advancing it past the header): block sizes
-    // into `csize`, and returns the decoded size. No valid LZ4 or zlib stream expands more than
-    // 255 or 1032 times, so a header claiming more is corrupt, whatever it says.
-    std::uint64_t compressed_layout(std::size_t& at, std::vector<std::uint64_t>& csize) const {
+    // Reads a compressed array's header at `at`, advancing past it.
+    Blocks blocks(std::size_t& at) const {
         const std::uint64_t nblocks = header(at), bsize = header(at), last = header(at);
         const std::uint64_t w = header64_ ? 8 : 4;
         if (nblocks > (data_.size() - at) / w || bsize == 0 || bsize > (std::uint64_t{1} << 31) ||
             last > bsize)
-            throw InputError("corrupt compressed array header in the appended data");
-        csize.resize(nblocks);
+            throw InputError("corrupt compressed array header (" + std::to_string(nblocks) +
+                             " blocks of " + std::to_string(bsize) + " bytes)");
+        Blocks b;
+        b.size = bsize;
+        b.compressed.resize(nblocks);
         std::uint64_t compressed = 0;
-        for (auto& c : csize) {
+        for (auto& c : b.compressed) {
             c = header(at);
             if (c > data_.size())
                 throw InputError("a compressed block is larger than the file");
             compressed += c;
         }
-        const std::uint64_t total =
-            nblocks == 0 ? 0 : (nblocks - 1) * bsize + (last ? last : bsize);
-        if (total > 1100 * compressed + 64)
-            throw InputError("a compressed array claims more data than its blocks can hold");
-        return total;
+        b.total = nblocks == 0 ? 0 : (nblocks - 1) * bsize + (last ? last : bsize);
+        if (b.total > max_expansion(compressor_) * compressed + 64)
+            throw InputError("a compressed array claims " + std::to_string(b.total) +
+                             " bytes, more than its " + std::to_string(compressed) +
+                             " compressed bytes can hold");
+        return b;
     }
-    bool header64_;
-    bool big_endian_; // the file's byte order, for the headers of files VTK reads
-    std::string compressor_;
-
     void need(std::size_t at, std::uint64_t n) const {
         if (at > data_.size() || n > data_.size() - at)
-            throw InputError("the appended data ends early (truncated file?)");
+            throw InputError("an array's data ends early (truncated file?)");
     }
     std::uint64_t header(std::size_t& at) const {
         const std::size_t w = header64_ ? 8 : 4;
@@ -301,12 +324,155 @@ private:
         if (compressor_ == "vtkLZ4DataCompressor")
             return LZ4_decompress_safe(src, dst, static_cast<int>(n), static_cast<int>(m)) ==
                    static_cast<int>(m);
+        if (compressor_ == "vtkLZMADataCompressor") {
+            std::uint64_t memory = std::uint64_t{1} << 28; // xz's presets need at most 64 MB
+            std::size_t in = 0, out = 0;
+            return lzma_stream_buffer_decode(
+                       &memory, 0, nullptr, reinterpret_cast<const std::uint8_t*>(src), &in, n,
+                       reinterpret_cast<std::uint8_t*>(dst), &out, m) == LZMA_OK &&
+                   out == m;
+        }
         uLongf got = static_cast<uLongf>(m);
         return uncompress(reinterpret_cast<Bytef*>(dst), &got, reinterpret_cast<const Bytef*>(src),
                           static_cast<uLong>(n)) == Z_OK &&
                got == m;
     }
 };
+
+// Base64 as VTK writes it: streams one after another, each padded to whole groups of four
+// characters (a compressed array's header is one stream and its blocks another; a plain
+// array's byte count and bytes are one).
+class Base64Text {
+public:
+    explicit Base64Text(std::string_view text) : text_(text) {}
+
+    // Appends decoded bytes to `out` until it holds at least `want` (whole groups).
+    void read_to(Bytes& out, std::uint64_t want) {
+        if (want <= out.size())
+            return;
+        if ((want - out.size() + 2) / 3 * 4 > text_.size() - pos_)
+            throw InputError("an array's base64 text ends before the " + std::to_string(want) +
+                             " bytes its header implies (truncated or damaged file?)");
+        out.reserve(static_cast<std::size_t>(want) + 2);
+        while (out.size() < want) {
+            int v[4];
+            for (int k = 0; k < 4; ++k)
+                v[k] = value(text_[pos_ + static_cast<std::size_t>(k)]);
+            const int n = v[2] == pad ? 1 : v[3] == pad ? 2 : 3;
+            if (v[0] < 0 || v[1] < 0 || (n == 1 && v[3] != pad) || (n > 1 && v[2] < 0) ||
+                (n > 2 && v[3] < 0))
+                throw InputError("an array's base64 text holds a character that is not base64 "
+                                 "(at character " +
+                                 std::to_string(pos_) + " of the array)");
+            pos_ += 4;
+            const unsigned bits = (static_cast<unsigned>(v[0]) << 18) |
+                                  (static_cast<unsigned>(v[1]) << 12) |
+                                  (static_cast<unsigned>(std::max(v[2], 0)) << 6) |
+                                  static_cast<unsigned>(std::max(v[3], 0));
+            out.push_back(static_cast<char>(bits >> 16));
+            if (n > 1)
+                out.push_back(static_cast<char>(bits >> 8));
+            if (n > 2)
+                out.push_back(static_cast<char>(bits));
+        }
+    }
+
+private:
+    static constexpr int pad = 64;
+    static int value(char c) {
+        if (c >= 'A' && c <= 'Z')
+            return c - 'A';
+        if (c >= 'a' && c <= 'z')
+            return c - 'a' + 26;
+        if (c >= '0' && c <= '9')
+            return c - '0' + 52;
+        return c == '+' ? 62 : c == '/' ? 63 : c == '=' ? pad : -1;
+    }
+    std::string_view text_;
+    std::size_t pos_ = 0;
+};
+
+// An array's base64 text as its raw layout (header words, then data), read only as far as the
+// header says, and never further than the text goes.
+Bytes raw_from_base64(std::string_view text, bool header64, bool compressed, bool big_endian) {
+    const std::size_t w = header64 ? 8 : 4;
+    auto word = [&](const Bytes& b, std::size_t k) {
+        std::uint64_t v = 0;
+        for (std::size_t i = 0; i < w; ++i)
+            v |= static_cast<std::uint64_t>(static_cast<unsigned char>(b[k * w + i]))
+                 << (8 * (big_endian ? w - 1 - i : i));
+        return v;
+    };
+    Base64Text in(text);
+    Bytes raw;
+    if (!compressed) {
+        in.read_to(raw, w);
+        const std::uint64_t n = word(raw, 0);
+        if (n > text.size())
+            throw InputError("an array's base64 text ends before the " + std::to_string(n) +
+                             " bytes its header claims (" + std::to_string(text.size()) +
+                             " characters)");
+        in.read_to(raw, w + n);
+        raw.resize(static_cast<std::size_t>(w + n));
+        return raw;
+    }
+    in.read_to(raw, 3 * w);
+    const std::uint64_t nblocks = word(raw, 0);
+    if (nblocks > text.size())
+        throw InputError("corrupt compressed array header (" + std::to_string(nblocks) +
+                         " blocks in a text of " + std::to_string(text.size()) + " characters)");
+    const std::uint64_t header = (3 + nblocks) * w;
+    in.read_to(raw, header);
+    std::uint64_t compressed_bytes = 0;
+    for (std::uint64_t k = 0; k < nblocks; ++k) {
+        const std::uint64_t c = word(raw, static_cast<std::size_t>(3 + k));
+        if (c > text.size())
+            throw InputError("an array's base64 text ends before the " + std::to_string(c) +
+                             " bytes a compressed block claims (" + std::to_string(text.size()) +
+                             " characters)");
+        compressed_bytes += c;
+    }
+    in.read_to(raw, header + compressed_bytes);
+    raw.resize(static_cast<std::size_t>(header + compressed_bytes));
+    return raw;
+}
+
+// The values of an ASCII array, as bytes in this machine's order. VTK writes a string array as
+// the codes of its characters, each string ended by a 0.
+Bytes parse_ascii(std::string_view text, const std::string& type, const std::string& name) {
+    Bytes out;
+    with_type(type, [&](auto v) {
+        using T = decltype(v);
+        std::size_t pos = 0, count = 0;
+        while (true) {
+            while (pos < text.size() && std::isspace(static_cast<unsigned char>(text[pos])))
+                ++pos;
+            if (pos == text.size())
+                break;
+            const char* first = text.data() + pos;
+            const char* last = text.data() + text.size();
+            const std::from_chars_result r = std::from_chars(first, last, v);
+            if (r.ec != std::errc() ||
+                (r.ptr != last && !std::isspace(static_cast<unsigned char>(*r.ptr))))
+                throw InputError("value " + std::to_string(count) + " of the ASCII array '" + name +
+                                 "' is not a " + type + " (\"" + std::string(text.substr(pos, 20)) +
+                                 "\")");
+            out.resize(out.size() + sizeof(T));
+            std::memcpy(out.data() + out.size() - sizeof(T), &v, sizeof(T));
+            pos = static_cast<std::size_t>(r.ptr - text.data());
+            ++count;
+        }
+    });
+    return out;
+}
+
+void swap_bytes(Bytes& b, std::size_t width) {
+    if (width <= 1)
+        return;
+    for (std::size_t i = 0; i + width <= b.size(); i += width)
+        std::reverse(b.begin() + static_cast<std::ptrdiff_t>(i),
+                     b.begin() + static_cast<std::ptrdiff_t>(i + width));
+}
 
 void read_names(const Bytes& raw, std::map<std::int32_t, std::string>& out) {
     const std::string bytes(raw.begin(), raw.end());
@@ -407,154 +573,99 @@ void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file) {
 
 namespace {
 
-// The first bytes of a base64 text (at most out.size(), whole groups of 4 characters).
-std::size_t base64_prefix(std::string_view text, std::span<unsigned char> out) {
-    auto value = [](char c) -> int {
-        if (c >= 'A' && c <= 'Z')
-            return c - 'A';
-        if (c >= 'a' && c <= 'z')
-            return c - 'a' + 26;
-        if (c >= '0' && c <= '9')
-            return c - '0' + 52;
-        return c == '+' ? 62 : c == '/' ? 63 : -1;
-    };
-    std::size_t n = 0;
-    for (std::size_t i = 0; i + 4 <= text.size() && n + 3 <= out.size(); i += 4) {
-        int v[4];
-        for (int k = 0; k < 4; ++k)
-            v[k] = value(text[i + k]);
-        if (v[0] < 0 || v[1] < 0 || v[2] < 0 || v[3] < 0)
-            break;
-        const unsigned bits = (v[0] << 18) | (v[1] << 12) | (v[2] << 6) | v[3];
-        out[n++] = static_cast<unsigned char>(bits >> 16);
-        out[n++] = static_cast<unsigned char>(bits >> 8);
-        out[n++] = static_cast<unsigned char>(bits);
-    }
-    return n;
-}
+// The layout of the binary data, as <VTKFile> and <AppendedData> name it.
+struct Layout {
+    bool header64 = false, big_endian = false, appended_base64 = false;
+    std::string compressor;
+    std::size_t appended = std::string_view::npos; // the first byte after the '_' marker
+};
 
-// The compression header at the start of a base64 text (an inline array, or one in base64
-// appended data): number of blocks, block size, last block size, then each block's compressed
-// size. It must describe blocks that the text can hold, and, where VTK will read values from the
-// array (`needed`), at least one block: VTK reads block 0 of an array without blocks.
-void check_base64_header(std::string_view text, std::size_t word, bool big_endian,
-                         std::size_t file_size, const std::string& name, bool needed) {
-    const std::size_t start = text.find_first_not_of(" \t\r\n");
-    if (start == std::string_view::npos)
-        return;
-    text = text.substr(start);
-    std::vector<unsigned char> bytes(3 * word);
-    if (base64_prefix(text, bytes) < 3 * word) {
-        // Not base64 from here on (an offset into the middle of another array's text, say):
-        // VTK decodes it anyway and trusts the result.
-        if (needed)
-            throw InputError("the compression header of the array '" + name +
-                             "' is not base64 where the array starts; the file is damaged");
-        return;
-    }
-    auto at_word = [&](std::size_t k) {
-        std::uint64_t v = 0;
-        for (std::size_t b = 0; b < word; ++b)
-            v |= static_cast<std::uint64_t>(bytes[k * word + b])
-                 << (8 * (big_endian ? word - 1 - b : b));
-        return v;
-    };
-    const std::uint64_t blocks = at_word(0), size = at_word(1), last = at_word(2);
-    // The header alone is (3 + blocks) words, 4 base64 characters for every 3 bytes.
-    const std::uint64_t header_chars = ((3 + blocks) * word + 2) / 3 * 4;
-    const std::uint64_t most = 1100 * static_cast<std::uint64_t>(file_size) + (1u << 16);
-    auto refuse = [&](const std::string& what) {
-        throw InputError("the compression header of the array '" + name + "' " + what +
-                         "; the file is damaged");
-    };
-    if (blocks > text.size() || header_chars > text.size() || size > most || last > most)
-        refuse("claims " + std::to_string(blocks) + " blocks of " + std::to_string(size) +
-               " bytes, more than the file holds");
-    if (blocks == 0 && needed)
-        refuse("has no blocks, but the piece needs values from it");
-    bytes.assign(((3 + blocks) * word + 2) / 3 * 3, 0); // whole groups of 3 bytes
-    if (base64_prefix(text, bytes) < (3 + blocks) * word)
-        return; // the header is cut short: VTK's parser reads nothing more
-    // Each block's compressed bytes, within what the array's text holds.
-    std::uint64_t compressed = 0;
-    for (std::uint64_t k = 0; k < blocks; ++k) {
-        compressed += at_word(3 + k);
-        if (compressed > text.size())
-            refuse("claims compressed blocks longer than the array's text");
-    }
-}
+// Any array's values, whatever its format (ascii, inline base64, raw or base64 appended data,
+// any compressor and byte order), as bytes in this machine's order. What is read is bounded by
+// what the file holds: no header is trusted to size anything before it is checked.
+class ArrayDecoder {
+public:
+    ArrayDecoder(const Bytes& file, const Layout& layout)
+        : file_(file), layout_(layout),
+          appended_(file, std::min(layout.appended, file.size()), layout.header64,
+                    layout.compressor, layout.big_endian) {}
 
-// VTK's parser reads the compression header of a base64 array -- number of blocks, block
-// size, last block size, then one compressed size per block -- and allocates what it says
-// before reading on: a damaged one asked for 16 GB. So every inline binary array's header, and
-// every header in base64 appended data, is checked first.
-void check_base64_headers(std::string_view xml, std::size_t file_size) {
-    const std::size_t appended = xml.find("<AppendedData");
-    const std::string_view head = xml.substr(0, appended);
-    const std::size_t file_tag = head.find("<VTKFile");
-    if (file_tag == std::string_view::npos)
-        return;
-    const std::string_view vtkfile = head.substr(file_tag, head.find('>', file_tag) - file_tag);
-    if (vtkfile.find("compressor=") == std::string_view::npos)
-        return; // uncompressed data: its one-word header sizes nothing
-    const std::size_t word =
-        vtkfile.find("header_type=\"UInt64\"") != std::string_view::npos ? 8 : 4;
-    const bool big_endian = vtkfile.find("byte_order=\"BigEndian\"") != std::string_view::npos;
-    // The base64 appended data, when there is some: after the '_' that follows the tag.
-    std::string_view encoded;
-    if (appended != std::string_view::npos) {
-        const std::size_t tag_end = xml.find('>', appended);
-        const std::string_view tag = xml.substr(appended, tag_end - appended);
-        if (tag_end != std::string_view::npos &&
-            tag.find("encoding=\"base64\"") != std::string_view::npos) {
-            const std::size_t mark = xml.find('_', tag_end);
-            if (mark != std::string_view::npos)
-                encoded = xml.substr(mark + 1);
+    // Raw appended data in this machine's order: decoded straight into the mesh's arrays.
+    bool direct(const ArrayRef& a) const {
+        return a.format == "appended" && !layout_.appended_base64 && !layout_.big_endian &&
+               layout_.appended != std::string_view::npos;
+    }
+    // The decoded size from the array's header, where that costs nothing.
+    std::optional<std::uint64_t> decoded_size(const ArrayRef& a) const {
+        if (!direct(a))
+            return std::nullopt;
+        return appended_.decoded_size(a.offset);
+    }
+
+    Bytes decode(const ArrayRef& a) const {
+        if (a.format == "ascii")
+            return parse_ascii(text(a), a.type, a.name);
+        Bytes b;
+        if (a.format == "appended") {
+            if (layout_.appended == std::string_view::npos)
+                throw InputError("the array '" + a.name +
+                                 "' is in the appended data, but the file has none");
+            if (layout_.appended_base64) {
+                const std::string_view all(file_.data() + layout_.appended,
+                                           file_.size() - layout_.appended);
+                if (a.offset >= all.size())
+                    throw InputError("the array '" + a.name +
+                                     "' has an offset past the end of the appended data");
+                b = from_base64(all.substr(a.offset));
+            } else {
+                b = appended_.decode(a.offset);
+            }
+        } else if (a.format == "binary") {
+            std::string packed;
+            for (const char c : text(a))
+                if (!std::isspace(static_cast<unsigned char>(c)))
+                    packed += c;
+            b = from_base64(packed);
+        } else {
+            throw InputError("the array '" + a.name + "' has format \"" + a.format +
+                             "\"; VTK's formats are ascii, binary and appended");
         }
+        if (layout_.big_endian)
+            swap_bytes(b, type_size(a.type));
+        return b;
     }
-    // A <DataArray> lies in a piece; VTK reads values from it when the piece has any points
-    // or cells (field data, the <Array>s, may be empty).
-    const std::size_t piece = head.find("<Piece");
-    const std::string_view piece_tag =
-        piece == std::string_view::npos ? std::string_view() : head.substr(piece, 200);
-    const bool pieces_have_values =
-        piece_tag.find("NumberOfPoints=\"0\"") == std::string_view::npos ||
-        piece_tag.find("NumberOfCells=\"0\"") == std::string_view::npos;
-    for (std::size_t at = head.find("<DataArray"); at != std::string_view::npos;
-         at = head.find("<DataArray", at + 1)) {
-        const std::size_t close = head.find('>', at);
-        if (close == std::string_view::npos)
-            return; // malformed tags were refused before this
-        const std::string_view tag = head.substr(at, close - at);
-        const auto attribute = [&](std::string_view key) {
-            const std::size_t k = tag.find(key);
-            if (k == std::string_view::npos)
-                return std::string();
-            const std::size_t v = k + key.size();
-            return std::string(tag.substr(v, tag.find('"', v) - v));
-        };
-        const std::string name = attribute("Name=\"");
-        if (tag.find("format=\"binary\"") != std::string_view::npos && tag.back() != '/') {
-            std::string_view text = head.substr(close + 1);
-            check_base64_header(text.substr(0, text.find('<')), word, big_endian, file_size, name,
-                                pieces_have_values);
-        } else if (tag.find("format=\"appended\"") != std::string_view::npos && !encoded.empty()) {
-            const std::size_t offset = to_size(attribute("offset=\""));
-            if (offset < encoded.size())
-                check_base64_header(encoded.substr(offset), word, big_endian, file_size, name,
-                                    pieces_have_values);
-        }
-    }
-}
 
-// What VTK's XML reader needs to find in the tags without crashing (fuzzing showed it
-// dereferencing a missing type, for one): InputError naming the first thing that is off.
-void check_structure_for_vtk(const std::string_view xml, std::size_t file_size) {
-    const std::size_t end = xml.find("<AppendedData");
-    const auto tags = scan_tags(
-        std::string(xml.substr(0, end == std::string_view::npos ? xml.size() : end + 64)));
-    if (!tags)
-        throw InputError("the XML is malformed (an unterminated tag or attribute)");
+    void decode_into(const ArrayRef& a, void* dst, std::size_t bytes) const {
+        if (direct(a))
+            return appended_.decode_into(a.offset, dst, bytes);
+        const Bytes b = decode(a);
+        if (b.size() != bytes)
+            throw InputError("the array '" + a.name + "' holds " + std::to_string(b.size()) +
+                             " bytes, not the " + std::to_string(bytes) +
+                             " its declaration implies");
+        std::memcpy(dst, b.data(), bytes);
+    }
+
+private:
+    const Bytes& file_;
+    Layout layout_;
+    AppendedReader appended_;
+
+    std::string_view text(const ArrayRef& a) const {
+        return std::string_view(file_.data(), file_.size()).substr(a.text, a.text_end - a.text);
+    }
+    Bytes from_base64(std::string_view text) const {
+        const Bytes raw = raw_from_base64(text, layout_.header64, !layout_.compressor.empty(),
+                                          layout_.big_endian);
+        return AppendedReader(raw, 0, layout_.header64, layout_.compressor, layout_.big_endian)
+            .decode(0);
+    }
+};
+
+// What a VTK unstructured grid file must look like before any of its data is read: InputError
+// naming the first thing that is off.
+void check_structure(const std::vector<Tag>& tags, std::string_view xml, std::size_t file_size) {
+    constexpr auto npos = std::string::npos;
     static const std::set<std::string> types = {"Int8",   "UInt8", "Int16",  "UInt16",  "Int32",
                                                 "UInt32", "Int64", "UInt64", "Float32", "Float64",
                                                 "String", "Bit",   "IdType"};
@@ -569,17 +680,15 @@ void check_structure_for_vtk(const std::string_view xml, std::size_t file_size) 
         const auto v = get(t, k);
         if (!v || v->empty() || v->size() > 19 ||
             v->find_first_not_of("0123456789") != std::string::npos || std::stoull(*v) > most)
-            throw InputError("<" + t.name + "> has " + k + "=\"" + v.value_or("") +
+            throw InputError("<" + t.name + "> has " + k + "=\"" + v.value_or("").substr(0, 40) +
                              "\", which is not a count this file can hold");
     };
-    // What a .vtu holds; VTK's reader dereferenced the array it did not make of an unknown
-    // element inside <FieldData>.
     static const std::set<std::string> elements = {
         "VTKFile",      "UnstructuredGrid", "FieldData", "Piece",     "PointData",
         "CellData",     "Points",           "Cells",     "DataArray", "Array",
         "AppendedData", "InformationKey",   "Value"};
     int files = 0, pieces = 0;
-    for (const Tag& t : *tags) {
+    for (const Tag& t : tags) {
         if (!elements.count(t.name))
             throw InputError("the file holds an element <" + t.name.substr(0, 40) +
                              ">, which a VTK unstructured grid does not have");
@@ -588,36 +697,45 @@ void check_structure_for_vtk(const std::string_view xml, std::size_t file_size) 
             if (get(t, "type") != std::optional<std::string>("UnstructuredGrid"))
                 throw InputError("<VTKFile> is not of type \"UnstructuredGrid\"");
             if (const auto c = get(t, "compressor"); c && !compressors.count(*c))
-                throw InputError("<VTKFile> names an unknown compressor \"" + *c + "\"");
+                throw InputError("<VTKFile> names an unknown compressor \"" + c->substr(0, 40) +
+                                 "\"");
             if (const auto h = get(t, "header_type"); h && *h != "UInt32" && *h != "UInt64")
-                throw InputError("<VTKFile> has header_type \"" + *h + "\"");
+                throw InputError("<VTKFile> has header_type \"" + h->substr(0, 40) + "\"");
             if (const auto b = get(t, "byte_order"); b && *b != "LittleEndian" && *b != "BigEndian")
-                throw InputError("<VTKFile> has byte_order \"" + *b + "\"");
-            // Without it VTK guesses the order of binary headers, and trusts what it decodes.
+                throw InputError("<VTKFile> has byte_order \"" + b->substr(0, 40) + "\"");
             if (!get(t, "byte_order") &&
                 (xml.find("format=\"binary\"") != std::string_view::npos ||
                  xml.find("format=\"appended\"") != std::string_view::npos))
                 throw InputError("<VTKFile> has no byte_order, which its binary data needs");
         } else if (t.name == "Piece") {
             ++pieces;
+            for (const char* k : {"NumberOfPoints", "NumberOfCells"})
+                if (const auto v = get(t, k); v && v->size() < 20 &&
+                                              v->find_first_not_of("0123456789") == npos &&
+                                              !v->empty() && std::stoull(*v) > 64 * file_size)
+                    throw InputError("the piece declares more points or cells than the file can "
+                                     "hold (" +
+                                     std::string(k) + "=\"" + *v + "\" in a file of " +
+                                     std::to_string(file_size) + " bytes)");
             count(t, "NumberOfPoints", 64 * file_size);
             count(t, "NumberOfCells", 64 * file_size);
         } else if (t.name == "DataArray" || t.name == "Array") {
+            const std::string name = get(t, "Name").value_or("").substr(0, 40);
             const auto type = get(t, "type");
             if (!type || !types.count(*type))
-                throw InputError("<" + t.name + " Name=\"" + get(t, "Name").value_or("") +
-                                 "\"> has no known type");
-            if (const auto f = get(t, "format"); f && !formats.count(*f))
-                throw InputError("<" + t.name + " Name=\"" + get(t, "Name").value_or("") +
-                                 "\"> has an unknown format \"" + *f + "\"");
+                throw InputError("<" + t.name + " Name=\"" + name + "\"> has no known type");
+            const auto f = get(t, "format");
+            if (!f || !formats.count(*f))
+                throw InputError("<" + t.name + " Name=\"" + name + "\"> has format \"" +
+                                 f.value_or("").substr(0, 20) +
+                                 "\"; VTK's formats are ascii, binary and appended");
             if (get(t, "NumberOfComponents"))
                 count(t, "NumberOfComponents", 1024);
             if (get(t, "NumberOfTuples"))
                 count(t, "NumberOfTuples", 64 * file_size);
-            if (get(t, "offset"))
+            if (*f == "appended")
                 count(t, "offset", file_size);
         } else if (t.name == "AppendedData") {
-            // VTK reads any other encoding as raw, whose headers hexdual has not checked.
             if (const auto e = get(t, "encoding"); e && *e != "raw" && *e != "base64")
                 throw InputError("<AppendedData> has an unknown encoding \"" + e->substr(0, 20) +
                                  "\"");
@@ -625,277 +743,237 @@ void check_structure_for_vtk(const std::string_view xml, std::size_t file_size) 
     }
     if (files != 1 || pieces < 1)
         throw InputError("the file does not hold one <VTKFile> with a <Piece>");
-    check_base64_headers(xml, file_size);
+}
+
+// Coordinates of any numeric type as Vec3s.
+void read_points(const ArrayDecoder& dec, const ArrayRef& pts, std::size_t np, Vec3* out) {
+    if (pts.type == "Float64") {
+        if (const auto size = dec.decoded_size(pts); size && *size != np * sizeof(Vec3))
+            throw InputError("the Points array does not hold the " + std::to_string(np) +
+                             " points the piece declares");
+        dec.decode_into(pts, out, np * sizeof(Vec3));
+        return;
+    }
+    const Bytes p = dec.decode(pts);
+    const std::size_t w = type_size(pts.type);
+    if (w == 0 || pts.type == "String" || p.size() != np * 3 * w)
+        throw InputError("the Points array does not hold the " + std::to_string(np) +
+                         " points the piece declares");
+    with_type(pts.type, [&](auto v) {
+        for (std::size_t i = 0; i < 3 * np; ++i) {
+            std::memcpy(&v, p.data() + i * sizeof(v), sizeof(v));
+            (&out[i / 3].x)[i % 3] = static_cast<double>(v);
+        }
+    });
 }
 
 } // namespace
 
-std::optional<HexMesh> read_vtu_native(const std::filesystem::path& file, ReadReport& report) {
+HexMesh read_vtu_native(const std::filesystem::path& file, ReadReport& report) {
     std::ifstream in(file, std::ios::binary);
     Bytes bytes(static_cast<std::size_t>(std::filesystem::file_size(file)));
     in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     if (static_cast<std::size_t>(in.gcount()) != bytes.size())
         throw InputError("the file could not be read in full");
-    // The XML header ends at <AppendedData ...>; binary data follows it.
     const std::string_view view(bytes.data(), bytes.size());
-    const std::size_t appended = view.find("<AppendedData");
-    if (appended == std::string_view::npos) {
-        check_structure_for_vtk(view, bytes.size()); // VTK's reader takes it from here
-        return std::nullopt;
-    }
-    const auto tags = scan_tags(std::string(view.substr(0, appended + 64)));
-    if (!tags || tags->empty()) {
-        check_structure_for_vtk(view, bytes.size());
-        return std::nullopt;
-    }
-    const Tag* vtkfile = nullptr;
-    const Tag* piece = nullptr;
-    std::vector<ArrayRef> arrays;
-    std::string section;
-    int pieces = 0;
-    bool not_ours = false; // a layout this reader does not take: VTK's reader will
-    for (const Tag& t : *tags) {
-        if (t.name == "VTKFile")
-            vtkfile = &t;
-        else if (t.name == "Piece")
-            piece = &t, ++pieces;
-        else if (t.name == "Points" || t.name == "Cells" || t.name == "CellData" ||
-                 t.name == "PointData" || t.name == "FieldData")
-            section = t.name;
-        else if (t.name == "DataArray" || t.name == "Array") {
-            auto get = [&](const char* k) {
-                auto it = t.attributes.find(k);
-                return it == t.attributes.end() ? std::string() : it->second;
-            };
-            // An array that is not (declared) appended is VTK's to read; one with an offset
-            // is still checked below, as VTK may read it from the appended data after all.
-            if (get("format") != "appended") {
-                not_ours = true;
-                if (get("offset").empty())
-                    continue;
-            }
-            const std::string comps = get("NumberOfComponents");
-            arrays.push_back({section, get("type"), get("Name"), to_size(get("offset")),
-                              comps.empty() ? 1 : to_size(comps), get("NumberOfTuples")});
-        } else if (t.name == "AppendedData") {
-            if (t.attributes.count("encoding") && t.attributes.at("encoding") != "raw") {
-                check_structure_for_vtk(view, bytes.size());
-                return std::nullopt; // base64: VTK decodes it
-            }
-        }
-    }
-    // Before VTK's reader gets a file this reader does not take, every array header it can
-    // check is checked: VTK trusts them, and allocates whatever a corrupt one claims.
+    if (view.find("<VTKFile") == std::string_view::npos)
+        throw InputError("not a VTK XML file (no <VTKFile> element)");
+    const auto tags = scan_tags(view);
+    if (!tags)
+        throw InputError("the XML is malformed (an unterminated tag or attribute)");
+    check_structure(*tags, view, bytes.size());
+
     auto attr = [](const Tag* t, const char* k) {
         if (!t)
             return std::string();
         auto it = t->attributes.find(k);
         return it == t->attributes.end() ? std::string() : it->second;
     };
-    auto fallback = [&]() -> std::optional<HexMesh> {
-        check_structure_for_vtk(view, bytes.size());
-        const std::string comp = attr(vtkfile, "compressor"), ht = attr(vtkfile, "header_type");
-        const std::size_t mark = view.find('_', appended);
-        if ((comp.empty() || comp == "vtkLZ4DataCompressor" || comp == "vtkZLibDataCompressor") &&
-            (ht.empty() || ht == "UInt32" || ht == "UInt64") && mark != std::string_view::npos) {
-            const AppendedReader check(bytes, mark + 1, ht == "UInt64", comp,
-                                       attr(vtkfile, "byte_order") == "BigEndian");
-            const bool has_points = to_size(attr(piece, "NumberOfPoints")) > 0;
-            const bool has_cells = to_size(attr(piece, "NumberOfCells")) > 0;
-            for (const auto& a : arrays) {
-                const std::uint64_t size = check.decoded_size(a.offset);
-                if (size > 64 * bytes.size() + (std::uint64_t{1} << 24))
-                    throw InputError("the appended array '" + a.name +
-                                     "' claims more data than the file can hold");
-                // VTK's parser reads block 0 of a compressed array with no blocks (a null
-                // dereference) when the piece needs values from it.
-                const bool needed =
-                    ((a.section == "Points" || a.section == "PointData") && has_points) ||
-                    ((a.section == "Cells" || a.section == "CellData") && has_cells);
-                if (size == 0 && needed && !comp.empty())
-                    throw InputError("the appended array '" + a.name + "' holds no data, but the " +
-                                     "piece has " + (has_cells ? "cells" : "points") +
-                                     " that need it");
-                // VTK's reader writes past a string array that holds more strings (each ended
-                // by a 0 byte) than its NumberOfTuples.
-                if (a.type == "String" && size > 0) {
-                    const Bytes data = check.decode(a.offset);
-                    const auto strings =
-                        static_cast<std::size_t>(std::count(data.begin(), data.end(), '\0'));
-                    if (to_size(a.tuples.empty() ? "1" : a.tuples) < strings + (data.back() != 0))
-                        throw InputError("the string array '" + a.name + "' holds " +
-                                         std::to_string(strings) + " strings, more than its " +
-                                         "NumberOfTuples (" + a.tuples + ")");
-                }
-            }
+    Layout layout;
+    std::vector<const Tag*> pieces;
+    std::vector<ArrayRef> arrays;
+    std::string section;
+    for (const Tag& t : *tags) {
+        if (t.name == "VTKFile") {
+            layout.header64 = attr(&t, "header_type") == "UInt64";
+            layout.big_endian = attr(&t, "byte_order") == "BigEndian";
+            layout.compressor = attr(&t, "compressor");
+        } else if (t.name == "Piece") {
+            pieces.push_back(&t);
+            section.clear();
+        } else if (t.name == "Points" || t.name == "Cells" || t.name == "CellData" ||
+                   t.name == "PointData" || t.name == "FieldData") {
+            section = t.name;
+        } else if (t.name == "DataArray" || t.name == "Array") {
+            const std::string comps = attr(&t, "NumberOfComponents");
+            ArrayRef a{static_cast<int>(pieces.size()) - 1,
+                       section,
+                       attr(&t, "type"),
+                       attr(&t, "Name"),
+                       attr(&t, "format"),
+                       attr(&t, "NumberOfTuples"),
+                       to_size(attr(&t, "offset")),
+                       comps.empty() ? 1 : to_size(comps),
+                       t.text,
+                       t.text_end};
+            arrays.push_back(std::move(a));
+        } else if (t.name == "AppendedData") {
+            layout.appended_base64 = attr(&t, "encoding") == "base64";
+            const std::size_t mark = view.find_first_not_of(" \t\r\n", t.text);
+            if (mark == std::string_view::npos || view[mark] != '_')
+                throw InputError("the appended data section has no '_' marker (truncated file?)");
+            layout.appended = mark + 1;
         }
-        return std::nullopt;
-    };
-    if (!vtkfile || !piece || pieces != 1 || not_ours)
-        return fallback();
-    const std::string compressor = attr(vtkfile, "compressor");
-    if (attr(vtkfile, "type") != "UnstructuredGrid" ||
-        attr(vtkfile, "byte_order") != "LittleEndian" ||
-        (attr(vtkfile, "version") != "0.1" && attr(vtkfile, "version") != "1.0") ||
-        (!compressor.empty() && compressor != "vtkLZ4DataCompressor" &&
-         compressor != "vtkZLibDataCompressor"))
-        return fallback();
-    const std::string header_type = attr(vtkfile, "header_type");
-    if (!header_type.empty() && header_type != "UInt32" && header_type != "UInt64")
-        return fallback();
-    const std::size_t underscore = view.find('_', appended);
-    if (underscore == std::string_view::npos)
-        throw InputError("the appended data section has no '_' marker (truncated file?)");
-    const AppendedReader reader(bytes, underscore + 1, header_type == "UInt64", compressor);
-
-    auto find = [&](const char* sec, const char* name) -> const ArrayRef* {
-        for (const auto& a : arrays)
-            if (a.section == sec && a.name == name)
-                return &a;
-        return nullptr;
-    };
-    const ArrayRef* pts = nullptr;
-    for (const auto& a : arrays)
-        if (a.section == "Points")
-            pts = &a;
-    const ArrayRef* conn = find("Cells", "connectivity");
-    const ArrayRef* offs = find("Cells", "offsets");
-    const ArrayRef* types = find("Cells", "types");
-    if (!pts || !conn || !offs || !types || pts->components != 3 || types->type != "UInt8" ||
-        (pts->type != "Float64" && pts->type != "Float32") || type_size(conn->type) == 0 ||
-        type_size(offs->type) == 0 || pts->type.empty())
-        return fallback();
-    const std::size_t np = to_size(attr(piece, "NumberOfPoints"));
-    const std::size_t nc = to_size(attr(piece, "NumberOfCells"));
-    if (np > bytes.size() * 64 || nc > bytes.size() * 64)
-        throw InputError("the piece declares more points or cells than the file can hold");
+    }
+    const ArrayDecoder dec(bytes, layout);
 
     HexMesh mesh;
-    {
-        if (reader.decoded_size(pts->offset) != np * 3 * type_size(pts->type))
-            throw InputError("the Points array does not hold the " + std::to_string(np) +
-                             " points the piece declares");
-        mesh.points.resize(np);
-        if (pts->type == "Float64") {
-            reader.decode_into(pts->offset, mesh.points.data(), np * sizeof(Vec3));
-        } else {
-            const Bytes p = reader.decode(pts->offset); // size checked above
-            for (std::size_t i = 0; i < np; ++i) {
-                float xyz[3];
-                std::memcpy(xyz, p.data() + 12 * i, 12);
-                mesh.points[i] = {xyz[0], xyz[1], xyz[2]};
-            }
-        }
-    }
-    const Bytes t = reader.decode(types->offset);
-    const Bytes o = reader.decode(offs->offset);
-    const std::size_t cw = type_size(conn->type), ow = type_size(offs->type);
-    if (t.size() != nc || o.size() != nc * ow)
-        throw InputError("the cell arrays do not hold the " + std::to_string(nc) +
-                         " cells declared");
-    // nh hexes followed by nq quads with 32-bit arrays (what hexdual writes, and what VTK
-    // writes for such a mesh) decode straight into the hex array, sized to hold the quads'
-    // tail too; the quads are then moved out and the array shrunk.
-    std::size_t nh = 0;
-    while (nh < nc && static_cast<unsigned char>(t[nh]) == vtk_hexahedron)
-        ++nh;
-    const std::size_t nq = nc - nh;
-    bool bulk = conn->type == "Int32" && offs->type == "Int32" &&
-                reader.decoded_size(conn->offset) == 32 * nh + 16 * nq;
-    for (std::size_t k = 0; k < nc && bulk; ++k) {
-        std::int32_t end;
-        std::memcpy(&end, o.data() + 4 * k, 4);
-        bulk = (k < nh || static_cast<unsigned char>(t[k]) == vtk_quad) &&
-               end == static_cast<std::int32_t>(k < nh ? 8 * (k + 1) : 8 * nh + 4 * (k + 1 - nh));
-    }
-    Bytes c;
-    if (bulk) {
-        mesh.hexes.resize(nh + (nq + 1) / 2);
-        reader.decode_into(conn->offset, mesh.hexes.data(), 32 * nh + 16 * nq);
-        // Node ids are range-checked for every reader by check_indices() in io::read.
-        const auto* ids = reinterpret_cast<const Index*>(mesh.hexes.data());
-        mesh.surface_quads.resize(nq);
-        for (std::size_t q = 0; q < nq; ++q)
-            std::memcpy(mesh.surface_quads[q].nodes.data(), ids + 8 * nh + 4 * q, 16);
-        mesh.hexes.resize(nh);
-    } else {
-        c = reader.decode(conn->offset);
-    }
-    if (c.size() % cw != 0)
-        throw InputError("the connectivity array has a partial value");
-    const std::size_t nconn = c.size() / cw;
-    const ArrayRef* block_ref = find("CellData", "block");
-    const ArrayRef* entity_ref = find("CellData", "CellEntityIds");
-    if ((block_ref && type_size(block_ref->type) == 0) ||
-        (entity_ref && type_size(entity_ref->type) == 0))
-        return fallback();
-    const std::vector<long long> entity =
-        entity_ref ? as_integers(reader.decode(entity_ref->offset), entity_ref->type)
-                   : std::vector<long long>();
-    const std::vector<long long> block =
-        block_ref ? as_integers(reader.decode(block_ref->offset), block_ref->type) : entity;
-    if ((entity_ref && entity.size() != nc) || (block_ref && block.size() != nc))
-        throw InputError("a cell data array does not hold one value per cell");
-    auto read_field_names = [&] {
-        for (const auto& a : arrays)
-            if (a.section == "FieldData" && a.type == "String") {
-                if (a.name == "BlockNames")
-                    read_names(reader.decode(a.offset), mesh.block_names);
-                else if (a.name == "SurfaceNames")
-                    read_names(reader.decode(a.offset), mesh.surface_names);
-            }
-    };
-    if (bulk) {
-        mesh.block.resize(nh);
-        for (std::size_t k = 0; k < nh; ++k)
-            mesh.block[k] = block.empty() ? 1 : static_cast<std::int32_t>(block[k]);
-        for (std::size_t q = 0; q < nq; ++q)
-            mesh.surface_quads[q].surface =
-                entity.empty() ? 1 : static_cast<std::int32_t>(entity[nh + q]);
-        read_field_names();
-        return mesh;
-    }
-    // General path: any integer widths, any cell order; each array converted once.
-    const std::vector<long long> conn_ids = as_integers(c, conn->type);
-    const std::vector<long long> ends = as_integers(o, offs->type);
     std::map<int, long long> unsupported, skipped;
-    mesh.hexes.reserve(nc);
-    mesh.block.reserve(nc);
-    long long start = 0;
-    for (std::size_t cell = 0; cell < nc; ++cell) {
-        const long long end = ends[cell];
-        if (end < start || end > static_cast<long long>(nconn))
-            throw InputError("cell " + std::to_string(cell) +
-                             " has offsets outside the connectivity array");
-        const long long n = end - start;
-        const auto type = static_cast<unsigned char>(t[cell]);
-        auto id = [&](int k) {
-            const long long v = conn_ids[static_cast<std::size_t>(start + k)];
-            if (v < 0 || v >= static_cast<long long>(np))
-                throw InputError("cell " + std::to_string(cell) + " refers to point " +
-                                 std::to_string(v) + " of " + std::to_string(np));
-            return static_cast<Index>(v);
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+        const std::string where =
+            pieces.size() == 1 ? std::string() : " of piece " + std::to_string(p);
+        auto find = [&](const char* sec, const char* name) -> const ArrayRef* {
+            for (const auto& a : arrays)
+                if (a.piece == static_cast<int>(p) && a.section == sec && a.name == name)
+                    return &a;
+            return nullptr;
         };
-        if ((type == vtk_hexahedron || type == vtk_voxel) && n == 8) {
-            Hex h;
-            for (int k = 0; k < 8; ++k)
-                h[k] = id(k);
-            if (type == vtk_voxel)
-                h = {h[0], h[1], h[3], h[2], h[4], h[5], h[7], h[6]};
-            mesh.add_hex(h, block.empty() ? 1 : static_cast<std::int32_t>(block[cell]));
-        } else if (type == vtk_quad && n == 4) {
-            mesh.surface_quads.push_back(
-                {{id(0), id(1), id(2), id(3)},
-                 entity.empty() ? 1 : static_cast<std::int32_t>(entity[cell])});
-        } else if (vtkCellTypes::GetDimension(type) == 3) {
-            ++unsupported[type];
-        } else {
-            ++skipped[type];
+        const ArrayRef* pts = nullptr;
+        for (const auto& a : arrays)
+            if (a.piece == static_cast<int>(p) && a.section == "Points")
+                pts = &a;
+        const std::size_t np = to_size(attr(pieces[p], "NumberOfPoints"));
+        const std::size_t nc = to_size(attr(pieces[p], "NumberOfCells"));
+        if (np == 0 && nc == 0)
+            continue; // an empty piece, as parallel writers leave them
+        if (!pts || pts->components != 3)
+            throw InputError("the <Points>" + where + " have no array of 3 components");
+        const ArrayRef* conn = find("Cells", "connectivity");
+        const ArrayRef* offs = find("Cells", "offsets");
+        const ArrayRef* types = find("Cells", "types");
+        for (const auto& [a, name] : {std::pair{conn, "connectivity"}, std::pair{offs, "offsets"},
+                                      std::pair{types, "types"}}) {
+            if (nc > 0 && !a)
+                throw InputError("the <Cells>" + where + " have no '" + name + "' array");
+            if (a && (type_size(a->type) == 0 || is_float(a->type) || a->type == "String"))
+                throw InputError("the '" + std::string(name) + "' array" + where + " has type " +
+                                 a->type + "; cell arrays hold integers");
         }
-        start = end;
+        const std::size_t base = mesh.points.size();
+        mesh.points.resize(base + np);
+        read_points(dec, *pts, np, mesh.points.data() + base);
+        if (nc == 0)
+            continue;
+
+        const Bytes t = dec.decode(*types);
+        const std::vector<long long> type_of = as_integers(t, types->type);
+        const Bytes o = dec.decode(*offs);
+        std::vector<long long> ends = as_integers(o, offs->type);
+        if (ends.size() == nc + 1 && ends[0] == 0)
+            ends.erase(ends.begin()); // offsets that start with 0, as VTK holds them in memory
+        if (type_of.size() != nc || ends.size() != nc)
+            throw InputError("the cell arrays" + where + " do not hold the " + std::to_string(nc) +
+                             " cells declared (types: " + std::to_string(type_of.size()) +
+                             ", offsets: " + std::to_string(ends.size()) + ")");
+        const ArrayRef* block_ref = find("CellData", "block");
+        const ArrayRef* entity_ref = find("CellData", "CellEntityIds");
+        for (const ArrayRef* a : {block_ref, entity_ref})
+            if (a && (type_size(a->type) == 0 || a->type == "String"))
+                throw InputError("the cell data array '" + a->name + "'" + where + " has type " +
+                                 a->type + ", not an integer type");
+
+        // nh hexes followed by nq quads with 32-bit arrays (what hexdual writes, and what VTK
+        // writes for such a mesh) decode straight into the hex array, sized to hold the quads'
+        // tail too; the quads are then moved out and the array shrunk.
+        std::size_t nh = 0;
+        while (nh < nc && type_of[nh] == vtk_hexahedron)
+            ++nh;
+        const std::size_t nq = nc - nh;
+        bool bulk = pieces.size() == 1 && conn->type == "Int32" &&
+                    dec.decoded_size(*conn) == 32 * nh + 16 * nq;
+        for (std::size_t k = 0; k < nc && bulk; ++k)
+            bulk =
+                (k < nh || type_of[k] == vtk_quad) &&
+                ends[k] == static_cast<long long>(k < nh ? 8 * (k + 1) : 8 * nh + 4 * (k + 1 - nh));
+        std::vector<long long> entity, block;
+        auto cell_values = [&] {
+            entity = entity_ref ? as_integers(dec.decode(*entity_ref), entity_ref->type)
+                                : std::vector<long long>();
+            block = block_ref ? as_integers(dec.decode(*block_ref), block_ref->type) : entity;
+            if ((entity_ref && entity.size() != nc) || (block_ref && block.size() != nc))
+                throw InputError("a cell data array" + where + " does not hold one value per cell");
+        };
+        if (bulk) {
+            mesh.hexes.resize(nh + (nq + 1) / 2);
+            dec.decode_into(*conn, mesh.hexes.data(), 32 * nh + 16 * nq);
+            // Node ids are range-checked for every reader by check_indices() in io::read.
+            const auto* ids = reinterpret_cast<const Index*>(mesh.hexes.data());
+            mesh.surface_quads.resize(nq);
+            for (std::size_t q = 0; q < nq; ++q)
+                std::memcpy(mesh.surface_quads[q].nodes.data(), ids + 8 * nh + 4 * q, 16);
+            mesh.hexes.resize(nh);
+            cell_values();
+            mesh.block.resize(nh);
+            for (std::size_t k = 0; k < nh; ++k)
+                mesh.block[k] = block.empty() ? 1 : static_cast<std::int32_t>(block[k]);
+            for (std::size_t q = 0; q < nq; ++q)
+                mesh.surface_quads[q].surface =
+                    entity.empty() ? 1 : static_cast<std::int32_t>(entity[nh + q]);
+            continue;
+        }
+        // General path: any integer widths, any cell order, any number of pieces.
+        const std::vector<long long> conn_ids = as_integers(dec.decode(*conn), conn->type);
+        cell_values();
+        mesh.hexes.reserve(mesh.hexes.size() + nc);
+        mesh.block.reserve(mesh.block.size() + nc);
+        long long start = 0;
+        for (std::size_t cell = 0; cell < nc; ++cell) {
+            const long long end = ends[cell];
+            if (end < start)
+                throw InputError("cell " + std::to_string(cell) + where + ": its cell offset " +
+                                 std::to_string(end) + " is below the one before it (" +
+                                 std::to_string(start) + ")");
+            if (end > static_cast<long long>(conn_ids.size()))
+                throw InputError("cell " + std::to_string(cell) + where + ": its cell offset " +
+                                 std::to_string(end) + " goes past the " +
+                                 std::to_string(conn_ids.size()) +
+                                 " values of the connectivity array");
+            const long long n = end - start;
+            const long long type = type_of[cell];
+            auto id = [&](int k) {
+                const long long v = conn_ids[static_cast<std::size_t>(start + k)];
+                if (v < 0 || v >= static_cast<long long>(np))
+                    throw InputError("cell " + std::to_string(cell) + where + " refers to point " +
+                                     std::to_string(v) + " of " + std::to_string(np));
+                return static_cast<Index>(base + static_cast<std::size_t>(v));
+            };
+            if ((type == vtk_hexahedron || type == vtk_voxel) && n == 8) {
+                Hex h;
+                for (int k = 0; k < 8; ++k)
+                    h[k] = id(k);
+                if (type == vtk_voxel)
+                    h = {h[0], h[1], h[3], h[2], h[4], h[5], h[7], h[6]};
+                mesh.add_hex(h, block.empty() ? 1 : static_cast<std::int32_t>(block[cell]));
+            } else if (type == vtk_quad && n == 4) {
+                mesh.surface_quads.push_back(
+                    {{id(0), id(1), id(2), id(3)},
+                     entity.empty() ? 1 : static_cast<std::int32_t>(entity[cell])});
+            } else if (vtk_cell_dimension(type) == 3) {
+                ++unsupported[static_cast<int>(type)];
+            } else {
+                ++skipped[static_cast<int>(type)];
+            }
+            start = end;
+        }
     }
     tally_vtk_cells(unsupported, skipped, report);
-    read_field_names();
+    for (const auto& a : arrays)
+        if (a.piece < 0 && a.section == "FieldData" && a.type == "String") {
+            if (a.name == "BlockNames")
+                read_names(dec.decode(a), mesh.block_names);
+            else if (a.name == "SurfaceNames")
+                read_names(dec.decode(a), mesh.surface_names);
+        }
     return mesh;
 }
 
