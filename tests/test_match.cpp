@@ -180,6 +180,38 @@ MatchOptions modify(Modify which) {
     return o;
 }
 
+// ---- the paper's Section 5.1 ---------------------------------------------------------------
+
+// The paved sweep (A) against the mapped 15 x 15 block (B), only A changing. Paving left A with
+// chords that cut the square's corners and cross each other in ways B's never do. With the
+// changes allowed through A's eight layers (depth 6) and the pairing relaxed to gamma = 1.0
+// (about 1.7 mean edges), A gives up or takes chords until its interface is B's 15 x 15 quads.
+// Two steps are needed for it: chords paired one to one whose crossings differ are given up and
+// taken again (without that every chord pairs, but A has a quad more than B and the identity
+// walk fails), and the snap's displacement is carried down the layers before smoothing (without
+// that the minimum scaled Jacobian stays at 0.32). The paper's result for its version of this
+// model is 0.5335 (Table 1).
+TEST(Match, PavedAgainstMappedSection51) {
+    const HexMesh paved = io::read(resources / "paved-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-b.msh");
+    MatchOptions o = modify(Modify::a);
+    o.depth = 6;
+    o.gamma = 1.0;
+    const MatchResult r = match_interface(paved, mapped, o);
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming);
+    EXPECT_EQ(rep.chords_a, 32);
+    EXPECT_EQ(rep.chords_b, 30);
+    EXPECT_EQ(rep.chords_a + rep.inserted_a - rep.extracted_a, 30); // A ends with B's chords
+    EXPECT_EQ(rep.inserted_b + rep.extracted_b, 0);
+    EXPECT_EQ(rep.quads_after, 15 * 15);
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335);
+    EXPECT_EQ(rep.after.elements_b, mapped.num_hexes());
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(mapped, nullptr, 'B'));
+    expect_conforming(r.mesh, 4.0, 10, 10);
+    EXPECT_NEAR(volume(r.mesh), volume(paved) + volume(mapped), 1e-9 * volume(r.mesh));
+}
+
 // ---- the paper's Section 5.2 ---------------------------------------------------------------
 
 // 21 x 24 mapped plate against the 29 x 30 stiffener face, only the plate changing: exactly

@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <limits>
 #include <queue>
+#include <set>
 #include <sstream>
 #include <unordered_set>
 
@@ -410,6 +411,68 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
     for (int j = 0; j < static_cast<int>(b.chords.size()); ++j)
         if (!used_b[j])
             out.un_b.push_back(j);
+    return out;
+}
+
+// Chords paired one to one can still cross differently: two chords of one side that cross twice
+// where their partners cross once, or a chord that crosses itself. The quad meshes then differ
+// although every chord is paired (each crossing is a quad). The chords of `side` ('A' or 'B')
+// whose crossings differ from their partners', the most mismatched first.
+std::vector<int> crossing_mismatches(const InterfaceMesh& ia, const InterfaceMesh& ib,
+                                     const Pairing& P, char side) {
+    auto crossings = [](const InterfaceMesh& I) {
+        std::vector<std::array<int, 2>> through(I.quads.size(), {-1, -1});
+        for (int c = 0; c < static_cast<int>(I.chords.size()); ++c)
+            for (int q : I.chords[static_cast<std::size_t>(c)].quads) {
+                auto& t = through[static_cast<std::size_t>(q)];
+                (t[0] < 0 ? t[0] : t[1]) = c;
+            }
+        std::map<std::pair<int, int>, int> n;
+        for (const auto& t : through)
+            if (t[0] >= 0 && t[1] >= 0)
+                ++n[{std::min(t[0], t[1]), std::max(t[0], t[1])}];
+        return n;
+    };
+    const InterfaceMesh& mine = side == 'A' ? ia : ib;
+    const InterfaceMesh& theirs = side == 'A' ? ib : ia;
+    std::vector<int> partner(mine.chords.size(), -1);
+    for (const auto& [i, j] : P.pairs)
+        partner[static_cast<std::size_t>(side == 'A' ? i : j)] = side == 'A' ? j : i;
+    const auto n_mine = crossings(mine), n_theirs = crossings(theirs);
+    auto count = [](const std::map<std::pair<int, int>, int>& n, int x, int y) {
+        const auto it = n.find({std::min(x, y), std::max(x, y)});
+        return it == n.end() ? 0 : it->second;
+    };
+    std::vector<int> blame(mine.chords.size(), 0);
+    for (const auto& [key, k] : n_mine) {
+        const int pi = partner[static_cast<std::size_t>(key.first)];
+        const int pj = partner[static_cast<std::size_t>(key.second)];
+        if (pi < 0 || pj < 0)
+            continue;
+        const int d = std::abs(k - count(n_theirs, pi, pj));
+        blame[static_cast<std::size_t>(key.first)] += d;
+        blame[static_cast<std::size_t>(key.second)] += d;
+    }
+    // Pairs that cross on the other side only.
+    std::vector<int> back(theirs.chords.size(), -1);
+    for (int c = 0; c < static_cast<int>(partner.size()); ++c)
+        if (partner[static_cast<std::size_t>(c)] >= 0)
+            back[static_cast<std::size_t>(partner[static_cast<std::size_t>(c)])] = c;
+    for (const auto& [key, k] : n_theirs) {
+        const int ci = back[static_cast<std::size_t>(key.first)];
+        const int cj = back[static_cast<std::size_t>(key.second)];
+        if (ci < 0 || cj < 0 || count(n_mine, ci, cj) > 0)
+            continue;
+        blame[static_cast<std::size_t>(ci)] += k;
+        blame[static_cast<std::size_t>(cj)] += k;
+    }
+    std::vector<int> out;
+    for (int c = 0; c < static_cast<int>(blame.size()); ++c)
+        if (blame[static_cast<std::size_t>(c)] > 0)
+            out.push_back(c);
+    std::stable_sort(out.begin(), out.end(), [&](int x, int y) {
+        return blame[static_cast<std::size_t>(x)] > blame[static_cast<std::size_t>(y)];
+    });
     return out;
 }
 
@@ -1190,6 +1253,76 @@ std::vector<Index> near_interface(const Side& s, const InterfaceMesh& I, int lay
     return out;
 }
 
+// The snap moves a side's interface nodes onto the other side's, by up to an edge length where
+// chords were paired loosely (a paved interface against a mapped one), while the layers below
+// stay where they were: the hexes under the interface are sheared, and the guarded smoother,
+// which moves one node at a time and never lowers the worst hex, can stay stuck there. So the
+// snap's displacement is first carried down the layers that smoothing moves (`nodes`):
+// harmonic, each node taking the mean displacement of its edge neighbours, with the interface
+// held at the snap and everything outside at zero; boundary nodes are projected back onto
+// their entity. It is kept only if the worst hex around gets better.
+void carry_snap_down(Side& s, const std::unordered_map<Index, Vec3>& disp,
+                     const std::vector<Index>& nodes) {
+    EditableMesh& m = *s.mesh;
+    if (disp.empty() || nodes.empty())
+        return;
+    std::unordered_map<Index, std::size_t> slot;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+        slot[nodes[i]] = i;
+    std::vector<std::vector<Index>> nb(nodes.size());
+    std::set<Index> around;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        for (Index h : m.hexes_of_node(nodes[i])) {
+            around.insert(h);
+            const int k = m.local_corner(h, nodes[i]);
+            for (const auto& e : hex::edges)
+                if (e[0] == k || e[1] == k)
+                    nb[i].push_back(m.hex(h)[e[0] == k ? e[1] : e[0]]);
+        }
+        std::sort(nb[i].begin(), nb[i].end());
+        nb[i].erase(std::unique(nb[i].begin(), nb[i].end()), nb[i].end());
+    }
+    std::vector<Vec3> d(nodes.size(), Vec3{0, 0, 0}), next(nodes.size());
+    auto value = [&](Index w) {
+        if (const auto it = slot.find(w); it != slot.end())
+            return d[it->second];
+        if (const auto it = disp.find(w); it != disp.end())
+            return it->second;
+        return Vec3{0, 0, 0};
+    };
+    for (int it = 0; it < 60; ++it) {
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            Vec3 sum{0, 0, 0};
+            for (Index w : nb[i])
+                sum = sum + value(w);
+            next[i] = nb[i].empty() || m.entity(nodes[i]).dim == Dim::vertex
+                          ? Vec3{0, 0, 0}
+                          : (1.0 / static_cast<double>(nb[i].size())) * sum;
+        }
+        d.swap(next);
+    }
+    auto worst = [&] {
+        double q = 2;
+        for (Index h : around)
+            if (m.alive(h)) {
+                const auto sj = m.scaled_jacobian(h);
+                q = std::min(q, sj ? *sj : -1.0);
+            }
+        return q;
+    };
+    const double before = worst();
+    std::vector<Vec3> old(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        old[i] = m.point(nodes[i]);
+        const Entity e = m.entity(nodes[i]);
+        const Vec3 p = old[i] + d[i];
+        m.move_node(nodes[i], e.dim == Dim::volume ? p : m.project(e, p));
+    }
+    if (worst() < before)
+        for (std::size_t i = 0; i < nodes.size(); ++i)
+            m.move_node(nodes[i], old[i]);
+}
+
 } // namespace
 
 HexMesh block_mesh(const HexMesh& model, std::int32_t block, std::vector<Index>* node_map) {
@@ -1392,7 +1525,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
         }
         last_chords_a = static_cast<Index>(ia.chords.size());
         last_chords_b = static_cast<Index>(ib.chords.size());
-        const Pairing P = pair_chords(*a.mesh, ia, *b.mesh, ib, rep.delta, rep.gamma);
+        Pairing P = pair_chords(*a.mesh, ia, *b.mesh, ib, rep.delta, rep.gamma);
         pairing_seconds += std::chrono::duration<double>(Clock::now() - tp).count();
         if (first) {
             rep.pairs_initial = P.strict;
@@ -1401,8 +1534,25 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
             a.layers_wanted = static_cast<int>(P.un_a.size()) + 2;
             b.layers_wanted = static_cast<int>(P.un_b.size()) + 2;
         }
-        if (P.un_a.empty() && P.un_b.empty())
-            break;
+        if (P.un_a.empty() && P.un_b.empty()) {
+            // Every chord is paired. Where two chords cross differently from their partners,
+            // a chord of a side that may change is given up (extracted) and taken again from
+            // its partner, as if it were unpaired.
+            bool forced = false;
+            for (Side* t : {&a, &b}) {
+                if (forced || !t->modifiable || (o.modify == Modify::both && t->name != primary))
+                    continue;
+                const InterfaceMesh& it = t == &a ? ia : ib;
+                for (int c : crossing_mismatches(ia, ib, P, t->name))
+                    if (!is_stuck(t->name, it.chords[static_cast<std::size_t>(c)])) {
+                        (t == &a ? P.un_a : P.un_b).push_back(c);
+                        forced = true;
+                        break;
+                    }
+            }
+            if (!forced)
+                break;
+        }
         progress("matching chords",
                  first_unpaired ? std::min(0.99, double(ops_done) / double(first_unpaired)) : 0);
         const auto to = Clock::now();
@@ -1609,6 +1759,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     }
     rep.quads_after = static_cast<Index>(ia.quads.size());
     std::unordered_map<Index, Index> b_to_a;
+    std::unordered_map<Index, Vec3> moved_a, moved_b; // snap displacement per node
     for (const auto& [u, w] : *map) {
         b_to_a[w] = u;
         const Vec3 pa = a.mesh->point(u), pb = b.mesh->point(w);
@@ -1616,14 +1767,18 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
             continue;
         if (o.modify == Modify::a) {
             a.mesh->move_node(u, pb);
+            moved_a[u] = pb - pa;
             ++rep.nodes_moved_a;
         } else if (o.modify == Modify::b) {
             b.mesh->move_node(w, pa);
+            moved_b[w] = pa - pb;
             ++rep.nodes_moved_b;
         } else {
             const Vec3 mid = 0.5 * (pa + pb);
             a.mesh->move_node(u, mid);
             b.mesh->move_node(w, mid);
+            moved_a[u] = mid - pa;
+            moved_b[w] = mid - pb;
             ++rep.nodes_moved_a;
             ++rep.nodes_moved_b;
         }
@@ -1635,6 +1790,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
             if (!s->modifiable)
                 continue;
             const auto nodes = near_interface(*s, s == &a ? ia : ib, o.depth + 2);
+            carry_snap_down(*s, s == &a ? moved_a : moved_b, nodes);
             SmoothOptions so;
             so.iterations = o.smooth_iterations;
             smooth(*s->mesh, nodes, so);
