@@ -1037,79 +1037,89 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
     // Merging a with b2 joins S above L to L's half on e[1]'s side (edge a-b becomes b2-b);
     // merging b with a2, to the half on e[0]'s side. Give up the half on the smaller side, so
     // most of L stays for the next extraction.
-    const Index ma = e0_small ? b : a, mb = e0_small ? a2 : b2;
-    if (auto refusal = ops::check_collapse(m, q, ma, mb)) {
-        at.refusal = "column collapse: " + refusal->reason;
-        return at;
-    }
-    // The collapse shears the hexes around the column; the extraction right after it takes
-    // them away again. So the two are one edit, checked (and rolled back) as a whole.
-    const Index before = m.num_live_hexes();
-    m.begin_edit();
-    OpOptions step;
-    step.smooth = false;
-    step.refuse_inverted = false;
-    auto col = ops::collapse_column(m, q, ma, mb, step);
-    if (!col) {
-        m.rollback();
-        at.refusal = "column collapse: " + col.refusal->reason;
-        return at;
-    }
-    const LocalSheet local = m.sheet(e[0], e[1]);
-    if (!sheet_is_local(side, local)) {
-        m.rollback();
-        at.refusal = "its sheet still leaves the region after the column collapse";
-        return at;
-    }
-    if (auto refusal = ops::check_extract(m, e[0], e[1])) {
-        m.rollback();
-        at.refusal = "extract: " + refusal->reason;
-        return at;
-    }
-    auto ex = ops::extract_sheet(m, e[0], e[1], step);
-    if (!ex) {
-        m.rollback();
-        at.refusal = "extract: " + ex.refusal->reason;
-        return at;
-    }
-    at.done = true;
-    at.kind = "extract";
-    at.detail = "sheet of " + std::to_string(local.hexes.size()) + " hexes, made local";
-    // Anything inverted around the column and the extracted sheet?
-    std::unordered_set<Index> around;
-    for (const auto* region : {&col.region, &ex.region})
-        for (Index v : *region)
-            if (v < m.num_nodes())
-                around.insert(m.hexes_of_node(v).begin(), m.hexes_of_node(v).end());
-    std::vector<Index> nodes;
-    for (Index hx : around)
-        for (Index v : m.hex(hx))
-            nodes.push_back(v);
-    auto inverted = [&] {
+    auto redirect = [&](Index ma, Index mb) {
+        Attempt r;
+        if (auto refusal = ops::check_collapse(m, q, ma, mb)) {
+            r.refusal = "column collapse: " + refusal->reason;
+            return r;
+        }
+        // The collapse shears the hexes around the column; the extraction right after it takes
+        // them away again. So the two are one edit, checked (and rolled back) as a whole.
+        const Index before = m.num_live_hexes();
+        m.begin_edit();
+        OpOptions step;
+        step.smooth = false;
+        step.refuse_inverted = false;
+        auto col = ops::collapse_column(m, q, ma, mb, step);
+        if (!col) {
+            m.rollback();
+            r.refusal = "column collapse: " + col.refusal->reason;
+            return r;
+        }
+        const LocalSheet local = m.sheet(e[0], e[1]);
+        if (!sheet_is_local(side, local)) {
+            m.rollback();
+            r.refusal = "its sheet still leaves the region after the column collapse";
+            return r;
+        }
+        if (auto refusal = ops::check_extract(m, e[0], e[1])) {
+            m.rollback();
+            r.refusal = "extract: " + refusal->reason;
+            return r;
+        }
+        auto ex = ops::extract_sheet(m, e[0], e[1], step);
+        if (!ex) {
+            m.rollback();
+            r.refusal = "extract: " + ex.refusal->reason;
+            return r;
+        }
+        r.done = true;
+        r.kind = "extract";
+        r.detail = "sheet of " + std::to_string(local.hexes.size()) + " hexes, made local";
+        // Anything inverted around the column and the extracted sheet?
+        std::unordered_set<Index> around;
+        for (const auto* region : {&col.region, &ex.region})
+            for (Index v : *region)
+                if (v < m.num_nodes())
+                    around.insert(m.hexes_of_node(v).begin(), m.hexes_of_node(v).end());
+        std::vector<Index> nodes;
         for (Index hx : around)
-            if (m.alive(hx)) {
-                const auto qj = m.scaled_jacobian(hx);
-                if (!qj || *qj <= 0)
-                    return true;
-            }
-        return false;
+            for (Index v : m.hex(hx))
+                nodes.push_back(v);
+        auto inverted = [&] {
+            for (Index hx : around)
+                if (m.alive(hx)) {
+                    const auto qj = m.scaled_jacobian(hx);
+                    if (!qj || *qj <= 0)
+                        return true;
+                }
+            return false;
+        };
+        if (inverted() && o.smooth) {
+            std::sort(nodes.begin(), nodes.end());
+            nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+            smooth(m, nodes, {4});
+        }
+        if (inverted()) {
+            m.rollback();
+            r = {};
+            r.refusal = "the column collapse and extraction would leave an inverted hex";
+            return r;
+        }
+        m.commit();
+        ++rep.operations["column_collapse"];
+        log.push_back({"column_collapse", side.name,
+                       "where the chord's sheet crosses a layer sheet", before,
+                       before - static_cast<Index>(col.removed_hexes.size())});
+        return r;
     };
-    if (inverted() && o.smooth) {
-        std::sort(nodes.begin(), nodes.end());
-        nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-        smooth(m, nodes, {4});
-    }
-    if (inverted()) {
-        m.rollback();
-        at = {};
-        at.refusal = "the column collapse and extraction would leave an inverted hex";
-        return at;
-    }
-    m.commit();
-    ++rep.operations["column_collapse"];
-    log.push_back({"column_collapse", side.name, "where the chord's sheet crosses a layer sheet",
-                   before, before - static_cast<Index>(col.removed_hexes.size())});
-    return at;
+    // A doublet or an inverted hex with one half of L need not come with the other: that half
+    // is tried when the preferred one is refused (the refusal reported is the preferred one's).
+    Attempt first = redirect(e0_small ? b : a, e0_small ? a2 : b2);
+    if (first.done)
+        return first;
+    Attempt second = redirect(e0_small ? a : b, e0_small ? b2 : a2);
+    return second.done ? second : first;
 }
 
 // ---- checks 4.1 --------------------------------------------------------------------------
