@@ -10,7 +10,8 @@ For each example pair, into OUT (resources/figures/):
                       now B's, coloured by Modified (Match Interface);
   <pair>-sheets.png   a section through the merged mesh, coloured by Modified: the sheets
                       matching inserted next to the interface.
-A pair that cannot be matched (Section 5.1, paved) gets only its "before" picture.
+A pair that cannot be matched gets only its "before" picture. Section 5.1's paved pair is
+matched with Depth 6 and Gamma 1 (hexmatch match --depth 6 --gamma 1).
 """
 import os
 import re
@@ -25,11 +26,12 @@ simple.LoadPlugin(PLUGIN, remote=False, ns=globals())
 work = os.path.join(OUT, ".work")
 os.makedirs(work, exist_ok=True)
 
-# (name, A, B, Modify); "plate-21x24.geo:layers=8" is the .geo meshed by Gmsh with a parameter.
+# (name, A, B, Match Interface's properties); "plate-21x24.geo:layers=8" is the .geo meshed by
+# Gmsh with a parameter.
 PAIRS = [
-    ("plate-stiffener", "plate-21x24.msh", "stiffener-29x30.msh", "A"),
-    ("deep-plate-stiffener", "plate-21x24.geo:layers=8", "stiffener-29x30.msh", "A"),
-    ("paved-mapped", "paved-a.msh", "mapped-b.msh", "Both"),
+    ("plate-stiffener", "plate-21x24.msh", "stiffener-29x30.msh", {"Modify": "A"}),
+    ("deep-plate-stiffener", "plate-21x24.geo:layers=8", "stiffener-29x30.msh", {"Modify": "A"}),
+    ("paved-mapped", "paved-a.msh", "mapped-b.msh", {"Modify": "A", "Depth": 6, "Gamma": 1.0}),
 ]
 SIZE = [900, 700]
 
@@ -94,7 +96,7 @@ def show_modified(source):
     return view
 
 
-for tag, a_file, b_file, modify in PAIRS:
+for tag, a_file, b_file, properties in PAIRS:
     a, b = vtu(a_file), vtu(b_file)
 
     # Before: the chords of both interfaces, paired or not.
@@ -123,7 +125,8 @@ for tag, a_file, b_file, modify in PAIRS:
     save(view, tag + "-before.png")
 
     match = MatchInterface(InputA=a, InputB=b)  # noqa: F821
-    match.Modify = modify
+    for key, value in properties.items():
+        setattr(match, key, value)
     match.UpdatePipeline()
     if servermanager.Fetch(match).GetNumberOfCells() == 0:
         print(tag + ": not matched; only the 'before' picture")

@@ -11,11 +11,11 @@ if [ -z "${DISPLAY:-}" ]; then
 fi
 timeout 600 "${run[@]}" >"$work/figures.log" 2>&1 || { cat "$work/figures.log"; exit 1; }
 for f in plate-stiffener-{before,after,sheets} deep-plate-stiffener-{before,after,sheets} \
-         paved-mapped-before; do
+         paved-mapped-{before,after,sheets}; do
   png=$work/$f.png
   [ -s "$png" ] || { echo "missing $png"; cat "$work/figures.log"; exit 1; }
   [ "$(head -c 4 "$png" | tail -c 3)" = PNG ] || { echo "$png is not a PNG"; exit 1; }
   size=$(stat -c %s "$png")
   [ "$size" -gt 20000 ] || { echo "$png is only $size bytes: an empty view?"; exit 1; }
 done
-echo "figures: all 7 rendered"
+echo "figures: all 9 rendered"
