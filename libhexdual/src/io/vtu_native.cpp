@@ -137,8 +137,8 @@ std::optional<std::vector<Tag>> scan_tags(std::string_view xml) {
 }
 
 struct ArrayRef {
-    int piece = -1;                                  // the grid's own <FieldData> is in no piece
-    std::string section, type, name, format, tuples; // tuples: NumberOfTuples, as written
+    int piece = -1; // the grid's own <FieldData> is in no piece
+    std::string section, type, name, format;
     std::size_t offset = 0, components = 1;
     std::size_t text = 0, text_end = 0; // where an inline (ascii, binary) array's text lies
 };
@@ -622,6 +622,7 @@ public:
             }
         } else if (a.format == "binary") {
             std::string packed;
+            packed.reserve(a.text_end - a.text);
             for (const char c : text(a))
                 if (!std::isspace(static_cast<unsigned char>(c)))
                     packed += c;
@@ -665,7 +666,6 @@ private:
 // What a VTK unstructured grid file must look like before any of its data is read: InputError
 // naming the first thing that is off.
 void check_structure(const std::vector<Tag>& tags, std::string_view xml, std::size_t file_size) {
-    constexpr auto npos = std::string::npos;
     static const std::set<std::string> types = {"Int8",   "UInt8", "Int16",  "UInt16",  "Int32",
                                                 "UInt32", "Int64", "UInt64", "Float32", "Float64",
                                                 "String", "Bit",   "IdType"};
@@ -676,12 +676,19 @@ void check_structure(const std::vector<Tag>& tags, std::string_view xml, std::si
         auto it = t.attributes.find(k);
         return it == t.attributes.end() ? std::optional<std::string>() : it->second;
     };
-    auto count = [&](const Tag& t, const char* k, std::size_t most) {
+    // A count of at most `most`; `too_many`, if given, is the message for one that is larger.
+    auto count = [&](const Tag& t, const char* k, std::size_t most,
+                     const char* too_many = nullptr) {
         const auto v = get(t, k);
-        if (!v || v->empty() || v->size() > 19 ||
-            v->find_first_not_of("0123456789") != std::string::npos || std::stoull(*v) > most)
-            throw InputError("<" + t.name + "> has " + k + "=\"" + v.value_or("").substr(0, 40) +
-                             "\", which is not a count this file can hold");
+        const bool digits = v && !v->empty() && v->size() <= 19 &&
+                            v->find_first_not_of("0123456789") == std::string::npos;
+        if (digits && std::stoull(*v) <= most)
+            return;
+        if (digits && too_many)
+            throw InputError(std::string(too_many) + " (" + k + "=\"" + *v + "\" in a file of " +
+                             std::to_string(file_size) + " bytes)");
+        throw InputError("<" + t.name + "> has " + k + "=\"" + v.value_or("").substr(0, 40) +
+                         "\", which is not a count this file can hold");
     };
     static const std::set<std::string> elements = {
         "VTKFile",      "UnstructuredGrid", "FieldData", "Piece",     "PointData",
@@ -710,15 +717,8 @@ void check_structure(const std::vector<Tag>& tags, std::string_view xml, std::si
         } else if (t.name == "Piece") {
             ++pieces;
             for (const char* k : {"NumberOfPoints", "NumberOfCells"})
-                if (const auto v = get(t, k); v && v->size() < 20 &&
-                                              v->find_first_not_of("0123456789") == npos &&
-                                              !v->empty() && std::stoull(*v) > 64 * file_size)
-                    throw InputError("the piece declares more points or cells than the file can "
-                                     "hold (" +
-                                     std::string(k) + "=\"" + *v + "\" in a file of " +
-                                     std::to_string(file_size) + " bytes)");
-            count(t, "NumberOfPoints", 64 * file_size);
-            count(t, "NumberOfCells", 64 * file_size);
+                count(t, k, 64 * file_size,
+                      "the piece declares more points or cells than the file can hold");
         } else if (t.name == "DataArray" || t.name == "Array") {
             const std::string name = get(t, "Name").value_or("").substr(0, 40);
             const auto type = get(t, "type");
@@ -811,7 +811,6 @@ HexMesh read_vtu_native(const std::filesystem::path& file, ReadReport& report) {
                        attr(&t, "type"),
                        attr(&t, "Name"),
                        attr(&t, "format"),
-                       attr(&t, "NumberOfTuples"),
                        to_size(attr(&t, "offset")),
                        comps.empty() ? 1 : to_size(comps),
                        t.text,

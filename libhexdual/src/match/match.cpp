@@ -1284,10 +1284,8 @@ void carry_snap_down(Side& s, const std::unordered_map<Index, Vec3>& disp,
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         for (Index h : m.hexes_of_node(nodes[i])) {
             around.insert(h);
-            const int k = m.local_corner(h, nodes[i]);
-            for (const auto& e : hex::edges)
-                if (e[0] == k || e[1] == k)
-                    nb[i].push_back(m.hex(h)[e[0] == k ? e[1] : e[0]]);
+            for (int k : hex::corner_frames[m.local_corner(h, nodes[i])])
+                nb[i].push_back(m.hex(h)[k]);
         }
         std::sort(nb[i].begin(), nb[i].end());
         nb[i].erase(std::unique(nb[i].begin(), nb[i].end()), nb[i].end());
