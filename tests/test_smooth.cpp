@@ -10,12 +10,10 @@
 using namespace hexdual;
 using namespace hexdual::testing;
 
-TEST(Smooth, APerturbedGridGetsBetterAndKeepsItsBoundaryExactly) {
-    const Index n = 4;
+namespace {
+// An n^3 grid whose interior nodes are moved at random by up to a quarter of an edge.
+HexMesh perturbed_grid(Index n, unsigned seed) {
     HexMesh g = make_grid(n, n, n);
-    const HexMesh original = g;
-    // Move interior nodes only, so the boundary stays the box.
-    unsigned seed = 3;
     auto rnd = [&] {
         seed = seed * 1103515245u + 12345u;
         return (double((seed >> 8) & 0xffff) / 65535.0 - 0.5) * 0.5;
@@ -26,6 +24,15 @@ TEST(Smooth, APerturbedGridGetsBetterAndKeepsItsBoundaryExactly) {
                 auto& p = g.points[grid_node(n, n, i, j, k)];
                 p = p + Vec3{rnd(), rnd(), rnd()};
             }
+    return g;
+}
+} // namespace
+
+TEST(Smooth, APerturbedGridGetsBetterAndKeepsItsBoundaryExactly) {
+    const Index n = 4;
+    const HexMesh original = make_grid(n, n, n);
+    // Interior nodes only are moved, so the boundary stays the box.
+    const HexMesh g = perturbed_grid(n, 3);
     EditableMesh m(g);
     const auto rep = smooth_all(m);
     EXPECT_GT(rep.min_after, rep.min_before);
@@ -66,4 +73,32 @@ TEST(Smooth, NoAcceptedMoveLowersTheMinimum) {
     EditableMesh m(test::make_twisted_ring(3, 1, 16));
     const auto rep = smooth_all(m, SmoothOptions{2});
     EXPECT_GE(rep.min_after, rep.min_before);
+}
+
+TEST(Smooth, StopsOnceTheWorstHexHasSettled) {
+    // A perturbed grid keeps accepting small Laplacian moves long after its worst hex has
+    // stopped improving; with patience, smoothing stops there, and what it did until then is
+    // exactly what the same number of rounds does without patience.
+    const HexMesh g = perturbed_grid(6, 11);
+    EditableMesh patient(g), plain(g), endless(g);
+    SmoothOptions p;
+    p.iterations = 60;
+    p.patience = 2;
+    const auto rp = smooth_all(patient, p);
+    EXPECT_LT(rp.rounds, 60);
+    SmoothOptions same;
+    same.iterations = rp.rounds;
+    same.patience = 0;
+    const auto rs = smooth_all(plain, same);
+    EXPECT_EQ(rs.rounds, rp.rounds);
+    EXPECT_EQ(rs.moves, rp.moves);
+    EXPECT_EQ(rs.min_after, rp.min_after);
+    SmoothOptions all = p;
+    all.patience = 0;
+    const auto ra = smooth_all(endless, all);
+    EXPECT_GT(ra.rounds, rp.rounds);
+    EXPECT_GT(ra.moves, rp.moves);
+    // The rounds it saved would have raised the worst hex by less than 1e-4 each.
+    EXPECT_LT(ra.min_after, rp.min_after + 1e-4 * (ra.rounds - rp.rounds));
+    EXPECT_VALID(snapshot(patient));
 }

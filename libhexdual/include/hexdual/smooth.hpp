@@ -15,13 +15,18 @@
 namespace hexdual {
 
 struct SmoothOptions {
-    int iterations = 4; // rounds of (untangle, Laplacian, optimisation)
+    int iterations = 4; // rounds of (untangle, Laplacian, optimisation), at most
+    // Stop early once this many rounds in a row, with nothing inverted, have raised the region's
+    // smallest scaled Jacobian by less than 1e-4 (0: always run every round). The Laplacian
+    // alone keeps making small moves long after the worst hex has settled.
+    int patience = 4;
 };
 
 struct SmoothReport {
     double min_before = 0, min_after = 0; // smallest scaled Jacobian around the region
     Index inverted_before = 0, inverted_after = 0;
     Index moves = 0; // accepted node moves
+    int rounds = 0;  // rounds run (fewer than asked when the minimum stopped rising)
 };
 
 SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,

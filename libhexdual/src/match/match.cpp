@@ -1276,36 +1276,43 @@ void carry_snap_down(Side& s, const std::unordered_map<Index, Vec3>& disp,
     EditableMesh& m = *s.mesh;
     if (disp.empty() || nodes.empty())
         return;
-    std::unordered_map<Index, std::size_t> slot;
+    // Each node's neighbours as a compressed row: those that move (their slot in `nodes`), and
+    // the fixed part of the sum (the snap's displacement of interface neighbours, zero outside).
+    std::vector<Index> slot(static_cast<std::size_t>(m.num_nodes()), -1);
     for (std::size_t i = 0; i < nodes.size(); ++i)
-        slot[nodes[i]] = i;
-    std::vector<std::vector<Index>> nb(nodes.size());
-    std::set<Index> around;
+        slot[nodes[i]] = static_cast<Index>(i);
+    std::vector<std::size_t> row{0}; // row[i] .. row[i + 1]: node i's moving neighbours in col
+    std::vector<Index> col, nb;
+    std::vector<Vec3> fixed(nodes.size(), Vec3{0, 0, 0});
+    std::vector<double> weight(nodes.size(), 0.0); // 1 / neighbour count; 0 pins the node
+    std::vector<Index> around;
     for (std::size_t i = 0; i < nodes.size(); ++i) {
+        nb.clear();
         for (Index h : m.hexes_of_node(nodes[i])) {
-            around.insert(h);
+            around.push_back(h);
             for (int k : hex::corner_frames[m.local_corner(h, nodes[i])])
-                nb[i].push_back(m.hex(h)[k]);
+                nb.push_back(m.hex(h)[k]);
         }
-        std::sort(nb[i].begin(), nb[i].end());
-        nb[i].erase(std::unique(nb[i].begin(), nb[i].end()), nb[i].end());
+        std::sort(nb.begin(), nb.end());
+        nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+        for (Index w : nb)
+            if (slot[w] >= 0)
+                col.push_back(slot[w]);
+            else if (const auto it = disp.find(w); it != disp.end())
+                fixed[i] = fixed[i] + it->second;
+        row.push_back(col.size());
+        if (!nb.empty() && m.entity(nodes[i]).dim != Dim::vertex)
+            weight[i] = 1.0 / static_cast<double>(nb.size());
     }
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
     std::vector<Vec3> d(nodes.size(), Vec3{0, 0, 0}), next(nodes.size());
-    auto value = [&](Index w) {
-        if (const auto it = slot.find(w); it != slot.end())
-            return d[it->second];
-        if (const auto it = disp.find(w); it != disp.end())
-            return it->second;
-        return Vec3{0, 0, 0};
-    };
     for (int it = 0; it < 60; ++it) {
         for (std::size_t i = 0; i < nodes.size(); ++i) {
-            Vec3 sum{0, 0, 0};
-            for (Index w : nb[i])
-                sum = sum + value(w);
-            next[i] = nb[i].empty() || m.entity(nodes[i]).dim == Dim::vertex
-                          ? Vec3{0, 0, 0}
-                          : (1.0 / static_cast<double>(nb[i].size())) * sum;
+            Vec3 sum = fixed[i];
+            for (std::size_t k = row[i]; k < row[i + 1]; ++k)
+                sum = sum + d[col[k]];
+            next[i] = weight[i] * sum;
         }
         d.swap(next);
     }

@@ -214,6 +214,8 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
         return did_move;
     };
     Smoother s{mesh};
+    double best = rep.min_before; // the region's minimum after the best round so far
+    int flat = 0;                 // rounds in a row that have not raised it
     for (int it = 0; it < options.iterations; ++it) {
         Index moves = 0;
         // 1. Untangle: nodes of inverted hexes first.
@@ -234,8 +236,18 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
             if (!settled(1, v))
                 moves += record(1, v, s.climb(v)) ? 1 : 0;
         rep.moves += moves;
+        ++rep.rounds;
         if (moves == 0)
             break;
+        if (options.patience > 0) {
+            double mn = 0;
+            Index inverted = 0;
+            measure(mn, inverted);
+            flat = inverted == 0 && mn < best + 1e-4 ? flat + 1 : 0;
+            best = std::max(best, mn);
+            if (flat >= options.patience)
+                break;
+        }
     }
     measure(rep.min_after, rep.inverted_after);
     return rep;
