@@ -929,7 +929,8 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
     // (a layer parallel to the interface, such as a sweep layer), below the top hex.
     const Quad& q1 = I.quads[c.quads.front()];
     const Index top = I.hexes[c.quads.front()];
-    auto down_to_layer = [&](Index& h, int& f, Index& a, Index& b) {
+    // (With `newer_than` >= 0, only a layer sheet at a hex made after that slot counts.)
+    auto down_to_layer = [&](Index& h, int& f, Index& a, Index& b, Index newer_than = -1) {
         h = top;
         f = m.local_face(h, q1);
         a = e[0];
@@ -942,7 +943,7 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
                 for (const auto& x : layer.edges)
                     on_interface = on_interface || (on_surface(m, x[0], side.surface) &&
                                                     on_surface(m, x[1], side.surface));
-                if (!on_interface && sheet_is_local(side, layer) &&
+                if (!on_interface && h > newer_than && sheet_is_local(side, layer) &&
                     std::find(layer.hexes.begin(), layer.hexes.end(), top) == layer.hexes.end())
                     return true;
             }
@@ -996,23 +997,6 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         at.refusal = "the column below it crosses no local layer sheet";
         return at;
     }
-    const Index a2 = across(m, h, f, a), b2 = across(m, h, f, b);
-    Quad q{};
-    bool found = false;
-    for (int g = 0; g < 6 && !found; ++g) {
-        const Quad fq = m.face_nodes(h, g);
-        int hits = 0;
-        for (Index v : fq)
-            hits += v == a || v == b || v == a2 || v == b2;
-        if (hits == 4) {
-            q = fq;
-            found = true;
-        }
-    }
-    if (!found) {
-        at.refusal = "no face of the layer sheet lies below the chord's end";
-        return at;
-    }
     // The chord's smaller side: the interface nodes reachable from e[0] without crossing it.
     std::unordered_set<std::uint64_t> crossed;
     for (const auto& x : c.edges)
@@ -1034,92 +1018,139 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
                 stack.push_back(w);
     }
     const bool e0_small = 2 * side0.size() <= I.nodes.size();
-    // Merging a with b2 joins S above L to L's half on e[1]'s side (edge a-b becomes b2-b);
-    // merging b with a2, to the half on e[0]'s side. Give up the half on the smaller side, so
-    // most of L stays for the next extraction.
-    auto redirect = [&](Index ma, Index mb) {
-        Attempt r;
-        if (auto refusal = ops::check_collapse(m, q, ma, mb)) {
-            r.refusal = "column collapse: " + refusal->reason;
+    // Through the layer sheet crossing the column at hex h (face f, nodes a and b below e):
+    auto through_layer = [&] {
+        const Index a2 = across(m, h, f, a), b2 = across(m, h, f, b);
+        Quad q{};
+        bool found = false;
+        for (int g = 0; g < 6 && !found; ++g) {
+            const Quad fq = m.face_nodes(h, g);
+            int hits = 0;
+            for (Index v : fq)
+                hits += v == a || v == b || v == a2 || v == b2;
+            if (hits == 4) {
+                q = fq;
+                found = true;
+            }
+        }
+        if (!found) {
+            Attempt r;
+            r.refusal = "no face of the layer sheet lies below the chord's end";
             return r;
         }
-        // The collapse shears the hexes around the column; the extraction right after it takes
-        // them away again. So the two are one edit, checked (and rolled back) as a whole.
-        const Index before = m.num_live_hexes();
-        m.begin_edit();
-        OpOptions step;
-        step.smooth = false;
-        step.refuse_inverted = false;
-        auto col = ops::collapse_column(m, q, ma, mb, step);
-        if (!col) {
-            m.rollback();
-            r.refusal = "column collapse: " + col.refusal->reason;
-            return r;
-        }
-        const LocalSheet local = m.sheet(e[0], e[1]);
-        if (!sheet_is_local(side, local)) {
-            m.rollback();
-            r.refusal = "its sheet still leaves the region after the column collapse";
-            return r;
-        }
-        if (auto refusal = ops::check_extract(m, e[0], e[1])) {
-            m.rollback();
-            r.refusal = "extract: " + refusal->reason;
-            return r;
-        }
-        auto ex = ops::extract_sheet(m, e[0], e[1], step);
-        if (!ex) {
-            m.rollback();
-            r.refusal = "extract: " + ex.refusal->reason;
-            return r;
-        }
-        r.done = true;
-        r.kind = "extract";
-        r.detail = "sheet of " + std::to_string(local.hexes.size()) + " hexes, made local";
-        // Anything inverted around the column and the extracted sheet?
-        std::unordered_set<Index> around;
-        for (const auto* region : {&col.region, &ex.region})
-            for (Index v : *region)
-                if (v < m.num_nodes())
-                    around.insert(m.hexes_of_node(v).begin(), m.hexes_of_node(v).end());
-        std::vector<Index> nodes;
-        for (Index hx : around)
-            for (Index v : m.hex(hx))
-                nodes.push_back(v);
-        auto inverted = [&] {
+        // Merging a with b2 joins S above L to L's half on e[1]'s side (edge a-b becomes b2-b);
+        // merging b with a2, to the half on e[0]'s side. Give up the half on the smaller side, so
+        // most of L stays for the next extraction.
+        auto redirect = [&](Index ma, Index mb) {
+            Attempt r;
+            if (auto refusal = ops::check_collapse(m, q, ma, mb)) {
+                r.refusal = "column collapse: " + refusal->reason;
+                return r;
+            }
+            // The collapse shears the hexes around the column; the extraction right after it takes
+            // them away again. So the two are one edit, checked (and rolled back) as a whole.
+            const Index before = m.num_live_hexes();
+            m.begin_edit();
+            OpOptions step;
+            step.smooth = false;
+            step.refuse_inverted = false;
+            auto col = ops::collapse_column(m, q, ma, mb, step);
+            if (!col) {
+                m.rollback();
+                r.refusal = "column collapse: " + col.refusal->reason;
+                return r;
+            }
+            const LocalSheet local = m.sheet(e[0], e[1]);
+            if (!sheet_is_local(side, local)) {
+                m.rollback();
+                r.refusal = "its sheet still leaves the region after the column collapse";
+                return r;
+            }
+            if (auto refusal = ops::check_extract(m, e[0], e[1])) {
+                m.rollback();
+                r.refusal = "extract: " + refusal->reason;
+                return r;
+            }
+            auto ex = ops::extract_sheet(m, e[0], e[1], step);
+            if (!ex) {
+                m.rollback();
+                r.refusal = "extract: " + ex.refusal->reason;
+                return r;
+            }
+            r.done = true;
+            r.kind = "extract";
+            r.detail = "sheet of " + std::to_string(local.hexes.size()) + " hexes, made local";
+            // Anything inverted around the column and the extracted sheet?
+            std::unordered_set<Index> around;
+            for (const auto* region : {&col.region, &ex.region})
+                for (Index v : *region)
+                    if (v < m.num_nodes())
+                        around.insert(m.hexes_of_node(v).begin(), m.hexes_of_node(v).end());
+            std::vector<Index> nodes;
             for (Index hx : around)
-                if (m.alive(hx)) {
-                    const auto qj = m.scaled_jacobian(hx);
-                    if (!qj || *qj <= 0)
-                        return true;
-                }
-            return false;
-        };
-        if (inverted() && o.smooth) {
-            std::sort(nodes.begin(), nodes.end());
-            nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-            smooth(m, nodes, {4});
-        }
-        if (inverted()) {
-            m.rollback();
-            r = {};
-            r.refusal = "the column collapse and extraction would leave an inverted hex";
+                for (Index v : m.hex(hx))
+                    nodes.push_back(v);
+            auto inverted = [&] {
+                for (Index hx : around)
+                    if (m.alive(hx)) {
+                        const auto qj = m.scaled_jacobian(hx);
+                        if (!qj || *qj <= 0)
+                            return true;
+                    }
+                return false;
+            };
+            if (inverted() && o.smooth) {
+                std::sort(nodes.begin(), nodes.end());
+                nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+                smooth(m, nodes, {4});
+            }
+            if (inverted()) {
+                m.rollback();
+                r = {};
+                r.refusal = "the column collapse and extraction would leave an inverted hex";
+                return r;
+            }
+            m.commit();
+            ++rep.operations["column_collapse"];
+            log.push_back({"column_collapse", side.name,
+                           "where the chord's sheet crosses a layer sheet", before,
+                           before - static_cast<Index>(col.removed_hexes.size())});
             return r;
-        }
-        m.commit();
-        ++rep.operations["column_collapse"];
-        log.push_back({"column_collapse", side.name,
-                       "where the chord's sheet crosses a layer sheet", before,
-                       before - static_cast<Index>(col.removed_hexes.size())});
-        return r;
+        };
+        // A doublet or an inverted hex with one half of L need not come with the other: that half
+        // is tried when the preferred one is refused (the refusal reported is the preferred one's).
+        Attempt first = redirect(e0_small ? b : a, e0_small ? a2 : b2);
+        if (first.done)
+            return first;
+        Attempt second = redirect(e0_small ? a : b, e0_small ? b2 : a2);
+        return second.done ? second : first;
     };
-    // A doublet or an inverted hex with one half of L need not come with the other: that half
-    // is tried when the preferred one is refused (the refusal reported is the preferred one's).
-    Attempt first = redirect(e0_small ? b : a, e0_small ? a2 : b2);
+    Attempt first = through_layer();
     if (first.done)
         return first;
-    Attempt second = redirect(e0_small ? a : b, e0_small ? b2 : a2);
-    return second.done ? second : first;
+    // Figure 17, again: "if such a local sheet does not exist in the mesh, one can be inserted
+    // by pillowing a few layers of hexahedra away from the interface surfaces". The layer sheet
+    // found is part of the mesh's own structure and may meet the chord's sheet where the
+    // collapse makes a doublet (a paved layer under a chord through a valence-3 node); a fresh
+    // pillowed layer is tried instead, and taken back if it does not help either.
+    const Index newer_than = m.num_hex_slots() - 1;
+    const Index before = m.num_live_hexes();
+    const std::size_t logged = log.size();
+    m.begin_edit();
+    Attempt layer = add_layer(side, o);
+    if (layer.done && down_to_layer(h, f, a, b, newer_than)) {
+        const Index after_layer = m.num_live_hexes();
+        Attempt again = through_layer();
+        if (again.done) {
+            m.commit();
+            ++rep.operations[layer.kind];
+            log.insert(log.begin() + static_cast<std::ptrdiff_t>(logged),
+                       {layer.kind, side.name, layer.detail, before, after_layer});
+            return again;
+        }
+    }
+    m.rollback();
+    return first;
 }
 
 // ---- checks 4.1 --------------------------------------------------------------------------
