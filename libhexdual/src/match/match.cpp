@@ -1246,6 +1246,14 @@ void refuse_invalid_hexes(const std::vector<Index>& bad, const std::string& who)
 }
 
 // Refuses a side with inverted or degenerate hexes (scaled Jacobian <= 0), naming them.
+// How many hex layers of a side are cut out for matching: those the operations may reach and
+// three more for smoothing and for the layer sheets of Figure 17, or, on a side that stays as it
+// is, only the layer under the interface, which is all the pairing and the merge look at (on the
+// benchmark, the big fixed block's region goes from 50,000 hexes to 10,000).
+int region_layers(const Side& s, const MatchOptions& o) {
+    return s.modifiable ? o.depth + 3 : 1;
+}
+
 SideQuality side_quality(const Side& s) {
     SideQuality sq;
     const HexMesh& in = *s.input;
@@ -1506,9 +1514,8 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     lap("surfaces");
 
     progress("cutting out the interface regions", 0);
-    const int layers = o.depth + 3;
-    build_region(a, layers);
-    build_region(b, layers);
+    build_region(a, region_layers(a, o));
+    build_region(b, region_layers(b, o));
     const SideQuality qa = side_quality(a), qb = side_quality(b);
     rep.before.min_a = or_zero(std::min(qa.outside, qa.inside));
     rep.before.min_b = or_zero(std::min(qb.outside, qb.inside));
@@ -1868,8 +1875,8 @@ InterfaceChords interface_chords(const HexMesh& a_in, const HexMesh& b_in, const
     MatchReport rep;
     Side a, b;
     find_interface(a_in, b_in, o, a, b, rep);
-    build_region(a, o.depth + 3); // as matching cuts it, so the chords are matching's
-    build_region(b, o.depth + 3);
+    build_region(a, region_layers(a, o)); // as matching cuts it, so the chords are matching's
+    build_region(b, region_layers(b, o));
     const InterfaceMesh ia = build_interface(*a.mesh, a.surface);
     const InterfaceMesh ib = build_interface(*b.mesh, b.surface);
     check_requirements(a, ia, b, ib, rep.beta, rep);
