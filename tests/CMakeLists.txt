@@ -84,13 +84,17 @@ if(HEXDUAL_HAVE_PLUGIN)
     add_test(NAME plugin.readme_figures_render
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugin/figures.sh ${HEXDUAL_PVBATCH}
                      ${_plugin_args} ${CMAKE_CURRENT_BINARY_DIR}/plugin-work/figures)
-    set_tests_properties(plugin.readme_figures_render PROPERTIES TIMEOUT 900)
+    # Without DISPLAY, figures.sh and run_gui.sh each start `xvfb-run -a`, and two of those
+    # started together can pick the same display: they take turns.
+    set_tests_properties(plugin.readme_figures_render PROPERTIES TIMEOUT 900
+                         RESOURCE_LOCK xvfb-run)
   endif()
   if(HEXDUAL_PARAVIEW)
     add_test(NAME plugin.gui_applies_match_interface
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugin/run_gui.sh ${HEXDUAL_PARAVIEW}
                      ${HEXDUAL_PVPYTHON} ${_plugin_args}
                      ${CMAKE_CURRENT_BINARY_DIR}/plugin-work/gui)
-    set_tests_properties(plugin.gui_applies_match_interface PROPERTIES TIMEOUT 900)
+    set_tests_properties(plugin.gui_applies_match_interface PROPERTIES TIMEOUT 900
+                         RESOURCE_LOCK xvfb-run)
   endif()
 endif()
