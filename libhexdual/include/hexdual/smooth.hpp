@@ -6,7 +6,8 @@
 // hexes around the node — hence never the region's minimum:
 //   1. untangle: the nodes of inverted hexes climb the scaled Jacobian of their worst hex first;
 //   2. Laplacian: each node goes to the average of its edge neighbours (then back onto its entity);
-//   3. optimisation: each node steps up the gradient of its worst hex's scaled Jacobian.
+//   3. optimisation: each node near the region's worst hexes steps up the gradient of its worst
+//      hex's scaled Jacobian.
 // Operators leave the region they changed in EditResult::region for this.
 #pragma once
 
@@ -20,6 +21,12 @@ struct SmoothOptions {
     // smallest scaled Jacobian by less than 1e-4 (0: always run every round). The Laplacian
     // alone keeps making small moves long after the worst hex has settled.
     int patience = 4;
+    // The optimisation pass moves only nodes whose worst hex is within `focus` of the region's
+    // smallest scaled Jacobian (as of the last round). Nodes among good hexes gain nothing that
+    // shows in the minimum, and their moves take room the bad hexes' nodes could use: on the
+    // examples the minimum is the same or higher with 0.15 than with every node optimised, in
+    // half the time.
+    double focus = 0.15;
 };
 
 struct SmoothReport {

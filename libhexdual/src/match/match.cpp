@@ -1566,9 +1566,11 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     double pairing_seconds = 0, op_seconds = 0;
     for (bool first = true;; first = false) {
         const auto tp = Clock::now();
-        if (!first) {
-            ia = build_interface(*a.mesh, a.surface);
-            ib = build_interface(*b.mesh, b.surface);
+        if (!first) { // (a side that may not change keeps its interface)
+            if (a.modifiable)
+                ia = build_interface(*a.mesh, a.surface);
+            if (b.modifiable)
+                ib = build_interface(*b.mesh, b.surface);
         }
         if (!first) {
             const Index da = static_cast<Index>(ia.chords.size()) - last_chords_a;

@@ -303,7 +303,12 @@ std::int32_t shift_for(const std::vector<std::int32_t>& a, const std::vector<std
 }
 
 std::vector<std::int32_t> block_ids(const HexMesh& m) {
-    std::vector<std::int32_t> ids(m.block.begin(), m.block.end());
+    // A mesh has a handful of blocks and a million hexes: gather the distinct ids as they come
+    // (runs of one id are the rule) rather than sorting a copy of every hex's.
+    std::vector<std::int32_t> ids;
+    for (const std::int32_t id : m.block)
+        if ((ids.empty() || ids.back() != id) && std::find(ids.begin(), ids.end(), id) == ids.end())
+            ids.push_back(id);
     for (const auto& [id, name] : m.block_names)
         ids.push_back(id);
     std::sort(ids.begin(), ids.end());

@@ -231,23 +231,23 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
         for (Index v : movable)
             if (!settled(0, v))
                 moves += record(0, v, s.laplace(v)) ? 1 : 0;
-        // 3. Optimisation of the worst hex at each node.
+        // 3. Optimisation of the worst hex at each node, where that hex is among the region's
+        // worst: within `focus` of its minimum.
+        const double floor = best + options.focus;
         for (Index v : movable)
-            if (!settled(1, v))
+            if (!settled(1, v) && s.local(v) < floor)
                 moves += record(1, v, s.climb(v)) ? 1 : 0;
         rep.moves += moves;
         ++rep.rounds;
         if (moves == 0)
             break;
-        if (options.patience > 0) {
-            double mn = 0;
-            Index inverted = 0;
-            measure(mn, inverted);
-            flat = inverted == 0 && mn < best + 1e-4 ? flat + 1 : 0;
-            best = std::max(best, mn);
-            if (flat >= options.patience)
-                break;
-        }
+        double mn = 0;
+        Index inverted = 0;
+        measure(mn, inverted);
+        flat = inverted == 0 && mn < best + 1e-4 ? flat + 1 : 0;
+        best = std::max(best, mn);
+        if (options.patience > 0 && flat >= options.patience)
+            break;
     }
     measure(rep.min_after, rep.inverted_after);
     return rep;
