@@ -1,6 +1,7 @@
 // Issue #4 goal: matching a 1M-hex block against a 250k-hex block (a 100x100 against a 70x70
 // mapped interface) costs at most twice reading and writing the same files, and the matching
-// itself does not grow with the blocks' depth (only `depth` + 3 layers are ever touched).
+// itself does not grow with the blocks' depth (only `depth` + 3 layers of the side that changes,
+// and one of the side that does not, are ever cut out).
 #include "hexdual/io.hpp"
 #include "hexdual/match.hpp"
 

@@ -22,8 +22,9 @@
 //      by walking both from a matched corner; snap node pairs (a fixed side keeps its positions);
 //      smooth the changed layers; merge.
 //
-// Only the hexes within depth + 3 layers of the interface are ever edited: each side's region
-// is cut out, changed, and spliced back, so the cost follows the interface, not the blocks.
+// Only the hexes within depth + 3 layers of the interface are ever edited (one layer is cut out
+// of a side that may not change): each side's region is cut out, changed, and spliced back, so
+// the cost follows the interface, not the blocks.
 #pragma once
 #include "hexdual/mesh.hpp"
 
