@@ -102,3 +102,22 @@ TEST(Smooth, StopsOnceTheWorstHexHasSettled) {
     EXPECT_LT(ra.min_after, rp.min_after + 1e-4 * (ra.rounds - rp.rounds));
     EXPECT_VALID(snapshot(patient));
 }
+
+TEST(Smooth, FocusOptimisesOnlyNearTheWorstHexes) {
+    // The optimisation pass moves only nodes whose worst hex is within `focus` of the region's
+    // minimum; with a focus of 2 (scaled Jacobians lie in [-1, 1]) every node is offered. Both
+    // raise the minimum; the focused run does so with fewer moves.
+    const HexMesh g = perturbed_grid(6, 11);
+    EditableMesh focused(g), everywhere(g);
+    SmoothOptions f;
+    f.iterations = 6;
+    f.patience = 0;
+    SmoothOptions all = f;
+    all.focus = 2;
+    const auto rf = smooth_all(focused, f);
+    const auto ra = smooth_all(everywhere, all);
+    EXPECT_GT(rf.min_after, rf.min_before);
+    EXPECT_GT(ra.min_after, ra.min_before);
+    EXPECT_LT(rf.moves, ra.moves);
+    EXPECT_VALID(snapshot(focused));
+}

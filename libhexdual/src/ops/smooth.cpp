@@ -235,7 +235,7 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
         // worst: within `focus` of its minimum.
         const double floor = best + options.focus;
         for (Index v : movable)
-            if (!settled(1, v) && s.local(v) < floor)
+            if (!settled(1, v) && s.local(v) <= floor)
                 moves += record(1, v, s.climb(v)) ? 1 : 0;
         rep.moves += moves;
         ++rep.rounds;
