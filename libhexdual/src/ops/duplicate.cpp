@@ -44,9 +44,10 @@ std::string ename(Index a, Index b) {
 // the node that are not in the set.
 struct NodeSectors {
     std::vector<std::vector<Index>> sectors;
-    std::unordered_map<Index, int> of; // hex -> sector
-    std::vector<Index> instance;       // per sector: node id (new ones numbered past the mesh)
-    Index middle = -1;                 // the copy between two layers of a doubled patch
+    std::unordered_map<Index, int> of;            // hex -> sector
+    std::vector<std::pair<Index, Quad>> boundary; // boundary faces at the node, with their hex
+    std::vector<Index> instance; // per sector: node id (new ones numbered past the mesh)
+    Index middle = -1;           // the copy between two layers of a doubled patch
     int nme_set = -1;
 };
 
@@ -124,18 +125,38 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
     for (auto& [v, ns] : nodes) {
         const auto& hs = mesh.hexes_of_node(v);
         Dsu dsu(hs.size());
-        std::unordered_map<QuadKey, std::vector<int>, QuadKeyHash> faces;
+        // The faces at v of the hexes at v (three each), sorted so that a face two hexes share
+        // comes as two neighbours: a few dozen entries, cheaper sorted than hashed.
+        // A face at v that no other hex at v has is on the mesh boundary.
+        struct AtNode {
+            QuadKey key;
+            int hex; // index into hs
+            Quad q;
+        };
+        std::vector<AtNode> faces;
+        faces.reserve(3 * hs.size());
         for (int i = 0; i < static_cast<int>(hs.size()); ++i) {
             const int c = mesh.local_corner(hs[i], v);
             for (int f = 0; f < 6; ++f) {
                 const auto& fc = hex::faces[f];
-                if (std::find(fc.begin(), fc.end(), c) != fc.end())
-                    faces[QuadKey(mesh.face_nodes(hs[i], f))].push_back(i);
+                if (std::find(fc.begin(), fc.end(), c) != fc.end()) {
+                    const Quad q = mesh.face_nodes(hs[i], f);
+                    faces.push_back({QuadKey(q), i, q});
+                }
             }
         }
-        for (const auto& [key, is] : faces)
-            if (is.size() == 2 && !qindex.count(key))
-                dsu.unite(is[0], is[1]);
+        std::sort(faces.begin(), faces.end(),
+                  [](const AtNode& x, const AtNode& y) { return x.key.n < y.key.n; });
+        for (std::size_t k = 0; k < faces.size();) {
+            std::size_t e = k + 1;
+            while (e < faces.size() && faces[e].key == faces[k].key)
+                ++e;
+            if (e == k + 1)
+                ns.boundary.emplace_back(hs[faces[k].hex], faces[k].q);
+            else if (e == k + 2 && !qindex.count(faces[k].key))
+                dsu.unite(faces[k].hex, faces[k + 1].hex);
+            k = e;
+        }
         std::map<int, int> root_sector;
         for (int i = 0; i < static_cast<int>(hs.size()); ++i) {
             auto [it, fresh] =
@@ -419,19 +440,11 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
                 c = c + mesh.point(v);
         return (1.0 / (8.0 * static_cast<double>(hs.size()))) * c;
     };
-    auto sector_surfaces = [&](Index v, const std::vector<Index>& hs) {
+    auto sector_surfaces = [&](const NodeSectors& ns, const std::vector<Index>& hs) {
         std::vector<std::int32_t> out;
-        for (Index h : hs) {
-            const int c = mesh.local_corner(h, v);
-            for (int f = 0; f < 6; ++f) {
-                const auto& fc = hex::faces[f];
-                if (std::find(fc.begin(), fc.end(), c) == fc.end())
-                    continue;
-                const Quad q = mesh.face_nodes(h, f);
-                if (mesh.hexes_of_face(q).size() == 1)
-                    out.push_back(mesh.quad_surface(q));
-            }
-        }
+        for (const auto& [h, q] : ns.boundary)
+            if (std::find(hs.begin(), hs.end(), h) != hs.end())
+                out.push_back(mesh.quad_surface(q));
         std::sort(out.begin(), out.end());
         out.erase(std::unique(out.begin(), out.end()), out.end());
         return out;
@@ -492,11 +505,15 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
             for (int j = 0; j < n; ++j)
                 if (j != i && group[j] == i)
                     hs.insert(hs.end(), ns.sectors[j].begin(), ns.sectors[j].end());
-            ents[i] = mesh.entity_for_surfaces(ev, sector_surfaces(v, hs));
+            ents[i] = mesh.entity_for_surfaces(ev, sector_surfaces(ns, hs));
             Vec3 p = pv;
-            if (!(i == keeper && !keeper_moves))
+            const bool stays = i == keeper && !keeper_moves;
+            if (!stays)
                 p = pv + shift * (centre(ns.sectors[i]) - pv);
-            pos[i] = ents[i].dim == Dim::volume ? p : mesh.project(ents[i], p);
+            // A node that stays where it is, on the entity it is on, is already there.
+            pos[i] = ents[i].dim == Dim::volume || (stays && ents[i] == ev)
+                         ? p
+                         : mesh.project(ents[i], p);
         }
         int vertex_copies = 0;
         for (int i = 0; i < n; ++i)
