@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 using namespace hexdual;
 
 namespace {
@@ -66,4 +69,25 @@ TEST(QualityStats, MinMeanAndDegenerateHexesOfAMesh) {
     const auto all = scaled_jacobians(s);
     EXPECT_EQ(all[0], 1.0);
     EXPECT_EQ(all[1], ss.min);
+}
+
+// hex_jacobians takes the smallest corner determinant on its way through the frames; it must be
+// min_corner_jacobian's, inverted hexes included.
+TEST(HexJacobians, SmallestCornerDeterminantIsMinCornerJacobians) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> jitter(-0.6, 0.6);
+    int inverted = 0;
+    for (int n = 0; n < 2000; ++n) {
+        auto c = unit_cube();
+        for (auto& p : c)
+            p = Vec3{p.x + jitter(rng), p.y + jitter(rng), p.z + jitter(rng)};
+        const HexJacobians j = hex_jacobians(c);
+        EXPECT_EQ(j.min_corner, min_corner_jacobian(c)) << n;
+        inverted += j.min_corner <= 0;
+    }
+    EXPECT_GT(inverted, 100); // the jitter does invert hexes: both signs are compared
+    auto d = unit_cube();
+    d[1] = d[0];
+    EXPECT_FALSE(hex_jacobians(d).scaled.has_value());
+    EXPECT_EQ(hex_jacobians(d).min_corner, 0.0);
 }

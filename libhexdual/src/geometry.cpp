@@ -34,15 +34,21 @@ Vec3 to_vec(const Point& p) {
 
 // A primitive list and the tree over it; the list must outlive the tree, so they travel
 // together and are built once the list is complete.
+// With `accelerate`, CGAL's kd-tree of reference points is built at once and supplies the
+// starting guess of every unhinted query; without, it is built on the first unhinted query, if
+// any (hinted queries never need it).
 template <class Tree, class List>
 struct Indexed {
     List items;
     std::unique_ptr<Tree> tree;
-    void build() {
+    void build(bool accelerate = true) {
         if (items.empty())
             return;
         tree = std::make_unique<Tree>(items.begin(), items.end());
-        tree->accelerate_distance_queries();
+        if (accelerate)
+            tree->accelerate_distance_queries();
+        else
+            tree->build();
     }
 };
 
@@ -131,7 +137,7 @@ PolylineDistance::PolylineDistance(const std::vector<Vec3>& polyline)
     tree_->single = polyline.front();
     for (std::size_t i = 1; i < polyline.size(); ++i)
         tree_->segments.items.emplace_back(to_point(polyline[i - 1]), to_point(polyline[i]));
-    tree_->segments.build();
+    tree_->segments.build(false); // chords are mostly walked with hints
 }
 
 PolylineDistance::~PolylineDistance() = default;
@@ -146,6 +152,14 @@ Vec3 PolylineDistance::closest_point(Vec3 p) const {
 
 double PolylineDistance::distance(Vec3 p) const {
     return norm(closest_point(p) - p);
+}
+
+double PolylineDistance::distance(Vec3 p, Vec3& hint) const {
+    if (tree_->segments.tree)
+        hint = to_vec(tree_->segments.tree->closest_point(to_point(p), to_point(hint)));
+    else
+        hint = tree_->single;
+    return norm(hint - p);
 }
 
 struct QuadSetDistance::Tree {

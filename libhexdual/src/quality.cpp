@@ -33,7 +33,9 @@ inline bool smaller(const Frame& x, const Frame& y) {
 
 } // namespace
 
-std::optional<double> scaled_jacobian(const std::array<Vec3, 8>& p) {
+// The centre frame and the eight corner frames; the smallest scaled one, and the smallest corner
+// determinant on the way (the same determinants min_corner_jacobian computes).
+HexJacobians hex_jacobians(const std::array<Vec3, 8>& p) {
     // Centre frame: each principal axis is the sum of the four parallel edges of its class.
     std::array<Vec3, 3> axis{};
     for (int e = 0; e < 12; ++e)
@@ -41,16 +43,22 @@ std::optional<double> scaled_jacobian(const std::array<Vec3, 8>& p) {
             axis[hex::edge_class(e)] + (p[hex::edges[e][1]] - p[hex::edges[e][0]]);
     Frame worst = frame(axis[0], axis[1], axis[2]);
     bool degenerate = worst.degenerate;
+    double low = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 8; ++k) {
         const auto& f = hex::corner_frames[k];
         const Frame fr = frame(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
         degenerate |= fr.degenerate;
+        low = std::min(low, fr.det);
         if (smaller(fr, worst))
             worst = fr;
     }
     if (degenerate)
-        return std::nullopt;
-    return worst.det / std::sqrt(worst.lengths);
+        return {std::nullopt, low};
+    return {worst.det / std::sqrt(worst.lengths), low};
+}
+
+std::optional<double> scaled_jacobian(const std::array<Vec3, 8>& p) {
+    return hex_jacobians(p).scaled;
 }
 
 double min_corner_jacobian(const std::array<Vec3, 8>& p) {

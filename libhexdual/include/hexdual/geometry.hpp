@@ -44,6 +44,10 @@ public:
 
     double distance(Vec3 p) const;
     Vec3 closest_point(Vec3 p) const;
+    // The same distance, the search starting from `hint` (any point; the closer to the answer,
+    // the faster), which becomes the closest point. Walking a nearby polyline vertex by vertex,
+    // each answer is the next query's hint.
+    double distance(Vec3 p, Vec3& hint) const;
 
 private:
     struct Tree;

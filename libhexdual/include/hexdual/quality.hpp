@@ -16,6 +16,13 @@ std::optional<double> scaled_jacobian(const std::array<Vec3, 8>& corners);
 // The smallest of the eight corner Jacobian determinants (unscaled); <= 0 means inverted.
 double min_corner_jacobian(const std::array<Vec3, 8>& corners);
 
+// Both of the above from one pass over the hex's frames, bit for bit equal to them.
+struct HexJacobians {
+    std::optional<double> scaled;
+    double min_corner = 0;
+};
+HexJacobians hex_jacobians(const std::array<Vec3, 8>& corners);
+
 // The exact volume of a trilinear hex (2x2x2 Gauss quadrature of det J, exact for trilinear maps).
 double hex_volume(const std::array<Vec3, 8>& corners);
 

@@ -293,15 +293,27 @@ std::vector<FrameChord> in_frame(const InterfaceMesh& I, const std::vector<int>&
 
 // Definition 1's distance: the largest distance from a dual vertex of either chord to the
 // other chord.
+// Each polyline is walked vertex by vertex, the last closest point on the other being the next
+// query's hint (the first query's: the other's end nearer to it). Stops once the gap reaches
+// `stop`: then it returns a value >= stop, else the exact gap.
 double chord_gap(const std::vector<Vec3>& ci, const PolylineDistance& di,
                  const std::vector<Vec3>& cj, const PolylineDistance& dj, double stop) {
     double g = 0;
-    for (const Vec3& v : cj)
-        if ((g = std::max(g, di.distance(v))) >= stop)
-            return g;
-    for (const Vec3& v : ci)
-        if ((g = std::max(g, dj.distance(v))) >= stop)
-            return g;
+    auto walk = [&](const std::vector<Vec3>& from, const std::vector<Vec3>& onto_line,
+                    const PolylineDistance& onto) {
+        if (from.empty() || onto_line.empty())
+            return false;
+        const Vec3 f = from.front();
+        Vec3 hint = norm(onto_line.front() - f) <= norm(onto_line.back() - f) ? onto_line.front()
+                                                                              : onto_line.back();
+        for (const Vec3& v : from)
+            if ((g = std::max(g, onto.distance(v, hint))) >= stop)
+                return true;
+        return false;
+    };
+    if (walk(cj, ci, di))
+        return g;
+    walk(ci, cj, dj);
     return g;
 }
 
@@ -359,7 +371,8 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
         // Monotone alignment: a gap costs gamma, a match its Definition-1 distance, allowed up
         // to 2 gamma (where it is cheaper than leaving both chords unpaired).
         std::vector<double> cost((m + 1) * (n + 1), inf);
-        std::vector<char> how((m + 1) * (n + 1), 0); // 1 match, 2 skip a, 3 skip b
+        std::vector<char> how((m + 1) * (n + 1), 0);         // 1 match, 2 skip a, 3 skip b
+        std::vector<double> matched((m + 1) * (n + 1), inf); // the gap of the match into (i, j)
         auto at = [&](std::size_t i, std::size_t j) { return i * (n + 1) + j; };
         cost[at(0, 0)] = 0;
         for (std::size_t i = 0; i <= m; ++i)
@@ -377,6 +390,7 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
                 }
                 if (i < m && j < n && std::abs(la[i].position - lb[j].position) < 3 * gamma) {
                     const double g = gap(la[i].index, lb[j].index, 2 * gamma);
+                    matched[at(i + 1, j + 1)] = g; // (exact when below 2 gamma)
                     if (g < 2 * gamma && c + g < cost[at(i + 1, j + 1)]) {
                         cost[at(i + 1, j + 1)] = c + g;
                         how[at(i + 1, j + 1)] = 1;
@@ -391,7 +405,7 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
                 --j;
                 out.pairs.emplace_back(la[i].index, lb[j].index);
                 used_a[la[i].index] = used_b[lb[j].index] = 1;
-                out.is_strict.push_back(gap(la[i].index, lb[j].index, inf) < delta);
+                out.is_strict.push_back(matched[at(i + 1, j + 1)] < delta);
                 out.strict += out.is_strict.back();
                 seq.push_back({la[i].index, lb[j].index, la[i].position, lb[j].position});
             } else if (h == 2) {

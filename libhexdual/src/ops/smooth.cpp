@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
-#include <set>
 
 namespace hexdual {
 
@@ -18,17 +16,29 @@ double quality(const std::optional<double>& q) {
 
 struct Smoother {
     EditableMesh& mesh;
-    std::vector<Index> nb;  // scratch: the edge neighbours of the node being moved
-    std::vector<double> qh; // cached scaled Jacobian per hex at the current positions; NaN: stale
+    std::vector<Index> nb; // scratch: the edge neighbours of the node being moved
+    // Per hex at the current positions: scaled Jacobian (-1 if degenerate), whether a corner is
+    // inverted, and whether the two are up to date.
+    std::vector<double> qh;
+    std::vector<char> inverted, fresh;
 
     explicit Smoother(EditableMesh& m)
-        : mesh(m), qh(static_cast<std::size_t>(m.num_hex_slots()), std::nan("")) {}
+        : mesh(m), qh(static_cast<std::size_t>(m.num_hex_slots()), 0.0), inverted(qh.size(), 0),
+          fresh(qh.size(), 0) {}
 
     double hex_quality(Index h) {
-        double& q = qh[h];
-        if (std::isnan(q))
-            q = quality(scaled_jacobian(mesh.corners(h)));
-        return q;
+        if (!fresh[h]) {
+            const HexJacobians j = hex_jacobians(mesh.corners(h));
+            qh[h] = quality(j.scaled);
+            inverted[h] = !(j.min_corner > 0);
+            fresh[h] = 1;
+        }
+        return qh[h];
+    }
+
+    bool is_inverted(Index h) {
+        hex_quality(h);
+        return inverted[h] != 0;
     }
 
     double with(Index h, Index v, Vec3 p) const {
@@ -66,7 +76,7 @@ struct Smoother {
     void move(Index v, Vec3 p) {
         mesh.move_node(v, p);
         for (Index h : mesh.hexes_of_node(v))
-            qh[h] = std::nan("");
+            fresh[h] = 0;
     }
 
     const std::vector<Index>& neighbours(Index v) {
@@ -157,25 +167,27 @@ struct Smoother {
 SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
                     const SmoothOptions& options) {
     SmoothReport rep;
-    std::set<Index> hexes;
+    std::vector<Index> hexes; // around the region's nodes, sorted, each once
     std::vector<Index> movable;
     for (Index v : nodes) {
         if (v < 0 || v >= mesh.num_nodes() || mesh.hexes_of_node(v).empty())
             continue;
-        hexes.insert(mesh.hexes_of_node(v).begin(), mesh.hexes_of_node(v).end());
+        hexes.insert(hexes.end(), mesh.hexes_of_node(v).begin(), mesh.hexes_of_node(v).end());
         if (mesh.entity(v).dim != Dim::vertex)
             movable.push_back(v);
     }
+    std::sort(hexes.begin(), hexes.end());
+    hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
+    Smoother s{mesh};
+    // (From the cache: a hex is measured again only after one of its nodes has moved.)
     auto measure = [&](double& mn, Index& inverted) {
         mn = 2;
         inverted = 0;
         for (Index h : hexes) {
             if (!mesh.alive(h))
                 continue;
-            const auto c = mesh.corners(h);
-            mn = std::min(mn, quality(scaled_jacobian(c)));
-            if (!(min_corner_jacobian(c) > 0))
-                ++inverted;
+            mn = std::min(mn, s.hex_quality(h));
+            inverted += s.is_inverted(h) ? 1 : 0;
         }
         if (hexes.empty())
             mn = 0;
@@ -187,40 +199,28 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
         in_region[v] = 1;
     // Culling: a node whose move was refused is tried again (by the same pass) only once a node
     // of its hexes has moved since; until then the pass would see exactly the same geometry.
-    // `stamp` counts moves; moved[v] is the stamp of v's last move, idle[pass][v] the stamp at
-    // which that pass last refused to move v (-1: not refused since it last moved).
-    std::int64_t stamp = 0;
+    // refused[pass][v]: that pass refused v and nothing around v has moved since. A move clears
+    // the flags of every node that shares a hex with the node moved (the topology is fixed).
     const auto nn = static_cast<std::size_t>(mesh.num_nodes());
-    std::vector<std::int64_t> moved(nn, -1);
-    std::array<std::vector<std::int64_t>, 2> idle{std::vector<std::int64_t>(nn, -1),
-                                                  std::vector<std::int64_t>(nn, -1)};
-    auto settled = [&](int pass, Index v) {
-        const std::int64_t since = idle[pass][v];
-        if (since < 0)
-            return false;
-        for (Index h : mesh.hexes_of_node(v))
-            for (Index w : mesh.hex(h))
-                if (moved[w] >= since)
-                    return false;
-        return true;
-    };
+    std::array<std::vector<char>, 2> refused{std::vector<char>(nn, 0), std::vector<char>(nn, 0)};
+    auto settled = [&](int pass, Index v) { return refused[pass][v] != 0; };
     auto record = [&](int pass, Index v, bool did_move) {
         if (did_move) {
-            moved[v] = stamp++;
-            idle[0][v] = idle[1][v] = -1;
+            for (Index h : mesh.hexes_of_node(v))
+                for (Index w : mesh.hex(h))
+                    refused[0][w] = refused[1][w] = 0;
         } else if (pass >= 0) {
-            idle[pass][v] = stamp;
+            refused[pass][v] = 1;
         }
         return did_move;
     };
-    Smoother s{mesh};
     double best = rep.min_before; // the region's minimum after the best round so far
     int flat = 0;                 // rounds in a row that have not raised it
     for (int it = 0; it < options.iterations; ++it) {
         Index moves = 0;
         // 1. Untangle: nodes of inverted hexes first.
         for (Index h : hexes) {
-            if (!mesh.alive(h) || min_corner_jacobian(mesh.corners(h)) > 0)
+            if (!mesh.alive(h) || !s.is_inverted(h))
                 continue;
             for (Index v : mesh.hex(h))
                 if (in_region[v])
@@ -267,15 +267,17 @@ void finish_operation(EditableMesh& mesh, EditResult& r, const OpOptions& option
         mesh.commit();
         return;
     }
-    std::set<Index> around;
+    std::vector<Index> around;
     for (Index v : r.region)
-        around.insert(mesh.hexes_of_node(v).begin(), mesh.hexes_of_node(v).end());
+        around.insert(around.end(), mesh.hexes_of_node(v).begin(), mesh.hexes_of_node(v).end());
+    std::sort(around.begin(), around.end()); // (the lowest-numbered bad hex is the one named)
+    around.erase(std::unique(around.begin(), around.end()), around.end());
     double worst = 2;
     for (Index h : around) {
-        const auto c = mesh.corners(h);
-        const double q = quality(scaled_jacobian(c));
+        const HexJacobians j = hex_jacobians(mesh.corners(h));
+        const double q = quality(j.scaled);
         worst = std::min(worst, q);
-        if (min_corner_jacobian(c) > 0 && q > 0)
+        if (j.min_corner > 0 && q > 0)
             continue;
         mesh.rollback();
         EditResult refused;
