@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 using namespace hexdual;
@@ -95,6 +96,29 @@ TEST(PolylineDistance, DistancesToAnLShapedPolyline) {
     expect_near(d.closest_point({2.5, 2, 1}), {2, 2, 0});
     const PolylineDistance point({{1, 1, 1}});
     EXPECT_DOUBLE_EQ(point.distance({1, 1, 3}), 2.0);
+}
+
+// A hint only changes where the search starts: far off, on the line, or the last answer, the
+// distance is the unhinted one, and the hint comes back as the closest point.
+TEST(PolylineDistance, HintedDistanceIsTheDistanceWhateverTheHint) {
+    std::vector<Vec3> zigzag;
+    for (int i = 0; i <= 40; ++i)
+        zigzag.push_back({0.1 * i, (i % 2) * 0.3, std::sin(0.2 * i)});
+    const PolylineDistance d(zigzag);
+    Vec3 walked = zigzag.front();
+    for (int k = 0; k < 200; ++k) {
+        const Vec3 p{0.02 * k - 0.5, 0.5 * std::cos(0.3 * k), 0.4 * std::sin(0.7 * k)};
+        const double exact = d.distance(p);
+        for (Vec3 hint : {Vec3{50, -20, 7}, zigzag[(k * 7) % zigzag.size()], walked}) {
+            EXPECT_NEAR(d.distance(p, hint), exact, 1e-12) << k;
+            EXPECT_NEAR(norm(hint - d.closest_point(p)), 0, 1e-9) << k;
+        }
+        d.distance(p, walked);
+    }
+    const PolylineDistance point({{1, 2, 3}});
+    Vec3 h{0, 0, 0};
+    EXPECT_DOUBLE_EQ(point.distance({1, 2, 7}, h), 4.0);
+    EXPECT_EQ(h, (Vec3{1, 2, 3}));
 }
 
 TEST(ChordsEqual, Definition1AllowsDifferentVertexCounts) {
