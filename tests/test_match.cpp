@@ -455,6 +455,31 @@ TEST(Match, ModifyBLeavesAUntouched) {
     expect_conforming(r.mesh, 0.0, 21, 24);
 }
 
+// The side that may not change comes first in the output and exactly as it was: its nodes and
+// hexes keep their numbers (loads and constraints given by id still apply), whichever it is.
+TEST(Match, TheSideThatMayNotChangeComesFirstWithItsNumbers) {
+    const HexMesh plate = block(21, 24, 2, 21, 24, 1, -2, 1);
+    const HexMesh stiffener = block(16, 18, 2, 21, 24, 1, 0, 2);
+    for (Modify which : {Modify::b, Modify::a}) {
+        const MatchResult r = match_interface(plate, stiffener, modify(which));
+        ASSERT_TRUE(r.report.conforming);
+        const HexMesh& fixed = which == Modify::b ? plate : stiffener;
+        const char name = which == Modify::b ? 'A' : 'B';
+        ASSERT_GT(r.mesh.num_hexes(), fixed.num_hexes());
+        for (Index v = 0; v < fixed.num_points(); ++v)
+            ASSERT_EQ(r.mesh.points[v], fixed.points[v]) << name << " node " << v;
+        for (Index h = 0; h < fixed.num_hexes(); ++h) {
+            ASSERT_EQ(r.mesh.hexes[h], fixed.hexes[h]) << name << " hex " << h;
+            ASSERT_EQ(r.mesh.block[h], fixed.block[h]) << name << " hex " << h;
+            ASSERT_EQ(r.origin[h], name) << h;
+            ASSERT_EQ(r.modified[h], 0) << h;
+        }
+        for (Index h = fixed.num_hexes(); h < r.mesh.num_hexes(); ++h)
+            ASSERT_NE(r.origin[h], name) << h;
+        expect_conforming(r.mesh, 0.0, 21, 24);
+    }
+}
+
 // Two blocks of one model, and the interface found without naming it.
 TEST(Match, TwoBlocksOfOneModel) {
     HexMesh model = block(8, 8, 2, 4, 4, 0.5, -1, 7);
@@ -531,6 +556,29 @@ TEST(Match, InvertedInputHexesAreRefusedByTheirIds) {
         const std::string what = e.what();
         EXPECT_NE(what.find("A has 1 inverted or degenerate hex(es)"), std::string::npos) << what;
         EXPECT_NE(what.find("hex 5."), std::string::npos) << what;
+    }
+}
+
+// Far from the interface, an inverted hex is looked for while matching runs; it is still what
+// is reported, also when the interface could not have been matched anyway.
+TEST(Match, InvertedHexFarFromTheInterfaceIsRefusedAsInvalidInput) {
+    HexMesh a = block(6, 6, 12, 6, 6, 0.5, -6, 1);
+    const HexMesh b = block(9, 9, 2, 6, 6, 0.5, 0, 2);
+    std::swap(a.hexes[3][0], a.hexes[3][6]); // in the bottom layer, 12 layers down
+    for (int limit : {0, 1}) { // no limit: B's chords could be inserted; 1: they could not
+        MatchOptions o = modify(Modify::a);
+        o.max_operations = limit;
+        try {
+            match_interface(a, b, o);
+            FAIL() << "a tangled mesh was matched";
+        } catch (const MatchError&) {
+            FAIL() << "refused as unmatchable instead of invalid (limit " << limit << ")";
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("A has 1 inverted or degenerate hex(es)"), std::string::npos)
+                << what;
+            EXPECT_NE(what.find("hex 3."), std::string::npos) << what;
+        }
     }
 }
 

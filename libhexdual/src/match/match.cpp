@@ -18,10 +18,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <future>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <unordered_set>
 
 namespace hexdual {
@@ -1238,8 +1242,11 @@ void check_requirements(const Side& a, const InterfaceMesh& ia, const Side& b,
 // Smallest scaled Jacobian (a degenerate hex counts as -1) of a side's input hexes outside its
 // region and inside it: one pass over the input, so that after matching only the region's hexes
 // need measuring again.
+// The smallest scaled Jacobian of some of a side's input hexes, and those of them that are
+// inverted or degenerate.
 struct SideQuality {
-    double outside = inf, inside = inf;
+    double min = inf;
+    std::vector<Index> bad;
 };
 
 double sj_or_minus_one(const std::array<Vec3, 8>& c) {
@@ -1259,7 +1266,6 @@ void refuse_invalid_hexes(const std::vector<Index>& bad, const std::string& who)
                      "--fix-orientation.");
 }
 
-// Refuses a side with inverted or degenerate hexes (scaled Jacobian <= 0), naming them.
 // How many hex layers of a side are cut out for matching: those the operations may reach and
 // three more for smoothing and for the layer sheets of Figure 17, or, on a side that stays as it
 // is, only the layer under the interface, which is all the pairing and the merge look at (on the
@@ -1268,18 +1274,24 @@ int region_layers(const Side& s, const MatchOptions& o) {
     return s.modifiable ? o.depth + 3 : 1;
 }
 
-SideQuality side_quality(const Side& s) {
+// The input hexes of a side's region (what matching edits), or all those outside it.
+SideQuality side_quality(const Side& s, bool region) {
     SideQuality sq;
     const HexMesh& in = *s.input;
-    std::vector<Index> bad;
-    for (Index h = 0; h < in.num_hexes(); ++h) {
+    auto visit = [&](Index h) {
         const double q = sj_or_minus_one(in.corners(h));
-        double& m = s.in_region[h] ? sq.inside : sq.outside;
-        m = std::min(m, q);
+        sq.min = std::min(sq.min, q);
         if (!(q > 0))
-            bad.push_back(h);
+            sq.bad.push_back(h);
+    };
+    if (region) {
+        for (Index h : s.region)
+            visit(h);
+    } else {
+        for (Index h = 0; h < in.num_hexes(); ++h)
+            if (!s.in_region[h])
+                visit(h);
     }
-    refuse_invalid_hexes(bad, std::string(1, s.name));
     return sq;
 }
 
@@ -1504,12 +1516,21 @@ void set_tolerances(const MatchOptions& o, double h, MatchReport& rep) {
     rep.gamma = o.gamma > 0 ? o.gamma : 0.75 * h;
 }
 
-MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& o,
-                      bool one_model) {
-    const auto t_start = Clock::now();
-    auto t_step = t_start;
-    MatchResult result;
+// What a second thread does while matching works on the regions: it measures every input hex
+// outside them (a million on the benchmark) and copies the side that may not change, if any, into
+// the output.
+struct Outside {
+    SideQuality a, b;
+    Splice started; // verbatim() of the side that may not change; empty if both may
+};
+
+// Steps 2 to 6 on the regions cut out of a and b, into `result` (whose report has the steps
+// before). `outside()` waits for the second thread, raises its refusals, and gives its work.
+void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
+                   const Clock::time_point t_start, const std::function<Outside&()>& outside,
+                   MatchResult& result) {
     MatchReport& rep = result.report;
+    auto t_step = Clock::now();
     auto lap = [&](const std::string& step) {
         const auto now = Clock::now();
         rep.seconds.emplace_back(step, std::chrono::duration<double>(now - t_step).count());
@@ -1519,23 +1540,6 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
         if (o.progress)
             o.progress(step, f);
     };
-    progress("reading surfaces", 0);
-    Side a, b;
-    find_interface(a_in, b_in, o, a, b, rep);
-    rep.before.elements_a = a_in.num_hexes();
-    rep.before.elements_b = b_in.num_hexes();
-    rep.before.elements = a_in.num_hexes() + b_in.num_hexes();
-    lap("surfaces");
-
-    progress("cutting out the interface regions", 0);
-    build_region(a, region_layers(a, o));
-    build_region(b, region_layers(b, o));
-    const SideQuality qa = side_quality(a), qb = side_quality(b);
-    rep.before.min_a = or_zero(std::min(qa.outside, qa.inside));
-    rep.before.min_b = or_zero(std::min(qb.outside, qb.inside));
-    rep.before.min_scaled_jacobian = std::min(rep.before.min_a, rep.before.min_b);
-    lap("regions");
-
     InterfaceMesh ia = build_interface(*a.mesh, a.surface);
     InterfaceMesh ib = build_interface(*b.mesh, b.surface);
     check_requirements(a, ia, b, ib, rep.beta, rep);
@@ -1866,7 +1870,18 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
         }
     lap("smooth");
     progress("merging", 0.998);
-    Splice sp = splice(a, b, b_to_a, !one_model);
+    Outside& out = outside();
+    // The side that may not change goes first, as it was (its nodes and hexes keep their
+    // numbers); with both free, A does.
+    Splice sp;
+    if (!b.modifiable) {
+        std::unordered_map<Index, Index> a_to_b;
+        for (const auto& [w, u] : b_to_a)
+            a_to_b[u] = w;
+        sp = splice(b, a, a_to_b, !one_model, std::move(out.started));
+    } else {
+        sp = splice(a, b, b_to_a, !one_model, std::move(out.started));
+    }
     result.mesh = std::move(sp.mesh);
     result.origin = std::move(sp.origin);
     result.modified = std::move(sp.modified);
@@ -1875,13 +1890,87 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
         (from == 'A' ? rep.after.elements_a : rep.after.elements_b)++;
     rep.after.elements = result.mesh.num_hexes();
     // Hexes outside the regions were copied unchanged; the regions' hexes are the edited meshes'.
-    rep.after.min_a = or_zero(std::min(qa.outside, region_min_sj(*a.mesh)));
-    rep.after.min_b = or_zero(std::min(qb.outside, region_min_sj(*b.mesh)));
+    rep.after.min_a = or_zero(std::min(out.a.min, region_min_sj(*a.mesh)));
+    rep.after.min_b = or_zero(std::min(out.b.min, region_min_sj(*b.mesh)));
     rep.after.min_scaled_jacobian = std::min(rep.after.min_a, rep.after.min_b);
     rep.conforming = true;
     lap("quality");
     rep.seconds_total = std::chrono::duration<double>(Clock::now() - t_start).count();
     progress("done", 1);
+}
+
+MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& o,
+                      bool one_model) {
+    const auto t_start = Clock::now();
+    MatchResult result;
+    MatchReport& rep = result.report;
+    auto t_step = t_start;
+    auto lap = [&](const std::string& step) {
+        const auto now = Clock::now();
+        rep.seconds.emplace_back(step, std::chrono::duration<double>(now - t_step).count());
+        t_step = now;
+    };
+    if (o.progress)
+        o.progress("reading surfaces", 0);
+    Side a, b;
+    find_interface(a_in, b_in, o, a, b, rep);
+    rep.before.elements_a = a_in.num_hexes();
+    rep.before.elements_b = b_in.num_hexes();
+    rep.before.elements = a_in.num_hexes() + b_in.num_hexes();
+    lap("surfaces");
+
+    if (o.progress)
+        o.progress("cutting out the interface regions", 0);
+    build_region(a, region_layers(a, o));
+    build_region(b, region_layers(b, o));
+    const Side* fixed = !a.modifiable ? &a : !b.modifiable ? &b : nullptr;
+    std::future<Outside> pending = std::async(std::launch::async, [&a, &b, fixed] {
+        Outside r{side_quality(a, false), side_quality(b, false), {}};
+        if (fixed && r.a.bad.empty() && r.b.bad.empty()) {
+            // Room for the other side: its input, and the region several times over.
+            const Side& other = fixed == &a ? b : a;
+            const auto grown = 4 * static_cast<Index>(other.region.size()) + 1024;
+            r.started = verbatim(*fixed, other.input->num_hexes() + grown,
+                                 other.input->num_points() + grown);
+        }
+        return r;
+    });
+    // The regions' own hexes are measured at once: matching edits them, so they must be valid.
+    const SideQuality ra = side_quality(a, true), rb = side_quality(b, true);
+    std::optional<Outside> outside;
+    auto join = [&]() -> Outside& {
+        if (!outside) {
+            outside = pending.get();
+            for (const auto& [s, in, out] :
+                 {std::tuple{&a, &ra, &outside->a}, std::tuple{&b, &rb, &outside->b}}) {
+                std::vector<Index> bad = in->bad;
+                bad.insert(bad.end(), out->bad.begin(), out->bad.end());
+                std::sort(bad.begin(), bad.end());
+                refuse_invalid_hexes(bad, std::string(1, s->name));
+            }
+            rep.before.min_a = or_zero(std::min(ra.min, outside->a.min));
+            rep.before.min_b = or_zero(std::min(rb.min, outside->b.min));
+            rep.before.min_scaled_jacobian = std::min(rep.before.min_a, rep.before.min_b);
+        }
+        return *outside;
+    };
+    if (!ra.bad.empty() || !rb.bad.empty())
+        join(); // refuses, naming every invalid hex, inside the regions or not
+    lap("regions");
+    // An invalid hex outside the regions is found late, but it is still what is reported.
+    try {
+        match_regions(a, b, o, one_model, t_start, join, result);
+    } catch (const MatchError& e) {
+        if (!outside && pending.valid())
+            join();
+        MatchReport r = e.report();
+        r.before = rep.before;
+        throw MatchError(e.what(), std::move(r), e.operations());
+    } catch (...) {
+        if (!outside && pending.valid())
+            join();
+        throw;
+    }
     return result;
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <stdexcept>
 #include <unordered_set>
 
 namespace hexdual::match {
@@ -329,30 +330,66 @@ std::vector<std::int32_t> surface_ids(const Side& s) {
 
 } // namespace
 
-Splice splice(const Side& a, const Side& b, const std::unordered_map<Index, Index>& b_to_a,
-              bool shift_ids) {
+Splice verbatim(const Side& s, Index more_hexes, Index more_points) {
+    const HexMesh& in = *s.input;
     Splice out;
-    // Room for everything up front: the output is the size of both inputs, and growing vectors
-    // of a million hexes costs more than filling them.
-    Index hexes = 0, points = 0;
-    for (const Side* s : {&a, &b}) {
-        hexes += s->input->num_hexes() - static_cast<Index>(s->region.size()) +
-                 s->mesh->num_live_hexes();
-        points += s->input->num_points() - s->sub_nodes + s->mesh->num_nodes();
-    }
+    const auto hexes = static_cast<std::size_t>(in.num_hexes() + more_hexes);
+    out.mesh.points.reserve(static_cast<std::size_t>(in.num_points() + more_points));
+    out.mesh.points.assign(in.points.begin(), in.points.end());
     out.mesh.hexes.reserve(hexes);
+    out.mesh.hexes.assign(in.hexes.begin(), in.hexes.end());
     out.mesh.block.reserve(hexes);
+    out.mesh.block.assign(in.block.begin(), in.block.end());
     out.origin.reserve(hexes);
+    out.origin.assign(in.hexes.size(), s.name);
     out.modified.reserve(hexes);
-    out.mesh.points.reserve(points);
-    std::vector<Index> a_to_out;
-    Appender pa(out, a, 0, 0);
-    pa.run(&a_to_out);
-    Appender pb(out, b, shift_ids ? shift_for(block_ids(*a.input), block_ids(*b.input)) : 0,
-                shift_ids ? shift_for(surface_ids(a), surface_ids(b)) : 0);
+    out.modified.assign(in.hexes.size(), 0);
+    for (const SurfaceQuad& sq : s.tags.quads)
+        if (sq.surface != s.surface)
+            out.mesh.surface_quads.push_back(sq);
+    out.mesh.block_names = in.block_names;
+    for (const auto& [id, name] : s.tags.names)
+        if (id != s.surface)
+            out.mesh.surface_names[id] = name;
+    return out;
+}
+
+Splice splice(const Side& first, const Side& second,
+              const std::unordered_map<Index, Index>& second_to_first, bool shift_ids,
+              Splice started) {
+    Splice out = std::move(started);
+    std::vector<Index> first_to_out;
+    if (out.mesh.num_hexes() > 0 || out.mesh.num_points() > 0) {
+        // verbatim(): the first side's nodes kept their input numbers, which holds only for a
+        // region that was never edited.
+        if (first.mesh->num_nodes() != first.sub_nodes ||
+            first.mesh->num_live_hexes() != static_cast<Index>(first.region.size()))
+            throw std::logic_error("splice: side " + std::string(1, first.name) +
+                                   " was copied verbatim but its region has changed");
+        first_to_out.assign(first.sub_to_input.begin(), first.sub_to_input.end());
+    } else {
+        // Room for everything up front: the output is the size of both inputs, and growing
+        // vectors of a million hexes costs more than filling them.
+        Index hexes = 0, points = 0;
+        for (const Side* s : {&first, &second}) {
+            hexes += s->input->num_hexes() - static_cast<Index>(s->region.size()) +
+                     s->mesh->num_live_hexes();
+            points += s->input->num_points() - s->sub_nodes + s->mesh->num_nodes();
+        }
+        out.mesh.hexes.reserve(hexes);
+        out.mesh.block.reserve(hexes);
+        out.origin.reserve(hexes);
+        out.modified.reserve(hexes);
+        out.mesh.points.reserve(points);
+        Appender pa(out, first, 0, 0);
+        pa.run(&first_to_out);
+    }
+    Appender pb(out, second,
+                shift_ids ? shift_for(block_ids(*first.input), block_ids(*second.input)) : 0,
+                shift_ids ? shift_for(surface_ids(first), surface_ids(second)) : 0);
     pb.shared = [&](Index e) {
-        auto it = b_to_a.find(e);
-        return it == b_to_a.end() ? Index{-1} : a_to_out[it->second];
+        auto it = second_to_first.find(e);
+        return it == second_to_first.end() ? Index{-1} : first_to_out[it->second];
     };
     pb.run(nullptr);
     return out;

@@ -53,10 +53,19 @@ struct Splice {
     std::vector<char> modified; // 1 for a hex created or changed (nodes or their positions)
 };
 
-// Puts both sides' edited regions back into their untouched parts and joins them: b's interface
-// nodes become a's through `b_to_a` (EditableMesh ids). B's block and surface ids are shifted
-// when they collide with A's (and `shift_ids`); the interface and cut surfaces are dropped.
-Splice splice(const Side& a, const Side& b, const std::unordered_map<Index, Index>& b_to_a,
-              bool shift_ids);
+// The output part of a side that may not change: its input exactly, nodes and hexes keeping their
+// numbers (and unused nodes kept), less its interface surface's quads, which become interior.
+// Room is reserved for `more_hexes` and `more_points` to follow. It reads only the side's input
+// and tags, so it can be made on another thread while matching edits the other side.
+Splice verbatim(const Side& s, Index more_hexes, Index more_points);
+
+// Puts both sides' edited regions back into their untouched parts and joins them, `first` first:
+// second's interface nodes become first's through `second_to_first` (EditableMesh ids). The
+// second side's block and surface ids are shifted when they collide with the first's (and
+// `shift_ids`); the interface and cut surfaces are dropped. `started`: the first side's part
+// if verbatim() made it already, else empty.
+Splice splice(const Side& first, const Side& second,
+              const std::unordered_map<Index, Index>& second_to_first, bool shift_ids,
+              Splice started = {});
 
 } // namespace hexdual::match
