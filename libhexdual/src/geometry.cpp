@@ -8,6 +8,8 @@
 
 #include <limits>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 
 namespace hexdual {
@@ -32,24 +34,35 @@ Vec3 to_vec(const Point& p) {
     return {p.x(), p.y(), p.z()};
 }
 
-// A primitive list and the tree over it; the list must outlive the tree, so they travel
-// together and are built once the list is complete.
-// With `accelerate`, CGAL's kd-tree of reference points is built at once and supplies the
+// A primitive list and the tree over it, which must not outlive it: they travel together. The
+// tree is built on the first query (a surface nothing is ever projected onto costs only its
+// list), once even if queries come from several threads; the list must not change after that.
+// With `accelerate`, CGAL's kd-tree of reference points is built with the tree and supplies the
 // starting guess of every unhinted query; without, it is built on the first unhinted query, if
 // any (hinted queries never need it).
 template <class Tree, class List>
-struct Indexed {
+class Indexed {
+public:
     List items;
-    std::unique_ptr<Tree> tree;
-    void build(bool accelerate = true) {
-        if (items.empty())
-            return;
-        tree = std::make_unique<Tree>(items.begin(), items.end());
-        if (accelerate)
-            tree->accelerate_distance_queries();
-        else
-            tree->build();
+    bool accelerate = true;
+
+    bool empty() const { return items.empty(); }
+    const Tree& tree() const {
+        std::call_once(*once_, [this] {
+            // (The primitives hold iterators into the list, which the tree never writes through.)
+            auto& list = const_cast<List&>(items);
+            tree_ = std::make_unique<Tree>(list.begin(), list.end());
+            if (accelerate)
+                tree_->accelerate_distance_queries();
+            else
+                tree_->build();
+        });
+        return *tree_;
     }
+
+private:
+    mutable std::unique_ptr<Tree> tree_;
+    std::unique_ptr<std::once_flag> once_ = std::make_unique<std::once_flag>();
 };
 
 } // namespace
@@ -74,8 +87,6 @@ BoundaryGeometry::BoundaryGeometry(const HexMesh& mesh, const Topology& topo,
         tris.emplace_back(p0, p1, p2);
         tris.emplace_back(p0, p2, p3);
     }
-    for (auto& [id, s] : trees_->surfaces)
-        s.build();
     trees_->curves.resize(cls.curves.size());
     for (std::size_t c = 0; c < cls.curves.size(); ++c) {
         for (Index e : cls.curves[c].edges) {
@@ -83,7 +94,6 @@ BoundaryGeometry::BoundaryGeometry(const HexMesh& mesh, const Topology& topo,
             trees_->curves[c].items.emplace_back(to_point(mesh.points[en[0]]),
                                                  to_point(mesh.points[en[1]]));
         }
-        trees_->curves[c].build();
     }
     for (Index v : cls.vertex_node)
         trees_->vertices.push_back(mesh.points[v]);
@@ -95,16 +105,16 @@ BoundaryGeometry& BoundaryGeometry::operator=(BoundaryGeometry&&) noexcept = def
 
 Vec3 BoundaryGeometry::project_to_surface(std::int32_t surface, Vec3 p) const {
     const auto it = trees_->surfaces.find(surface);
-    if (it == trees_->surfaces.end() || !it->second.tree)
+    if (it == trees_->surfaces.end() || it->second.empty())
         throw std::out_of_range("no surface " + std::to_string(surface) + " in the geometry");
-    return to_vec(it->second.tree->closest_point(to_point(p)));
+    return to_vec(it->second.tree().closest_point(to_point(p)));
 }
 
 Vec3 BoundaryGeometry::project_to_curve(Index curve, Vec3 p) const {
     if (curve < 0 || curve >= static_cast<Index>(trees_->curves.size()) ||
-        !trees_->curves[curve].tree)
+        trees_->curves[curve].empty())
         throw std::out_of_range("no curve " + std::to_string(curve) + " in the geometry");
-    return to_vec(trees_->curves[curve].tree->closest_point(to_point(p)));
+    return to_vec(trees_->curves[curve].tree().closest_point(to_point(p)));
 }
 
 double BoundaryGeometry::distance_to_surface(std::int32_t surface, Vec3 p) const {
@@ -137,7 +147,7 @@ PolylineDistance::PolylineDistance(const std::vector<Vec3>& polyline)
     tree_->single = polyline.front();
     for (std::size_t i = 1; i < polyline.size(); ++i)
         tree_->segments.items.emplace_back(to_point(polyline[i - 1]), to_point(polyline[i]));
-    tree_->segments.build(false); // chords are mostly walked with hints
+    tree_->segments.accelerate = false; // chords are mostly walked with hints
 }
 
 PolylineDistance::~PolylineDistance() = default;
@@ -145,9 +155,9 @@ PolylineDistance::PolylineDistance(PolylineDistance&&) noexcept = default;
 PolylineDistance& PolylineDistance::operator=(PolylineDistance&&) noexcept = default;
 
 Vec3 PolylineDistance::closest_point(Vec3 p) const {
-    if (!tree_->segments.tree)
+    if (tree_->segments.empty())
         return tree_->single;
-    return to_vec(tree_->segments.tree->closest_point(to_point(p)));
+    return to_vec(tree_->segments.tree().closest_point(to_point(p)));
 }
 
 double PolylineDistance::distance(Vec3 p) const {
@@ -155,8 +165,8 @@ double PolylineDistance::distance(Vec3 p) const {
 }
 
 double PolylineDistance::distance(Vec3 p, Vec3& hint) const {
-    if (tree_->segments.tree)
-        hint = to_vec(tree_->segments.tree->closest_point(to_point(p), to_point(hint)));
+    if (!tree_->segments.empty())
+        hint = to_vec(tree_->segments.tree().closest_point(to_point(p), to_point(hint)));
     else
         hint = tree_->single;
     return norm(hint - p);
@@ -174,7 +184,6 @@ QuadSetDistance::QuadSetDistance(const std::vector<Vec3>& points, const std::vec
         tree_->triangles.items.emplace_back(p0, p1, p2);
         tree_->triangles.items.emplace_back(p0, p2, p3);
     }
-    tree_->triangles.build();
 }
 
 QuadSetDistance::~QuadSetDistance() = default;
@@ -182,13 +191,13 @@ QuadSetDistance::QuadSetDistance(QuadSetDistance&&) noexcept = default;
 QuadSetDistance& QuadSetDistance::operator=(QuadSetDistance&&) noexcept = default;
 
 bool QuadSetDistance::empty() const {
-    return !tree_->triangles.tree;
+    return tree_->triangles.empty();
 }
 
 Vec3 QuadSetDistance::closest_point(Vec3 p) const {
     if (empty())
         return p;
-    return to_vec(tree_->triangles.tree->closest_point(to_point(p)));
+    return to_vec(tree_->triangles.tree().closest_point(to_point(p)));
 }
 
 double QuadSetDistance::distance(Vec3 p) const {

@@ -115,14 +115,24 @@ public:
     const Hex& hex(Index h) const { return hexes_[h]; }
     std::int32_t block(Index h) const { return block_[h]; }
     const Vec3& point(Index v) const { return points_[v]; }
-    std::array<Vec3, 8> corners(Index h) const;
+    std::array<Vec3, 8> corners(Index h) const {
+        std::array<Vec3, 8> c;
+        for (int i = 0; i < 8; ++i)
+            c[i] = points_[hexes_[h][i]];
+        return c;
+    }
     const std::vector<Index>& hexes_of_node(Index v) const { return node_hexes_[v]; }
     Entity entity(Index v) const { return entity_[v]; }
     const Classification& classification() const { return cls_; }
     const BoundaryGeometry& geometry() const { return *geometry_; }
 
     // Local queries (cost: the hexes around the nodes involved).
-    int local_corner(Index h, Index v) const;        // -1 if v is not a corner of h
+    int local_corner(Index h, Index v) const { // -1 if v is not a corner of h
+        for (int i = 0; i < 8; ++i)
+            if (hexes_[h][i] == v)
+                return i;
+        return -1;
+    }
     int local_edge(Index h, Index a, Index b) const; // -1 if a-b is not an edge of h
     int local_face(Index h, const Quad& q) const;    // -1 if q is not a face of h
     std::vector<Index> hexes_of_edge(Index a, Index b) const;

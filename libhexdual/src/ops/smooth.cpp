@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
 
 namespace hexdual {
 
@@ -79,21 +80,44 @@ struct Smoother {
             fresh[h] = 0;
     }
 
-    const std::vector<Index>& neighbours(Index v) {
-        nb.clear();
+    // Each node's edge neighbours, gathered once for the nodes that move (the topology does not
+    // change while smoothing): row[slot[v]] .. row[slot[v] + 1] in col.
+    std::vector<Index> slot, col;
+    std::vector<std::size_t> row{0};
+
+    void gather(Index v, std::vector<Index>& out) const {
+        out.clear();
         for (Index h : mesh.hexes_of_node(v)) {
             const int c = mesh.local_corner(h, v);
             for (int n : hex::corner_frames[c])
-                nb.push_back(mesh.hex(h)[n]);
+                out.push_back(mesh.hex(h)[n]);
         }
-        std::sort(nb.begin(), nb.end());
-        nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+        std::sort(out.begin(), out.end());
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+    }
+
+    void index_neighbours(const std::vector<Index>& nodes) {
+        slot.assign(static_cast<std::size_t>(mesh.num_nodes()), -1);
+        for (Index v : nodes) {
+            slot[v] = static_cast<Index>(row.size() - 1);
+            gather(v, nb);
+            col.insert(col.end(), nb.begin(), nb.end());
+            row.push_back(col.size());
+        }
+    }
+
+    std::span<const Index> neighbours(Index v) {
+        if (v < static_cast<Index>(slot.size()) && slot[v] >= 0) {
+            const auto r = static_cast<std::size_t>(slot[v]);
+            return {col.data() + row[r], row[r + 1] - row[r]};
+        }
+        gather(v, nb);
         return nb;
     }
 
     double mean_edge(Index v) {
         double sum = 0;
-        const auto& n = neighbours(v);
+        const auto n = neighbours(v);
         for (Index w : n)
             sum += norm(mesh.point(w) - mesh.point(v));
         return n.empty() ? 0 : sum / static_cast<double>(n.size());
@@ -115,7 +139,7 @@ struct Smoother {
     bool laplace(Index v) {
         Index worst = -1;
         const double before = local(v, &worst);
-        const auto& n = neighbours(v);
+        const auto n = neighbours(v);
         if (n.empty())
             return false;
         Vec3 c{};
@@ -197,6 +221,8 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
     std::vector<char> in_region(static_cast<std::size_t>(mesh.num_nodes()), 0);
     for (Index v : movable)
         in_region[v] = 1;
+    s.index_neighbours(movable);
+    std::vector<char> candidate(static_cast<std::size_t>(mesh.num_nodes()), 0);
     // Culling: a node whose move was refused is tried again (by the same pass) only once a node
     // of its hexes has moved since; until then the pass would see exactly the same geometry.
     // refused[pass][v]: that pass refused v and nothing around v has moved since. A move clears
@@ -233,10 +259,27 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
                 moves += record(0, v, s.laplace(v)) ? 1 : 0;
         // 3. Optimisation of the worst hex at each node, where that hex is among the region's
         // worst: within `focus` of its minimum.
+        // (A node's local minimum is its worst hex's: only nodes of hexes at or below the floor
+        // qualify, and a move can bring only the moved node's hexes there.)
         const double floor = best + options.focus;
-        for (Index v : movable)
-            if (!settled(1, v) && s.local(v) <= floor)
-                moves += record(1, v, s.climb(v)) ? 1 : 0;
+        auto nominate = [&](Index h) {
+            if (s.hex_quality(h) <= floor)
+                for (Index w : mesh.hex(h))
+                    candidate[w] = 1;
+        };
+        std::fill(candidate.begin(), candidate.end(), 0);
+        for (Index h : hexes)
+            if (mesh.alive(h))
+                nominate(h);
+        for (Index v : movable) {
+            if (!candidate[v] || settled(1, v) || !(s.local(v) <= floor))
+                continue;
+            if (record(1, v, s.climb(v))) {
+                ++moves;
+                for (Index h : mesh.hexes_of_node(v))
+                    nominate(h);
+            }
+        }
         rep.moves += moves;
         ++rep.rounds;
         if (moves == 0)
