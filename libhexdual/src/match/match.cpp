@@ -1310,14 +1310,17 @@ double or_zero(double x) {
 // Nodes within `layers` node layers of the interface (excluding it and the cut).
 std::vector<Index> near_interface(const Side& s, const InterfaceMesh& I, int layers) {
     const EditableMesh& m = *s.mesh;
-    std::unordered_set<Index> seen(I.nodes.begin(), I.nodes.end());
+    std::vector<char> seen(static_cast<std::size_t>(m.num_nodes()), 0);
+    for (Index v : I.nodes)
+        seen[v] = 1;
     std::vector<Index> front(I.nodes.begin(), I.nodes.end()), out;
     for (int l = 0; l < layers; ++l) {
         std::vector<Index> next;
         for (Index v : front)
             for (Index h : m.hexes_of_node(v))
                 for (Index w : m.hex(h))
-                    if (seen.insert(w).second) {
+                    if (!seen[w]) {
+                        seen[w] = 1;
                         next.push_back(w);
                         if (!s.is_cut(w))
                             out.push_back(w);

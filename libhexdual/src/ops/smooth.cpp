@@ -311,10 +311,14 @@ void finish_operation(EditableMesh& mesh, EditResult& r, const OpOptions& option
         return;
     }
     std::vector<Index> around;
+    std::vector<char> seen(static_cast<std::size_t>(mesh.num_hex_slots()), 0);
     for (Index v : r.region)
-        around.insert(around.end(), mesh.hexes_of_node(v).begin(), mesh.hexes_of_node(v).end());
+        for (Index h : mesh.hexes_of_node(v))
+            if (!seen[h]) {
+                seen[h] = 1;
+                around.push_back(h);
+            }
     std::sort(around.begin(), around.end()); // (the lowest-numbered bad hex is the one named)
-    around.erase(std::unique(around.begin(), around.end()), around.end());
     double worst = 2;
     for (Index h : around) {
         const HexJacobians j = hex_jacobians(mesh.corners(h));
