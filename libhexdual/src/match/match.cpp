@@ -1354,10 +1354,14 @@ void carry_snap_down(Side& s, const std::unordered_map<Index, Vec3>& disp,
     std::vector<Vec3> fixed(nodes.size(), Vec3{0, 0, 0});
     std::vector<double> weight(nodes.size(), 0.0); // 1 / neighbour count; 0 pins the node
     std::vector<Index> around;
+    std::vector<char> seen(static_cast<std::size_t>(m.num_hex_slots()), 0);
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         nb.clear();
         for (Index h : m.hexes_of_node(nodes[i])) {
-            around.push_back(h);
+            if (!seen[h]) {
+                seen[h] = 1;
+                around.push_back(h);
+            }
             for (int k : hex::corner_frames[m.local_corner(h, nodes[i])])
                 nb.push_back(m.hex(h)[k]);
         }
@@ -1372,8 +1376,6 @@ void carry_snap_down(Side& s, const std::unordered_map<Index, Vec3>& disp,
         if (!nb.empty() && m.entity(nodes[i]).dim != Dim::vertex)
             weight[i] = 1.0 / static_cast<double>(nb.size());
     }
-    std::sort(around.begin(), around.end());
-    around.erase(std::unique(around.begin(), around.end()), around.end());
     std::vector<Vec3> d(nodes.size(), Vec3{0, 0, 0}), next(nodes.size());
     for (int it = 0; it < 60; ++it) {
         for (std::size_t i = 0; i < nodes.size(); ++i) {
