@@ -378,28 +378,42 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
         std::vector<char> how((m + 1) * (n + 1), 0);         // 1 match, 2 skip a, 3 skip b
         std::vector<double> matched((m + 1) * (n + 1), inf); // the gap of the match into (i, j)
         auto at = [&](std::size_t i, std::size_t j) { return i * (n + 1) + j; };
+        // Each cell takes the first cheapest of: the match from (i-1, j-1), skipping a's chord
+        // from (i-1, j), skipping b's from (i, j-1). The skips are priced first, so the match's
+        // gap need only be found exactly when it could win: the walk stops as soon as it cannot.
         cost[at(0, 0)] = 0;
         for (std::size_t i = 0; i <= m; ++i)
             for (std::size_t j = 0; j <= n; ++j) {
-                const double c = cost[at(i, j)];
-                if (c == inf)
+                if (i == 0 && j == 0)
                     continue;
-                if (i < m && c + gamma < cost[at(i + 1, j)]) {
-                    cost[at(i + 1, j)] = c + gamma;
-                    how[at(i + 1, j)] = 2;
-                }
-                if (j < n && c + gamma < cost[at(i, j + 1)]) {
-                    cost[at(i, j + 1)] = c + gamma;
-                    how[at(i, j + 1)] = 3;
-                }
-                if (i < m && j < n && std::abs(la[i].position - lb[j].position) < 3 * gamma) {
-                    const double g = gap(la[i].index, lb[j].index, 2 * gamma);
-                    matched[at(i + 1, j + 1)] = g; // (exact when below 2 gamma)
-                    if (g < 2 * gamma && c + g < cost[at(i + 1, j + 1)]) {
-                        cost[at(i + 1, j + 1)] = c + g;
-                        how[at(i + 1, j + 1)] = 1;
+                const double sa = i > 0 ? cost[at(i - 1, j)] + gamma : inf;
+                const double sb = j > 0 ? cost[at(i, j - 1)] + gamma : inf;
+                double cur = inf;
+                char h = 0;
+                if (i > 0 && j > 0 && cost[at(i - 1, j - 1)] < inf &&
+                    std::abs(la[i - 1].position - lb[j - 1].position) < 3 * gamma) {
+                    const double c = cost[at(i - 1, j - 1)];
+                    // (The margin keeps every gap that could tie with a skip exact.)
+                    const double stop = std::min(2 * gamma, std::min(sa, sb) - c + 1e-9 * gamma);
+                    if (stop > 0) {
+                        const double g = gap(la[i - 1].index, lb[j - 1].index, stop);
+                        matched[at(i, j)] = g; // (exact when below stop)
+                        if (g < 2 * gamma) {
+                            cur = c + g;
+                            h = 1;
+                        }
                     }
                 }
+                if (sa < cur) {
+                    cur = sa;
+                    h = 2;
+                }
+                if (sb < cur) {
+                    cur = sb;
+                    h = 3;
+                }
+                cost[at(i, j)] = cur;
+                how[at(i, j)] = h;
             }
         std::vector<Aligned> seq;
         for (std::size_t i = m, j = n; i > 0 || j > 0;) {
