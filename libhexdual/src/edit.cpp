@@ -205,7 +205,7 @@ Entity EditableMesh::entity_for_surfaces(Entity near,
     return near;
 }
 
-LocalSheet EditableMesh::sheet(Index a, Index b) const {
+LocalSheet EditableMesh::sheet(Index a, Index b, const std::function<bool(Index)>& until) const {
     LocalSheet s;
     std::unordered_set<std::uint64_t> seen;
     std::unordered_map<Index, std::size_t> hex_pos;
@@ -222,6 +222,10 @@ LocalSheet EditableMesh::sheet(Index a, Index b) const {
             if (fresh) {
                 s.hexes.push_back(h);
                 s.classes.push_back(0);
+                if (until && until(h)) {
+                    s.stopped = true;
+                    return s;
+                }
             }
             auto& mask = s.classes[it->second];
             if (mask & (1u << k))

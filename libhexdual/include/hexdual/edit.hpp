@@ -17,6 +17,7 @@
 #include "hexdual/geometry.hpp"
 #include "hexdual/mesh.hpp"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -96,6 +97,7 @@ struct LocalSheet {
     std::vector<Index> hexes;
     std::vector<std::uint8_t> classes; // per hex in `hexes`
     bool self_intersecting = false;
+    bool stopped = false; // the search met a hex `until` named: the sheet is only partly here
 };
 
 class EditableMesh {
@@ -147,8 +149,9 @@ public:
     // The smallest entity that a node at the junction of `surfaces` belongs to, given the entity
     // `near` it came from (a copy of a curve node bordered by one surface lies on that surface).
     Entity entity_for_surfaces(Entity near, const std::vector<std::int32_t>& surfaces) const;
-    // The sheet through edge a-b (breadth-first through topologically parallel edges).
-    LocalSheet sheet(Index a, Index b) const;
+    // The sheet through edge a-b (breadth-first through topologically parallel edges). With
+    // `until`, the search stops at the first hex for which it is true (marked `stopped`).
+    LocalSheet sheet(Index a, Index b, const std::function<bool(Index)>& until = {}) const;
     // Scaled Jacobian of hex h (nullopt if degenerate).
     std::optional<double> scaled_jacobian(Index h) const;
 

@@ -515,11 +515,25 @@ struct Attempt {
     std::string kind, detail, refusal;
 };
 
+bool touches_cut(const Side& s, Index h) {
+    for (Index v : s.mesh->hex(h))
+        if (s.is_cut(v))
+            return true;
+    return false;
+}
+
+// The sheet through a-b, as far as the region's cut: a sheet that reaches it is not local and
+// is not searched further (on the benchmark, most of the chords' sheets run through the block).
+LocalSheet local_sheet(const Side& s, Index a, Index b) {
+    return s.mesh->sheet(a, b, [&s](Index h) { return touches_cut(s, h); });
+}
+
 bool sheet_is_local(const Side& s, const LocalSheet& sheet) {
+    if (sheet.stopped)
+        return false;
     for (Index h : sheet.hexes)
-        for (Index v : s.mesh->hex(h))
-            if (s.is_cut(v))
-                return false;
+        if (touches_cut(s, h))
+            return false;
     return true;
 }
 
@@ -776,7 +790,7 @@ Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const Matc
     Attempt at;
     EditableMesh& m = *side.mesh;
     const auto e = I.chords[ci].edges.front();
-    const LocalSheet sheet = m.sheet(e[0], e[1]);
+    const LocalSheet sheet = local_sheet(side, e[0], e[1]);
     if (!sheet_is_local(side, sheet)) {
         at.refusal = not_local;
         return at;
@@ -950,7 +964,7 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         at.detail = "sheet of " + std::to_string(sheet.hexes.size()) + " hexes";
         return at;
     };
-    const LocalSheet sheet = m.sheet(e[0], e[1]);
+    const LocalSheet sheet = local_sheet(side, e[0], e[1]);
     if (sheet_is_local(side, sheet))
         return extract(sheet);
     if (c.closed) {
@@ -970,7 +984,7 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         for (int d = 0; d < 64 && h >= 0 && f >= 0; ++d) {
             if (d > 0) {
                 const Index a2 = across(m, h, f, a);
-                const LocalSheet layer = m.sheet(a, a2);
+                const LocalSheet layer = local_sheet(side, a, a2);
                 bool on_interface = false;
                 for (const auto& x : layer.edges)
                     on_interface = on_interface || (on_surface(m, x[0], side.surface) &&
@@ -1092,7 +1106,7 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
                 r.refusal = "column collapse: " + col.refusal->reason;
                 return r;
             }
-            const LocalSheet local = m.sheet(e[0], e[1]);
+            const LocalSheet local = local_sheet(side, e[0], e[1]);
             if (!sheet_is_local(side, local)) {
                 m.rollback();
                 r.refusal = "its sheet still leaves the region after the column collapse";
