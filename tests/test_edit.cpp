@@ -32,6 +32,27 @@ TEST(Edit, TheSheetThroughAnEdgeIsTheSameAsTheKernels) {
     EXPECT_FALSE(s.self_intersecting);
 }
 
+// Asked to stop at a hex, the search ends there: what matching uses to tell that a sheet leaves
+// its region without walking the rest of it.
+TEST(Edit, SheetSearchStopsAtTheFirstHexItIsToldTo) {
+    const Index n = 6;
+    EditableMesh m(make_grid(n, n, n));
+    const LocalSheet whole = m.sheet(0, 1);
+    ASSERT_EQ(whole.hexes.size(), static_cast<std::size_t>(n * n));
+    EXPECT_FALSE(whole.stopped);
+    const Index far = whole.hexes.back(); // the last the search reached
+    const LocalSheet cut = m.sheet(0, 1, [far](Index h) { return h == far; });
+    EXPECT_TRUE(cut.stopped);
+    EXPECT_EQ(cut.hexes.back(), far);
+    EXPECT_EQ(cut.hexes.size(), whole.hexes.size());
+    const LocalSheet early = m.sheet(0, 1, [](Index h) { return h == 0; });
+    EXPECT_TRUE(early.stopped);
+    EXPECT_EQ(early.hexes, std::vector<Index>{0}); // hex 0 holds edge 0-1: the first one met
+    const LocalSheet never = m.sheet(0, 1, [](Index) { return false; });
+    EXPECT_FALSE(never.stopped);
+    EXPECT_EQ(never.hexes.size(), whole.hexes.size());
+}
+
 TEST(Edit, CompactDropsRemovedHexesAndUnusedNodesAndKeepsSurfaceTags) {
     EditableMesh m(make_grid(2, 1, 1));
     m.remove_hex(1);
