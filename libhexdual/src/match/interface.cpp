@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <deque>
 #include <limits>
-#include <unordered_set>
 
 namespace hexdual::match {
 
@@ -179,19 +178,20 @@ bool on_surface(const EditableMesh& mesh, Index v, std::int32_t s) {
 InterfaceMesh build_interface(const EditableMesh& mesh, std::int32_t surface) {
     InterfaceMesh I;
     I.surface = surface;
-    std::unordered_set<QuadKey, QuadKeyHash> seen;
+    // Each face is taken up at its smallest node, the first of its nodes the scan reaches, so
+    // it is seen once without remembering which faces have been.
     for (Index v = 0; v < mesh.num_nodes(); ++v) {
         if (mesh.hexes_of_node(v).empty() || !on_surface(mesh, v, surface))
             continue;
         for (Index h : mesh.hexes_of_node(v))
             for (int f = 0; f < 6; ++f) {
                 const Quad q = mesh.face_nodes(h, f);
-                if (std::find(q.begin(), q.end(), v) == q.end())
+                if (*std::min_element(q.begin(), q.end()) != v)
                     continue;
                 bool all = true;
                 for (Index w : q)
                     all = all && on_surface(mesh, w, surface);
-                if (!all || !seen.insert(QuadKey(q)).second)
+                if (!all)
                     continue;
                 if (mesh.hexes_of_face(q).size() != 1 || mesh.quad_surface(q) != surface)
                     continue;
