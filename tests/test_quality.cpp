@@ -91,3 +91,32 @@ TEST(HexJacobians, SmallestCornerDeterminantIsMinCornerJacobians) {
     EXPECT_FALSE(hex_jacobians(d).scaled.has_value());
     EXPECT_EQ(hex_jacobians(d).min_corner, 0.0);
 }
+
+// Wherever one corner goes, the hex's scaled Jacobian stays at or below the bound from the four
+// frames away from it; and the bound is reached: it is the hex's value when its worst frame is
+// one of those four.
+TEST(ScaledJacobianAwayFrom, BoundsEveryMoveOfThatCorner) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> jitter(-0.3, 0.3), far(-2, 2);
+    int reached = 0;
+    for (int n = 0; n < 500; ++n) {
+        auto c = unit_cube();
+        for (auto& p : c)
+            p = Vec3{p.x + jitter(rng), p.y + jitter(rng), p.z + jitter(rng)};
+        const int k = n % 8;
+        const double bound = scaled_jacobian_away_from(c, k);
+        const double now = scaled_jacobian(c).value_or(-1);
+        EXPECT_LE(now, bound + 1e-15) << n;
+        reached += now == bound;
+        for (int m = 0; m < 20; ++m) {
+            auto moved = c;
+            moved[k] = Vec3{moved[k].x + far(rng), moved[k].y + far(rng), moved[k].z + far(rng)};
+            EXPECT_LE(scaled_jacobian(moved).value_or(-1), bound + 1e-15) << n << " " << m;
+        }
+    }
+    EXPECT_GT(reached, 50); // often the worst frame is away from the corner: the bound is tight
+    auto d = unit_cube();
+    d[6] = d[7]; // edge 6-7 collapsed: the frames at 6 and 7, both away from corner 0, degenerate
+    EXPECT_EQ(scaled_jacobian_away_from(d, 0), -1.0);
+    EXPECT_DOUBLE_EQ(scaled_jacobian_away_from(unit_cube(), 3), 1.0);
+}

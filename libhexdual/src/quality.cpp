@@ -61,6 +61,20 @@ std::optional<double> scaled_jacobian(const std::array<Vec3, 8>& p) {
     return hex_jacobians(p).scaled;
 }
 
+double scaled_jacobian_away_from(const std::array<Vec3, 8>& p, int corner) {
+    double low = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 8; ++k) {
+        const auto& f = hex::corner_frames[k];
+        if (k == corner || f[0] == corner || f[1] == corner || f[2] == corner)
+            continue;
+        const Frame fr = frame(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
+        if (fr.degenerate)
+            return -1.0;
+        low = std::min(low, fr.det / std::sqrt(fr.lengths));
+    }
+    return low;
+}
+
 double min_corner_jacobian(const std::array<Vec3, 8>& p) {
     double worst = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 8; ++k) {

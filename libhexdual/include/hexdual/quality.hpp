@@ -13,6 +13,11 @@ namespace hexdual {
 // nullopt when the hex is degenerate (a frame vector of squared length <= 1e-30).
 std::optional<double> scaled_jacobian(const std::array<Vec3, 8>& corners);
 
+// The smallest scaled Jacobian of the four corner frames that do not contain corner `corner`
+// (-1 if one of them is degenerate): wherever that corner moves, the hex's scaled Jacobian stays
+// at or below it (to rounding).
+double scaled_jacobian_away_from(const std::array<Vec3, 8>& corners, int corner);
+
 // The smallest of the eight corner Jacobian determinants (unscaled); <= 0 means inverted.
 double min_corner_jacobian(const std::array<Vec3, 8>& corners);
 

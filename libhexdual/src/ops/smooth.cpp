@@ -48,6 +48,13 @@ struct Smoother {
         return quality(scaled_jacobian(c));
     }
 
+    // Whether no move of v can raise hex h above `floor`: its frames away from v are already at
+    // or below it. (The margin, far above rounding and far below the gains asked for, keeps this
+    // from refusing a move that all_above would take.)
+    bool capped(Index h, Index v, double floor) const {
+        return scaled_jacobian_away_from(mesh.corners(h), mesh.local_corner(h, v)) <= floor - 1e-13;
+    }
+
     // Smallest scaled Jacobian of the hexes at v as they are.
     double local(Index v, Index* worst = nullptr) {
         double m = 2;
@@ -153,6 +160,8 @@ struct Smoother {
         // Already at the centre of its neighbours (to a millionth of an edge): nothing to gain.
         if (norm(c - p) <= 1e-6 * len / static_cast<double>(n.size()))
             return false;
+        if (worst >= 0 && capped(worst, v, before + 1e-12))
+            return false;
         for (double t : {1.0, 0.5, 0.25})
             if (try_move(v, onto(v, p + t * (c - p)), before, 1e-12, worst))
                 return true;
@@ -163,7 +172,7 @@ struct Smoother {
         Index worst = -1;
         const Vec3 p = mesh.point(v);
         const double f0 = local(v, &worst);
-        if (worst < 0 || f0 >= 1 - 1e-12)
+        if (worst < 0 || f0 >= 1 - 1e-12 || capped(worst, v, f0 + 1e-6))
             return false;
         const double L = mean_edge(v);
         if (!(L > 0))
