@@ -10,18 +10,6 @@
 
 namespace hexdual {
 
-QuadKey::QuadKey(const Quad& q) : n(q) {
-    std::sort(n.begin(), n.end());
-}
-
-std::size_t QuadKeyHash::operator()(const QuadKey& k) const noexcept {
-    std::uint64_t h = 0x9e3779b97f4a7c15ull;
-    for (Index v : k.n) {
-        h ^= std::uint64_t(std::uint32_t(v)) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    }
-    return static_cast<std::size_t>(h);
-}
-
 EditableMesh::EditableMesh(HexMesh mesh, const ClassifyOptions& options) {
     check_indices(mesh);
     const Topology topo(mesh);

@@ -22,6 +22,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace hexdual {
@@ -29,11 +30,27 @@ namespace hexdual {
 // A quad or edge by its sorted node ids, to use as a hash key.
 struct QuadKey {
     std::array<Index, 4> n;
-    explicit QuadKey(const Quad& q);
+    // (A sorting network: keys are made by the million, and std::sort on four is slow.)
+    explicit QuadKey(const Quad& q) : n(q) {
+        auto order = [this](int i, int j) {
+            if (n[j] < n[i])
+                std::swap(n[i], n[j]);
+        };
+        order(0, 1);
+        order(2, 3);
+        order(0, 2);
+        order(1, 3);
+        order(1, 2);
+    }
     friend bool operator==(const QuadKey&, const QuadKey&) = default;
 };
 struct QuadKeyHash {
-    std::size_t operator()(const QuadKey& k) const noexcept;
+    std::size_t operator()(const QuadKey& k) const noexcept {
+        std::uint64_t h = 0x9e3779b97f4a7c15ull;
+        for (Index v : k.n)
+            h ^= std::uint64_t(std::uint32_t(v)) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+        return static_cast<std::size_t>(h);
+    }
 };
 inline std::uint64_t edge_key(Index a, Index b) {
     if (a > b)

@@ -202,15 +202,19 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
     SmoothReport rep;
     std::vector<Index> hexes; // around the region's nodes, sorted, each once
     std::vector<Index> movable;
+    std::vector<char> listed(static_cast<std::size_t>(mesh.num_hex_slots()), 0);
     for (Index v : nodes) {
         if (v < 0 || v >= mesh.num_nodes() || mesh.hexes_of_node(v).empty())
             continue;
-        hexes.insert(hexes.end(), mesh.hexes_of_node(v).begin(), mesh.hexes_of_node(v).end());
+        for (Index h : mesh.hexes_of_node(v))
+            if (!listed[h]) {
+                listed[h] = 1;
+                hexes.push_back(h);
+            }
         if (mesh.entity(v).dim != Dim::vertex)
             movable.push_back(v);
     }
     std::sort(hexes.begin(), hexes.end());
-    hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
     Smoother s{mesh};
     // (From the cache: a hex is measured again only after one of its nodes has moved.)
     auto measure = [&](double& mn, Index& inverted) {
