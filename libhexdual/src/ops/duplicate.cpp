@@ -663,18 +663,18 @@ EditResult apply_duplicate(EditableMesh& mesh, const DuplicatePlan& plan) {
         mesh.move_node(v, nn.p);
         mesh.set_entity(v, nn.e);
     }
-    std::set<Index> region;
     for (const auto& [h, hx] : plan.changed) {
         mesh.set_hex(h, hx);
         r.changed_hexes.push_back(h);
-        region.insert(hx.begin(), hx.end());
+        r.region.insert(r.region.end(), hx.begin(), hx.end());
     }
     for (const auto& [hx, blk] : plan.hexes) {
         r.created_hexes.push_back(mesh.add_hex(hx, blk));
-        region.insert(hx.begin(), hx.end());
+        r.region.insert(r.region.end(), hx.begin(), hx.end());
     }
     r.sheet_edge = plan.sheet_edge;
-    r.region.assign(region.begin(), region.end());
+    std::sort(r.region.begin(), r.region.end()); // (sorted and unique, as a set gave them)
+    r.region.erase(std::unique(r.region.begin(), r.region.end()), r.region.end());
     return r;
 }
 
