@@ -10,6 +10,37 @@
 
 namespace hexdual {
 
+std::vector<std::size_t> boundary_faces(const HexMesh& m) {
+    const auto nf = static_cast<std::size_t>(m.num_hexes()) * 6;
+    std::vector<QuadKey> key;
+    key.reserve(nf);
+    for (const Hex& hx : m.hexes)
+        for (const auto& f : hex::faces)
+            key.emplace_back(Quad{hx[f[0]], hx[f[1]], hx[f[2]], hx[f[3]]});
+    // A counting sort of the faces by smallest node; then each bucket is compared within.
+    std::vector<std::size_t> start(m.points.size() + 1, 0), order(nf);
+    for (const QuadKey& k : key)
+        ++start[static_cast<std::size_t>(k.n[0]) + 1];
+    for (std::size_t v = 1; v < start.size(); ++v)
+        start[v] += start[v - 1];
+    {
+        std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+        for (std::size_t i = 0; i < nf; ++i)
+            order[fill[static_cast<std::size_t>(key[i].n[0])]++] = i;
+    }
+    std::vector<char> shared(nf, 0);
+    for (std::size_t v = 0; v + 1 < start.size(); ++v)
+        for (std::size_t x = start[v]; x < start[v + 1]; ++x)
+            for (std::size_t y = x + 1; y < start[v + 1]; ++y)
+                if (key[order[x]] == key[order[y]])
+                    shared[order[x]] = shared[order[y]] = 1;
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < nf; ++i)
+        if (!shared[i])
+            out.push_back(i);
+    return out;
+}
+
 EditableMesh::EditableMesh(HexMesh mesh, const ClassifyOptions& options) {
     check_indices(mesh);
     const Topology topo(mesh);
@@ -385,37 +416,11 @@ HexMesh EditableMesh::compact(Numbering* numbering) const {
     out.block_names = block_names_;
     out.surface_names = surface_names_;
     if (had_surface_tags_) {
-        // The boundary faces: those no other hex has. Faces are bucketed by their smallest node
-        // (a counting sort), so each is compared only with the few that share that node.
-        const auto nf = static_cast<std::size_t>(out.num_hexes()) * 6;
-        std::vector<QuadKey> key;
-        key.reserve(nf);
-        for (const Hex& hx : out.hexes)
-            for (const auto& f : hex::faces)
-                key.emplace_back(Quad{hx[f[0]], hx[f[1]], hx[f[2]], hx[f[3]]});
-        std::vector<std::size_t> start(out.points.size() + 1, 0), order(nf);
-        for (const QuadKey& k : key)
-            ++start[static_cast<std::size_t>(k.n[0]) + 1];
-        for (std::size_t v = 1; v < start.size(); ++v)
-            start[v] += start[v - 1];
-        {
-            std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-            for (std::size_t i = 0; i < nf; ++i)
-                order[fill[static_cast<std::size_t>(key[i].n[0])]++] = i;
-        }
-        std::vector<char> shared(nf, 0);
-        for (std::size_t v = 0; v + 1 < start.size(); ++v)
-            for (std::size_t x = start[v]; x < start[v + 1]; ++x)
-                for (std::size_t y = x + 1; y < start[v + 1]; ++y)
-                    if (key[order[x]] == key[order[y]])
-                        shared[order[x]] = shared[order[y]] = 1;
         std::vector<Index> back(out.points.size());
         for (Index v = 0; v < num_nodes(); ++v)
             if (node_map[v] >= 0)
                 back[node_map[v]] = v;
-        for (std::size_t i = 0; i < nf; ++i) {
-            if (shared[i])
-                continue;
+        for (const std::size_t i : boundary_faces(out)) {
             const Hex& hx = out.hexes[i / 6];
             const auto& f = hex::faces[i % 6];
             const Quad nq{hx[f[0]], hx[f[1]], hx[f[2]], hx[f[3]]};

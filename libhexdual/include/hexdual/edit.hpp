@@ -52,6 +52,10 @@ struct QuadKeyHash {
         return static_cast<std::size_t>(h);
     }
 };
+// The faces of m's hexes that no other hex has, as 6 h + f (face f of hex h, hex::faces order),
+// ascending. Linear time: each face is compared only with those sharing its smallest node.
+std::vector<std::size_t> boundary_faces(const HexMesh& m);
+
 inline std::uint64_t edge_key(Index a, Index b) {
     if (a > b)
         std::swap(a, b);

@@ -116,19 +116,6 @@ void build_region(Side& side, int layers) {
         if (inside)
             tag.emplace(QuadKey(q), t);
     }
-    // The sub-mesh's boundary faces: those that occur once in the sorted list of all faces.
-    struct Face {
-        QuadKey key;
-        Index hex;
-        int face;
-    };
-    std::vector<Face> faces;
-    faces.reserve(static_cast<std::size_t>(sub.num_hexes()) * 6);
-    for (Index i = 0; i < sub.num_hexes(); ++i)
-        for (int f = 0; f < 6; ++f)
-            faces.push_back({QuadKey(face_of(sub.hexes[i], f)), i, f});
-    std::sort(faces.begin(), faces.end(),
-              [](const Face& x, const Face& y) { return x.key.n < y.key.n; });
     std::int32_t next_id = 1;
     for (const auto& [id, name] : side.tags.names)
         next_id = std::max(next_id, id + 1);
@@ -136,21 +123,10 @@ void build_region(Side& side, int layers) {
         next_id = std::max(next_id, sq.surface + 1);
     side.cut.assign(side.sub_nodes, 0);
     side.cut_surface = -1;
-    std::vector<std::size_t> once; // (hex, face) order, as the hexes are numbered
-    for (std::size_t i = 0; i < faces.size();) {
-        std::size_t j = i + 1;
-        while (j < faces.size() && faces[j].key == faces[i].key)
-            ++j;
-        if (j == i + 1)
-            once.push_back(i);
-        i = j;
-    }
-    std::sort(once.begin(), once.end(), [&](std::size_t x, std::size_t y) {
-        return std::pair(faces[x].hex, faces[x].face) < std::pair(faces[y].hex, faces[y].face);
-    });
-    for (std::size_t i : once) {
-        const Quad q = face_of(sub.hexes[faces[i].hex], faces[i].face);
-        if (auto it = tag.find(faces[i].key); it != tag.end()) {
+    // The sub-mesh's boundary faces, in (hex, face) order, as the hexes are numbered.
+    for (const std::size_t i : boundary_faces(sub)) {
+        const Quad q = face_of(sub.hexes[i / 6], static_cast<int>(i % 6));
+        if (auto it = tag.find(QuadKey(q)); it != tag.end()) {
             // An input boundary quad is a face of one hex at most, so this one is the region's.
             side.tag_in_region[it->second] = 1;
             sub.surface_quads.push_back({q, side.tags.quads[it->second].surface});
