@@ -53,6 +53,18 @@ TEST(Edit, SheetSearchStopsAtTheFirstHexItIsToldTo) {
     EXPECT_EQ(never.hexes.size(), whole.hexes.size());
 }
 
+// Two hexes side by side along x share one face: hex 0's x-high face (1) is hex 1's x-low (0).
+// A 3x3x3 block has 6 * 9 boundary faces.
+TEST(Edit, BoundaryFacesAreThoseNoOtherHexHas) {
+    std::vector<std::size_t> want;
+    for (std::size_t i = 0; i < 12; ++i)
+        if (i != 6 * 0 + 1 && i != 6 * 1 + 0)
+            want.push_back(i);
+    EXPECT_EQ(boundary_faces(make_grid(2, 1, 1)), want);
+    EXPECT_EQ(boundary_faces(make_grid(3, 3, 3)).size(), 6u * 9u);
+    EXPECT_TRUE(boundary_faces(HexMesh{}).empty());
+}
+
 TEST(Edit, CompactDropsRemovedHexesAndUnusedNodesAndKeepsSurfaceTags) {
     EditableMesh m(make_grid(2, 1, 1));
     m.remove_hex(1);
