@@ -101,10 +101,13 @@ struct MatchReport {
 };
 
 struct MatchResult {
-    HexMesh mesh; // A and B merged; `block` keeps where each hex came from
+    // A and B merged; `block` keeps where each hex came from. A side that may not change comes
+    // first and verbatim (its nodes and hexes keep their numbers); with both free, A does. The
+    // second side's block ids are shifted when they collide with the first's.
+    HexMesh mesh;
     MatchReport report;
     std::vector<MatchOperation> operations;
-    // Where each hex came from: 'A' or 'B' (B's block ids are shifted when they collide).
+    // Where each hex came from: 'A' or 'B'.
     std::vector<char> origin;
     // 1 for a hex that matching created or changed (other nodes, or its nodes moved), else 0.
     std::vector<char> modified;

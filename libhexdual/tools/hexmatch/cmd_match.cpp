@@ -199,8 +199,10 @@ Action add_match(CLI::App& app) {
         "lie on each other within --beta) unless named. Chords (rows of quads) are paired "
         "across the interface; unpaired ones are inserted into the other side or extracted. "
         "Tolerances default to fractions of the interface's mean edge length h: delta 0.2 h, "
-        "gamma 0.75 h, beta 0.1 h. The output keeps each hex's block (B's block and surface ids "
-        "are shifted if they collide with A's).");
+        "gamma 0.75 h, beta 0.1 h. The output keeps each hex's block. A side that may not "
+        "change comes first in it, exactly as it was: its nodes and hexes keep their numbers "
+        "(with --modify both, A comes first). The second side's block and surface ids are "
+        "shifted if they collide with the first's.");
     cmd->add_option("A B", args->inputs, "the two meshes (or one MODEL with --block-a/--block-b)")
         ->required()
         ->expected(1, 2);
