@@ -65,6 +65,19 @@ TEST(Edit, BoundaryFacesAreThoseNoOtherHexHas) {
     EXPECT_TRUE(boundary_faces(HexMesh{}).empty());
 }
 
+// In a 3x3x3 grid of hexes (4x4x4 nodes), a node inside has six edge neighbours, a corner
+// three, and node 0's are the next along x, y and z.
+TEST(Edit, EdgeNeighboursAreTheNodesOneEdgeAway) {
+    EditableMesh m(make_grid(3, 3, 3));
+    std::vector<Index> nb{99}; // cleared first
+    m.edge_neighbours(0, nb);
+    EXPECT_EQ(nb, (std::vector<Index>{1, 4, 16}));
+    const Index inside = 1 + 4 * 1 + 16 * 1;
+    m.edge_neighbours(inside, nb);
+    EXPECT_EQ(nb, (std::vector<Index>{inside - 16, inside - 4, inside - 1, inside + 1, inside + 4,
+                                      inside + 16}));
+}
+
 TEST(Edit, CompactDropsRemovedHexesAndUnusedNodesAndKeepsSurfaceTags) {
     EditableMesh m(make_grid(2, 1, 1));
     m.remove_hex(1);

@@ -112,6 +112,15 @@ Quad EditableMesh::face_nodes(Index h, int f) const {
     return {hx[hex::faces[f][0]], hx[hex::faces[f][1]], hx[hex::faces[f][2]], hx[hex::faces[f][3]]};
 }
 
+void EditableMesh::edge_neighbours(Index v, std::vector<Index>& out) const {
+    out.clear();
+    for (Index h : node_hexes_[v])
+        for (int n : hex::corner_frames[local_corner(h, v)])
+            out.push_back(hexes_[h][n]);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
 std::vector<Index> EditableMesh::hexes_of_edge(Index a, Index b) const {
     std::vector<Index> out;
     for (Index h : node_hexes_[a])

@@ -159,6 +159,8 @@ public:
     int local_edge(Index h, Index a, Index b) const; // -1 if a-b is not an edge of h
     int local_face(Index h, const Quad& q) const;    // -1 if q is not a face of h
     std::vector<Index> hexes_of_edge(Index a, Index b) const;
+    // The nodes joined to v by an edge, ascending, each once (into `out`, which is cleared).
+    void edge_neighbours(Index v, std::vector<Index>& out) const;
     std::vector<Index> hexes_of_face(const Quad& q) const;
     Quad face_nodes(Index h, int f) const; // in outward order
     bool is_boundary_edge(Index a, Index b) const;

@@ -1384,17 +1384,12 @@ void carry_snap_down(Side& s, const std::unordered_map<Index, Vec3>& disp,
     std::vector<Index> around;
     std::vector<char> seen(static_cast<std::size_t>(m.num_hex_slots()), 0);
     for (std::size_t i = 0; i < nodes.size(); ++i) {
-        nb.clear();
-        for (Index h : m.hexes_of_node(nodes[i])) {
+        for (Index h : m.hexes_of_node(nodes[i]))
             if (!seen[h]) {
                 seen[h] = 1;
                 around.push_back(h);
             }
-            for (int k : hex::corner_frames[m.local_corner(h, nodes[i])])
-                nb.push_back(m.hex(h)[k]);
-        }
-        std::sort(nb.begin(), nb.end());
-        nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+        m.edge_neighbours(nodes[i], nb);
         for (Index w : nb)
             if (slot[w] >= 0)
                 col.push_back(slot[w]);

@@ -1,6 +1,5 @@
 #include "hexdual/smooth.hpp"
 
-#include "hexdual/hex_tables.hpp"
 #include "hexdual/quality.hpp"
 
 #include <algorithm>
@@ -92,22 +91,11 @@ struct Smoother {
     std::vector<Index> slot, col;
     std::vector<std::size_t> row{0};
 
-    void gather(Index v, std::vector<Index>& out) const {
-        out.clear();
-        for (Index h : mesh.hexes_of_node(v)) {
-            const int c = mesh.local_corner(h, v);
-            for (int n : hex::corner_frames[c])
-                out.push_back(mesh.hex(h)[n]);
-        }
-        std::sort(out.begin(), out.end());
-        out.erase(std::unique(out.begin(), out.end()), out.end());
-    }
-
     void index_neighbours(const std::vector<Index>& nodes) {
         slot.assign(static_cast<std::size_t>(mesh.num_nodes()), -1);
         for (Index v : nodes) {
             slot[v] = static_cast<Index>(row.size() - 1);
-            gather(v, nb);
+            mesh.edge_neighbours(v, nb);
             col.insert(col.end(), nb.begin(), nb.end());
             row.push_back(col.size());
         }
@@ -118,7 +106,7 @@ struct Smoother {
             const auto r = static_cast<std::size_t>(slot[v]);
             return {col.data() + row[r], row[r + 1] - row[r]};
         }
-        gather(v, nb);
+        mesh.edge_neighbours(v, nb);
         return nb;
     }
 
