@@ -524,17 +524,10 @@ bool touches_cut(const Side& s, Index h) {
 
 // The sheet through a-b, as far as the region's cut: a sheet that reaches it is not local and
 // is not searched further (on the benchmark, most of the chords' sheets run through the block).
+// Every hex found is tested, so a sheet that is not `stopped` touches the cut nowhere: it is
+// local.
 LocalSheet local_sheet(const Side& s, Index a, Index b) {
     return s.mesh->sheet(a, b, [&s](Index h) { return touches_cut(s, h); });
-}
-
-bool sheet_is_local(const Side& s, const LocalSheet& sheet) {
-    if (sheet.stopped)
-        return false;
-    for (Index h : sheet.hexes)
-        if (touches_cut(s, h))
-            return false;
-    return true;
 }
 
 OpOptions op_options(const MatchOptions& o) {
@@ -791,7 +784,7 @@ Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const Matc
     EditableMesh& m = *side.mesh;
     const auto e = I.chords[ci].edges.front();
     const LocalSheet sheet = local_sheet(side, e[0], e[1]);
-    if (!sheet_is_local(side, sheet)) {
+    if (sheet.stopped) {
         at.refusal = not_local;
         return at;
     }
@@ -965,7 +958,7 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         return at;
     };
     const LocalSheet sheet = local_sheet(side, e[0], e[1]);
-    if (sheet_is_local(side, sheet))
+    if (!sheet.stopped)
         return extract(sheet);
     if (c.closed) {
         at.refusal = "its sheet leaves the region and the chord is closed";
@@ -989,7 +982,7 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
                 for (const auto& x : layer.edges)
                     on_interface = on_interface || (on_surface(m, x[0], side.surface) &&
                                                     on_surface(m, x[1], side.surface));
-                if (!on_interface && h > newer_than && sheet_is_local(side, layer) &&
+                if (!on_interface && h > newer_than && !layer.stopped &&
                     std::find(layer.hexes.begin(), layer.hexes.end(), top) == layer.hexes.end())
                     return true;
             }
@@ -1107,7 +1100,7 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
                 return r;
             }
             const LocalSheet local = local_sheet(side, e[0], e[1]);
-            if (!sheet_is_local(side, local)) {
+            if (local.stopped) {
                 m.rollback();
                 r.refusal = "its sheet still leaves the region after the column collapse";
                 return r;
