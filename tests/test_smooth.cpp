@@ -121,3 +121,81 @@ TEST(Smooth, FocusOptimisesOnlyNearTheWorstHexes) {
     EXPECT_LT(rf.moves, ra.moves);
     EXPECT_VALID(snapshot(focused));
 }
+
+namespace {
+std::vector<Index> every_node(const EditableMesh& m) {
+    std::vector<Index> all(static_cast<std::size_t>(m.num_nodes()));
+    for (Index v = 0; v < m.num_nodes(); ++v)
+        all[v] = v;
+    return all;
+}
+} // namespace
+
+TEST(Smooth, TheTwoHalvesOfASplitShareNoHex) {
+    const EditableMesh m(perturbed_grid(20, 5));
+    const auto split = detail::smoothing_split(m, every_node(m));
+    // Every node but the grid's eight corners (geometric vertices) is in exactly one list.
+    std::vector<int> in(static_cast<std::size_t>(m.num_nodes()), -1);
+    std::size_t listed = 0;
+    for (int part = 0; part < 3; ++part)
+        for (Index v : part < 2 ? split.half[part] : split.seam) {
+            EXPECT_EQ(in[v], -1) << "node " << v << " is listed twice";
+            in[v] = part;
+            ++listed;
+        }
+    EXPECT_EQ(listed, static_cast<std::size_t>(m.num_nodes()) - 8);
+    for (Index h = 0; h < m.num_hex_slots(); ++h) {
+        bool has[2] = {false, false};
+        for (Index v : m.hex(h))
+            if (in[v] == 0 || in[v] == 1)
+                has[in[v]] = true;
+        EXPECT_FALSE(has[0] && has[1]) << "hex " << h << " has nodes of both halves";
+    }
+    // Halves of about half each (21^3 nodes); the seam is the thin slab between them.
+    EXPECT_GT(split.half[0].size(), 3500u);
+    EXPECT_GT(split.half[1].size(), 3500u);
+    EXPECT_LT(split.seam.size(), split.half[0].size() / 2);
+}
+
+TEST(Smooth, OnTwoThreadsItSmoothsAsOneThreadWouldWithTheSeamLast) {
+    const HexMesh g = perturbed_grid(10, 7);
+    EditableMesh two(g), one(g);
+    const auto all = every_node(two);
+    const auto split = detail::smoothing_split(two, all);
+    SmoothOptions split_options;
+    split_options.threads = 2;
+    split_options.split_from = 1;
+    const auto r2 = smooth(two, all, split_options);
+    std::vector<Index> order = split.half[0];
+    order.insert(order.end(), split.half[1].begin(), split.half[1].end());
+    order.insert(order.end(), split.seam.begin(), split.seam.end());
+    const auto r1 = smooth(one, order);
+    EXPECT_GT(r2.moves, 100);
+    EXPECT_EQ(r2.moves, r1.moves);
+    EXPECT_EQ(r2.min_after, r1.min_after);
+    Index differ = 0;
+    for (Index v = 0; v < two.num_nodes(); ++v)
+        differ += two.point(v) == one.point(v) ? 0 : 1;
+    EXPECT_EQ(differ, 0);
+    EXPECT_VALID(snapshot(two));
+}
+
+TEST(Smooth, InsideAnEditItRunsOnOneThreadInTheOrderGiven) {
+    // Every move of an edit is journalled in order, so an edit is never split.
+    const HexMesh g = perturbed_grid(10, 9);
+    EditableMesh two(g), one(g);
+    const auto all = every_node(two);
+    SmoothOptions split_options;
+    split_options.threads = 2;
+    split_options.split_from = 1;
+    two.begin_edit();
+    const auto r2 = smooth(two, all, split_options);
+    const auto r1 = smooth(one, all);
+    EXPECT_GT(r2.moves, 100);
+    EXPECT_EQ(r2.moves, r1.moves);
+    for (Index v = 0; v < two.num_nodes(); ++v)
+        ASSERT_EQ(two.point(v), one.point(v)) << "node " << v;
+    two.rollback();
+    for (Index v = 0; v < two.num_nodes(); ++v)
+        ASSERT_EQ(two.point(v), g.points[v]) << "node " << v;
+}

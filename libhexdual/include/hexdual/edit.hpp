@@ -197,6 +197,7 @@ public:
     void begin_edit();
     void commit();
     void rollback();
+    bool editing() const { return journaling_; } // inside begin_edit(): changes are journalled
 
     // --- leaving ---------------------------------------------------------------------------
     struct Numbering {

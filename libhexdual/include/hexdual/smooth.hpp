@@ -13,6 +13,9 @@
 
 #include "hexdual/edit.hpp"
 
+#include <array>
+#include <vector>
+
 namespace hexdual {
 
 struct SmoothOptions {
@@ -27,6 +30,14 @@ struct SmoothOptions {
     // examples the minimum is the same or higher with 0.15 than with every node optimised, in
     // half the time.
     double focus = 0.15;
+    // 2: a region of `split_from` movable nodes or more (outside an edit, which journals every
+    // move in order) is cut in two halves by a plane; the Laplacian and optimisation passes run
+    // on both halves at once, and then on the seam, the nodes that share a hex with the other
+    // half. Nodes of different halves share no hex, so neither half sees the other's moves: the
+    // result depends on this setting, never on timing or on the machine's cores. It differs
+    // from one thread's only by the seam's nodes coming last in each pass.
+    int threads = 1;
+    Index split_from = 20000;
 };
 
 struct SmoothReport {
@@ -48,5 +59,15 @@ void finish_operation(EditableMesh& mesh, EditResult& r, const OpOptions& option
 
 // Every node of the mesh.
 SmoothReport smooth_all(EditableMesh& mesh, const SmoothOptions& options = {});
+
+namespace detail {
+// How smooth() splits a region of `nodes` in two (SmoothOptions::threads): the nodes that may
+// move, in the order given, as the two halves and the seam between them.
+struct SmoothSplit {
+    std::array<std::vector<Index>, 2> half;
+    std::vector<Index> seam;
+};
+SmoothSplit smoothing_split(const EditableMesh& mesh, const std::vector<Index>& nodes);
+} // namespace detail
 
 } // namespace hexdual

@@ -1887,6 +1887,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
             carry_snap_down(*s, s == &a ? moved_a : moved_b, nodes);
             SmoothOptions so;
             so.iterations = o.smooth_iterations;
+            so.threads = 2; // (large regions only; the split is the same on any machine)
             smooth(*s->mesh, nodes, so);
         }
     lap("smooth");

@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <future>
+#include <limits>
+#include <optional>
 #include <span>
 
 namespace hexdual {
@@ -101,6 +105,8 @@ struct Smoother {
         }
     }
 
+    // (The passes that run on two threads at once ask only for indexed nodes: nothing here is
+    // written then.)
     std::span<const Index> neighbours(Index v) {
         if (v < static_cast<Index>(slot.size()) && slot[v] >= 0) {
             const auto r = static_cast<std::size_t>(slot[v]);
@@ -183,6 +189,80 @@ struct Smoother {
     }
 };
 
+// Flags that both halves of a split pass may set or clear for the same seam node (always to the
+// same value, but two threads writing one byte must do it atomically).
+char get(const std::vector<char>& flags, Index v) {
+    return std::atomic_ref<const char>(flags[static_cast<std::size_t>(v)])
+        .load(std::memory_order_relaxed);
+}
+void put(std::vector<char>& flags, Index v, char x) {
+    std::atomic_ref<char>(flags[static_cast<std::size_t>(v)]).store(x, std::memory_order_relaxed);
+}
+
+using Split = detail::SmoothSplit;
+
+// The nodes smoothing may move: those with hexes, other than geometric vertices, in the order
+// given; and the hexes around them, ascending.
+void region_of(const EditableMesh& mesh, const std::vector<Index>& nodes,
+               std::vector<Index>& movable, std::vector<Index>* hexes) {
+    std::vector<char> listed(hexes ? static_cast<std::size_t>(mesh.num_hex_slots()) : 0, 0);
+    for (Index v : nodes) {
+        if (v < 0 || v >= mesh.num_nodes() || mesh.hexes_of_node(v).empty())
+            continue;
+        if (hexes)
+            for (Index h : mesh.hexes_of_node(v))
+                if (!listed[h]) {
+                    listed[h] = 1;
+                    hexes->push_back(h);
+                }
+        if (mesh.entity(v).dim != Dim::vertex)
+            movable.push_back(v);
+    }
+    if (hexes)
+        std::sort(hexes->begin(), hexes->end());
+}
+
+Split split_in_two(const EditableMesh& mesh, const std::vector<Index>& movable) {
+    auto coord = [&](Index v, int k) {
+        const Vec3 p = mesh.point(v);
+        return k == 0 ? p.x : k == 1 ? p.y : p.z;
+    };
+    std::array<double, 3> lo, hi;
+    lo.fill(std::numeric_limits<double>::max());
+    hi.fill(std::numeric_limits<double>::lowest());
+    for (Index v : movable)
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], coord(v, k));
+            hi[k] = std::max(hi[k], coord(v, k));
+        }
+    int axis = 0;
+    for (int k = 1; k < 3; ++k)
+        if (hi[k] - lo[k] > hi[axis] - lo[axis])
+            axis = k;
+    // Halves of equal size along the longest side (ties by node id: the same split every time).
+    std::vector<std::pair<double, Index>> keyed;
+    keyed.reserve(movable.size());
+    for (Index v : movable)
+        keyed.emplace_back(coord(v, axis), v);
+    const auto mid = keyed.begin() + static_cast<std::ptrdiff_t>(keyed.size() / 2);
+    std::nth_element(keyed.begin(), mid, keyed.end());
+    std::vector<signed char> half(static_cast<std::size_t>(mesh.num_nodes()), -1);
+    for (auto it = keyed.begin(); it != keyed.end(); ++it)
+        half[it->second] = it < mid ? 0 : 1;
+    Split out;
+    for (Index v : movable) {
+        bool seam = false;
+        for (Index h : mesh.hexes_of_node(v)) {
+            for (Index w : mesh.hex(h))
+                seam = seam || (half[w] >= 0 && half[w] != half[v]);
+            if (seam)
+                break;
+        }
+        (seam ? out.seam : out.half[half[v]]).push_back(v);
+    }
+    return out;
+}
+
 } // namespace
 
 SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
@@ -190,19 +270,7 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
     SmoothReport rep;
     std::vector<Index> hexes; // around the region's nodes, sorted, each once
     std::vector<Index> movable;
-    std::vector<char> listed(static_cast<std::size_t>(mesh.num_hex_slots()), 0);
-    for (Index v : nodes) {
-        if (v < 0 || v >= mesh.num_nodes() || mesh.hexes_of_node(v).empty())
-            continue;
-        for (Index h : mesh.hexes_of_node(v))
-            if (!listed[h]) {
-                listed[h] = 1;
-                hexes.push_back(h);
-            }
-        if (mesh.entity(v).dim != Dim::vertex)
-            movable.push_back(v);
-    }
-    std::sort(hexes.begin(), hexes.end());
+    region_of(mesh, nodes, movable, &hexes);
     Smoother s{mesh};
     // (From the cache: a hex is measured again only after one of its nodes has moved.)
     auto measure = [&](double& mn, Index& inverted) {
@@ -230,16 +298,44 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
     // the flags of every node that shares a hex with the node moved (the topology is fixed).
     const auto nn = static_cast<std::size_t>(mesh.num_nodes());
     std::array<std::vector<char>, 2> refused{std::vector<char>(nn, 0), std::vector<char>(nn, 0)};
-    auto settled = [&](int pass, Index v) { return refused[pass][v] != 0; };
+    auto settled = [&](int pass, Index v) { return get(refused[pass], v) != 0; };
     auto record = [&](int pass, Index v, bool did_move) {
         if (did_move) {
             for (Index h : mesh.hexes_of_node(v))
-                for (Index w : mesh.hex(h))
-                    refused[0][w] = refused[1][w] = 0;
+                for (Index w : mesh.hex(h)) {
+                    put(refused[0], w, 0);
+                    put(refused[1], w, 0);
+                }
         } else if (pass >= 0) {
-            refused[pass][v] = 1;
+            put(refused[pass], v, 1);
         }
         return did_move;
+    };
+    // A pass visits every movable node, in order; or, split, both halves at once and then the
+    // seam. `visit` returns the moves it made.
+    std::optional<Split> split;
+    if (options.threads >= 2 && !mesh.editing() &&
+        static_cast<Index>(movable.size()) >= options.split_from)
+        split = split_in_two(mesh, movable);
+    auto pass = [&](auto&& visit) {
+        Index moves = 0;
+        if (!split) {
+            for (Index v : movable)
+                moves += visit(v);
+            return moves;
+        }
+        auto other = std::async(std::launch::async, [&] {
+            Index m = 0;
+            for (Index v : split->half[1])
+                m += visit(v);
+            return m;
+        });
+        for (Index v : split->half[0])
+            moves += visit(v);
+        moves += other.get();
+        for (Index v : split->seam)
+            moves += visit(v);
+        return moves;
     };
     double best = rep.min_before; // the region's minimum after the best round so far
     int flat = 0;                 // rounds in a row that have not raised it
@@ -255,9 +351,8 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
                         ++moves;
         }
         // 2. Laplacian, guarded.
-        for (Index v : movable)
-            if (!settled(0, v))
-                moves += record(0, v, s.laplace(v)) ? 1 : 0;
+        moves += pass(
+            [&](Index v) -> Index { return !settled(0, v) && record(0, v, s.laplace(v)) ? 1 : 0; });
         // 3. Optimisation of the worst hex at each node, where that hex is among the region's
         // worst: within `focus` of its minimum.
         // (A node's local minimum is its worst hex's: only nodes of hexes at or below the floor
@@ -266,21 +361,21 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
         auto nominate = [&](Index h) {
             if (s.hex_quality(h) <= floor)
                 for (Index w : mesh.hex(h))
-                    candidate[w] = 1;
+                    put(candidate, w, 1);
         };
         std::fill(candidate.begin(), candidate.end(), 0);
         for (Index h : hexes)
             if (mesh.alive(h))
                 nominate(h);
-        for (Index v : movable) {
-            if (!candidate[v] || settled(1, v) || !(s.local(v) <= floor))
-                continue;
-            if (record(1, v, s.climb(v))) {
-                ++moves;
-                for (Index h : mesh.hexes_of_node(v))
-                    nominate(h);
-            }
-        }
+        moves += pass([&](Index v) -> Index {
+            if (!get(candidate, v) || settled(1, v) || !(s.local(v) <= floor))
+                return 0;
+            if (!record(1, v, s.climb(v)))
+                return 0;
+            for (Index h : mesh.hexes_of_node(v))
+                nominate(h);
+            return 1;
+        });
         rep.moves += moves;
         ++rep.rounds;
         if (moves == 0)
@@ -351,6 +446,13 @@ SmoothReport smooth_all(EditableMesh& mesh, const SmoothOptions& options) {
         if (!mesh.hexes_of_node(v).empty())
             all.push_back(v);
     return smooth(mesh, all, options);
+}
+
+detail::SmoothSplit detail::smoothing_split(const EditableMesh& mesh,
+                                            const std::vector<Index>& nodes) {
+    std::vector<Index> movable;
+    region_of(mesh, nodes, movable, nullptr);
+    return split_in_two(mesh, movable);
 }
 
 } // namespace hexdual
