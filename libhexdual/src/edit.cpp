@@ -165,44 +165,66 @@ bool EditableMesh::is_boundary_edge(Index a, Index b) const {
     return false;
 }
 
-namespace {
-// The surfaces an entity lies on (a volume node: none).
-std::vector<std::int32_t> entity_surfaces(const Classification& cls, Entity e) {
-    switch (e.dim) {
-    case Dim::surface:
-        return {e.id};
-    case Dim::curve:
-        return {cls.curves[e.id].surfaces[0], cls.curves[e.id].surfaces[1]};
-    case Dim::vertex:
-        return cls.vertex_surfaces[e.id];
-    case Dim::volume:
-        break;
-    }
-    return {};
-}
-} // namespace
-
 std::int32_t EditableMesh::quad_surface(const Quad& q) const {
     if (auto it = original_quad_surface_.find(QuadKey(q)); it != original_quad_surface_.end())
         return it->second;
-    std::vector<std::int32_t> common;
-    bool first = true;
-    for (Index v : q) {
-        auto s = entity_surfaces(cls_, entity_[v]);
-        std::sort(s.begin(), s.end());
-        if (s.empty())
-            return -1;
-        if (first) {
-            common = std::move(s);
-            first = false;
-            continue;
+    // The smallest surface all four nodes lie on, or -1. (No lists: this runs for every new
+    // face a scan of the interface meets.) The candidates are those of the node on fewest
+    // surfaces: one for a node inside a surface, two on a curve.
+    auto count = [&](Entity e) -> std::size_t {
+        switch (e.dim) {
+        case Dim::surface:
+            return 1;
+        case Dim::curve:
+            return 2;
+        case Dim::vertex:
+            return cls_.vertex_surfaces[e.id].size();
+        case Dim::volume:
+            break;
         }
-        std::vector<std::int32_t> keep;
-        std::set_intersection(common.begin(), common.end(), s.begin(), s.end(),
-                              std::back_inserter(keep));
-        common = std::move(keep);
+        return 0;
+    };
+    auto candidate = [&](Entity e, std::size_t i) -> std::int32_t {
+        switch (e.dim) {
+        case Dim::surface:
+            return e.id;
+        case Dim::curve:
+            return cls_.curves[e.id].surfaces[i];
+        default:
+            return cls_.vertex_surfaces[e.id][i];
+        }
+    };
+    auto lies_on = [&](Entity e, std::int32_t s) {
+        switch (e.dim) {
+        case Dim::surface:
+            return e.id == s;
+        case Dim::curve:
+            return cls_.curves[e.id].surfaces[0] == s || cls_.curves[e.id].surfaces[1] == s;
+        case Dim::vertex: {
+            const auto& vs = cls_.vertex_surfaces[e.id];
+            return std::find(vs.begin(), vs.end(), s) != vs.end();
+        }
+        case Dim::volume:
+            break;
+        }
+        return false;
+    };
+    Entity fewest = entity_[q[0]];
+    for (int k = 1; k < 4; ++k)
+        if (count(entity_[q[k]]) < count(fewest))
+            fewest = entity_[q[k]];
+    std::int32_t best = -1;
+    for (std::size_t i = 0; i < count(fewest); ++i) {
+        const std::int32_t s = candidate(fewest, i);
+        if (best >= 0 && s >= best)
+            continue;
+        bool all = true;
+        for (Index v : q)
+            all = all && lies_on(entity_[v], s);
+        if (all)
+            best = s;
     }
-    return common.empty() ? -1 : common.front();
+    return best;
 }
 
 Entity EditableMesh::entity_for_surfaces(Entity near,
