@@ -54,8 +54,9 @@ public:
             tree_ = std::make_unique<Tree>(list.begin(), list.end());
             if (accelerate)
                 tree_->accelerate_distance_queries();
-            else
-                tree_->build();
+            // The hierarchy too, here: CGAL would build it on the first query, under its lock,
+            // but a query on another thread reads the primitives before taking that lock.
+            tree_->build();
         });
         return *tree_;
     }
