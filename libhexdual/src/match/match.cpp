@@ -1392,6 +1392,17 @@ void carry_snap_down(Side& s, const std::unordered_map<Index, Vec3>& disp,
         if (!nb.empty() && m.entity(nodes[i]).dim != Dim::vertex)
             weight[i] = 1.0 / static_cast<double>(nb.size());
     }
+    auto worst = [&] {
+        double q = 2;
+        for (Index h : around)
+            if (m.alive(h)) {
+                const auto sj = m.scaled_jacobian(h);
+                q = std::min(q, sj ? *sj : -1.0);
+            }
+        return q;
+    };
+    // The quality before, measured while the sweeps run (neither moves a node).
+    auto measured = std::async(std::launch::async, worst);
     std::vector<Vec3> d(nodes.size(), Vec3{0, 0, 0}), next(nodes.size());
     for (int it = 0; it < 60; ++it) {
         for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -1402,16 +1413,7 @@ void carry_snap_down(Side& s, const std::unordered_map<Index, Vec3>& disp,
         }
         d.swap(next);
     }
-    auto worst = [&] {
-        double q = 2;
-        for (Index h : around)
-            if (m.alive(h)) {
-                const auto sj = m.scaled_jacobian(h);
-                q = std::min(q, sj ? *sj : -1.0);
-            }
-        return q;
-    };
-    const double before = worst();
+    const double before = measured.get();
     std::vector<Vec3> old(nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         old[i] = m.point(nodes[i]);
@@ -1893,6 +1895,10 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
     lap("smooth");
     progress("merging", 0.998);
     Outside& out = outside();
+    // The regions' quality after, measured while they are spliced (both only read them).
+    auto regions_after = std::async(std::launch::async, [&a, &b] {
+        return std::pair{region_min_sj(*a.mesh), region_min_sj(*b.mesh)};
+    });
     // The side that may not change goes first, as it was (its nodes and hexes keep their
     // numbers); with both free, A does.
     Splice sp;
@@ -1912,8 +1918,9 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
         (from == 'A' ? rep.after.elements_a : rep.after.elements_b)++;
     rep.after.elements = result.mesh.num_hexes();
     // Hexes outside the regions were copied unchanged; the regions' hexes are the edited meshes'.
-    rep.after.min_a = or_zero(std::min(out.a.min, region_min_sj(*a.mesh)));
-    rep.after.min_b = or_zero(std::min(out.b.min, region_min_sj(*b.mesh)));
+    const auto [region_a, region_b] = regions_after.get();
+    rep.after.min_a = or_zero(std::min(out.a.min, region_a));
+    rep.after.min_b = or_zero(std::min(out.b.min, region_b));
     rep.after.min_scaled_jacobian = std::min(rep.after.min_a, rep.after.min_b);
     rep.conforming = true;
     lap("quality");
