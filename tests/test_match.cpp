@@ -212,6 +212,39 @@ TEST(Match, PavedAgainstMappedSection51) {
     EXPECT_NEAR(volume(r.mesh), volume(paved) + volume(mapped), 1e-9 * volume(r.mesh));
 }
 
+// At the default depth, A's last unpaired chords are inserted by pillowing strips of its
+// interface quads, each strip made of the quads of consecutive chords of a family. On the paved
+// face such chords wind around a quad now and then, and a strip with that hole, pillowed,
+// also made a closed chord around it: the next round extracted the new sheet, chords and all,
+// and the one after pillowed the same strip again. A strip is pillowed with its holes filled,
+// so it makes only the two chords it is for and no extraction takes a pillow straight back.
+// (This run still ends unmatched: one chord of A cannot be extracted locally.)
+TEST(Match, APillowedStripIsNotTakenBackByTheNextExtraction) {
+    const HexMesh paved = io::read(resources / "paved-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-b.msh");
+    MatchOptions o = modify(Modify::a);
+    o.gamma = 1.0;
+    std::vector<MatchOperation> ops;
+    try {
+        ops = match_interface(paved, mapped, o).operations;
+    } catch (const MatchError& e) {
+        ops = e.operations();
+    }
+    int strips = 0;
+    for (std::size_t k = 0; k < ops.size(); ++k) {
+        if (ops[k].kind != "pillow" || ops[k].detail.rfind("strip", 0) != 0)
+            continue;
+        ++strips;
+        if (k + 1 == ops.size() || ops[k + 1].kind != "extract")
+            continue;
+        const Index added = ops[k].hexes_after - ops[k].hexes_before;
+        const Index removed = ops[k + 1].hexes_before - ops[k + 1].hexes_after;
+        EXPECT_NE(added, removed) << "operation " << k + 1 << " (" << ops[k + 1].detail
+                                  << ") takes back the pillow before it (" << ops[k].detail << ")";
+    }
+    EXPECT_GT(strips, 0);
+}
+
 // ---- the paper's Section 5.2 ---------------------------------------------------------------
 
 // 21 x 24 mapped plate against the 29 x 30 stiffener face, only the plate changing: exactly

@@ -735,6 +735,45 @@ std::vector<DicePlan> dice_plans(const Pairing& P, char receiver, double reach) 
 // the hexes `depth` layers behind a strip of the receiving side's chords, from one chord that
 // needs a neighbour to the next, get a new sheet whose chords run along both sides of the
 // strip (a local stand-in for dicing, paper Section 2.1).
+// The strip with its holes filled: quads of the interface that the strip encloses, reached
+// from no boundary edge without crossing it. (On a paved interface the open chords of a strip
+// can wind around a quad; a pillow of the strip would then leave a closed chord around that
+// hole besides the two it is made for.)
+std::vector<int> without_holes(const InterfaceMesh& I, std::vector<int> strip) {
+    const std::size_t n = I.quads.size();
+    std::vector<char> in(n, 0), outside(n, 0);
+    for (int q : strip)
+        in[q] = 1;
+    // Quads adjacent through edges, and those on the interface's boundary.
+    std::vector<std::vector<int>> next(n);
+    std::vector<int> stack;
+    for (const auto& [key, qs] : I.edge_quads) {
+        if (qs[1] < 0) {
+            if (!in[qs[0]] && !outside[qs[0]]) {
+                outside[qs[0]] = 1;
+                stack.push_back(qs[0]);
+            }
+            continue;
+        }
+        next[qs[0]].push_back(qs[1]);
+        next[qs[1]].push_back(qs[0]);
+    }
+    while (!stack.empty()) {
+        const int q = stack.back();
+        stack.pop_back();
+        for (int r : next[q])
+            if (!in[r] && !outside[r]) {
+                outside[r] = 1;
+                stack.push_back(r);
+            }
+    }
+    for (std::size_t q = 0; q < n; ++q)
+        if (!in[q] && !outside[q])
+            strip.push_back(static_cast<int>(q));
+    std::sort(strip.begin(), strip.end());
+    return strip;
+}
+
 std::vector<std::vector<int>> strip_plans(const Pairing& P, const InterfaceMesh& I,
                                           const std::vector<DicePlan>& plans, char receiver) {
     std::map<int, std::vector<int>> needs; // family -> steps, one per extra chord
@@ -748,14 +787,18 @@ std::vector<std::vector<int>> strip_plans(const Pairing& P, const InterfaceMesh&
         const int n = static_cast<int>(seq.size());
         auto strip = [&](int from, int to) {
             std::vector<int> quads;
+            bool rings = false;
             for (int st = from; st <= to; ++st) {
                 const int c = receiver == 'A' ? seq[st].a : seq[st].b;
-                if (c >= 0)
+                if (c >= 0) {
                     quads.insert(quads.end(), I.chords[c].quads.begin(), I.chords[c].quads.end());
+                    rings = rings || I.chords[c].closed;
+                }
             }
             std::sort(quads.begin(), quads.end());
             quads.erase(std::unique(quads.begin(), quads.end()), quads.end());
-            strips.push_back(std::move(quads));
+            // (A strip of closed chords is a ring around what it encloses: that stays out.)
+            strips.push_back(rings ? std::move(quads) : without_holes(I, std::move(quads)));
         };
         // Needs pair up along the family, each pair sharing a strip; with an odd number, the
         // one nearest an end of the family gets a strip out to it, where the boundary takes no
