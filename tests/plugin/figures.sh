@@ -9,7 +9,20 @@ run=("$pvbatch" "$here/../../plugin/figures.py" "$plugin" "$hexmatch" "$resource
 if [ -z "${DISPLAY:-}" ]; then
   run=(xvfb-run -a -s "-screen 0 1280x1024x24" "${run[@]}")
 fi
-timeout 600 "${run[@]}" >"$work/figures.log" 2>&1 || { cat "$work/figures.log"; exit 1; }
+# pvbatch now and then fails to open the X display at its first render view ("bad X server
+# connection", about one run in five on a loaded 2-core machine, with a long-running Xvfb or
+# xvfb-run's own); that, and only that, is tried again.
+for attempt in 1 2 3; do
+  if timeout 600 "${run[@]}" >"$work/figures.log" 2>&1; then
+    break
+  fi
+  if [ "$attempt" -lt 3 ] && grep -q "bad X server connection" "$work/figures.log"; then
+    echo "attempt $attempt: pvbatch could not open the X display; again"
+    continue
+  fi
+  cat "$work/figures.log"
+  exit 1
+done
 for f in plate-stiffener-{before,after,sheets} deep-plate-stiffener-{before,after,sheets} \
          paved-mapped-{before,after,sheets}; do
   png=$work/$f.png
