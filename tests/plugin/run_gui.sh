@@ -21,8 +21,21 @@ run=("$paraview" --script="$here/test_gui.py" --exit)
 if [ -z "${DISPLAY:-}" ]; then
   run=(xvfb-run -a -s "-screen 0 1280x1024x24" "${run[@]}")
 fi
-timeout 600 "${run[@]}" >"$work/paraview.log" 2>&1 || {
-  echo "paraview failed:"; cat "$work/paraview.log"; exit 1; }
+# Runs "${run[@]}" into log $1; a failure to open the X display ("bad X server connection",
+# seen now and then on a loaded machine, see figures.sh) is tried again, twice at most.
+run_logged() {
+  for attempt in 1 2 3; do
+    if timeout 600 "${run[@]}" >"$1" 2>&1; then
+      return 0
+    fi
+    if [ "$attempt" -lt 3 ] && grep -q "bad X server connection" "$1"; then
+      echo "attempt $attempt: paraview could not open the X display; again"
+      continue
+    fi
+    echo "paraview failed:"; cat "$1"; exit 1
+  done
+}
+run_logged "$work/paraview.log"
 if [ ! -s "$HEXMATCH_SCREENSHOT" ]; then
   echo "no screenshot at $HEXMATCH_SCREENSHOT"; cat "$work/paraview.log"; exit 1
 fi
@@ -34,8 +47,7 @@ run=("$paraview" --script="$here/test_gui_toolbar.py" --exit)
 if [ -z "${DISPLAY:-}" ]; then
   run=(xvfb-run -a -s "-screen 0 1280x1024x24" "${run[@]}")
 fi
-timeout 600 "${run[@]}" >"$work/toolbar.log" 2>&1 || {
-  echo "paraview failed:"; cat "$work/toolbar.log"; exit 1; }
+run_logged "$work/toolbar.log"
 cat "$HEXMATCH_RESULT" 2>/dev/null || true
 if ! grep -q '^done$' "$HEXMATCH_RESULT" 2>/dev/null || grep -q '^FAIL' "$HEXMATCH_RESULT"; then
   echo "the toolbar test failed or did not finish:"; cat "$work/toolbar.log"; exit 1
