@@ -8,6 +8,22 @@
 
 namespace hexdual {
 
+bool Classification::on_surface(Entity e, std::int32_t s) const {
+    switch (e.dim) {
+    case Dim::surface:
+        return e.id == s;
+    case Dim::curve:
+        return curves[e.id].surfaces[0] == s || curves[e.id].surfaces[1] == s;
+    case Dim::vertex: {
+        const auto& vs = vertex_surfaces[e.id];
+        return std::find(vs.begin(), vs.end(), s) != vs.end();
+    }
+    case Dim::volume:
+        break;
+    }
+    return false;
+}
+
 bool Classification::contains(Entity outer, Entity inner) const {
     if (outer == inner || outer.dim == Dim::volume)
         return true;

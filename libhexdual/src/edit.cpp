@@ -194,21 +194,6 @@ std::int32_t EditableMesh::quad_surface(const Quad& q) const {
             return cls_.vertex_surfaces[e.id][i];
         }
     };
-    auto lies_on = [&](Entity e, std::int32_t s) {
-        switch (e.dim) {
-        case Dim::surface:
-            return e.id == s;
-        case Dim::curve:
-            return cls_.curves[e.id].surfaces[0] == s || cls_.curves[e.id].surfaces[1] == s;
-        case Dim::vertex: {
-            const auto& vs = cls_.vertex_surfaces[e.id];
-            return std::find(vs.begin(), vs.end(), s) != vs.end();
-        }
-        case Dim::volume:
-            break;
-        }
-        return false;
-    };
     Entity fewest = entity_[q[0]];
     for (int k = 1; k < 4; ++k)
         if (count(entity_[q[k]]) < count(fewest))
@@ -220,7 +205,7 @@ std::int32_t EditableMesh::quad_surface(const Quad& q) const {
             continue;
         bool all = true;
         for (Index v : q)
-            all = all && lies_on(entity_[v], s);
+            all = all && cls_.on_surface(entity_[v], s);
         if (all)
             best = s;
     }

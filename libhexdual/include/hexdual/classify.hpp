@@ -44,6 +44,8 @@ struct Classification {
     bool contains(Entity outer, Entity inner) const;
     // Two nodes may be merged only when one's entity contains the other's.
     bool compatible(Entity a, Entity b) const { return contains(a, b) || contains(b, a); }
+    // True when entity e lies on surface s: inside it, or on a curve or vertex bounding it.
+    bool on_surface(Entity e, std::int32_t s) const;
 
     std::vector<std::vector<std::int32_t>> vertex_surfaces; // per vertex
     std::vector<std::vector<Index>> vertex_curves;          // per vertex

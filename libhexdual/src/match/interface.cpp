@@ -158,21 +158,7 @@ bool InterfaceMesh::is_boundary_edge(Index a, Index b) const {
 }
 
 bool on_surface(const EditableMesh& mesh, Index v, std::int32_t s) {
-    const Entity e = mesh.entity(v);
-    const Classification& cls = mesh.classification();
-    switch (e.dim) {
-    case Dim::surface:
-        return e.id == s;
-    case Dim::curve:
-        return cls.curves[e.id].surfaces[0] == s || cls.curves[e.id].surfaces[1] == s;
-    case Dim::vertex: {
-        const auto& vs = cls.vertex_surfaces[e.id];
-        return std::find(vs.begin(), vs.end(), s) != vs.end();
-    }
-    case Dim::volume:
-        return false;
-    }
-    return false;
+    return mesh.classification().on_surface(mesh.entity(v), s);
 }
 
 InterfaceMesh build_interface(const EditableMesh& mesh, std::int32_t surface) {
