@@ -739,36 +739,55 @@ std::vector<DicePlan> dice_plans(const Pairing& P, char receiver, double reach) 
 // from no boundary edge without crossing it. (On a paved interface the open chords of a strip
 // can wind around a quad; a pillow of the strip would then leave a closed chord around that
 // hole besides the two it is made for.)
-std::vector<int> without_holes(const InterfaceMesh& I, std::vector<int> strip) {
-    const std::size_t n = I.quads.size();
-    std::vector<char> in(n, 0), outside(n, 0);
-    for (int q : strip)
-        in[q] = 1;
-    // Quads adjacent through edges, and those on the interface's boundary.
-    std::vector<std::vector<int>> next(n);
-    std::vector<int> stack;
-    for (const auto& [key, qs] : I.edge_quads) {
-        if (qs[1] < 0) {
-            if (!in[qs[0]] && !outside[qs[0]]) {
-                outside[qs[0]] = 1;
-                stack.push_back(qs[0]);
+// The interface's quads adjacent through edges (row[q] .. row[q + 1] in col), and those with an
+// edge on its boundary: built once for every strip of a round.
+struct QuadAdjacency {
+    std::vector<std::size_t> row;
+    std::vector<int> col, on_boundary;
+
+    explicit QuadAdjacency(const InterfaceMesh& I) : row(I.quads.size() + 1, 0) {
+        for (const auto& [key, qs] : I.edge_quads)
+            if (qs[1] >= 0) {
+                ++row[static_cast<std::size_t>(qs[0]) + 1];
+                ++row[static_cast<std::size_t>(qs[1]) + 1];
+            } else {
+                on_boundary.push_back(qs[0]);
             }
-            continue;
-        }
-        next[qs[0]].push_back(qs[1]);
-        next[qs[1]].push_back(qs[0]);
+        for (std::size_t q = 0; q < I.quads.size(); ++q)
+            row[q + 1] += row[q];
+        col.resize(row.back());
+        std::vector<std::size_t> at(row.begin(), row.end() - 1);
+        for (const auto& [key, qs] : I.edge_quads)
+            if (qs[1] >= 0) {
+                col[at[static_cast<std::size_t>(qs[0])]++] = qs[1];
+                col[at[static_cast<std::size_t>(qs[1])]++] = qs[0];
+            }
     }
+};
+
+std::vector<int> without_holes(const QuadAdjacency& adj, std::vector<int> strip) {
+    const std::size_t n = adj.row.size() - 1;
+    // 1: in the strip, 2: reached from the boundary without crossing it.
+    std::vector<char> mark(n, 0);
+    for (int q : strip)
+        mark[q] = 1;
+    std::vector<int> stack;
+    for (int q : adj.on_boundary)
+        if (!mark[q]) {
+            mark[q] = 2;
+            stack.push_back(q);
+        }
     while (!stack.empty()) {
-        const int q = stack.back();
+        const auto q = static_cast<std::size_t>(stack.back());
         stack.pop_back();
-        for (int r : next[q])
-            if (!in[r] && !outside[r]) {
-                outside[r] = 1;
+        for (std::size_t k = adj.row[q]; k < adj.row[q + 1]; ++k)
+            if (const int r = adj.col[k]; !mark[r]) {
+                mark[r] = 2;
                 stack.push_back(r);
             }
     }
     for (std::size_t q = 0; q < n; ++q)
-        if (!in[q] && !outside[q])
+        if (!mark[q])
             strip.push_back(static_cast<int>(q));
     std::sort(strip.begin(), strip.end());
     return strip;
@@ -781,6 +800,7 @@ std::vector<std::vector<int>> strip_plans(const Pairing& P, const InterfaceMesh&
         for (int k = 1; k < d.copies; ++k)
             needs[d.family].push_back(d.step);
     std::vector<std::vector<int>> strips;
+    std::optional<QuadAdjacency> adj; // (only when a strip of open chords needs it)
     for (auto& [fam, steps] : needs) {
         std::sort(steps.begin(), steps.end());
         const auto& seq = P.sequences[fam];
@@ -798,7 +818,9 @@ std::vector<std::vector<int>> strip_plans(const Pairing& P, const InterfaceMesh&
             std::sort(quads.begin(), quads.end());
             quads.erase(std::unique(quads.begin(), quads.end()), quads.end());
             // (A strip of closed chords is a ring around what it encloses: that stays out.)
-            strips.push_back(rings ? std::move(quads) : without_holes(I, std::move(quads)));
+            if (!rings && !adj)
+                adj.emplace(I);
+            strips.push_back(rings ? std::move(quads) : without_holes(*adj, std::move(quads)));
         };
         // Needs pair up along the family, each pair sharing a strip; with an odd number, the
         // one nearest an end of the family gets a strip out to it, where the boundary takes no
