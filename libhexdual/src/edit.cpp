@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <stdexcept>
 #include <unordered_set>
 
 namespace hexdual {
@@ -432,19 +433,59 @@ HexMesh EditableMesh::compact(Numbering* numbering) const {
     out.block_names = block_names_;
     out.surface_names = surface_names_;
     if (had_surface_tags_) {
+        // The boundary faces, in (hex, face) order as compacted. A face on the boundary has its
+        // four nodes on it, classified on a surface, curve or vertex (the operators keep that),
+        // so only such faces are looked up; no table of every face is built. (On the benchmark
+        // the region has 43,000 hexes and a few thousand boundary faces.)
+        for (Index h = 0; h < num_hex_slots(); ++h) {
+            if (!alive_[h])
+                continue;
+            for (int f = 0; f < 6; ++f) {
+                const Quad oq = face_nodes(h, f);
+                bool on_boundary = true;
+                for (int k = 0; k < 4 && on_boundary; ++k)
+                    on_boundary = entity_[oq[k]].dim != Dim::volume;
+                if (!on_boundary)
+                    continue;
+                // Another live hex with this face (a face's hexes all hold its first node)?
+                for (Index o : node_hexes_[oq[0]])
+                    if (o != h && local_face(o, oq) >= 0) {
+                        on_boundary = false;
+                        break;
+                    }
+                if (!on_boundary)
+                    continue;
+                const std::int32_t s = quad_surface(oq);
+                if (s >= 0)
+                    out.surface_quads.push_back(
+                        {{node_map[oq[0]], node_map[oq[1]], node_map[oq[2]], node_map[oq[3]]}, s});
+            }
+        }
+#ifndef NDEBUG
+        // The full scan, to check that claim in the debug (sanitizer) build.
         std::vector<Index> back(out.points.size());
         for (Index v = 0; v < num_nodes(); ++v)
             if (node_map[v] >= 0)
                 back[node_map[v]] = v;
+        std::size_t n = 0;
         for (const std::size_t i : boundary_faces(out)) {
             const Hex& hx = out.hexes[i / 6];
             const auto& f = hex::faces[i % 6];
             const Quad nq{hx[f[0]], hx[f[1]], hx[f[2]], hx[f[3]]};
-            const Quad oq = {back[nq[0]], back[nq[1]], back[nq[2]], back[nq[3]]};
-            const std::int32_t s = quad_surface(oq);
-            if (s >= 0)
-                out.surface_quads.push_back({nq, s});
+            const std::int32_t s =
+                quad_surface({back[nq[0]], back[nq[1]], back[nq[2]], back[nq[3]]});
+            if (s < 0)
+                continue;
+            if (n >= out.surface_quads.size() || out.surface_quads[n].nodes != nq ||
+                out.surface_quads[n].surface != s)
+                throw std::logic_error("EditableMesh::compact: boundary face " + std::to_string(i) +
+                                       " of the compacted mesh has a node classified inside the "
+                                       "volume");
+            ++n;
         }
+        if (n != out.surface_quads.size())
+            throw std::logic_error("EditableMesh::compact: a surface quad is not a boundary face");
+#endif
     }
     if (numbering)
         *numbering = {std::move(node_map), std::move(hex_map)};
