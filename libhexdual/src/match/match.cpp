@@ -357,13 +357,17 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
     for (const auto& f : fb)
         families[f.family].second.push_back(f);
 
-    Pairing out;
-    std::vector<char> used_a(a.chords.size(), 0), used_b(b.chords.size(), 0);
     auto gap = [&](int i, int j, double stop) {
         return chord_gap(a.chords[i].polyline, da[i], b.chords[j].polyline, db[j], stop);
     };
-    for (auto& [key, lists] : families) {
-        auto& [la, lb] = lists;
+    // One family's alignment: its pairs (with whether each is strict) and its sequence.
+    struct Aligned1 {
+        std::vector<std::pair<int, int>> pairs;
+        std::vector<char> is_strict;
+        std::vector<Aligned> seq;
+    };
+    auto align = [&](std::vector<FrameChord>& la, std::vector<FrameChord>& lb) {
+        Aligned1 r;
         auto by_pos = [](const FrameChord& x, const FrameChord& y) {
             return x.position < y.position;
         };
@@ -371,7 +375,7 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
         std::sort(lb.begin(), lb.end(), by_pos);
         const std::size_t m = la.size(), n = lb.size();
         if (m == 0 || n == 0)
-            continue;
+            return std::optional<Aligned1>{};
         // Monotone alignment: a gap costs gamma, a match its Definition-1 distance, allowed up
         // to 2 gamma (where it is cheaper than leaving both chords unpaired).
         std::vector<double> cost((m + 1) * (n + 1), inf);
@@ -415,27 +419,52 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
                 cost[at(i, j)] = cur;
                 how[at(i, j)] = h;
             }
-        std::vector<Aligned> seq;
         for (std::size_t i = m, j = n; i > 0 || j > 0;) {
             const char h = how[at(i, j)];
             if (h == 1) {
                 --i;
                 --j;
-                out.pairs.emplace_back(la[i].index, lb[j].index);
-                used_a[la[i].index] = used_b[lb[j].index] = 1;
-                out.is_strict.push_back(matched[at(i + 1, j + 1)] < delta);
-                out.strict += out.is_strict.back();
-                seq.push_back({la[i].index, lb[j].index, la[i].position, lb[j].position});
+                r.pairs.emplace_back(la[i].index, lb[j].index);
+                r.is_strict.push_back(matched[at(i + 1, j + 1)] < delta);
+                r.seq.push_back({la[i].index, lb[j].index, la[i].position, lb[j].position});
             } else if (h == 2) {
                 --i;
-                seq.push_back({la[i].index, -1, la[i].position, 0});
+                r.seq.push_back({la[i].index, -1, la[i].position, 0});
             } else {
                 --j;
-                seq.push_back({-1, lb[j].index, 0, lb[j].position});
+                r.seq.push_back({-1, lb[j].index, 0, lb[j].position});
             }
         }
-        std::reverse(seq.begin(), seq.end());
-        out.sequences.push_back(std::move(seq));
+        std::reverse(r.seq.begin(), r.seq.end());
+        return std::optional<Aligned1>{std::move(r)};
+    };
+    // Families are aligned independently (the gaps only read the chords): the later half on a
+    // second thread, then all are taken in family order, as one thread would.
+    std::vector<std::pair<std::vector<FrameChord>, std::vector<FrameChord>>*> fams;
+    for (auto& [key, lists] : families)
+        fams.push_back(&lists);
+    std::vector<std::optional<Aligned1>> aligned(fams.size());
+    const std::size_t half = fams.size() / 2;
+    auto later = std::async(fams.size() >= 2 ? std::launch::async : std::launch::deferred, [&] {
+        for (std::size_t f = half; f < fams.size(); ++f)
+            aligned[f] = align(fams[f]->first, fams[f]->second);
+    });
+    for (std::size_t f = 0; f < half; ++f)
+        aligned[f] = align(fams[f]->first, fams[f]->second);
+    later.get();
+    Pairing out;
+    std::vector<char> used_a(a.chords.size(), 0), used_b(b.chords.size(), 0);
+    for (auto& r : aligned) {
+        if (!r)
+            continue;
+        for (std::size_t k = 0; k < r->pairs.size(); ++k) {
+            const auto [i, j] = r->pairs[k];
+            out.pairs.emplace_back(i, j);
+            used_a[i] = used_b[j] = 1;
+            out.is_strict.push_back(r->is_strict[k]);
+            out.strict += r->is_strict[k];
+        }
+        out.sequences.push_back(std::move(r->seq));
     }
     for (int i = 0; i < static_cast<int>(a.chords.size()); ++i)
         if (!used_a[i])
