@@ -285,7 +285,12 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
         if (hexes.empty())
             mn = 0;
     };
-    measure(rep.min_before, rep.inverted_before);
+    // A region large enough to split is measured on a second thread while the neighbours are
+    // indexed and the region split (the three only read the mesh; each writes its own tables).
+    const bool split_it = options.threads >= 2 && !mesh.editing() &&
+                          static_cast<Index>(movable.size()) >= options.split_from;
+    auto measured = std::async(split_it ? std::launch::async : std::launch::deferred,
+                               [&] { measure(rep.min_before, rep.inverted_before); });
     // Only the region's own nodes move, so only hexes around them can change.
     std::vector<char> in_region(static_cast<std::size_t>(mesh.num_nodes()), 0);
     for (Index v : movable)
@@ -314,9 +319,9 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
     // A pass visits every movable node, in order; or, split, both halves at once and then the
     // seam. `visit` returns the moves it made.
     std::optional<Split> split;
-    if (options.threads >= 2 && !mesh.editing() &&
-        static_cast<Index>(movable.size()) >= options.split_from)
+    if (split_it)
         split = split_in_two(mesh, movable);
+    measured.get();
     auto pass = [&](auto&& visit) {
         Index moves = 0;
         if (!split) {
