@@ -92,6 +92,22 @@ TEST(Edit, CompactDropsRemovedHexesAndUnusedNodesAndKeepsSurfaceTags) {
     EXPECT_EQ(out.surface_quads.size(), 5u);
 }
 
+TEST(Edit, WithoutProjectionItClassifiesTheSameAndRefusesToProject) {
+    const HexMesh g = make_grid(3, 2, 2);
+    const EditableMesh with(g);
+    const EditableMesh without(g, {}, EditableMesh::WithoutProjection{});
+    ASSERT_EQ(without.num_nodes(), with.num_nodes());
+    for (Index v = 0; v < with.num_nodes(); ++v)
+        EXPECT_EQ(without.entity(v), with.entity(v)) << "node " << v;
+    EXPECT_EQ(without.quad_surface({0, 1, 5, 4}), with.quad_surface({0, 1, 5, 4}));
+    EXPECT_EQ(without.compact().surface_quads.size(), with.compact().surface_quads.size());
+    const Entity on = with.entity(1); // on an edge of the bottom face
+    ASSERT_NE(on.dim, Dim::volume);
+    EXPECT_NO_THROW(with.project(on, {0.5, -1, -1}));
+    EXPECT_THROW(without.project(on, {0.5, -1, -1}), std::logic_error);
+    EXPECT_THROW(without.geometry(), std::logic_error);
+}
+
 TEST(Edit, QuadSurfaceOfANewBoundaryQuadFollowsItsNodes) {
     EditableMesh m(make_grid(2, 2, 2));
     // Nodes of the z = 0 plane that are not an existing quad: all on surface 5.

@@ -42,11 +42,18 @@ std::vector<std::size_t> boundary_faces(const HexMesh& m) {
     return out;
 }
 
-EditableMesh::EditableMesh(HexMesh mesh, const ClassifyOptions& options) {
+EditableMesh::EditableMesh(HexMesh mesh, const ClassifyOptions& options)
+    : EditableMesh(std::move(mesh), options, true) {}
+
+EditableMesh::EditableMesh(HexMesh mesh, const ClassifyOptions& options, WithoutProjection)
+    : EditableMesh(std::move(mesh), options, false) {}
+
+EditableMesh::EditableMesh(HexMesh mesh, const ClassifyOptions& options, bool projection) {
     check_indices(mesh);
     const Topology topo(mesh);
     cls_ = classify(mesh, topo, options);
-    geometry_ = std::make_unique<BoundaryGeometry>(mesh, topo, cls_);
+    if (projection)
+        geometry_ = std::make_unique<BoundaryGeometry>(mesh, topo, cls_);
     for (Index q = 0; q < topo.num_quads(); ++q)
         if (cls_.quad_surface[q] >= 0)
             original_quad_surface_.emplace(QuadKey(topo.quad_nodes(q)), cls_.quad_surface[q]);
@@ -410,8 +417,15 @@ void EditableMesh::rollback() {
     journaling_ = outer;
 }
 
+const BoundaryGeometry& EditableMesh::geometry() const {
+    if (!geometry_)
+        throw std::logic_error("EditableMesh: this mesh was built without its boundary trees "
+                               "(WithoutProjection), so nothing can be projected onto it");
+    return *geometry_;
+}
+
 Vec3 EditableMesh::project(Entity e, Vec3 p) const {
-    return geometry_->project(e, p);
+    return geometry().project(e, p);
 }
 
 HexMesh EditableMesh::compact(Numbering* numbering) const {

@@ -126,6 +126,10 @@ public:
     // Builds topology, classification and the boundary trees once (time proportional to the
     // mesh); every later query and edit is local.
     explicit EditableMesh(HexMesh mesh, const ClassifyOptions& options = {});
+    // Without the boundary trees, for a mesh whose nodes will never be projected (the side of a
+    // match that may not change): project() and geometry() then throw std::logic_error.
+    struct WithoutProjection {};
+    EditableMesh(HexMesh mesh, const ClassifyOptions& options, WithoutProjection);
     ~EditableMesh();
     EditableMesh(EditableMesh&&) noexcept;
     EditableMesh& operator=(EditableMesh&&) noexcept;
@@ -147,7 +151,7 @@ public:
     const std::vector<Index>& hexes_of_node(Index v) const { return node_hexes_[v]; }
     Entity entity(Index v) const { return entity_[v]; }
     const Classification& classification() const { return cls_; }
-    const BoundaryGeometry& geometry() const { return *geometry_; }
+    const BoundaryGeometry& geometry() const;
 
     // Local queries (cost: the hexes around the nodes involved).
     int local_corner(Index h, Index v) const { // -1 if v is not a corner of h
@@ -209,6 +213,7 @@ public:
     HexMesh compact(Numbering* numbering = nullptr) const;
 
 private:
+    EditableMesh(HexMesh mesh, const ClassifyOptions& options, bool projection);
     Array<Vec3> points_;
     std::vector<Hex> hexes_;
     std::vector<std::int32_t> block_;

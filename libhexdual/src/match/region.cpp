@@ -139,7 +139,10 @@ void build_region(Side& side, int layers) {
     }
     if (side.cut_surface >= 0)
         sub.surface_names[side.cut_surface] = "matching region boundary";
-    side.mesh = std::make_unique<EditableMesh>(std::move(sub));
+    // A side that may not change is never projected onto: no boundary trees for it.
+    side.mesh = side.modifiable ? std::make_unique<EditableMesh>(std::move(sub))
+                                : std::make_unique<EditableMesh>(std::move(sub), ClassifyOptions{},
+                                                                 EditableMesh::WithoutProjection{});
 }
 
 namespace {
