@@ -199,3 +199,81 @@ TEST(Smooth, InsideAnEditItRunsOnOneThreadInTheOrderGiven) {
     for (Index v = 0; v < two.num_nodes(); ++v)
         ASSERT_EQ(two.point(v), g.points[v]) << "node " << v;
 }
+
+namespace {
+// A 4x4x4 grid whose top face's inner nodes were moved by `shift` (as a match's snap moves an
+// interface), and the nodes of the three layers under it.
+struct Sheared {
+    EditableMesh mesh;
+    std::unordered_map<Index, Vec3> disp;
+    std::vector<Index> below;
+};
+Sheared sheared(Vec3 shift) {
+    const Index n = 4;
+    Sheared s{EditableMesh(make_grid(n, n, n)), {}, {}};
+    for (Index j = 1; j < n; ++j)
+        for (Index i = 1; i < n; ++i) {
+            const Index v = grid_node(n, n, i, j, n);
+            s.mesh.move_node(v, s.mesh.point(v) + shift);
+            s.disp[v] = shift;
+        }
+    for (Index k = 1; k < n; ++k)
+        for (Index j = 0; j <= n; ++j)
+            for (Index i = 0; i <= n; ++i)
+                s.below.push_back(grid_node(n, n, i, j, k));
+    return s;
+}
+} // namespace
+
+TEST(Smooth, TheCarryTakesTheInterfaceMoveDownTheLayersFadingWithDepth) {
+    Sheared s = sheared({0.3, 0, 0});
+    const Sheared untouched = sheared({0.3, 0, 0});
+    SmoothOptions o;
+    o.iterations = 0; // the carry alone
+    o.carry = &s.disp;
+    const SmoothReport r = smooth(s.mesh, s.below, o);
+    // Under the middle of the moved face: every layer follows in x, less the deeper it is.
+    double last = 0.3;
+    for (Index k = 3; k >= 1; --k) {
+        const Index v = grid_node(4, 4, 2, 2, k);
+        const Vec3 d = s.mesh.point(v) - untouched.mesh.point(v);
+        EXPECT_GT(d.x, 0) << "layer " << k;
+        EXPECT_LT(d.x, last) << "layer " << k;
+        EXPECT_NEAR(d.y, 0, 1e-12);
+        EXPECT_NEAR(d.z, 0, 1e-12);
+        last = d.x;
+    }
+    // Side-face nodes slide along their face; the bottom layer and the corners stay.
+    for (Index i = 0; i <= 4; ++i) {
+        EXPECT_EQ(s.mesh.point(grid_node(4, 4, i, 0, 0)),
+                  untouched.mesh.point(grid_node(4, 4, i, 0, 0)));
+        EXPECT_NEAR(s.mesh.point(grid_node(4, 4, i, 0, 2)).y, 0, 1e-12);
+    }
+    const Vec3 corner = s.mesh.point(grid_node(4, 4, 0, 0, 2));
+    EXPECT_NEAR(corner.x, 0, 1e-12);
+    EXPECT_NEAR(corner.y, 0, 1e-12);
+    // The sheared hexes under the face are better for it.
+    EXPECT_GT(r.min_before, 0); // (measured after the carry)
+    SmoothOptions plain = o;
+    plain.carry = nullptr;
+    Sheared t = sheared({0.3, 0, 0});
+    EXPECT_GT(r.min_before, smooth(t.mesh, t.below, plain).min_before);
+}
+
+TEST(Smooth, ACarryThatWouldLowerTheWorstHexIsUndone) {
+    // The displacement handed over says the face's inner nodes moved by most of an edge, but
+    // they did not: carried down, it would shear the layers under the face, so it is undone.
+    Sheared s = sheared({0, 0, 0});
+    for (auto& [v, d] : s.disp)
+        d = {0.9, 0, 0};
+    std::vector<Vec3> was;
+    for (Index w : s.below)
+        was.push_back(s.mesh.point(w));
+    SmoothOptions o;
+    o.iterations = 0;
+    o.carry = &s.disp;
+    const SmoothReport r = smooth(s.mesh, s.below, o);
+    for (std::size_t i = 0; i < s.below.size(); ++i)
+        EXPECT_EQ(s.mesh.point(s.below[i]), was[i]) << "node " << s.below[i];
+    EXPECT_EQ(r.min_before, 1.0);
+}

@@ -14,6 +14,7 @@
 #include "hexdual/edit.hpp"
 
 #include <array>
+#include <unordered_map>
 #include <vector>
 
 namespace hexdual {
@@ -38,6 +39,13 @@ struct SmoothOptions {
     // from one thread's only by the seam's nodes coming last in each pass.
     int threads = 1;
     Index split_from = 20000;
+    // Before the passes: the displacement of nodes outside the region (a match's snap of the
+    // interface) carried into it, harmonically: each node takes the mean displacement of its
+    // edge neighbours, with the nodes in `carry` held at theirs and every other node outside at
+    // zero; boundary nodes go back onto their entity. Undone if it lowers the worst hex. (The
+    // guarded passes move one node at a time and never lower the worst hex, so they can stay
+    // stuck under an interface that moved by up to an edge length.)
+    const std::unordered_map<Index, Vec3>* carry = nullptr;
 };
 
 struct SmoothReport {

@@ -1446,80 +1446,6 @@ std::vector<Index> near_interface(const Side& s, const InterfaceMesh& I, int lay
     return out;
 }
 
-// The snap moves a side's interface nodes onto the other side's, by up to an edge length where
-// chords were paired loosely (a paved interface against a mapped one), while the layers below
-// stay where they were: the hexes under the interface are sheared, and the guarded smoother,
-// which moves one node at a time and never lowers the worst hex, can stay stuck there. So the
-// snap's displacement is first carried down the layers that smoothing moves (`nodes`):
-// harmonic, each node taking the mean displacement of its edge neighbours, with the interface
-// held at the snap and everything outside at zero; boundary nodes are projected back onto
-// their entity. It is kept only if the worst hex around gets better.
-void carry_snap_down(Side& s, const std::unordered_map<Index, Vec3>& disp,
-                     const std::vector<Index>& nodes) {
-    EditableMesh& m = *s.mesh;
-    if (disp.empty() || nodes.empty())
-        return;
-    // Each node's neighbours as a compressed row: those that move (their slot in `nodes`), and
-    // the fixed part of the sum (the snap's displacement of interface neighbours, zero outside).
-    std::vector<Index> slot(static_cast<std::size_t>(m.num_nodes()), -1);
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-        slot[nodes[i]] = static_cast<Index>(i);
-    std::vector<std::size_t> row{0}; // row[i] .. row[i + 1]: node i's moving neighbours in col
-    std::vector<Index> col, nb;
-    std::vector<Vec3> fixed(nodes.size(), Vec3{0, 0, 0});
-    std::vector<double> weight(nodes.size(), 0.0); // 1 / neighbour count; 0 pins the node
-    std::vector<Index> around;
-    std::vector<char> seen(static_cast<std::size_t>(m.num_hex_slots()), 0);
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-        for (Index h : m.hexes_of_node(nodes[i]))
-            if (!seen[h]) {
-                seen[h] = 1;
-                around.push_back(h);
-            }
-        m.edge_neighbours(nodes[i], nb);
-        for (Index w : nb)
-            if (slot[w] >= 0)
-                col.push_back(slot[w]);
-            else if (const auto it = disp.find(w); it != disp.end())
-                fixed[i] = fixed[i] + it->second;
-        row.push_back(col.size());
-        if (!nb.empty() && m.entity(nodes[i]).dim != Dim::vertex)
-            weight[i] = 1.0 / static_cast<double>(nb.size());
-    }
-    auto worst = [&] {
-        double q = 2;
-        for (Index h : around)
-            if (m.alive(h)) {
-                const auto sj = m.scaled_jacobian(h);
-                q = std::min(q, sj ? *sj : -1.0);
-            }
-        return q;
-    };
-    // The quality before, measured while the sweeps run (neither moves a node).
-    auto measured = std::async(std::launch::async, worst);
-    std::vector<Vec3> d(nodes.size(), Vec3{0, 0, 0}), next(nodes.size());
-    for (int it = 0; it < 60; ++it) {
-        for (std::size_t i = 0; i < nodes.size(); ++i) {
-            Vec3 sum = fixed[i];
-            for (std::size_t k = row[i]; k < row[i + 1]; ++k)
-                sum = sum + d[col[k]];
-            next[i] = weight[i] * sum;
-        }
-        d.swap(next);
-    }
-    const double before = measured.get();
-    std::vector<Vec3> old(nodes.size());
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-        old[i] = m.point(nodes[i]);
-        const Entity e = m.entity(nodes[i]);
-        const Vec3 p = old[i] + d[i];
-        m.move_node(nodes[i], e.dim == Dim::volume ? p : m.project(e, p));
-    }
-    if (worst() < before)
-        for (std::size_t i = 0; i < nodes.size(); ++i)
-            m.move_node(nodes[i], old[i]);
-}
-
 } // namespace
 
 HexMesh block_mesh(const HexMesh& model, std::int32_t block, std::vector<Index>* node_map) {
@@ -1980,8 +1906,11 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
             if (!s->modifiable)
                 continue;
             const auto nodes = near_interface(*s, s == &a ? ia : ib, o.depth + 2);
-            carry_snap_down(*s, s == &a ? moved_a : moved_b, nodes);
             SmoothOptions so;
+            // The snap moves the interface nodes by up to an edge length where chords were
+            // paired loosely (a paved interface against a mapped one) while the layers below
+            // stay: the hexes under the interface are sheared. The move is carried down first.
+            so.carry = s == &a ? &moved_a : &moved_b;
             so.iterations = o.smooth_iterations;
             so.threads = 2; // (large regions only; the split is the same on any machine)
             smooth(*s->mesh, nodes, so);

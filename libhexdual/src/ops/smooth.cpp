@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <unordered_map>
 
 namespace hexdual {
 
@@ -263,6 +264,80 @@ Split split_in_two(const EditableMesh& mesh, const std::vector<Index>& movable) 
     return out;
 }
 
+// SmoothOptions::carry: the displacement `disp` of nodes outside the region spread into it,
+// harmonic (each movable node takes the mean displacement of its edge neighbours; `disp` holds
+// those outside, everything else outside stays at zero), boundary nodes projected back onto
+// their entity; undone if the worst hex around `nodes` got worse. Uses the smoother's
+// neighbour index and leaves its quality cache filled for the hexes around.
+void carry_in(EditableMesh& m, Smoother& s, const std::vector<Index>& nodes,
+              const std::vector<Index>& movable, const std::unordered_map<Index, Vec3>& disp) {
+    if (movable.empty())
+        return;
+    std::vector<Index> around; // the hexes at `nodes`, each once
+    std::vector<char> seen(static_cast<std::size_t>(m.num_hex_slots()), 0);
+    for (Index v : nodes)
+        if (v >= 0 && v < m.num_nodes())
+            for (Index h : m.hexes_of_node(v))
+                if (!seen[h]) {
+                    seen[h] = 1;
+                    around.push_back(h);
+                }
+    auto worst = [&] {
+        double q = 2;
+        for (Index h : around)
+            if (m.alive(h))
+                q = std::min(q, quality(scaled_jacobian(m.corners(h))));
+        return q;
+    };
+    // The quality before, measured while the sweeps run (neither moves a node).
+    auto measured = std::async(std::launch::async, worst);
+    // Per movable node (its row in the index): its moving neighbours' rows, the fixed part of
+    // the sum (the displacement of neighbours outside), and 1 / neighbour count.
+    const std::size_t n = movable.size();
+    std::vector<Index> col;
+    col.reserve(s.col.size());
+    std::vector<std::size_t> row{0};
+    std::vector<Vec3> fixed(n, Vec3{0, 0, 0});
+    std::vector<double> weight(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto nb = s.neighbours(movable[i]);
+        for (Index w : nb)
+            if (s.slot[w] >= 0)
+                col.push_back(s.slot[w]);
+            else if (const auto it = disp.find(w); it != disp.end())
+                fixed[i] = fixed[i] + it->second;
+        row.push_back(col.size());
+        if (!nb.empty())
+            weight[i] = 1.0 / static_cast<double>(nb.size());
+    }
+    std::vector<Vec3> d(n, Vec3{0, 0, 0}), next(n);
+    for (int it = 0; it < 60; ++it) {
+        for (std::size_t i = 0; i < n; ++i) {
+            Vec3 sum = fixed[i];
+            for (std::size_t k = row[i]; k < row[i + 1]; ++k)
+                sum = sum + d[col[k]];
+            next[i] = weight[i] * sum;
+        }
+        d.swap(next);
+    }
+    const double before = measured.get();
+    std::vector<Vec3> old(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Index v = movable[i];
+        old[i] = m.point(v);
+        const Entity e = m.entity(v);
+        const Vec3 p = old[i] + d[i];
+        s.move(v, e.dim == Dim::volume ? p : m.project(e, p));
+    }
+    double after = 2;
+    for (Index h : around)
+        if (m.alive(h))
+            after = std::min(after, s.hex_quality(h));
+    if (after < before)
+        for (std::size_t i = 0; i < n; ++i)
+            s.move(movable[i], old[i]);
+}
+
 } // namespace
 
 SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
@@ -285,17 +360,19 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
         if (hexes.empty())
             mn = 0;
     };
-    // A region large enough to split is measured on a second thread while the neighbours are
-    // indexed and the region split (the three only read the mesh; each writes its own tables).
-    const bool split_it = options.threads >= 2 && !mesh.editing() &&
-                          static_cast<Index>(movable.size()) >= options.split_from;
-    auto measured = std::async(split_it ? std::launch::async : std::launch::deferred,
-                               [&] { measure(rep.min_before, rep.inverted_before); });
     // Only the region's own nodes move, so only hexes around them can change.
     std::vector<char> in_region(static_cast<std::size_t>(mesh.num_nodes()), 0);
     for (Index v : movable)
         in_region[v] = 1;
     s.index_neighbours(movable);
+    if (options.carry && !options.carry->empty())
+        carry_in(mesh, s, nodes, movable, *options.carry);
+    // A region large enough to split is measured on a second thread while it is split (both
+    // only read the mesh; each writes its own tables).
+    const bool split_it = options.threads >= 2 && !mesh.editing() &&
+                          static_cast<Index>(movable.size()) >= options.split_from;
+    auto measured = std::async(split_it ? std::launch::async : std::launch::deferred,
+                               [&] { measure(rep.min_before, rep.inverted_before); });
     std::vector<char> candidate(static_cast<std::size_t>(mesh.num_nodes()), 0);
     // Culling: a node whose move was refused is tried again (by the same pass) only once a node
     // of its hexes has moved since; until then the pass would see exactly the same geometry.
