@@ -8,6 +8,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <stdexcept>
 #include <unordered_map>
 
 namespace hexdual::ops::detail {
@@ -42,9 +43,24 @@ std::string ename(Index a, Index b) {
 
 // The hexes around one node of the quad set, in sectors: groups connected through faces at
 // the node that are not in the set.
+// Which sector each hex at a node is in: a dozen entries or so, cheaper searched than hashed.
+class SectorOf {
+public:
+    void set(Index h, int sector) { of_.emplace_back(h, sector); }
+    int at(Index h) const {
+        for (const auto& [x, s] : of_)
+            if (x == h)
+                return s;
+        throw std::out_of_range("hex " + std::to_string(h) + " is not at this node");
+    }
+
+private:
+    std::vector<std::pair<Index, int>> of_;
+};
+
 struct NodeSectors {
     std::vector<std::vector<Index>> sectors;
-    std::unordered_map<Index, int> of;            // hex -> sector
+    SectorOf of;                                  // hex -> sector
     std::vector<std::pair<Index, Quad>> boundary; // boundary faces at the node, with their hex
     std::vector<Index> instance; // per sector: node id (new ones numbered past the mesh)
     Index middle = -1;           // the copy between two layers of a doubled patch
@@ -157,14 +173,15 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
                 dsu.unite(faces[k].hex, faces[k + 1].hex);
             k = e;
         }
-        std::map<int, int> root_sector;
+        std::vector<int> root_sector(hs.size(), -1); // sectors numbered as their roots come
         for (int i = 0; i < static_cast<int>(hs.size()); ++i) {
-            auto [it, fresh] =
-                root_sector.emplace(dsu.find(i), static_cast<int>(ns.sectors.size()));
-            if (fresh)
+            int& sector = root_sector[static_cast<std::size_t>(dsu.find(i))];
+            if (sector < 0) {
+                sector = static_cast<int>(ns.sectors.size());
                 ns.sectors.emplace_back();
-            ns.sectors[it->second].push_back(hs[i]);
-            ns.of[hs[i]] = it->second;
+            }
+            ns.sectors[static_cast<std::size_t>(sector)].push_back(hs[i]);
+            ns.of.set(hs[i], sector);
         }
         ns.instance.assign(ns.sectors.size(), -1);
     }
