@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 using namespace hexdual;
@@ -119,6 +120,39 @@ TEST(PolylineDistance, HintedDistanceIsTheDistanceWhateverTheHint) {
     Vec3 h{0, 0, 0};
     EXPECT_DOUBLE_EQ(point.distance({1, 2, 7}, h), 4.0);
     EXPECT_EQ(h, (Vec3{1, 2, 3}));
+}
+
+// A wavy 12x12 quad sheet queried from points around it: a walked set, with any hint or none,
+// gives every distance the set built for queries anywhere gives.
+TEST(QuadSetDistance, AWalkedSetGivesTheSameDistancesWithAnyHint) {
+    const int n = 12;
+    std::vector<Vec3> pts;
+    std::vector<Quad> quads;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i)
+            pts.push_back({0.1 * i, 0.1 * j, 0.05 * std::sin(i) * std::cos(0.7 * j)});
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const Index v = j * (n + 1) + i;
+            quads.push_back({v, v + 1, v + n + 2, v + n + 1});
+        }
+    const QuadSetDistance anywhere(pts, quads);
+    const QuadSetDistance walked(pts, quads, QuadSetDistance::Queries::walked);
+    Vec3 last = pts.front();
+    for (int k = 0; k < 300; ++k) {
+        const Vec3 p{0.005 * k - 0.1, 0.6 + 0.7 * std::cos(0.3 * k), 0.3 * std::sin(0.9 * k)};
+        const double exact = anywhere.distance(p);
+        EXPECT_NEAR(walked.distance(p), exact, 1e-12) << k;
+        EXPECT_NEAR(norm(walked.closest_point(p) - anywhere.closest_point(p)), 0, 1e-9) << k;
+        for (Vec3 hint : {Vec3{40, -9, 3}, pts[(k * 13) % pts.size()], last}) {
+            EXPECT_NEAR(walked.distance(p, hint), exact, 1e-12) << k;
+            EXPECT_NEAR(norm(hint - anywhere.closest_point(p)), 0, 1e-9) << k;
+        }
+        walked.distance(p, last);
+    }
+    const QuadSetDistance none({}, {}, QuadSetDistance::Queries::walked);
+    Vec3 h{1, 2, 3};
+    EXPECT_EQ(none.distance({0, 0, 0}, h), std::numeric_limits<double>::infinity());
 }
 
 TEST(ChordsEqual, Definition1AllowsDifferentVertexCounts) {

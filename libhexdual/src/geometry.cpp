@@ -177,8 +177,11 @@ struct QuadSetDistance::Tree {
     Indexed<TriangleTree, Triangles> triangles;
 };
 
-QuadSetDistance::QuadSetDistance(const std::vector<Vec3>& points, const std::vector<Quad>& quads)
+QuadSetDistance::QuadSetDistance(const std::vector<Vec3>& points, const std::vector<Quad>& quads,
+                                 Queries queries)
     : tree_(std::make_unique<Tree>()) {
+    // Walked queries bring their own starting points: no kd-tree of reference points.
+    tree_->triangles.accelerate = queries == Queries::anywhere;
     for (const Quad& q : quads) {
         const Point p0 = to_point(points[q[0]]), p1 = to_point(points[q[1]]),
                     p2 = to_point(points[q[2]]), p3 = to_point(points[q[3]]);
@@ -198,13 +201,25 @@ bool QuadSetDistance::empty() const {
 Vec3 QuadSetDistance::closest_point(Vec3 p) const {
     if (empty())
         return p;
-    return to_vec(tree_->triangles.tree().closest_point(to_point(p)));
+    const auto& t = tree_->triangles;
+    // (Without the kd-tree, any point of the set will do as the start: CGAL would otherwise
+    // build the kd-tree itself, lazily, which is not safe from several threads.)
+    if (!t.accelerate)
+        return to_vec(t.tree().closest_point(to_point(p), t.items.front().vertex(0)));
+    return to_vec(t.tree().closest_point(to_point(p)));
 }
 
 double QuadSetDistance::distance(Vec3 p) const {
     if (empty())
         return std::numeric_limits<double>::infinity();
     return norm(closest_point(p) - p);
+}
+
+double QuadSetDistance::distance(Vec3 p, Vec3& hint) const {
+    if (empty())
+        return std::numeric_limits<double>::infinity();
+    hint = to_vec(tree_->triangles.tree().closest_point(to_point(p), to_point(hint)));
+    return norm(hint - p);
 }
 
 bool chords_equal(const std::vector<Vec3>& ci, const std::vector<Vec3>& cj, double delta) {

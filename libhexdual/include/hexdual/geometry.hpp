@@ -58,12 +58,19 @@ private:
 // mesh's boundary surface: interface detection and the coincidence check (paper 4.1, beta).
 class QuadSetDistance {
 public:
-    QuadSetDistance(const std::vector<Vec3>& points, const std::vector<Quad>& quads);
+    // anywhere: queries in any order (a kd-tree of reference points gives each its start);
+    // walked: queries mostly come with a hint (distance(p, hint)), so there is no kd-tree.
+    enum class Queries { anywhere, walked };
+    QuadSetDistance(const std::vector<Vec3>& points, const std::vector<Quad>& quads,
+                    Queries queries = Queries::anywhere);
     ~QuadSetDistance();
     QuadSetDistance(QuadSetDistance&&) noexcept;
     QuadSetDistance& operator=(QuadSetDistance&&) noexcept;
     bool empty() const;
     double distance(Vec3 p) const; // infinity when empty
+    // The same, starting from `hint`, a point on the set near p (the answer for a neighbouring
+    // point), which becomes p's closest point: much cheaper for a walk over nearby points.
+    double distance(Vec3 p, Vec3& hint) const;
     Vec3 closest_point(Vec3 p) const;
 
 private:

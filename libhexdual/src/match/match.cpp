@@ -1336,9 +1336,11 @@ void check_requirements(const Side& a, const InterfaceMesh& ia, const Side& b,
         std::vector<Vec3> pts(other.num_nodes());
         for (Index v : J.nodes)
             pts[v] = other.point(v);
-        const QuadSetDistance d(pts, J.quads);
+        const QuadSetDistance d(pts, J.quads, QuadSetDistance::Queries::walked);
+        // (The nodes in id order, each query starting from the last one's answer.)
+        Vec3 hint = J.quads.empty() ? Vec3{} : pts[J.quads.front()[0]];
         for (Index v : I.nodes)
-            if (const double x = d.distance(m.point(v)); x > beta)
+            if (const double x = d.distance(m.point(v), hint); x > beta)
                 return std::pair{m.point(v), x};
         return std::nullopt;
     };
