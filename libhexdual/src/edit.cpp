@@ -428,6 +428,36 @@ Vec3 EditableMesh::project(Entity e, Vec3 p) const {
     return geometry().project(e, p);
 }
 
+std::vector<SurfaceQuad> EditableMesh::surface_quads() const {
+    // A face on the boundary has its four nodes on it, classified on a surface, curve or vertex
+    // (the operators keep that), so only such faces are looked up; no table of every face is
+    // built. (On the benchmark the region has 43,000 hexes and a few thousand boundary faces.)
+    std::vector<SurfaceQuad> out;
+    for (Index h = 0; h < num_hex_slots(); ++h) {
+        if (!alive_[h])
+            continue;
+        for (int f = 0; f < 6; ++f) {
+            const Quad q = face_nodes(h, f);
+            bool on_boundary = true;
+            for (int k = 0; k < 4 && on_boundary; ++k)
+                on_boundary = entity_[q[k]].dim != Dim::volume;
+            if (!on_boundary)
+                continue;
+            // Another live hex with this face (a face's hexes all hold its first node)?
+            for (Index o : node_hexes_[q[0]])
+                if (o != h && local_face(o, q) >= 0) {
+                    on_boundary = false;
+                    break;
+                }
+            if (!on_boundary)
+                continue;
+            if (const std::int32_t s = quad_surface(q); s >= 0)
+                out.push_back({q, s});
+        }
+    }
+    return out;
+}
+
 HexMesh EditableMesh::compact(Numbering* numbering) const {
     HexMesh out;
     std::vector<Index> node_map(points_.size(), -1), hex_map(hexes_.size(), -1);
@@ -447,36 +477,12 @@ HexMesh EditableMesh::compact(Numbering* numbering) const {
     out.block_names = block_names_;
     out.surface_names = surface_names_;
     if (had_surface_tags_) {
-        // The boundary faces, in (hex, face) order as compacted. A face on the boundary has its
-        // four nodes on it, classified on a surface, curve or vertex (the operators keep that),
-        // so only such faces are looked up; no table of every face is built. (On the benchmark
-        // the region has 43,000 hexes and a few thousand boundary faces.)
-        for (Index h = 0; h < num_hex_slots(); ++h) {
-            if (!alive_[h])
-                continue;
-            for (int f = 0; f < 6; ++f) {
-                const Quad oq = face_nodes(h, f);
-                bool on_boundary = true;
-                for (int k = 0; k < 4 && on_boundary; ++k)
-                    on_boundary = entity_[oq[k]].dim != Dim::volume;
-                if (!on_boundary)
-                    continue;
-                // Another live hex with this face (a face's hexes all hold its first node)?
-                for (Index o : node_hexes_[oq[0]])
-                    if (o != h && local_face(o, oq) >= 0) {
-                        on_boundary = false;
-                        break;
-                    }
-                if (!on_boundary)
-                    continue;
-                const std::int32_t s = quad_surface(oq);
-                if (s >= 0)
-                    out.surface_quads.push_back(
-                        {{node_map[oq[0]], node_map[oq[1]], node_map[oq[2]], node_map[oq[3]]}, s});
-            }
-        }
+        for (const SurfaceQuad& sq : surface_quads())
+            out.surface_quads.push_back({{node_map[sq.nodes[0]], node_map[sq.nodes[1]],
+                                          node_map[sq.nodes[2]], node_map[sq.nodes[3]]},
+                                         sq.surface});
 #ifndef NDEBUG
-        // The full scan, to check that claim in the debug (sanitizer) build.
+        // The full scan, to check surface_quads()'s shortcut in the debug (sanitizer) build.
         std::vector<Index> back(out.points.size());
         for (Index v = 0; v < num_nodes(); ++v)
             if (node_map[v] >= 0)

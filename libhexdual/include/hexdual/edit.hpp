@@ -211,6 +211,11 @@ public:
     // The live hexes in slot order and the nodes they use in id order, with block ids, names,
     // and (if the input had them) surface tags for every boundary quad.
     HexMesh compact(Numbering* numbering = nullptr) const;
+    // The boundary faces of the live hexes that lie on a surface, in hex-slot and face order, in
+    // this mesh's node ids (compact() renumbers them). A face is taken as it is in its hex.
+    std::vector<SurfaceQuad> surface_quads() const;
+    // Whether the mesh came with surface tags (compact() then gives its boundary quads theirs).
+    bool has_surface_tags() const { return had_surface_tags_; }
 
 private:
     EditableMesh(HexMesh mesh, const ClassifyOptions& options, bool projection);

@@ -4,7 +4,6 @@
 #include "hexdual/topology.hpp"
 
 #include <algorithm>
-#include <functional>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -154,32 +153,29 @@ public:
         : out_(out), side_(side), block_shift_(block_shift), surface_shift_(surface_shift),
           from_input_(side.input->num_points(), -1) {}
 
-    // Sub-mesh node id (EditableMesh, before compact) that is already in the output elsewhere.
-    std::function<Index(Index)> shared = [](Index) { return Index{-1}; };
+    // Per node of the side's edited mesh: its id in the output if the other side already put
+    // it there, else -1 (or empty: none).
+    const std::vector<Index>* shared = nullptr;
 
+    // Reads the edited mesh as it is: its live hexes in slot order and the nodes they use,
+    // as compact() would number them, without building that copy.
     void run(std::vector<Index>* edit_to_out) {
         const HexMesh& in = *side_.input;
-        EditableMesh::Numbering num;
-        const HexMesh sub = side_.mesh->compact(&num);
-        std::vector<Index> sub_to_edit(sub.num_points(), -1);
-        for (Index v = 0; v < static_cast<Index>(num.node.size()); ++v)
-            if (num.node[v] >= 0)
-                sub_to_edit[num.node[v]] = v;
-        from_sub_.assign(sub.num_points(), -1);
-        auto sub_node = [&](Index w) {
-            Index& o = from_sub_[w];
+        const EditableMesh& m = *side_.mesh;
+        from_edit_.assign(static_cast<std::size_t>(m.num_nodes()), -1);
+        auto edit_node = [&](Index e) {
+            Index& o = from_edit_[e];
             if (o >= 0)
                 return o;
-            const Index e = sub_to_edit[w];
-            if (const Index s = shared(e); s >= 0)
-                return o = s;
+            if (shared && (*shared)[e] >= 0)
+                return o = (*shared)[e];
             if (e < side_.sub_nodes) {
                 Index& oi = from_input_[side_.sub_to_input[e]];
                 if (oi < 0)
-                    oi = add_point(sub.points[w]);
+                    oi = add_point(m.point(e));
                 return o = oi;
             }
-            return o = add_point(sub.points[w]);
+            return o = add_point(m.point(e));
         };
         auto input_node = [&](Index v) {
             Index& o = from_input_[v];
@@ -187,8 +183,9 @@ public:
                 o = add_point(in.points[v]);
             return o;
         };
-        // Hexes in input order (a region hex where it was, if it survived), then new ones.
-        std::vector<char> emitted(sub.num_hexes(), 0);
+        // Hexes in input order (a region hex where it was, if it survived), then new ones. The
+        // region's hexes are the edited mesh's first slots, in the same order.
+        std::vector<char> emitted(static_cast<std::size_t>(m.num_hex_slots()), 0);
         Index r = 0;
         for (Index h = 0; h < in.num_hexes(); ++h) {
             if (!side_.in_region[h]) {
@@ -199,29 +196,27 @@ public:
                 continue;
             }
             const Index slot = r++;
-            const Index s = slot < static_cast<Index>(num.hex.size()) ? num.hex[slot] : -1;
-            if (s < 0)
+            if (slot >= m.num_hex_slots() || !m.alive(slot))
                 continue;
             Hex o;
             bool changed = false;
             for (int k = 0; k < 8; ++k) {
-                const Index w = sub.hexes[s][k], v = in.hexes[h][k];
-                o[k] = sub_node(w);
+                const Index e = m.hex(slot)[k], v = in.hexes[h][k];
+                o[k] = edit_node(e);
                 // The same input node at the same place, or the hex was changed.
-                const Index e = sub_to_edit[w];
                 changed = changed || e >= side_.sub_nodes || side_.sub_to_input[e] != v ||
                           !(out_.mesh.points[o[k]] == in.points[v]);
             }
-            emit(o, sub.block[s], changed);
-            emitted[s] = 1;
+            emit(o, m.block(slot), changed);
+            emitted[slot] = 1;
         }
-        for (Index s = 0; s < sub.num_hexes(); ++s) {
-            if (emitted[s])
+        for (Index e = 0; e < m.num_hex_slots(); ++e) {
+            if (emitted[e] || !m.alive(e))
                 continue;
             Hex o;
             for (int k = 0; k < 8; ++k)
-                o[k] = sub_node(sub.hexes[s][k]);
-            emit(o, sub.block[s], true);
+                o[k] = edit_node(m.hex(e)[k]);
+            emit(o, m.block(e), true);
         }
         // Surfaces: the untouched ones from the input, the region's from the edited mesh.
         for (std::size_t t = 0; t < side_.tags.quads.size(); ++t) {
@@ -233,24 +228,25 @@ public:
                 o[k] = input_node(sq.nodes[k]);
             out_.mesh.surface_quads.push_back({o, sq.surface + surface_shift_});
         }
-        for (const SurfaceQuad& sq : sub.surface_quads) {
-            if (sq.surface == side_.surface || sq.surface == side_.cut_surface)
-                continue;
-            Quad o;
-            for (int k = 0; k < 4; ++k)
-                o[k] = sub_node(sq.nodes[k]);
-            out_.mesh.surface_quads.push_back({o, sq.surface + surface_shift_});
-        }
+        if (m.has_surface_tags())
+            for (const SurfaceQuad& sq : m.surface_quads()) {
+                if (sq.surface == side_.surface || sq.surface == side_.cut_surface)
+                    continue;
+                Quad o;
+                for (int k = 0; k < 4; ++k)
+                    o[k] = edit_node(sq.nodes[k]);
+                out_.mesh.surface_quads.push_back({o, sq.surface + surface_shift_});
+            }
         for (const auto& [id, name] : in.block_names)
             out_.mesh.block_names[id + block_shift_] = name;
         for (const auto& [id, name] : side_.tags.names)
             if (id != side_.surface)
                 out_.mesh.surface_names[id + surface_shift_] = name;
         if (edit_to_out) {
-            edit_to_out->assign(num.node.size(), -1);
-            for (Index v = 0; v < static_cast<Index>(num.node.size()); ++v)
-                if (num.node[v] >= 0)
-                    (*edit_to_out)[v] = sub_node(num.node[v]);
+            edit_to_out->assign(static_cast<std::size_t>(m.num_nodes()), -1);
+            for (Index v = 0; v < m.num_nodes(); ++v)
+                if (!m.hexes_of_node(v).empty())
+                    (*edit_to_out)[v] = edit_node(v);
         }
     }
 
@@ -258,7 +254,7 @@ private:
     Splice& out_;
     const Side& side_;
     std::int32_t block_shift_, surface_shift_;
-    std::vector<Index> from_input_, from_sub_;
+    std::vector<Index> from_input_, from_edit_;
 
     Index add_point(Vec3 p) {
         out_.mesh.points.push_back(p);
@@ -366,10 +362,10 @@ Splice splice(const Side& first, const Side& second,
     Appender pb(out, second,
                 shift_ids ? shift_for(block_ids(*first.input), block_ids(*second.input)) : 0,
                 shift_ids ? shift_for(surface_ids(first), surface_ids(second)) : 0);
-    pb.shared = [&](Index e) {
-        auto it = second_to_first.find(e);
-        return it == second_to_first.end() ? Index{-1} : first_to_out[it->second];
-    };
+    std::vector<Index> shared(static_cast<std::size_t>(second.mesh->num_nodes()), -1);
+    for (const auto& [e, f] : second_to_first)
+        shared[e] = first_to_out[f];
+    pb.shared = &shared;
     pb.run(nullptr);
     return out;
 }
