@@ -1,5 +1,7 @@
 #include "interface.hpp"
 
+#include "hexdual/hex_tables.hpp"
+
 #include <algorithm>
 #include <deque>
 #include <limits>
@@ -7,6 +9,19 @@
 namespace hexdual::match {
 
 namespace {
+
+// The three faces of a hex at each corner, in face order.
+constexpr std::array<std::array<int, 3>, 8> corner_faces = [] {
+    std::array<std::array<int, 3>, 8> t{};
+    for (int c = 0; c < 8; ++c) {
+        int n = 0;
+        for (int f = 0; f < 6; ++f)
+            for (int k = 0; k < 4; ++k)
+                if (hex::faces[f][k] == c)
+                    t[c][n++] = f;
+    }
+    return t;
+}();
 
 Vec3 midpoint(Vec3 a, Vec3 b) {
     return 0.5 * (a + b);
@@ -170,7 +185,7 @@ InterfaceMesh build_interface(const EditableMesh& mesh, std::int32_t surface) {
         if (mesh.hexes_of_node(v).empty() || !on_surface(mesh, v, surface))
             continue;
         for (Index h : mesh.hexes_of_node(v))
-            for (int f = 0; f < 6; ++f) {
+            for (const int f : corner_faces[static_cast<std::size_t>(mesh.local_corner(h, v))]) {
                 const Quad q = mesh.face_nodes(h, f);
                 if (*std::min_element(q.begin(), q.end()) != v)
                     continue;
@@ -186,6 +201,7 @@ InterfaceMesh build_interface(const EditableMesh& mesh, std::int32_t surface) {
             }
     }
     double length = 0;
+    std::vector<char> used(static_cast<std::size_t>(mesh.num_nodes()), 0);
     for (int qi = 0; qi < static_cast<int>(I.quads.size()); ++qi)
         for (int k = 0; k < 4; ++k) {
             const Index a = I.quads[qi][k], b = I.quads[qi][(k + 1) % 4];
@@ -194,10 +210,11 @@ InterfaceMesh build_interface(const EditableMesh& mesh, std::int32_t surface) {
                 it->second[1] = qi;
             else
                 length += norm(mesh.point(a) - mesh.point(b));
-            I.nodes.push_back(a);
+            used[a] = 1;
         }
-    std::sort(I.nodes.begin(), I.nodes.end());
-    I.nodes.erase(std::unique(I.nodes.begin(), I.nodes.end()), I.nodes.end());
+    for (Index v = 0; v < mesh.num_nodes(); ++v)
+        if (used[v])
+            I.nodes.push_back(v);
     if (!I.edge_quads.empty())
         I.mean_edge = length / static_cast<double>(I.edge_quads.size());
     find_loops(mesh, I);
