@@ -680,18 +680,27 @@ EditResult apply_duplicate(EditableMesh& mesh, const DuplicatePlan& plan) {
         mesh.move_node(v, nn.p);
         mesh.set_entity(v, nn.e);
     }
+    // The region: the nodes of every changed and new hex, each once, ascending (as a set gave
+    // them), gathered by flag rather than by sorting eight entries per hex.
+    std::vector<char> in_region(static_cast<std::size_t>(mesh.num_nodes()), 0);
+    auto take = [&](const Hex& hx) {
+        for (Index v : hx)
+            if (!in_region[v]) {
+                in_region[v] = 1;
+                r.region.push_back(v);
+            }
+    };
     for (const auto& [h, hx] : plan.changed) {
         mesh.set_hex(h, hx);
         r.changed_hexes.push_back(h);
-        r.region.insert(r.region.end(), hx.begin(), hx.end());
+        take(hx);
     }
     for (const auto& [hx, blk] : plan.hexes) {
         r.created_hexes.push_back(mesh.add_hex(hx, blk));
-        r.region.insert(r.region.end(), hx.begin(), hx.end());
+        take(hx);
     }
     r.sheet_edge = plan.sheet_edge;
-    std::sort(r.region.begin(), r.region.end()); // (sorted and unique, as a set gave them)
-    r.region.erase(std::unique(r.region.begin(), r.region.end()), r.region.end());
+    std::sort(r.region.begin(), r.region.end());
     return r;
 }
 
