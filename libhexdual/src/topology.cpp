@@ -225,6 +225,10 @@ Index Topology::find_quad(const Quad& nodes) const {
     for (HexSlot s : node_hexes(key[0]))
         for (Index q : hex_quads_[s.hex]) {
             Quad k = quad_nodes(q);
+            // (A quad without the key's smallest node as its own smallest is not it: most of
+            // the hexes' quads are turned away before sorting.)
+            if (std::min({k[0], k[1], k[2], k[3]}) != key[0])
+                continue;
             std::sort(k.begin(), k.end());
             if (k == key)
                 return q;
