@@ -1430,7 +1430,8 @@ std::vector<Index> near_interface(const Side& s, const InterfaceMesh& I, int lay
     std::vector<char> seen(static_cast<std::size_t>(m.num_nodes()), 0);
     for (Index v : I.nodes)
         seen[v] = 1;
-    std::vector<Index> front(I.nodes.begin(), I.nodes.end()), out;
+    std::vector<Index> front(I.nodes.begin(), I.nodes.end());
+    std::vector<char> taken(seen.size(), 0);
     for (int l = 0; l < layers; ++l) {
         std::vector<Index> next;
         for (Index v : front)
@@ -1439,12 +1440,14 @@ std::vector<Index> near_interface(const Side& s, const InterfaceMesh& I, int lay
                     if (!seen[w]) {
                         seen[w] = 1;
                         next.push_back(w);
-                        if (!s.is_cut(w))
-                            out.push_back(w);
+                        taken[w] = !s.is_cut(w);
                     }
         front = std::move(next);
     }
-    std::sort(out.begin(), out.end());
+    std::vector<Index> out; // ascending
+    for (Index v = 0; v < m.num_nodes(); ++v)
+        if (taken[v])
+            out.push_back(v);
     return out;
 }
 
@@ -1704,12 +1707,13 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
             auto strips = strip_plans(P, it, global, t->name);
             std::stable_sort(strips.begin(), strips.end(),
                              [](const auto& x, const auto& y) { return x.size() < y.size(); });
-            std::unordered_set<Index> touched; // nodes of strips pillowed in this round
+            // Nodes of strips pillowed in this round (interface nodes: ids from before them).
+            std::vector<char> touched(static_cast<std::size_t>(t->mesh->num_nodes()), 0);
             for (const auto& strip : strips) {
                 bool apart = true;
                 for (int qi : strip)
                     for (Index v : it.quads[qi])
-                        apart = apart && !touched.count(v);
+                        apart = apart && !touched[v];
                 if (!apart)
                     continue;
                 const auto shrink = behind(*t->mesh, it, strip, o.depth);
@@ -1735,7 +1739,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                 // Strips apart from each other do not disturb each other: do them all now.
                 for (int qi : strip)
                     for (Index v : it.quads[qi])
-                        touched.insert(v);
+                        touched[v] = 1;
                 // ... including the nodes next to them, which the pillow may have copied.
                 for (int qi : strip)
                     for (int k = 0; k < 4; ++k) {
@@ -1744,7 +1748,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                         for (int nq : qs)
                             if (nq >= 0)
                                 for (Index v : it.quads[nq])
-                                    touched.insert(v);
+                                    touched[v] = 1;
                     }
             }
         }
