@@ -138,44 +138,48 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
     for (const auto& q : quads)
         for (Index v : q.nodes)
             nodes.try_emplace(v);
+    // (Scratch for every node: a union-find over its hexes, their faces at it, sector numbers.)
+    struct AtNode {
+        QuadKey key;
+        int hex; // index into hs
+        Quad q;
+    };
+    std::vector<AtNode> at_node;
+    std::vector<int> root_sector;
+    Dsu sector_dsu(0);
     for (auto& [v, ns] : nodes) {
         const auto& hs = mesh.hexes_of_node(v);
-        Dsu dsu(hs.size());
+        sector_dsu.p.resize(hs.size());
+        std::iota(sector_dsu.p.begin(), sector_dsu.p.end(), 0);
         // The faces at v of the hexes at v (three each), sorted so that a face two hexes share
         // comes as two neighbours: a few dozen entries, cheaper sorted than hashed.
         // A face at v that no other hex at v has is on the mesh boundary.
-        struct AtNode {
-            QuadKey key;
-            int hex; // index into hs
-            Quad q;
-        };
-        std::vector<AtNode> faces;
-        faces.reserve(3 * hs.size());
+        at_node.clear();
         for (int i = 0; i < static_cast<int>(hs.size()); ++i) {
             const int c = mesh.local_corner(hs[i], v);
             for (int f = 0; f < 6; ++f) {
                 const auto& fc = hex::faces[f];
                 if (std::find(fc.begin(), fc.end(), c) != fc.end()) {
                     const Quad q = mesh.face_nodes(hs[i], f);
-                    faces.push_back({QuadKey(q), i, q});
+                    at_node.push_back({QuadKey(q), i, q});
                 }
             }
         }
-        std::sort(faces.begin(), faces.end(),
+        std::sort(at_node.begin(), at_node.end(),
                   [](const AtNode& x, const AtNode& y) { return x.key.n < y.key.n; });
-        for (std::size_t k = 0; k < faces.size();) {
+        for (std::size_t k = 0; k < at_node.size();) {
             std::size_t e = k + 1;
-            while (e < faces.size() && faces[e].key == faces[k].key)
+            while (e < at_node.size() && at_node[e].key == at_node[k].key)
                 ++e;
             if (e == k + 1)
-                ns.boundary.emplace_back(hs[faces[k].hex], faces[k].q);
-            else if (e == k + 2 && !qindex.count(faces[k].key))
-                dsu.unite(faces[k].hex, faces[k + 1].hex);
+                ns.boundary.emplace_back(hs[at_node[k].hex], at_node[k].q);
+            else if (e == k + 2 && !qindex.count(at_node[k].key))
+                sector_dsu.unite(at_node[k].hex, at_node[k + 1].hex);
             k = e;
         }
-        std::vector<int> root_sector(hs.size(), -1); // sectors numbered as their roots come
+        root_sector.assign(hs.size(), -1); // sectors numbered as their roots come
         for (int i = 0; i < static_cast<int>(hs.size()); ++i) {
-            int& sector = root_sector[static_cast<std::size_t>(dsu.find(i))];
+            int& sector = root_sector[static_cast<std::size_t>(sector_dsu.find(i))];
             if (sector < 0) {
                 sector = static_cast<int>(ns.sectors.size());
                 ns.sectors.emplace_back();
