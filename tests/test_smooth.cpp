@@ -277,3 +277,23 @@ TEST(Smooth, ACarryThatWouldLowerTheWorstHexIsUndone) {
         EXPECT_EQ(s.mesh.point(s.below[i]), was[i]) << "node " << s.below[i];
     EXPECT_EQ(r.min_before, 1.0);
 }
+
+TEST(Smooth, TheCarryOnTwoThreadsIsExactlyTheCarryOnOne) {
+    Sheared one = sheared({0.3, 0.1, 0});
+    Sheared two = sheared({0.3, 0.1, 0});
+    SmoothOptions o;
+    o.iterations = 0;
+    o.carry = &one.disp;
+    smooth(one.mesh, one.below, o);
+    o.carry = &two.disp;
+    o.threads = 2;
+    o.split_from = 1; // (this small region is split too)
+    smooth(two.mesh, two.below, o);
+    const Sheared still = sheared({0, 0, 0});
+    Index moved = 0;
+    for (Index v : one.below) {
+        EXPECT_EQ(two.mesh.point(v), one.mesh.point(v)) << "node " << v;
+        moved += one.mesh.point(v) == still.mesh.point(v) ? 0 : 1;
+    }
+    EXPECT_GT(moved, 20);
+}

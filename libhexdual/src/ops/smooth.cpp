@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <thread>
 #include <unordered_map>
 
 namespace hexdual {
@@ -269,8 +270,30 @@ Split split_in_two(const EditableMesh& mesh, const std::vector<Index>& movable) 
 // those outside, everything else outside stays at zero), boundary nodes projected back onto
 // their entity; undone if the worst hex around `nodes` got worse. Uses the smoother's
 // neighbour index and leaves its quality cache filled for the hexes around.
+// Two threads meeting between the sweeps of carry_in(): wait() returns once both have called
+// it as often. (A spin, then yields: a sweep takes a fraction of a millisecond, far less than
+// a sleeping thread takes to wake.)
+class Rendezvous {
+public:
+    void wait() {
+        const int g = generation_.load(std::memory_order_acquire);
+        if (arrived_.fetch_add(1, std::memory_order_acq_rel) == 1) {
+            arrived_.store(0, std::memory_order_relaxed);
+            generation_.store(g + 1, std::memory_order_release);
+            return;
+        }
+        for (int spins = 0; generation_.load(std::memory_order_acquire) == g; ++spins)
+            if (spins > 2000)
+                std::this_thread::yield();
+    }
+
+private:
+    std::atomic<int> arrived_{0}, generation_{0};
+};
+
 void carry_in(EditableMesh& m, Smoother& s, const std::vector<Index>& nodes,
-              const std::vector<Index>& movable, const std::unordered_map<Index, Vec3>& disp) {
+              const std::vector<Index>& movable, const std::unordered_map<Index, Vec3>& disp,
+              bool two_threads) {
     if (movable.empty())
         return;
     std::vector<Index> around; // the hexes at `nodes`, each once
@@ -289,16 +312,45 @@ void carry_in(EditableMesh& m, Smoother& s, const std::vector<Index>& nodes,
                 q = std::min(q, quality(scaled_jacobian(m.corners(h))));
         return q;
     };
-    // The quality before, measured while the sweeps run (neither moves a node).
-    auto measured = std::async(std::launch::async, worst);
-    // Per movable node (its row in the index): its moving neighbours' rows, the fixed part of
-    // the sum (the displacement of neighbours outside), and 1 / neighbour count.
+    // The quality before is measured on a second thread while the sweeps are set up (neither
+    // moves a node); on two threads, that thread then takes the second half of every sweep.
+    // Each sweep reads only the last one's values, so the halves give exactly one thread's.
     const std::size_t n = movable.size();
+    std::array<std::vector<Vec3>, 2> d{std::vector<Vec3>(n, Vec3{0, 0, 0}), std::vector<Vec3>(n)};
     std::vector<Index> col;
-    col.reserve(s.col.size());
     std::vector<std::size_t> row{0};
     std::vector<Vec3> fixed(n, Vec3{0, 0, 0});
     std::vector<double> weight(n, 0.0);
+    constexpr int sweeps = 60;
+    auto sweep = [&](int it, std::size_t from, std::size_t to) {
+        const std::vector<Vec3>& src = d[static_cast<std::size_t>(it & 1)];
+        std::vector<Vec3>& dst = d[static_cast<std::size_t>((it + 1) & 1)];
+        for (std::size_t i = from; i < to; ++i) {
+            Vec3 sum = fixed[i];
+            for (std::size_t k = row[i]; k < row[i + 1]; ++k)
+                sum = sum + src[col[k]];
+            dst[i] = weight[i] * sum;
+        }
+    };
+    // (Everything is allocated before the second thread starts: nothing below can throw while
+    // it waits to sweep.)
+    col.reserve(s.col.size());
+    row.reserve(n + 1);
+    const std::size_t mid = two_threads ? n / 2 : n;
+    Rendezvous meet;
+    auto measured = std::async(std::launch::async, [&] {
+        const double q = worst();
+        if (two_threads) {
+            for (int it = 0; it < sweeps; ++it) {
+                meet.wait(); // the last sweep (or the set-up) is done on both
+                sweep(it, mid, n);
+            }
+            meet.wait();
+        }
+        return q;
+    });
+    // Per movable node (its row in the index): its moving neighbours' rows, the fixed part of
+    // the sum (the displacement of neighbours outside), and 1 / neighbour count.
     for (std::size_t i = 0; i < n; ++i) {
         const auto nb = s.neighbours(movable[i]);
         for (Index w : nb)
@@ -310,23 +362,21 @@ void carry_in(EditableMesh& m, Smoother& s, const std::vector<Index>& nodes,
         if (!nb.empty())
             weight[i] = 1.0 / static_cast<double>(nb.size());
     }
-    std::vector<Vec3> d(n, Vec3{0, 0, 0}), next(n);
-    for (int it = 0; it < 60; ++it) {
-        for (std::size_t i = 0; i < n; ++i) {
-            Vec3 sum = fixed[i];
-            for (std::size_t k = row[i]; k < row[i + 1]; ++k)
-                sum = sum + d[col[k]];
-            next[i] = weight[i] * sum;
-        }
-        d.swap(next);
+    for (int it = 0; it < sweeps; ++it) {
+        if (two_threads)
+            meet.wait();
+        sweep(it, 0, mid);
     }
+    if (two_threads)
+        meet.wait();
     const double before = measured.get();
+    const std::vector<Vec3>& carried = d[sweeps & 1];
     std::vector<Vec3> old(n);
     for (std::size_t i = 0; i < n; ++i) {
         const Index v = movable[i];
         old[i] = m.point(v);
         const Entity e = m.entity(v);
-        const Vec3 p = old[i] + d[i];
+        const Vec3 p = old[i] + carried[i];
         s.move(v, e.dim == Dim::volume ? p : m.project(e, p));
     }
     double after = 2;
@@ -365,12 +415,12 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
     for (Index v : movable)
         in_region[v] = 1;
     s.index_neighbours(movable);
-    if (options.carry && !options.carry->empty())
-        carry_in(mesh, s, nodes, movable, *options.carry);
-    // A region large enough to split is measured on a second thread while it is split (both
-    // only read the mesh; each writes its own tables).
+    // A region large enough to split is carried on two threads, and measured on a second thread
+    // while it is split (both only read the mesh; each writes its own tables).
     const bool split_it = options.threads >= 2 && !mesh.editing() &&
                           static_cast<Index>(movable.size()) >= options.split_from;
+    if (options.carry && !options.carry->empty())
+        carry_in(mesh, s, nodes, movable, *options.carry, split_it);
     auto measured = std::async(split_it ? std::launch::async : std::launch::deferred,
                                [&] { measure(rep.min_before, rep.inverted_before); });
     std::vector<char> candidate(static_cast<std::size_t>(mesh.num_nodes()), 0);
