@@ -154,7 +154,7 @@ public:
           from_input_(side.input->num_points(), -1) {}
 
     // Per node of the side's edited mesh: its id in the output if the other side already put
-    // it there, else -1 (or empty: none).
+    // it there, else -1. Null: no node is shared.
     const std::vector<Index>* shared = nullptr;
 
     // Reads the edited mesh as it is: its live hexes in slot order and the nodes they use,

@@ -265,11 +265,6 @@ Split split_in_two(const EditableMesh& mesh, const std::vector<Index>& movable) 
     return out;
 }
 
-// SmoothOptions::carry: the displacement `disp` of nodes outside the region spread into it,
-// harmonic (each movable node takes the mean displacement of its edge neighbours; `disp` holds
-// those outside, everything else outside stays at zero), boundary nodes projected back onto
-// their entity; undone if the worst hex around `nodes` got worse. Uses the smoother's
-// neighbour index and leaves its quality cache filled for the hexes around.
 // Two threads meeting between the sweeps of carry_in(): wait() returns once both have called
 // it as often. (A spin, then yields: a sweep takes a fraction of a millisecond, far less than
 // a sleeping thread takes to wake.)
@@ -291,6 +286,11 @@ private:
     std::atomic<int> arrived_{0}, generation_{0};
 };
 
+// SmoothOptions::carry: the displacement `disp` of nodes outside the region spread into it,
+// harmonic (each movable node takes the mean displacement of its edge neighbours; `disp` holds
+// those outside, everything else outside stays at zero), boundary nodes projected back onto
+// their entity; undone if the worst hex around `nodes` got worse. Uses the smoother's
+// neighbour index and leaves its quality cache filled for the hexes around.
 void carry_in(EditableMesh& m, Smoother& s, const std::vector<Index>& nodes,
               const std::vector<Index>& movable, const std::unordered_map<Index, Vec3>& disp,
               bool two_threads) {
