@@ -10,6 +10,8 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <unordered_map>
 
@@ -47,11 +49,32 @@ struct Smoother {
         return inverted[h] != 0;
     }
 
-    double with(Index h, Index v, Vec3 p) const {
+    HexJacobians jacobians_with(Index h, Index v, Vec3 p) const {
         auto c = mesh.corners(h);
         c[mesh.local_corner(h, v)] = p;
-        return quality(scaled_jacobian(c));
+        return hex_jacobians(c);
     }
+
+    double with(Index h, Index v, Vec3 p) const { return quality(jacobians_with(h, v, p).scaled); }
+
+    // What all_above() measured of v's hexes with v moved, so that the move need not measure
+    // them again: valid when `count` is the number of v's hexes (it stops at the first failure,
+    // and a node with more hexes than fit is not recorded).
+    struct Measured {
+        static constexpr std::size_t capacity = 32;
+        std::array<Index, capacity> hex;
+        std::array<double, capacity> q;
+        std::array<char, capacity> inverted;
+        std::size_t count = 0;
+        void add(Index h, const HexJacobians& j) {
+            if (count < capacity) {
+                hex[count] = h;
+                q[count] = quality(j.scaled);
+                inverted[count] = !(j.min_corner > 0);
+            }
+            ++count;
+        }
+    };
 
     // Whether no move of v can raise hex h above `floor`: its frames away from v are already at
     // or below it. (The margin, far above rounding and far below the gains asked for, keeps this
@@ -77,11 +100,17 @@ struct Smoother {
     // Whether every hex at v, with v placed at p, has a scaled Jacobian above `floor`; stops at
     // the first that does not, trying hex `first` (v's worst, the likeliest to fail) before the
     // others.
-    bool all_above(Index v, Vec3 p, double floor, Index first) const {
-        if (first >= 0 && !(with(first, v, p) > floor))
+    bool all_above(Index v, Vec3 p, double floor, Index first, Measured& out) const {
+        out.count = 0;
+        auto above = [&](Index h) {
+            const HexJacobians j = jacobians_with(h, v, p);
+            out.add(h, j);
+            return quality(j.scaled) > floor;
+        };
+        if (first >= 0 && !above(first))
             return false;
         for (Index h : mesh.hexes_of_node(v))
-            if (h != first && !(with(h, v, p) > floor))
+            if (h != first && !above(h))
                 return false;
         return true;
     }
@@ -90,6 +119,31 @@ struct Smoother {
         mesh.move_node(v, p);
         for (Index h : mesh.hexes_of_node(v))
             fresh[h] = 0;
+    }
+
+    // The same, with v's hexes as all_above() measured them at p (the very corners the move
+    // gives them, so the very values hex_quality() would compute).
+    void move(Index v, Vec3 p, const Measured& known) {
+        mesh.move_node(v, p);
+        if (known.count != mesh.hexes_of_node(v).size() || known.count > Measured::capacity) {
+            for (Index h : mesh.hexes_of_node(v))
+                fresh[h] = 0;
+            return;
+        }
+        for (std::size_t i = 0; i < known.count; ++i) {
+            const Index h = known.hex[i];
+#ifndef NDEBUG // (the sanitizer build checks that they are)
+            const HexJacobians j = hex_jacobians(mesh.corners(h));
+            if (quality(j.scaled) != known.q[i] ||
+                (!(j.min_corner > 0)) != (known.inverted[i] != 0))
+                throw std::logic_error("smooth: the quality measured for the move of node " +
+                                       std::to_string(v) + " differs from hex " +
+                                       std::to_string(h) + "'s after it");
+#endif
+            qh[h] = known.q[i];
+            inverted[h] = known.inverted[i];
+            fresh[h] = 1;
+        }
     }
 
     // Each node's edge neighbours, gathered once for the nodes that move (the topology does not
@@ -133,9 +187,10 @@ struct Smoother {
 
     // Moves v to p if that raises its local minimum `before` by more than `gain`.
     bool try_move(Index v, Vec3 p, double before, double gain, Index worst) {
-        if (!all_above(v, p, before + gain, worst))
+        Measured m;
+        if (!all_above(v, p, before + gain, worst, m))
             return false;
-        move(v, p);
+        move(v, p, m);
         return true;
     }
 
@@ -144,6 +199,10 @@ struct Smoother {
         const double before = local(v, &worst);
         const auto n = neighbours(v);
         if (n.empty())
+            return false;
+        // (Tested before the centre is computed: most refused nodes of a region whose worst
+        // hexes are set by other corners are refused here, and both tests only refuse.)
+        if (worst >= 0 && capped(worst, v, before + 1e-12))
             return false;
         Vec3 c{};
         double len = 0;
@@ -155,8 +214,6 @@ struct Smoother {
         const Vec3 p = mesh.point(v);
         // Already at the centre of its neighbours (to a millionth of an edge): nothing to gain.
         if (norm(c - p) <= 1e-6 * len / static_cast<double>(n.size()))
-            return false;
-        if (worst >= 0 && capped(worst, v, before + 1e-12))
             return false;
         for (double t : {1.0, 0.5, 0.25})
             if (try_move(v, onto(v, p + t * (c - p)), before, 1e-12, worst))
