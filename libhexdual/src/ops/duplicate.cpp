@@ -8,6 +8,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <span>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -67,6 +68,81 @@ struct NodeSectors {
     int nme_set = -1;
 };
 
+// The nodes of the set, ascending, each with its sectors: a sorted table (looked up by binary
+// search) in place of a tree of a few hundred nodes.
+class NodeTable {
+public:
+    explicit NodeTable(const std::vector<SidedQuad>& quads) {
+        std::vector<Index> ids;
+        ids.reserve(4 * quads.size());
+        for (const auto& q : quads)
+            ids.insert(ids.end(), q.nodes.begin(), q.nodes.end());
+        std::sort(ids.begin(), ids.end());
+        ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+        entries_.resize(ids.size());
+        for (std::size_t k = 0; k < ids.size(); ++k)
+            entries_[k].first = ids[k];
+    }
+    auto begin() { return entries_.begin(); }
+    auto end() { return entries_.end(); }
+    auto begin() const { return entries_.cbegin(); }
+    auto end() const { return entries_.cend(); }
+    NodeSectors& at(Index v) { return entries_[find(v)].second; }
+    const NodeSectors& at(Index v) const { return entries_[find(v)].second; }
+
+private:
+    std::size_t find(Index v) const {
+        const auto it = std::lower_bound(
+            entries_.begin(), entries_.end(), v,
+            [](const std::pair<Index, NodeSectors>& e, Index x) { return e.first < x; });
+        if (it == entries_.end() || it->first != v)
+            throw std::out_of_range("node " + std::to_string(v) + " is not in the set");
+        return static_cast<std::size_t>(it - entries_.begin());
+    }
+    std::vector<std::pair<Index, NodeSectors>> entries_;
+};
+
+// The quads of the set at each of its edges, edges ascending by key and each edge's quads in the
+// set's order: a sorted table rather than a hash map of small vectors (a pillow's quad set has
+// a few thousand edges, each with two quads or so).
+class EdgeQuads {
+public:
+    explicit EdgeQuads(const std::vector<SidedQuad>& quads) {
+        std::vector<std::pair<std::uint64_t, int>> at;
+        at.reserve(4 * quads.size());
+        for (int i = 0; i < static_cast<int>(quads.size()); ++i)
+            for (int k = 0; k < 4; ++k)
+                at.emplace_back(edge_key(quads[i].nodes[k], quads[i].nodes[(k + 1) % 4]), i);
+        std::sort(at.begin(), at.end());
+        quads_.reserve(at.size());
+        for (std::size_t k = 0; k < at.size(); ++k) {
+            if (k == 0 || at[k].first != at[k - 1].first) {
+                keys_.push_back(at[k].first);
+                start_.push_back(quads_.size());
+            }
+            quads_.push_back(at[k].second);
+        }
+        start_.push_back(quads_.size());
+    }
+    std::size_t size() const { return keys_.size(); }
+    std::uint64_t key(std::size_t e) const { return keys_[e]; }
+    std::span<const int> quads(std::size_t e) const {
+        return {quads_.data() + start_[e], start_[e + 1] - start_[e]};
+    }
+    std::span<const int> at(std::uint64_t key) const {
+        const auto it = std::lower_bound(keys_.begin(), keys_.end(), key);
+        if (it == keys_.end() || *it != key)
+            throw std::out_of_range("edge " + std::to_string(key >> 32) + "-" +
+                                    std::to_string(key & 0xffffffffu) + " is not in the set");
+        return quads(static_cast<std::size_t>(it - keys_.begin()));
+    }
+
+private:
+    std::vector<std::uint64_t> keys_;
+    std::vector<std::size_t> start_;
+    std::vector<int> quads_;
+};
+
 // The hexes around a non-manifold edge in cyclic order: branches[i] is a quad of the set, and
 // sectors[i] the hexes between branches[i] and branches[i + 1].
 struct EdgeRing {
@@ -90,15 +166,14 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
             return Refusal{what + ": quad " + qname(quads[i].nodes) + " is given twice", {}};
 
     // Edges of the set and how many of its quads meet at each.
-    std::unordered_map<std::uint64_t, std::vector<int>> edge_quads;
-    for (int i = 0; i < static_cast<int>(quads.size()); ++i)
-        for (int k = 0; k < 4; ++k)
-            edge_quads[edge_key(quads[i].nodes[k], quads[i].nodes[(k + 1) % 4])].push_back(i);
+    const EdgeQuads edge_quads(quads);
     auto split = [](std::uint64_t key) {
         return std::array<Index, 2>{Index(key >> 32), Index(key & 0xffffffffu)};
     };
     std::vector<std::uint64_t> nme_edges;
-    for (const auto& [key, qs] : edge_quads) {
+    for (std::size_t e = 0; e < edge_quads.size(); ++e) {
+        const std::uint64_t key = edge_quads.key(e);
+        const auto qs = edge_quads.quads(e);
         const auto [a, b] = split(key);
         if (qs.size() == 1 && !mesh.is_boundary_edge(a, b))
             return Refusal{what +
@@ -134,10 +209,7 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
     std::sort(nme_edges.begin(), nme_edges.end());
 
     // Sectors around every node of the set.
-    std::map<Index, NodeSectors> nodes;
-    for (const auto& q : quads)
-        for (Index v : q.nodes)
-            nodes.try_emplace(v);
+    NodeTable nodes(quads);
     // (Scratch for every node: a union-find over its hexes, their faces at it, sector numbers.)
     struct AtNode {
         QuadKey key;
@@ -209,11 +281,11 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
             auto [it, fresh] = root_set.emplace(dsu.find(i), static_cast<int>(sets.size()));
             if (fresh) {
                 sets.emplace_back();
-                set_kind.push_back(static_cast<int>(edge_quads[nme_edges[i]].size()));
+                set_kind.push_back(static_cast<int>(edge_quads.at(nme_edges[i]).size()));
             }
             const int s = it->second;
             sets[s].push_back(nme_edges[i]);
-            if (static_cast<int>(edge_quads[nme_edges[i]].size()) != set_kind[s]) {
+            if (static_cast<int>(edge_quads.at(nme_edges[i]).size()) != set_kind[s]) {
                 const auto [a, b] = split(nme_edges[i]);
                 return Refusal{what + ": the non-manifold edge set through edge " + ename(a, b) +
                                    " mixes edges with three and with four quads of the set; "
@@ -272,8 +344,8 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
 
     // Patches: the set's quads joined through manifold edges.
     Dsu patches(quads.size());
-    for (const auto& [key, qs] : edge_quads)
-        if (qs.size() == 2)
+    for (std::size_t e = 0; e < edge_quads.size(); ++e)
+        if (const auto qs = edge_quads.quads(e); qs.size() == 2)
             patches.unite(qs[0], qs[1]);
 
     // Rings around NME edges.
