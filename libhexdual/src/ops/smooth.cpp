@@ -427,19 +427,42 @@ void carry_in(EditableMesh& m, Smoother& s, const std::vector<Index>& nodes,
     if (two_threads)
         meet.wait();
     const double before = measured.get();
-    const std::vector<Vec3>& carried = d[sweeps & 1];
+    // The carried positions, boundary nodes projected back (the trees are safe to query from
+    // two threads; nothing moves until both halves are done), then the moves, then the worst
+    // hex after, measured by halves of `around` (each thread fills its own hexes' cache).
+    std::vector<Vec3>& target = d[sweeps & 1];
+    auto place = [&](std::size_t from, std::size_t to) {
+        for (std::size_t i = from; i < to; ++i) {
+            const Index v = movable[i];
+            const Entity e = m.entity(v);
+            const Vec3 p = m.point(v) + target[i];
+            target[i] = e.dim == Dim::volume ? p : m.project(e, p);
+        }
+    };
+    auto in_halves = [two_threads](std::size_t size, auto&& work) {
+        const std::size_t half = two_threads ? size / 2 : size;
+        auto other = std::async(two_threads ? std::launch::async : std::launch::deferred,
+                                [&] { return work(half, size); });
+        const auto mine = work(0, half);
+        return std::pair{mine, other.get()};
+    };
+    in_halves(n, [&](std::size_t from, std::size_t to) {
+        place(from, to);
+        return 0;
+    });
     std::vector<Vec3> old(n);
     for (std::size_t i = 0; i < n; ++i) {
-        const Index v = movable[i];
-        old[i] = m.point(v);
-        const Entity e = m.entity(v);
-        const Vec3 p = old[i] + carried[i];
-        s.move(v, e.dim == Dim::volume ? p : m.project(e, p));
+        old[i] = m.point(movable[i]);
+        s.move(movable[i], target[i]);
     }
-    double after = 2;
-    for (Index h : around)
-        if (m.alive(h))
-            after = std::min(after, s.hex_quality(h));
+    const auto [after0, after1] = in_halves(around.size(), [&](std::size_t from, std::size_t to) {
+        double q = 2;
+        for (std::size_t k = from; k < to; ++k)
+            if (m.alive(around[k]))
+                q = std::min(q, s.hex_quality(around[k]));
+        return q;
+    });
+    const double after = std::min(after0, after1);
     if (after < before)
         for (std::size_t i = 0; i < n; ++i)
             s.move(movable[i], old[i]);
