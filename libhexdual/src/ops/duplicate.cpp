@@ -82,6 +82,7 @@ public:
         entries_.resize(ids.size());
         for (std::size_t k = 0; k < ids.size(); ++k)
             entries_[k].first = ids[k];
+        ids_ = std::move(ids);
     }
     auto begin() { return entries_.begin(); }
     auto end() { return entries_.end(); }
@@ -92,13 +93,12 @@ public:
 
 private:
     std::size_t find(Index v) const {
-        const auto it = std::lower_bound(
-            entries_.begin(), entries_.end(), v,
-            [](const std::pair<Index, NodeSectors>& e, Index x) { return e.first < x; });
-        if (it == entries_.end() || it->first != v)
+        const auto it = std::lower_bound(ids_.begin(), ids_.end(), v);
+        if (it == ids_.end() || *it != v)
             throw std::out_of_range("node " + std::to_string(v) + " is not in the set");
-        return static_cast<std::size_t>(it - entries_.begin());
+        return static_cast<std::size_t>(it - ids_.begin());
     }
+    std::vector<Index> ids_; // (searched: the entries themselves are large)
     std::vector<std::pair<Index, NodeSectors>> entries_;
 };
 

@@ -29,11 +29,17 @@ plan(const EditableMesh& mesh, const std::vector<Index>& shrink, std::unordered_
     for (Index h : set)
         for (int f = 0; f < 6; ++f) {
             const Quad q = mesh.face_nodes(h, f);
-            const auto hs = mesh.hexes_of_face(q);
-            if (hs.size() != 2)
-                continue;
-            const Index o = hs[0] == h ? hs[1] : hs[0];
-            if (set.count(o))
+            // The hex on the other side of the face, if exactly one: hexes_of_face() without
+            // its list (this runs for six faces of every hex of the set).
+            Index o = -1;
+            int count = 0;
+            for (Index x : mesh.hexes_of_node(q[0]))
+                if (mesh.local_face(x, q) >= 0) {
+                    ++count;
+                    if (x != h)
+                        o = x;
+                }
+            if (count != 2 || set.count(o))
                 continue;
             detail::SidedQuad sq;
             sq.h0 = o;
