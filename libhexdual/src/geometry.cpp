@@ -136,6 +136,25 @@ Vec3 BoundaryGeometry::project(Entity e, Vec3 p) const {
     return p;
 }
 
+Vec3 BoundaryGeometry::project(Entity e, Vec3 p, Vec3 hint) const {
+    switch (e.dim) {
+    case Dim::curve: {
+        if (e.id < 0 || e.id >= static_cast<Index>(trees_->curves.size()) ||
+            trees_->curves[e.id].empty())
+            throw std::out_of_range("no curve " + std::to_string(e.id) + " in the geometry");
+        return to_vec(trees_->curves[e.id].tree().closest_point(to_point(p), to_point(hint)));
+    }
+    case Dim::surface: {
+        const auto it = trees_->surfaces.find(e.id);
+        if (it == trees_->surfaces.end() || it->second.empty())
+            throw std::out_of_range("no surface " + std::to_string(e.id) + " in the geometry");
+        return to_vec(it->second.tree().closest_point(to_point(p), to_point(hint)));
+    }
+    default:
+        return project(e, p);
+    }
+}
+
 struct PolylineDistance::Tree {
     Indexed<SegmentTree, Segments> segments;
     Vec3 single{}; // a one-point polyline

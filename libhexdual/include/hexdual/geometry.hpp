@@ -27,6 +27,9 @@ public:
     Vec3 project(Entity entity, Vec3 p) const;
     Vec3 project_to_surface(std::int32_t surface, Vec3 p) const;
     Vec3 project_to_curve(Index curve, Vec3 p) const;
+    // The same, the search starting from `hint` (a point near the answer, e.g. where the node
+    // was) instead of the trees' nearest reference point: the same closest point, found sooner.
+    Vec3 project(Entity entity, Vec3 p, Vec3 hint) const;
     double distance_to_surface(std::int32_t surface, Vec3 p) const;
 
 private:

@@ -604,9 +604,10 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
             if (!stays)
                 p = pv + shift * (centre(ns.sectors[i]) - pv);
             // A node that stays where it is, on the entity it is on, is already there.
-            pos[i] = ents[i].dim == Dim::volume || (stays && ents[i] == ev)
-                         ? p
-                         : mesh.project(ents[i], p);
+            // A copy on v's own entity starts its search from v, which lies on that entity.
+            pos[i] = ents[i].dim == Dim::volume || (stays && ents[i] == ev) ? p
+                     : ents[i] == ev ? mesh.geometry().project(ents[i], p, pv)
+                                     : mesh.project(ents[i], p);
         }
         int vertex_copies = 0;
         for (int i = 0; i < n; ++i)
