@@ -89,6 +89,32 @@ TEST(BoundaryGeometry, CurvedWallProjectionIsWithinTheFacetingError) {
     }
 }
 
+// A hinted projection starts its search from a point of the entity (where the node was) and
+// must end at the closest point all the same: on the faceted wall of a ring, for points
+// around it, hinted from a node of the wall that is far from the answer.
+TEST(BoundaryGeometry, AHintedProjectionFindsTheSameClosestPoint) {
+    // (Cross-section 2 x 1: its corner nodes lie on curves, its middle nodes on surfaces.)
+    const HexMesh m = test::make_twisted_ring(2, 0, 48, 6);
+    const Topology t(m);
+    const Classification c = classify(m, t);
+    const BoundaryGeometry g(m, t, c);
+    int on_surfaces = 0, on_curves = 0;
+    for (Index v = 0; v < static_cast<Index>(m.points.size()); v += 5) {
+        const Entity e = c.node[v];
+        if (e.dim != Dim::surface && e.dim != Dim::curve)
+            continue;
+        const Vec3 hint = m.points[v];
+        for (double angle : {0.3, 1.7, 3.1, 5.0}) {
+            const Vec3 p{6.8 * std::cos(angle), 6.8 * std::sin(angle), 0.7};
+            const Vec3 plain = g.project(e, p), hinted = g.project(e, p, hint);
+            EXPECT_NEAR(norm(hinted - plain), 0.0, 1e-12) << "node " << v << " at " << angle;
+            ++(e.dim == Dim::surface ? on_surfaces : on_curves);
+        }
+    }
+    EXPECT_GT(on_surfaces, 20);
+    EXPECT_GT(on_curves, 20);
+}
+
 TEST(PolylineDistance, DistancesToAnLShapedPolyline) {
     const PolylineDistance d({{0, 0, 0}, {2, 0, 0}, {2, 3, 0}});
     EXPECT_DOUBLE_EQ(d.distance({1, 1, 0}), 1.0);
