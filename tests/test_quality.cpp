@@ -120,3 +120,39 @@ TEST(ScaledJacobianAwayFrom, BoundsEveryMoveOfThatCorner) {
     EXPECT_EQ(scaled_jacobian_away_from(d, 0), -1.0);
     EXPECT_DOUBLE_EQ(scaled_jacobian_away_from(unit_cube(), 3), 1.0);
 }
+
+// MovingCorner::at(x) is hex_jacobians() of the hex with that corner at x, and away() is
+// scaled_jacobian_away_from(), bit for bit, for every corner and for positions near and far
+// (inverted and degenerate ones included).
+TEST(MovingCorner, IsHexJacobiansOfTheMovedHexBitForBit) {
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> jitter(-0.3, 0.3), far(-1.5, 1.5);
+    int inverted = 0;
+    for (int n = 0; n < 400; ++n) {
+        auto c = unit_cube();
+        for (auto& p : c)
+            p = Vec3{p.x + jitter(rng), p.y + jitter(rng), p.z + jitter(rng)};
+        const int k = n % 8;
+        const MovingCorner moving(c, k);
+        EXPECT_EQ(moving.away(), scaled_jacobian_away_from(c, k)) << n;
+        for (int m = 0; m < 10; ++m) {
+            auto moved = c;
+            moved[k] = Vec3{c[k].x + far(rng), c[k].y + far(rng), c[k].z + far(rng)};
+            const HexJacobians want = hex_jacobians(moved), got = moving.at(moved[k]);
+            ASSERT_EQ(got.scaled.has_value(), want.scaled.has_value()) << n << " " << m;
+            if (want.scaled) {
+                EXPECT_EQ(*got.scaled, *want.scaled) << n << " " << m;
+            }
+            EXPECT_EQ(got.min_corner, want.min_corner) << n << " " << m;
+            inverted += want.min_corner <= 0;
+        }
+        // Back where it was: the hex as it is.
+        EXPECT_EQ(moving.at(c[k]).scaled, hex_jacobians(c).scaled) << n;
+    }
+    EXPECT_GT(inverted, 100); // far moves invert the hex: both signs are compared
+    auto d = unit_cube();
+    const MovingCorner onto(d, 1);
+    EXPECT_FALSE(onto.at(d[0]).scaled.has_value()); // corner 1 onto corner 0: degenerate
+    d[6] = d[7]; // the frames at 6 and 7, both away from corner 0, degenerate
+    EXPECT_EQ(MovingCorner(d, 0).away(), -1.0);
+}

@@ -57,6 +57,54 @@ HexJacobians hex_jacobians(const std::array<Vec3, 8>& p) {
     return {worst.det / std::sqrt(worst.lengths), low};
 }
 
+MovingCorner::MovingCorner(const std::array<Vec3, 8>& p, int corner) : p_(p), corner_(corner) {
+    for (int k = 0; k < 8; ++k) {
+        const auto& f = hex::corner_frames[k];
+        moves_[k] = k == corner || f[0] == corner || f[1] == corner || f[2] == corner;
+        if (moves_[k])
+            continue;
+        const Frame fr = frame(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
+        fixed_[k] = {fr.det, fr.lengths, fr.degenerate};
+    }
+}
+
+double MovingCorner::away() const {
+    double low = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 8; ++k) {
+        if (moves_[k])
+            continue;
+        if (fixed_[k].degenerate)
+            return -1.0;
+        low = std::min(low, fixed_[k].det / std::sqrt(fixed_[k].lengths));
+    }
+    return low;
+}
+
+// hex_jacobians() step for step, the fixed frames taken as they were computed.
+HexJacobians MovingCorner::at(Vec3 x) const {
+    std::array<Vec3, 8> p = p_;
+    p[corner_] = x;
+    std::array<Vec3, 3> axis{};
+    for (int e = 0; e < 12; ++e)
+        axis[hex::edge_class(e)] =
+            axis[hex::edge_class(e)] + (p[hex::edges[e][1]] - p[hex::edges[e][0]]);
+    Frame worst = frame(axis[0], axis[1], axis[2]);
+    bool degenerate = worst.degenerate;
+    double low = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 8; ++k) {
+        const auto& f = hex::corner_frames[k];
+        const Frame fr = moves_[k] ? frame(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k])
+                                   : Frame{fixed_[k].det, fixed_[k].lengths, fixed_[k].degenerate};
+        degenerate |= fr.degenerate;
+        low = std::min(low, fr.det);
+        if (smaller(fr, worst))
+            worst = fr;
+    }
+    if (degenerate)
+        return {std::nullopt, low};
+    return {worst.det / std::sqrt(worst.lengths), low};
+}
+
 std::optional<double> scaled_jacobian(const std::array<Vec3, 8>& p) {
     return hex_jacobians(p).scaled;
 }

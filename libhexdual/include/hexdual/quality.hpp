@@ -28,6 +28,27 @@ struct HexJacobians {
 };
 HexJacobians hex_jacobians(const std::array<Vec3, 8>& corners);
 
+// One corner of a hex moving, the other seven fixed (a smoother trying positions for a node):
+// at(x) is hex_jacobians() of the hex with that corner at x, bit for bit, without computing
+// again the four corner frames the moving corner is not in.
+class MovingCorner {
+public:
+    MovingCorner(const std::array<Vec3, 8>& corners, int corner);
+    HexJacobians at(Vec3 x) const;
+    // scaled_jacobian_away_from(corners, corner), bit for bit, from the fixed frames.
+    double away() const;
+
+private:
+    struct Fixed {
+        double det = 0, lengths = 0;
+        bool degenerate = false;
+    };
+    std::array<Vec3, 8> p_;
+    int corner_;
+    std::array<Fixed, 8> fixed_{}; // the frames at corners whose frame does not contain corner_
+    std::array<bool, 8> moves_{};  // whether corner c's frame contains corner_
+};
+
 // The exact volume of a trilinear hex (2x2x2 Gauss quadrature of det J, exact for trilinear maps).
 double hex_volume(const std::array<Vec3, 8>& corners);
 

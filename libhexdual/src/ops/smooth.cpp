@@ -76,11 +76,16 @@ struct Smoother {
         }
     };
 
-    // Whether no move of v can raise hex h above `floor`: its frames away from v are already at
-    // or below it. (The margin, far above rounding and far below the gains asked for, keeps this
-    // from refusing a move that all_above would take.)
-    bool capped(Index h, Index v, double floor) const {
-        return scaled_jacobian_away_from(mesh.corners(h), mesh.local_corner(h, v)) <= floor - 1e-13;
+    // Hex h with its corner at v free to move (its frames away from v computed once).
+    MovingCorner moving(Index h, Index v) const {
+        return MovingCorner(mesh.corners(h), mesh.local_corner(h, v));
+    }
+
+    // Whether no move of v can raise the hex above `floor`: its frames away from v are already
+    // at or below it. (The margin, far above rounding and far below the gains asked for, keeps
+    // this from refusing a move that all_above would take.)
+    static bool capped(const MovingCorner& hex, double floor) {
+        return hex.away() <= floor - 1e-13;
     }
 
     // Smallest scaled Jacobian of the hexes at v as they are.
@@ -100,10 +105,13 @@ struct Smoother {
     // Whether every hex at v, with v placed at p, has a scaled Jacobian above `floor`; stops at
     // the first that does not, trying hex `first` (v's worst, the likeliest to fail) before the
     // others.
-    bool all_above(Index v, Vec3 p, double floor, Index first, Measured& out) const {
+    // (`first_moving`: hex `first` with v free, if at hand.)
+    bool all_above(Index v, Vec3 p, double floor, Index first, Measured& out,
+                   const MovingCorner* first_moving) const {
         out.count = 0;
         auto above = [&](Index h) {
-            const HexJacobians j = jacobians_with(h, v, p);
+            const HexJacobians j =
+                h == first && first_moving ? first_moving->at(p) : jacobians_with(h, v, p);
             out.add(h, j);
             return quality(j.scaled) > floor;
         };
@@ -186,9 +194,10 @@ struct Smoother {
     }
 
     // Moves v to p if that raises its local minimum `before` by more than `gain`.
-    bool try_move(Index v, Vec3 p, double before, double gain, Index worst) {
+    bool try_move(Index v, Vec3 p, double before, double gain, Index worst,
+                  const MovingCorner* worst_moving) {
         Measured m;
-        if (!all_above(v, p, before + gain, worst, m))
+        if (!all_above(v, p, before + gain, worst, m, worst_moving))
             return false;
         move(v, p, m);
         return true;
@@ -202,8 +211,12 @@ struct Smoother {
             return false;
         // (Tested before the centre is computed: most refused nodes of a region whose worst
         // hexes are set by other corners are refused here, and both tests only refuse.)
-        if (worst >= 0 && capped(worst, v, before + 1e-12))
-            return false;
+        std::optional<MovingCorner> wm;
+        if (worst >= 0) {
+            wm.emplace(moving(worst, v));
+            if (capped(*wm, before + 1e-12))
+                return false;
+        }
         Vec3 c{};
         double len = 0;
         for (Index w : n) {
@@ -216,7 +229,7 @@ struct Smoother {
         if (norm(c - p) <= 1e-6 * len / static_cast<double>(n.size()))
             return false;
         for (double t : {1.0, 0.5, 0.25})
-            if (try_move(v, onto(v, p + t * (c - p)), before, 1e-12, worst))
+            if (try_move(v, onto(v, p + t * (c - p)), before, 1e-12, worst, wm ? &*wm : nullptr))
                 return true;
         return false;
     }
@@ -225,13 +238,16 @@ struct Smoother {
         Index worst = -1;
         const Vec3 p = mesh.point(v);
         const double f0 = local(v, &worst);
-        if (worst < 0 || f0 >= 1 - 1e-12 || capped(worst, v, f0 + 1e-6))
+        if (worst < 0 || f0 >= 1 - 1e-12)
+            return false;
+        const MovingCorner wm = moving(worst, v);
+        if (capped(wm, f0 + 1e-6))
             return false;
         const double L = mean_edge(v);
         if (!(L > 0))
             return false;
         const double h = 1e-4 * L;
-        auto q = [&](Vec3 x) { return with(worst, v, x); };
+        auto q = [&](Vec3 x) { return quality(wm.at(x).scaled); };
         const Vec3 g{(q(p + Vec3{h, 0, 0}) - q(p - Vec3{h, 0, 0})) / (2 * h),
                      (q(p + Vec3{0, h, 0}) - q(p - Vec3{0, h, 0})) / (2 * h),
                      (q(p + Vec3{0, 0, h}) - q(p - Vec3{0, 0, h})) / (2 * h)};
@@ -242,7 +258,7 @@ struct Smoother {
         // A step must gain at least 1e-6 in scaled Jacobian: smaller gains are invisible in any
         // report and would keep every node of a converged region moving forever.
         for (double t : {0.2, 0.1, 0.05, 0.02, 0.005})
-            if (try_move(v, onto(v, p + (t * L) * d), f0, 1e-6, worst))
+            if (try_move(v, onto(v, p + (t * L) * d), f0, 1e-6, worst, &wm))
                 return true;
         return false;
     }
