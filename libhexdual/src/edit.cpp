@@ -121,12 +121,19 @@ Quad EditableMesh::face_nodes(Index h, int f) const {
 }
 
 void EditableMesh::edge_neighbours(Index v, std::vector<Index>& out) const {
+    // Each neighbour comes up two to four times (once per hex around its edge), and a node has
+    // half a dozen or so: kept once each as they come, then sorted, which is cheaper than
+    // sorting all of them and removing the repeats.
     out.clear();
     for (Index h : node_hexes_[v])
-        for (int n : hex::corner_frames[local_corner(h, v)])
-            out.push_back(hexes_[h][n]);
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
+        for (int n : hex::corner_frames[local_corner(h, v)]) {
+            const Index w = hexes_[h][n];
+            if (std::find(out.begin(), out.end(), w) == out.end())
+                out.push_back(w);
+        }
+    for (std::size_t i = 1; i < out.size(); ++i) // insertion sort: a few entries
+        for (std::size_t j = i; j > 0 && out[j] < out[j - 1]; --j)
+            std::swap(out[j], out[j - 1]);
 }
 
 std::vector<Index> EditableMesh::hexes_of_edge(Index a, Index b) const {
