@@ -17,8 +17,13 @@ TEST(Edit, EdgeAndFaceIncidencesAgreeWithTopology) {
         EXPECT_EQ(m.hexes_of_edge(a, b).size(), t.edge_hexes(e).size());
         EXPECT_EQ(m.is_boundary_edge(a, b), t.boundary_edges()[e]);
     }
-    for (Index q = 0; q < t.num_quads(); ++q)
+    for (Index q = 0; q < t.num_quads(); ++q) {
         EXPECT_EQ(m.hexes_of_face(t.quad_nodes(q)).size(), t.is_boundary_quad(q) ? 1u : 2u);
+        EXPECT_EQ(m.face_hex_count(t.quad_nodes(q)), t.is_boundary_quad(q) ? 1 : 2);
+    }
+    // Four nodes of one hex that are not one of its faces (a diagonal section): no hex has it.
+    const Hex& h = g.hexes[0];
+    EXPECT_EQ(m.face_hex_count({h[0], h[1], h[6], h[7]}), 0);
 }
 
 TEST(Edit, TheSheetThroughAnEdgeIsTheSameAsTheKernels) {

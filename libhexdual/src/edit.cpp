@@ -152,6 +152,13 @@ std::vector<Index> EditableMesh::hexes_of_face(const Quad& q) const {
     return out;
 }
 
+int EditableMesh::face_hex_count(const Quad& q) const {
+    int n = 0;
+    for (Index h : node_hexes_[q[0]])
+        n += local_face(h, q) >= 0 ? 1 : 0;
+    return n;
+}
+
 std::vector<std::int32_t> EditableMesh::edge_surfaces(Index a, Index b) const {
     std::vector<std::int32_t> out;
     for (Index h : hexes_of_edge(a, b)) {
@@ -160,7 +167,7 @@ std::vector<std::int32_t> EditableMesh::edge_surfaces(Index a, Index b) const {
             if (std::find(q.begin(), q.end(), a) == q.end() ||
                 std::find(q.begin(), q.end(), b) == q.end())
                 continue;
-            if (hexes_of_face(q).size() == 1)
+            if (face_hex_count(q) == 1)
                 out.push_back(quad_surface(q));
         }
     }
@@ -174,7 +181,7 @@ bool EditableMesh::is_boundary_edge(Index a, Index b) const {
         for (int f = 0; f < 6; ++f) {
             const Quad q = face_nodes(h, f);
             if (std::find(q.begin(), q.end(), a) != q.end() &&
-                std::find(q.begin(), q.end(), b) != q.end() && hexes_of_face(q).size() == 1)
+                std::find(q.begin(), q.end(), b) != q.end() && face_hex_count(q) == 1)
                 return true;
         }
     return false;

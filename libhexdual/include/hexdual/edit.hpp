@@ -166,6 +166,8 @@ public:
     // The nodes joined to v by an edge, ascending, each once (into `out`, which is cleared).
     void edge_neighbours(Index v, std::vector<Index>& out) const;
     std::vector<Index> hexes_of_face(const Quad& q) const;
+    // hexes_of_face(q).size(), without the list (1: a boundary face, 2: an inner one).
+    int face_hex_count(const Quad& q) const;
     Quad face_nodes(Index h, int f) const; // in outward order
     bool is_boundary_edge(Index a, Index b) const;
     // Surfaces of the boundary quads that contain edge a-b (0, 1 or 2 of them, sorted, unique).

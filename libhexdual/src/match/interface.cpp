@@ -194,7 +194,7 @@ InterfaceMesh build_interface(const EditableMesh& mesh, std::int32_t surface) {
                     all = all && on_surface(mesh, w, surface);
                 if (!all)
                     continue;
-                if (mesh.hexes_of_face(q).size() != 1 || mesh.quad_surface(q) != surface)
+                if (mesh.face_hex_count(q) != 1 || mesh.quad_surface(q) != surface)
                     continue;
                 I.quads.push_back(q);
                 I.hexes.push_back(h);

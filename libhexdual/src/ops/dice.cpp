@@ -84,7 +84,7 @@ EditResult dice_sheet(EditableMesh& mesh, Index a, Index b, int copies, const Op
         std::array<std::int32_t, 6> fs;
         for (int f = 0; f < 6; ++f) {
             const Quad q = mesh.face_nodes(h, f);
-            fs[f] = mesh.hexes_of_face(q).size() == 1 ? mesh.quad_surface(q) : -2;
+            fs[f] = mesh.face_hex_count(q) == 1 ? mesh.quad_surface(q) : -2;
         }
         face_surface[h] = fs;
     }

@@ -259,7 +259,7 @@ std::variant<MergePlan, Refusal> plan_merge(const EditableMesh& mesh,
                     const Quad q = mesh.face_nodes(h, f);
                     if (std::find(q.begin(), q.end(), v) == q.end() || have.count(QuadKey(q)))
                         continue;
-                    if (mesh.hexes_of_face(q).size() == 1) {
+                    if (mesh.face_hex_count(q) == 1) {
                         have.insert(QuadKey(q));
                         bquads.push_back(q);
                     }
