@@ -33,9 +33,13 @@ inline bool smaller(const Frame& x, const Frame& y) {
 
 } // namespace
 
+namespace {
+
 // The centre frame and the eight corner frames; the smallest scaled one, and the smallest corner
-// determinant on the way (the same determinants min_corner_jacobian computes).
-HexJacobians hex_jacobians(const std::array<Vec3, 8>& p) {
+// determinant on the way (the same determinants min_corner_jacobian computes). `corner(k)` gives
+// corner k's frame: computed, or kept from before (MovingCorner), in the same order either way.
+template <class CornerFrame>
+HexJacobians jacobians_of(const std::array<Vec3, 8>& p, CornerFrame&& corner) {
     // Centre frame: each principal axis is the sum of the four parallel edges of its class.
     std::array<Vec3, 3> axis{};
     for (int e = 0; e < 12; ++e)
@@ -45,8 +49,7 @@ HexJacobians hex_jacobians(const std::array<Vec3, 8>& p) {
     bool degenerate = worst.degenerate;
     double low = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 8; ++k) {
-        const auto& f = hex::corner_frames[k];
-        const Frame fr = frame(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
+        const Frame fr = corner(k);
         degenerate |= fr.degenerate;
         low = std::min(low, fr.det);
         if (smaller(fr, worst))
@@ -57,13 +60,24 @@ HexJacobians hex_jacobians(const std::array<Vec3, 8>& p) {
     return {worst.det / std::sqrt(worst.lengths), low};
 }
 
+inline Frame corner_frame(const std::array<Vec3, 8>& p, int k) {
+    const auto& f = hex::corner_frames[k];
+    return frame(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
+}
+
+} // namespace
+
+HexJacobians hex_jacobians(const std::array<Vec3, 8>& p) {
+    return jacobians_of(p, [&p](int k) { return corner_frame(p, k); });
+}
+
 MovingCorner::MovingCorner(const std::array<Vec3, 8>& p, int corner) : p_(p), corner_(corner) {
     for (int k = 0; k < 8; ++k) {
         const auto& f = hex::corner_frames[k];
         moves_[k] = k == corner || f[0] == corner || f[1] == corner || f[2] == corner;
         if (moves_[k])
             continue;
-        const Frame fr = frame(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
+        const Frame fr = corner_frame(p, k);
         fixed_[k] = {fr.det, fr.lengths, fr.degenerate};
     }
 }
@@ -84,25 +98,10 @@ double MovingCorner::away() const {
 HexJacobians MovingCorner::at(Vec3 x) const {
     std::array<Vec3, 8> p = p_;
     p[corner_] = x;
-    std::array<Vec3, 3> axis{};
-    for (int e = 0; e < 12; ++e)
-        axis[hex::edge_class(e)] =
-            axis[hex::edge_class(e)] + (p[hex::edges[e][1]] - p[hex::edges[e][0]]);
-    Frame worst = frame(axis[0], axis[1], axis[2]);
-    bool degenerate = worst.degenerate;
-    double low = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 8; ++k) {
-        const auto& f = hex::corner_frames[k];
-        const Frame fr = moves_[k] ? frame(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k])
-                                   : Frame{fixed_[k].det, fixed_[k].lengths, fixed_[k].degenerate};
-        degenerate |= fr.degenerate;
-        low = std::min(low, fr.det);
-        if (smaller(fr, worst))
-            worst = fr;
-    }
-    if (degenerate)
-        return {std::nullopt, low};
-    return {worst.det / std::sqrt(worst.lengths), low};
+    return jacobians_of(p, [&](int k) {
+        return moves_[k] ? corner_frame(p, k)
+                         : Frame{fixed_[k].det, fixed_[k].lengths, fixed_[k].degenerate};
+    });
 }
 
 std::optional<double> scaled_jacobian(const std::array<Vec3, 8>& p) {
