@@ -336,19 +336,33 @@ struct Pairing {
 };
 
 // Strict pairs (delta) and the relaxed, order-preserving alignment (gamma) per family.
+// `kept_a` / `kept_b`: the distance trees of a side's chords, if that side keeps them from
+// round to round (a side that may not change keeps its interface); built here otherwise.
 Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const EditableMesh& mb,
-                    const InterfaceMesh& b, double delta, double gamma) {
+                    const InterfaceMesh& b, double delta, double gamma,
+                    const std::vector<PolylineDistance>* kept_a = nullptr,
+                    const std::vector<PolylineDistance>* kept_b = nullptr) {
     const auto to_b = segment_map(ma, a, mb, b);
     std::vector<int> identity(b.segments.size());
     for (std::size_t i = 0; i < identity.size(); ++i)
         identity[i] = static_cast<int>(i);
     const auto fa = in_frame(a, to_b, mb, b);
     const auto fb = in_frame(b, identity, mb, b);
-    std::vector<PolylineDistance> da, db;
-    for (const auto& c : a.chords)
-        da.emplace_back(c.polyline);
-    for (const auto& c : b.chords)
-        db.emplace_back(c.polyline);
+    std::vector<PolylineDistance> own_a, own_b;
+    auto trees = [](const InterfaceMesh& I, const std::vector<PolylineDistance>* kept,
+                    std::vector<PolylineDistance>& own) -> const std::vector<PolylineDistance>& {
+        if (kept) {
+            if (kept->size() != I.chords.size())
+                throw std::logic_error("pair_chords: kept chord trees are not the interface's");
+            return *kept;
+        }
+        own.reserve(I.chords.size());
+        for (const auto& c : I.chords)
+            own.emplace_back(c.polyline);
+        return own;
+    };
+    const std::vector<PolylineDistance>& da = trees(a, kept_a, own_a);
+    const std::vector<PolylineDistance>& db = trees(b, kept_b, own_b);
 
     std::map<std::array<int, 2>, std::pair<std::vector<FrameChord>, std::vector<FrameChord>>>
         families;
@@ -1626,6 +1640,13 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                          : o.modify == Modify::b ? 'B'
                          : quads_a0 <= quads_b0  ? 'A'
                                                  : 'B';
+    // A side that may not change keeps its interface, and so its chords' distance trees: they
+    // are built once, not in every round's pairing.
+    std::vector<PolylineDistance> kept_a, kept_b;
+    for (const auto& [s, I, kept] : {std::tuple{&a, &ia, &kept_a}, std::tuple{&b, &ib, &kept_b}})
+        if (!s->modifiable)
+            for (const auto& c : I->chords)
+                kept->emplace_back(c.polyline);
     int ops_done = 0;
     std::size_t first_unpaired = 0;
     Index last_chords_a = 0, last_chords_b = 0;
@@ -1646,7 +1667,8 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
         }
         last_chords_a = static_cast<Index>(ia.chords.size());
         last_chords_b = static_cast<Index>(ib.chords.size());
-        Pairing P = pair_chords(*a.mesh, ia, *b.mesh, ib, rep.delta, rep.gamma);
+        Pairing P = pair_chords(*a.mesh, ia, *b.mesh, ib, rep.delta, rep.gamma,
+                                a.modifiable ? nullptr : &kept_a, b.modifiable ? nullptr : &kept_b);
         pairing_seconds += std::chrono::duration<double>(Clock::now() - tp).count();
         if (first) {
             rep.pairs_initial = P.strict;
