@@ -104,18 +104,30 @@ BoundaryGeometry::~BoundaryGeometry() = default;
 BoundaryGeometry::BoundaryGeometry(BoundaryGeometry&&) noexcept = default;
 BoundaryGeometry& BoundaryGeometry::operator=(BoundaryGeometry&&) noexcept = default;
 
-Vec3 BoundaryGeometry::project_to_surface(std::int32_t surface, Vec3 p) const {
+Vec3 BoundaryGeometry::onto_surface(std::int32_t surface, Vec3 p, const Vec3* hint) const {
     const auto it = trees_->surfaces.find(surface);
     if (it == trees_->surfaces.end() || it->second.empty())
         throw std::out_of_range("no surface " + std::to_string(surface) + " in the geometry");
-    return to_vec(it->second.tree().closest_point(to_point(p)));
+    const auto& tree = it->second.tree();
+    return to_vec(hint ? tree.closest_point(to_point(p), to_point(*hint))
+                       : tree.closest_point(to_point(p)));
 }
 
-Vec3 BoundaryGeometry::project_to_curve(Index curve, Vec3 p) const {
+Vec3 BoundaryGeometry::onto_curve(Index curve, Vec3 p, const Vec3* hint) const {
     if (curve < 0 || curve >= static_cast<Index>(trees_->curves.size()) ||
         trees_->curves[curve].empty())
         throw std::out_of_range("no curve " + std::to_string(curve) + " in the geometry");
-    return to_vec(trees_->curves[curve].tree().closest_point(to_point(p)));
+    const auto& tree = trees_->curves[curve].tree();
+    return to_vec(hint ? tree.closest_point(to_point(p), to_point(*hint))
+                       : tree.closest_point(to_point(p)));
+}
+
+Vec3 BoundaryGeometry::project_to_surface(std::int32_t surface, Vec3 p) const {
+    return onto_surface(surface, p, nullptr);
+}
+
+Vec3 BoundaryGeometry::project_to_curve(Index curve, Vec3 p) const {
+    return onto_curve(curve, p, nullptr);
 }
 
 double BoundaryGeometry::distance_to_surface(std::int32_t surface, Vec3 p) const {
@@ -138,18 +150,10 @@ Vec3 BoundaryGeometry::project(Entity e, Vec3 p) const {
 
 Vec3 BoundaryGeometry::project(Entity e, Vec3 p, Vec3 hint) const {
     switch (e.dim) {
-    case Dim::curve: {
-        if (e.id < 0 || e.id >= static_cast<Index>(trees_->curves.size()) ||
-            trees_->curves[e.id].empty())
-            throw std::out_of_range("no curve " + std::to_string(e.id) + " in the geometry");
-        return to_vec(trees_->curves[e.id].tree().closest_point(to_point(p), to_point(hint)));
-    }
-    case Dim::surface: {
-        const auto it = trees_->surfaces.find(e.id);
-        if (it == trees_->surfaces.end() || it->second.empty())
-            throw std::out_of_range("no surface " + std::to_string(e.id) + " in the geometry");
-        return to_vec(it->second.tree().closest_point(to_point(p), to_point(hint)));
-    }
+    case Dim::curve:
+        return onto_curve(e.id, p, &hint);
+    case Dim::surface:
+        return onto_surface(e.id, p, &hint);
     default:
         return project(e, p);
     }

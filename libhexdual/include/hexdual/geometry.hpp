@@ -33,6 +33,9 @@ public:
     double distance_to_surface(std::int32_t surface, Vec3 p) const;
 
 private:
+    // (The search from `hint` when one is given.)
+    Vec3 onto_surface(std::int32_t surface, Vec3 p, const Vec3* hint) const;
+    Vec3 onto_curve(Index curve, Vec3 p, const Vec3* hint) const;
     struct Trees;
     std::unique_ptr<Trees> trees_;
 };

@@ -55,8 +55,6 @@ struct Smoother {
         return hex_jacobians(c);
     }
 
-    double with(Index h, Index v, Vec3 p) const { return quality(jacobians_with(h, v, p).scaled); }
-
     // What all_above() measured of v's hexes with v moved, so that the move need not measure
     // them again: valid when `count` is the number of v's hexes (it stops at the first failure,
     // and a node with more hexes than fit is not recorded).
