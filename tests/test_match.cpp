@@ -245,6 +245,55 @@ TEST(Match, APillowedStripIsNotTakenBackByTheNextExtraction) {
     EXPECT_GT(strips, 0);
 }
 
+// Both sides free on the paved face: B, the coarser, takes the insertions, and dices the same
+// sheet again and again (each dice's copies pair with none of A's winding chords), until the
+// run reaches 264 operations (4 per chord, plus 16) in a mesh grown tenfold, after half a minute.
+// A run stops once twice as many operations as there were unpaired chords (at least 32) have
+// not left fewer chords unpaired than the fewest so far, each chord saying so; nothing else
+// changes, so every run that does progress ends as before.
+TEST(Match, ARunThatStopsProgressingStopsBeforeTheOperationLimit) {
+    const HexMesh paved = io::read(resources / "paved-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-b.msh");
+    try {
+        match_interface(paved, mapped, modify(Modify::both));
+        FAIL() << "the paved face against the mapped one, both free, is not expected to match";
+    } catch (const MatchError& e) {
+        const MatchReport& rep = e.report();
+        const int unpaired = static_cast<int>(rep.chords_a + rep.chords_b - 2 * rep.pairs_relaxed);
+        ASSERT_EQ(unpaired, 32);
+        const int window = std::max(32, 2 * unpaired);
+        const auto ops = static_cast<int>(e.operations().size());
+        EXPECT_LT(ops, 4 * static_cast<int>(rep.chords_a + rep.chords_b) + 16);
+        EXPECT_GE(ops, window);
+        ASSERT_FALSE(rep.unmatched.empty());
+        int said = 0;
+        for (const UnmatchedChord& u : rep.unmatched)
+            if (u.reason.rfind("no progress: the last " + std::to_string(window) + " operations",
+                               0) == 0)
+                ++said;
+        EXPECT_GT(said, 0);
+        for (const UnmatchedChord& u : rep.unmatched)
+            EXPECT_EQ(u.reason.find("operation limit"), std::string::npos) << u.reason;
+    }
+}
+
+// An operation limit given is the user's: the run goes on to it, progress or not.
+TEST(Match, AGivenOperationLimitIsTheOnlyOneThatStopsTheRun) {
+    const HexMesh paved = io::read(resources / "paved-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-b.msh");
+    MatchOptions o = modify(Modify::both);
+    o.max_operations = 70; // past the 64 after which the automatic limit stops this run
+    try {
+        match_interface(paved, mapped, o);
+        FAIL() << "the paved face against the mapped one, both free, is not expected to match";
+    } catch (const MatchError& e) {
+        ASSERT_FALSE(e.report().unmatched.empty());
+        EXPECT_GE(e.operations().size(), 70u);
+        for (const UnmatchedChord& u : e.report().unmatched)
+            EXPECT_EQ(u.reason.find("no progress"), std::string::npos) << u.reason;
+    }
+}
+
 // ---- the paper's Section 5.2 ---------------------------------------------------------------
 
 // 21 x 24 mapped plate against the 29 x 30 stiffener face, only the plate changing: exactly

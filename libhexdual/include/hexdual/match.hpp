@@ -56,7 +56,10 @@ struct MatchOptions {
     // Interface surface of each side, by id or name; empty: found automatically (the surface
     // of A whose quads lie within beta of B's boundary, and vice versa).
     std::string surface_a, surface_b;
-    int max_operations = 0; // 0: 4 per chord of both sides, plus 16
+    // 0: 4 per chord of both sides, plus 16; and a run stops sooner once twice as many
+    // operations as it started with unpaired chords (at least 32) have not left fewer chords
+    // unpaired than the fewest so far. A number given: only it stops the run.
+    int max_operations = 0;
     // Called with a step name and the fraction done (0..1), for progress display.
     std::function<void(const std::string&, double)> progress;
 };

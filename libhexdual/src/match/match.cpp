@@ -1649,6 +1649,15 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                 kept->emplace_back(c.polyline);
     int ops_done = 0;
     std::size_t first_unpaired = 0;
+    // Progress: the fewest chords left unpaired so far, and when. A run that goes twice as many
+    // operations as it started with unpaired chords (at least 32) without a new fewest is going
+    // round in circles (the same sheet diced again and again, a dice undone by an extraction):
+    // with the automatic operation limit, it stops there, as at the limit. (A limit given is
+    // the user's: then only it stops the run.)
+    std::size_t fewest = std::numeric_limits<std::size_t>::max();
+    int ops_at_fewest = 0, stall_after = 0;
+    bool stalled = false;
+    auto out_of_ops = [&] { return ops_done >= max_ops || stalled; };
     Index last_chords_a = 0, last_chords_b = 0;
     double pairing_seconds = 0, op_seconds = 0;
     for (bool first = true;; first = false) {
@@ -1676,6 +1685,13 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
             first_unpaired = P.un_a.size() + P.un_b.size();
             a.layers_wanted = static_cast<int>(P.un_a.size()) + 2;
             b.layers_wanted = static_cast<int>(P.un_b.size()) + 2;
+            stall_after = std::max(32, 2 * static_cast<int>(first_unpaired));
+        }
+        if (const std::size_t un = P.un_a.size() + P.un_b.size(); un < fewest) {
+            fewest = un;
+            ops_at_fewest = ops_done;
+        } else if (o.max_operations <= 0 && ops_done - ops_at_fewest >= stall_after) {
+            stalled = true;
         }
         if (P.un_a.empty() && P.un_b.empty()) {
             // Every chord is paired. Where two chords cross differently from their partners,
@@ -1702,7 +1718,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
         bool progressed = false;
         // First the aligned families: dice where a chord faces a run of unpaired ones.
         for (Side* t : {&a, &b}) {
-            if (progressed || ops_done >= max_ops)
+            if (progressed || out_of_ops())
                 break;
             if (!t->modifiable || (o.modify == Modify::both && t->name != primary))
                 continue;
@@ -1774,7 +1790,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                     }
             }
         }
-        if (!progressed && ops_done < max_ops) {
+        if (!progressed && !out_of_ops()) {
             // Each unpaired chord with the operations to try, in order (rules 3.a.i-iv): when
             // both sides may change, the coarser side takes insertions and gives up its own
             // unpaired chords by extraction first. Insertions are done before extractions, so
@@ -1875,7 +1891,12 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                             u.reason = s.reason;
                     }
                 if (u.reason.empty())
-                    u.reason = ops_done >= max_ops ? "operation limit reached" : "not attempted";
+                    u.reason = ops_done >= max_ops ? "operation limit reached"
+                               : stalled           ? "no progress: the last " +
+                                               std::to_string(ops_done - ops_at_fewest) +
+                                               " operations left at least " +
+                                               std::to_string(fewest) + " chord(s) unpaired"
+                                         : "not attempted";
             }
             rep.seconds_total = std::chrono::duration<double>(Clock::now() - t_start).count();
             throw MatchError(

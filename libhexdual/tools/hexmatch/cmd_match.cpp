@@ -229,7 +229,9 @@ Action add_match(CLI::App& app) {
     cmd->add_option("--block-b", args->block_b, "with one MODEL: the block id of B");
     cmd->add_option("--report", args->report, "write the report as JSON to this file");
     cmd->add_option("--max-operations", args->max_operations,
-                    "give up after this many sheet operations; 0: 4 per chord of both sides + 16")
+                    "give up after this many sheet operations; 0: 4 per chord of both sides + "
+                    "16, and sooner once 2 x the chords unpaired at the start (at least 32) "
+                    "operations have not brought the unpaired chords below their fewest so far")
         ->default_val(0)
         ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--no-smooth", args->no_smooth, "do not smooth after the operations");
