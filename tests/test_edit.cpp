@@ -157,3 +157,52 @@ TEST(Edit, RollbackRestoresEveryIdAndIncidence) {
     EXPECT_EQ(m.hexes_of_node(0).size(), 1u);
     EXPECT_EQ(m.hexes_of_node(13).size(), 8u);
 }
+
+// A node's hexes are kept in place up to eight and on the heap past that: the list reads the
+// same either way, in the order the hexes were linked, through removals, copies and moves.
+TEST(Edit, TheHexesAtANodeKeepTheirOrderInPlaceAndPastEight) {
+    detail::HexList l;
+    std::vector<Index> want;
+    for (Index h = 0; h < 20; ++h) {
+        l.push_back(10 * h);
+        want.push_back(10 * h);
+        ASSERT_EQ(std::vector<Index>(l.begin(), l.end()), want) << "after " << h + 1;
+    }
+    l.remove(30);
+    l.remove(150);
+    l.remove(7); // not there: nothing changes
+    std::erase(want, 30);
+    std::erase(want, 150);
+    EXPECT_EQ(std::vector<Index>(l.begin(), l.end()), want);
+    EXPECT_TRUE(l.contains(190));
+    EXPECT_FALSE(l.contains(30));
+    const detail::HexList copy = l;
+    detail::HexList moved = std::move(l);
+    EXPECT_EQ(std::vector<Index>(copy.begin(), copy.end()), want);
+    EXPECT_EQ(std::vector<Index>(moved.begin(), moved.end()), want);
+    EXPECT_TRUE(l.empty()); // NOLINT(bugprone-use-after-move): a moved-from list is empty
+
+    detail::HexList small;
+    for (Index h : {5, 3, 9})
+        small.push_back(h);
+    detail::HexList small_moved = std::move(small);
+    EXPECT_EQ(std::vector<Index>(small_moved.begin(), small_moved.end()),
+              (std::vector<Index>{5, 3, 9}));
+
+    // In a mesh: node 0 of a 2 x 2 x 2 grid gets eleven more hexes, loses two, and a rollback
+    // gives it back its one.
+    EditableMesh m(make_grid(2, 2, 2));
+    m.begin_edit();
+    std::vector<Index> added;
+    for (int k = 0; k < 11; ++k)
+        added.push_back(m.add_hex({0, 1, 4, 3, 9, 10, 13, 12}, 0));
+    m.remove_hex(added[2]);
+    m.remove_hex(0);
+    std::vector<Index> expect(added.begin(), added.end());
+    std::erase(expect, added[2]);
+    const auto at0 = m.hexes_of_node(0);
+    EXPECT_EQ(std::vector<Index>(at0.begin(), at0.end()), expect);
+    m.rollback();
+    const auto back = m.hexes_of_node(0);
+    EXPECT_EQ(std::vector<Index>(back.begin(), back.end()), std::vector<Index>{0});
+}

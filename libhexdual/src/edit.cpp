@@ -67,8 +67,6 @@ EditableMesh::EditableMesh(HexMesh mesh, const ClassifyOptions& options, bool pr
     alive_.assign(hexes_.size(), 1);
     live_hexes_ = static_cast<Index>(hexes_.size());
     node_hexes_.resize(points_.size());
-    for (auto& l : node_hexes_)
-        l.reserve(8);
     for (Index h = 0; h < num_hex_slots(); ++h)
         for (Index v : hexes_[h])
             node_hexes_[v].push_back(h);
@@ -306,18 +304,14 @@ std::optional<double> EditableMesh::scaled_jacobian(Index h) const {
 }
 
 void EditableMesh::unlink(Index h) {
-    for (Index v : hexes_[h]) {
-        auto& l = node_hexes_[v];
-        l.erase(std::remove(l.begin(), l.end(), h), l.end());
-    }
+    for (Index v : hexes_[h])
+        node_hexes_[v].remove(h);
 }
 
 void EditableMesh::link(Index h) {
-    for (Index v : hexes_[h]) {
-        auto& l = node_hexes_[v];
-        if (std::find(l.begin(), l.end(), h) == l.end())
+    for (Index v : hexes_[h])
+        if (auto& l = node_hexes_[v]; !l.contains(h))
             l.push_back(h);
-    }
 }
 
 Index EditableMesh::add_node(Vec3 p, Entity e) {

@@ -14,12 +14,14 @@
 #pragma once
 
 #include "hexdual/classify.hpp"
+#include "hexdual/detail/hex_list.hpp"
 #include "hexdual/geometry.hpp"
 #include "hexdual/mesh.hpp"
 
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -148,7 +150,7 @@ public:
             c[i] = points_[hexes_[h][i]];
         return c;
     }
-    const std::vector<Index>& hexes_of_node(Index v) const { return node_hexes_[v]; }
+    std::span<const Index> hexes_of_node(Index v) const { return node_hexes_[v].view(); }
     Entity entity(Index v) const { return entity_[v]; }
     const Classification& classification() const { return cls_; }
     const BoundaryGeometry& geometry() const;
@@ -226,7 +228,7 @@ private:
     std::vector<std::int32_t> block_;
     std::vector<char> alive_;
     Index live_hexes_ = 0;
-    std::vector<std::vector<Index>> node_hexes_;
+    std::vector<detail::HexList> node_hexes_;
     std::vector<Entity> entity_;
     Classification cls_;
     std::unique_ptr<BoundaryGeometry> geometry_;
