@@ -62,17 +62,31 @@ std::vector<std::array<Index, 2>> boundary_edge_quads(const Topology& topo) {
 
 using detail::DisjointSets;
 
+Quad sorted(Quad q) {
+    std::sort(q.begin(), q.end());
+    return q;
+}
+
 // Surfaces: the file's tags, then feature-angle regions over the quads it left untagged.
 void assign_surfaces(const HexMesh& mesh, const Topology& topo, double cos_feature,
                      const std::vector<std::array<Index, 2>>& edge_quads, Classification& c) {
     c.quad_surface.assign(static_cast<std::size_t>(topo.num_quads()), -1);
     std::vector<bool> tagged(c.quad_surface.size(), false);
     std::int32_t next_id = 1;
+    // The tags are looked up among the boundary quads, sorted by their sorted nodes: a binary
+    // search each, where Topology::find_quad() would compare the quads of every hex at a node.
+    std::vector<std::pair<std::array<Index, 4>, Index>> boundary;
+    if (!mesh.surface_quads.empty())
+        for (Index q = 0; q < topo.num_quads(); ++q)
+            if (topo.is_boundary_quad(q))
+                boundary.emplace_back(sorted(topo.quad_nodes(q)), q);
+    std::sort(boundary.begin(), boundary.end());
     for (const auto& sq : mesh.surface_quads) {
-        const Index q = topo.find_quad(sq.nodes);
-        if (q >= 0 && topo.is_boundary_quad(q)) {
-            c.quad_surface[q] = sq.surface;
-            tagged[q] = true;
+        const std::pair<std::array<Index, 4>, Index> key{sorted(sq.nodes), -1};
+        const auto it = std::lower_bound(boundary.begin(), boundary.end(), key);
+        if (it != boundary.end() && it->first == key.first) {
+            c.quad_surface[it->second] = sq.surface;
+            tagged[it->second] = true;
         }
         next_id = std::max(next_id, sq.surface + 1);
     }
