@@ -5,6 +5,8 @@
 #include "merge.hpp"
 
 #include <algorithm>
+#include <compare>
+#include <cstdint>
 #include <map>
 #include <numeric>
 #include <set>
@@ -42,11 +44,27 @@ std::string ename(Index a, Index b) {
     return std::to_string(a) + "-" + std::to_string(b);
 }
 
+// A quad by its sorted nodes, as two integers: compared at once (node ids are not negative),
+// in the order of the four ids.
+struct PackedQuad {
+    std::uint64_t hi, lo;
+    explicit PackedQuad(const Quad& q) {
+        const QuadKey k(q);
+        auto pack = [](Index a, Index b) {
+            return std::uint64_t(std::uint32_t(a)) << 32 | std::uint32_t(b);
+        };
+        hi = pack(k.n[0], k.n[1]);
+        lo = pack(k.n[2], k.n[3]);
+    }
+    auto operator<=>(const PackedQuad&) const = default;
+};
+
 // The hexes around one node of the quad set, in sectors: groups connected through faces at
 // the node that are not in the set.
 // Which sector each hex at a node is in: a dozen entries or so, cheaper searched than hashed.
 class SectorOf {
 public:
+    void reserve(std::size_t n) { of_.reserve(n); }
     void set(Index h, int sector) { of_.emplace_back(h, sector); }
     int at(Index h) const {
         for (const auto& [x, s] : of_)
@@ -160,10 +178,25 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
     if (quads.empty())
         return Refusal{what + ": there are no quads to inflate", {}};
 
-    std::unordered_map<QuadKey, int, QuadKeyHash> qindex;
+    // The set's quads by their sorted nodes: a sorted table, searched.
+    std::vector<std::pair<PackedQuad, int>> qindex;
+    qindex.reserve(quads.size());
     for (int i = 0; i < static_cast<int>(quads.size()); ++i)
-        if (!qindex.emplace(QuadKey(quads[i].nodes), i).second)
-            return Refusal{what + ": quad " + qname(quads[i].nodes) + " is given twice", {}};
+        qindex.emplace_back(PackedQuad(quads[i].nodes), i);
+    std::sort(qindex.begin(), qindex.end());
+    {
+        // (The quad named is the first one given again, in the set's order.)
+        int twice = -1;
+        for (std::size_t k = 1; k < qindex.size(); ++k)
+            if (qindex[k].first == qindex[k - 1].first && (twice < 0 || qindex[k].second < twice))
+                twice = qindex[k].second;
+        if (twice >= 0)
+            return Refusal{what + ": quad " + qname(quads[twice].nodes) + " is given twice", {}};
+    }
+    auto quad_index = [&](const PackedQuad& key) { // -1: not in the set
+        const auto it = std::lower_bound(qindex.begin(), qindex.end(), std::pair{key, -1});
+        return it != qindex.end() && it->first == key ? it->second : -1;
+    };
 
     // Edges of the set and how many of its quads meet at each.
     const EdgeQuads edge_quads(quads);
@@ -212,12 +245,13 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
     NodeTable nodes(quads);
     // (Scratch for every node: a union-find over its hexes, their faces at it, sector numbers.)
     struct AtNode {
-        QuadKey key;
+        PackedQuad key;
         int hex; // index into hs
         Quad q;
     };
     std::vector<AtNode> at_node;
-    std::vector<int> root_sector;
+    std::vector<int> root_sector, sector_of;
+    std::vector<std::size_t> sector_size;
     Dsu sector_dsu(0);
     for (auto& [v, ns] : nodes) {
         const auto& hs = mesh.hexes_of_node(v);
@@ -233,29 +267,46 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
                 const auto& fc = hex::faces[f];
                 if (std::find(fc.begin(), fc.end(), c) != fc.end()) {
                     const Quad q = mesh.face_nodes(hs[i], f);
-                    at_node.push_back({QuadKey(q), i, q});
+                    at_node.push_back({PackedQuad(q), i, q});
                 }
             }
         }
         std::sort(at_node.begin(), at_node.end(),
-                  [](const AtNode& x, const AtNode& y) { return x.key.n < y.key.n; });
+                  [](const AtNode& x, const AtNode& y) { return x.key < y.key; });
+        std::size_t on_boundary = 0; // (counted first: the list is allocated once)
+        for (std::size_t k = 0; k < at_node.size(); ++k)
+            on_boundary += (k == 0 || !(at_node[k].key == at_node[k - 1].key)) &&
+                           (k + 1 == at_node.size() || !(at_node[k].key == at_node[k + 1].key));
+        ns.boundary.reserve(on_boundary);
         for (std::size_t k = 0; k < at_node.size();) {
             std::size_t e = k + 1;
             while (e < at_node.size() && at_node[e].key == at_node[k].key)
                 ++e;
             if (e == k + 1)
                 ns.boundary.emplace_back(hs[at_node[k].hex], at_node[k].q);
-            else if (e == k + 2 && !qindex.count(at_node[k].key))
+            else if (e == k + 2 && quad_index(at_node[k].key) < 0)
                 sector_dsu.unite(at_node[k].hex, at_node[k + 1].hex);
             k = e;
         }
-        root_sector.assign(hs.size(), -1); // sectors numbered as their roots come
+        // Sectors numbered as their roots come; each list allocated once, at its size.
+        root_sector.assign(hs.size(), -1);
+        sector_of.resize(hs.size());
+        sector_size.clear();
         for (int i = 0; i < static_cast<int>(hs.size()); ++i) {
             int& sector = root_sector[static_cast<std::size_t>(sector_dsu.find(i))];
             if (sector < 0) {
-                sector = static_cast<int>(ns.sectors.size());
-                ns.sectors.emplace_back();
+                sector = static_cast<int>(sector_size.size());
+                sector_size.push_back(0);
             }
+            sector_of[static_cast<std::size_t>(i)] = sector;
+            ++sector_size[static_cast<std::size_t>(sector)];
+        }
+        ns.sectors.resize(sector_size.size());
+        for (std::size_t k = 0; k < sector_size.size(); ++k)
+            ns.sectors[k].reserve(sector_size[k]);
+        ns.of.reserve(hs.size());
+        for (int i = 0; i < static_cast<int>(hs.size()); ++i) {
+            const int sector = sector_of[static_cast<std::size_t>(i)];
             ns.sectors[static_cast<std::size_t>(sector)].push_back(hs[i]);
             ns.of.set(hs[i], sector);
         }
@@ -380,10 +431,10 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
             const Quad next = QuadKey(two[0]) == QuadKey(face) ? two[1] : two[0];
             const auto& nh = faces.at(QuadKey(next));
             const Index other = nh[0] == h ? nh[1] : nh[0];
-            if (auto it = qindex.find(QuadKey(next)); it != qindex.end()) {
-                if (it->second == b0)
+            if (const int branch = quad_index(PackedQuad(next)); branch >= 0) {
+                if (branch == b0)
                     return ring;
-                ring.branches.push_back(it->second);
+                ring.branches.push_back(branch);
                 ring.sectors.emplace_back();
             }
             face = next;
@@ -526,21 +577,27 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
     // Copies: decide which sector keeps the node and which get new ones.
     DuplicatePlan plan;
     const Index base = mesh.num_nodes();
-    auto centre = [&](const std::vector<Index>& hs) {
+    auto centre = [&](std::span<const Index> hs) {
         Vec3 c{};
         for (Index h : hs)
             for (Index v : mesh.hex(h))
                 c = c + mesh.point(v);
         return (1.0 / (8.0 * static_cast<double>(hs.size()))) * c;
     };
-    auto sector_surfaces = [&](const NodeSectors& ns, const std::vector<Index>& hs) {
-        std::vector<std::int32_t> out;
+    // (Scratch for every node, kept from one to the next.)
+    std::vector<int> group;
+    std::vector<Entity> ents;
+    std::vector<Vec3> pos;
+    std::vector<Index> shared; // the hexes of the sectors that share a copy
+    std::vector<std::int32_t> surfaces;
+    auto sector_surfaces = [&](const NodeSectors& ns) -> const std::vector<std::int32_t>& {
+        surfaces.clear();
         for (const auto& [h, q] : ns.boundary)
-            if (std::find(hs.begin(), hs.end(), h) != hs.end())
-                out.push_back(mesh.quad_surface(q));
-        std::sort(out.begin(), out.end());
-        out.erase(std::unique(out.begin(), out.end()), out.end());
-        return out;
+            if (std::find(shared.begin(), shared.end(), h) != shared.end())
+                surfaces.push_back(mesh.quad_surface(q));
+        std::sort(surfaces.begin(), surfaces.end());
+        surfaces.erase(std::unique(surfaces.begin(), surfaces.end()), surfaces.end());
+        return surfaces;
     };
     const double shift = pillowing ? 0.5 : 0.4;
     for (auto& [v, ns] : nodes) {
@@ -548,7 +605,7 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
         const Entity ev = mesh.entity(v);
         const int n = static_cast<int>(ns.sectors.size());
         // Which sectors share one copy (groups), and which group keeps v and stays put.
-        std::vector<int> group(n);
+        group.resize(static_cast<std::size_t>(n));
         std::iota(group.begin(), group.end(), 0);
         int keeper = 0;
         bool keeper_moves = true;
@@ -589,16 +646,16 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
                 if (edge_quads.at(edge_key(v, u)).size() <= 2)
                     along_c = mesh.point(u) - pv;
         }
-        std::vector<Entity> ents(n);
-        std::vector<Vec3> pos(n);
+        ents.assign(static_cast<std::size_t>(n), Entity{});
+        pos.assign(static_cast<std::size_t>(n), Vec3{});
         for (int i = 0; i < n; ++i) {
             if (group[i] != i)
                 continue;
-            std::vector<Index> hs = ns.sectors[i];
+            shared.assign(ns.sectors[i].begin(), ns.sectors[i].end());
             for (int j = 0; j < n; ++j)
                 if (j != i && group[j] == i)
-                    hs.insert(hs.end(), ns.sectors[j].begin(), ns.sectors[j].end());
-            ents[i] = mesh.entity_for_surfaces(ev, sector_surfaces(ns, hs));
+                    shared.insert(shared.end(), ns.sectors[j].begin(), ns.sectors[j].end());
+            ents[i] = mesh.entity_for_surfaces(ev, sector_surfaces(ns));
             Vec3 p = pv;
             const bool stays = i == keeper && !keeper_moves;
             if (!stays)
@@ -661,18 +718,30 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
     }
 
     // Existing hexes take the copies of their sectors.
-    std::map<Index, Hex> changed;
+    // (Each corner of a hex is one node's, in one of its sectors: every (hex, corner) comes
+    // once. Sorted by hex, they give the changed hexes in ascending order.)
+    struct Corner {
+        Index hex;
+        int corner;
+        Index node;
+        bool operator<(const Corner& o) const {
+            return hex != o.hex ? hex < o.hex : corner < o.corner;
+        }
+    };
+    std::vector<Corner> renumbered;
     for (const auto& [v, ns] : nodes)
         for (int i = 0; i < static_cast<int>(ns.sectors.size()); ++i) {
             if (ns.instance[i] == v)
                 continue;
-            for (Index h : ns.sectors[i]) {
-                auto it = changed.try_emplace(h, mesh.hex(h)).first;
-                const int c = mesh.local_corner(h, v);
-                it->second[c] = ns.instance[i];
-            }
+            for (Index h : ns.sectors[i])
+                renumbered.push_back({h, mesh.local_corner(h, v), ns.instance[i]});
         }
-    plan.changed.assign(changed.begin(), changed.end());
+    std::sort(renumbered.begin(), renumbered.end());
+    for (std::size_t k = 0; k < renumbered.size(); ++k) {
+        if (k == 0 || renumbered[k].hex != renumbered[k - 1].hex)
+            plan.changed.emplace_back(renumbered[k].hex, mesh.hex(renumbered[k].hex));
+        plan.changed.back().second[renumbered[k].corner] = renumbered[k].node;
+    }
 
     // New hexes: one per quad (two for doubled strips), one per NME edge inflated crossing.
     auto position = [&](Index v) { return v < base ? mesh.point(v) : plan.new_nodes[v - base].p; };
