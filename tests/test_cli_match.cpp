@@ -95,6 +95,20 @@ TEST(CliMatch, CannotMatchExitsThreeAndWritesNothing) {
     const auto j = json_file(dir / "r.json");
     EXPECT_FALSE(j["conforming"].get<bool>());
     EXPECT_FALSE(j["unmatched"].empty());
+    // Only B was kept as it is: freeing it is worth a try.
+    EXPECT_NE(r.out.find("Try --modify both, a larger --depth"), std::string::npos) << r.out;
+}
+
+// With both sides already free, the advice is what is left to try.
+TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
+    Dir dir;
+    const auto r = run("match " + (resources / "plate-21x24.msh").string() + " " +
+                       (resources / "stiffener-29x30.msh").string() + " -o " + (dir / "out.vtu") +
+                       " --modify both --max-operations 2");
+    EXPECT_EQ(r.code, 3) << r.out;
+    EXPECT_NE(r.out.find("Try a larger --depth, or a larger --gamma"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("--modify both"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir / "out.vtu"));
 }
 
 // Bad usage exits 2; two meshes that do not touch cannot be matched: exit 3.

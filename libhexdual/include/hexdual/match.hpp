@@ -89,6 +89,7 @@ struct MatchReport {
     std::int32_t surface_a = -1, surface_b = -1;
     std::string surface_a_name, surface_b_name;
     double delta = 0, gamma = 0, beta = 0;
+    Modify modify = Modify::both; // the sides that were free to change
     Index chords_a = 0, chords_b = 0;
     Index pairs_initial = 0; // strict pairs (Definition 1, delta)
     Index pairs_relaxed = 0; // pairs after the relaxed alignment, before any operation

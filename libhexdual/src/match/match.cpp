@@ -2005,6 +2005,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     const auto t_start = Clock::now();
     MatchResult result;
     MatchReport& rep = result.report;
+    rep.modify = o.modify;
     auto t_step = t_start;
     auto lap = [&](const std::string& step) {
         const auto now = Clock::now();

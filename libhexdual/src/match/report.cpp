@@ -119,8 +119,8 @@ std::string failure_text(const MatchError& e, const std::string& sides,
     }
     os << nothing_written;
     if (!r.unmatched.empty())
-        os << " Try --modify both, a larger --depth, or a larger --gamma for chords that are "
-              "almost paired.";
+        os << " Try " << (r.modify == Modify::both ? "" : "--modify both, ")
+           << "a larger --depth, or a larger --gamma for chords that are almost paired.";
     os << "\n";
     return os.str();
 }
