@@ -181,6 +181,40 @@ TEST(QuadSetDistance, AWalkedSetGivesTheSameDistancesWithAnyHint) {
     EXPECT_EQ(none.distance({0, 0, 0}, h), std::numeric_limits<double>::infinity());
 }
 
+// The same wavy sheet: a point is within r of it exactly when its distance is at most r (away
+// from the threshold, where the two computations may round differently), for radii from far
+// below to far above the distances; an empty set has nothing within any radius.
+TEST(QuadSetDistance, WithinIsTheDistanceComparedWithTheRadius) {
+    const int n = 12;
+    std::vector<Vec3> pts;
+    std::vector<Quad> quads;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i)
+            pts.push_back({0.1 * i, 0.1 * j, 0.05 * std::sin(i) * std::cos(0.7 * j)});
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const Index v = j * (n + 1) + i;
+            quads.push_back({v, v + 1, v + n + 2, v + n + 1});
+        }
+    const QuadSetDistance walked(pts, quads, QuadSetDistance::Queries::walked);
+    int inside = 0, outside = 0;
+    for (int k = 0; k < 300; ++k) {
+        const Vec3 p{0.005 * k - 0.1, 0.6 + 0.7 * std::cos(0.3 * k), 0.3 * std::sin(0.9 * k)};
+        const double d = walked.distance(p);
+        for (double r : {0.001, 0.01, 0.05, 0.1, 0.2, 0.5, 2.0}) {
+            if (std::abs(d - r) < 1e-9)
+                continue;
+            EXPECT_EQ(walked.within(p, r), d <= r)
+                << "point " << k << ", distance " << d << ", radius " << r;
+            (d <= r ? inside : outside)++;
+        }
+    }
+    EXPECT_GT(inside, 100); // both answers are exercised
+    EXPECT_GT(outside, 100);
+    const QuadSetDistance none({}, {}, QuadSetDistance::Queries::walked);
+    EXPECT_FALSE(none.within({0, 0, 0}, 1e9));
+}
+
 TEST(ChordsEqual, Definition1AllowsDifferentVertexCounts) {
     // Fig. 12: two chords with different numbers of dual vertices, overlaid within delta.
     std::vector<Vec3> a, b;

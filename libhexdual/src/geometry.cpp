@@ -238,6 +238,48 @@ double QuadSetDistance::distance(Vec3 p) const {
     return norm(closest_point(p) - p);
 }
 
+namespace {
+
+// CGAL traversal traits for "does a triangle come within sqrt(r2) of p": boxes farther than that
+// are pruned, and the walk stops at the first triangle near enough. (A closest-point query
+// instead keeps searching a ball as large as its best answer so far.)
+class NearTriangle {
+public:
+    NearTriangle(const Point& p, double r2) : p_(p), r2_(r2) {}
+    bool go_further() const { return !found_; }
+    template <class Primitive>
+    void intersection(const Point&, const Primitive& primitive) {
+        found_ = found_ || CGAL::squared_distance(p_, primitive.datum()) <= r2_;
+    }
+    template <class Node>
+    bool do_intersect(const Point&, const Node& node) const {
+        const CGAL::Bbox_3& b = node.bbox();
+        double d2 = 0;
+        for (int k = 0; k < 3; ++k) {
+            const double x = p_[k];
+            const double out = x < b.min(k) ? b.min(k) - x : x > b.max(k) ? x - b.max(k) : 0.0;
+            d2 += out * out;
+        }
+        return d2 <= r2_;
+    }
+    bool found() const { return found_; }
+
+private:
+    Point p_;
+    double r2_;
+    bool found_ = false;
+};
+
+} // namespace
+
+bool QuadSetDistance::within(Vec3 p, double r) const {
+    if (empty())
+        return false;
+    NearTriangle near(to_point(p), r * r);
+    tree_->triangles.tree().traversal(to_point(p), near);
+    return near.found();
+}
+
 double QuadSetDistance::distance(Vec3 p, Vec3& hint) const {
     if (empty())
         return std::numeric_limits<double>::infinity();

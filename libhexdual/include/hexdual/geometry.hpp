@@ -78,6 +78,9 @@ public:
     // point), which becomes p's closest point: much cheaper for a walk over nearby points.
     double distance(Vec3 p, Vec3& hint) const;
     Vec3 closest_point(Vec3 p) const;
+    // Whether some point of the set lies within r of p: cheaper than the distance when most
+    // points are (no closest point is searched for, and the search stops at the first quad).
+    bool within(Vec3 p, double r) const;
 
 private:
     struct Tree;

@@ -1351,11 +1351,11 @@ void check_requirements(const Side& a, const InterfaceMesh& ia, const Side& b,
         for (Index v : J.nodes)
             pts[v] = other.point(v);
         const QuadSetDistance d(pts, J.quads, QuadSetDistance::Queries::walked);
-        // (The nodes in id order, each query starting from the last one's answer.)
-        Vec3 hint = J.quads.empty() ? Vec3{} : pts[J.quads.front()[0]];
+        // (The first node in id order that is not within beta; its distance only for the
+        // message.)
         for (Index v : I.nodes)
-            if (const double x = d.distance(m.point(v), hint); x > beta)
-                return std::pair{m.point(v), x};
+            if (!d.within(m.point(v), beta))
+                return std::pair{m.point(v), d.distance(m.point(v))};
         return std::nullopt;
     };
     if (auto f = far_node(ma, ia, mb, ib))
