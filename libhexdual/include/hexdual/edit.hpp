@@ -150,6 +150,8 @@ public:
             c[i] = points_[hexes_[h][i]];
         return c;
     }
+    // The live hexes at v, in the order they were linked. (A view: any edit may invalidate it,
+    // adding a node included, since up to eight are kept in the node's own entry.)
     std::span<const Index> hexes_of_node(Index v) const { return node_hexes_[v].view(); }
     Entity entity(Index v) const { return entity_[v]; }
     const Classification& classification() const { return cls_; }
