@@ -148,9 +148,9 @@ TEST(PolylineDistance, HintedDistanceIsTheDistanceWhateverTheHint) {
     EXPECT_EQ(h, (Vec3{1, 2, 3}));
 }
 
-// A wavy 12x12 quad sheet queried from points around it: a walked set, with any hint or none,
-// gives every distance the set built for queries anywhere gives.
-TEST(QuadSetDistance, AWalkedSetGivesTheSameDistancesWithAnyHint) {
+namespace {
+// A wavy 12x12 quad sheet: its points and quads.
+std::pair<std::vector<Vec3>, std::vector<Quad>> wavy_sheet() {
     const int n = 12;
     std::vector<Vec3> pts;
     std::vector<Quad> quads;
@@ -162,6 +162,14 @@ TEST(QuadSetDistance, AWalkedSetGivesTheSameDistancesWithAnyHint) {
             const Index v = j * (n + 1) + i;
             quads.push_back({v, v + 1, v + n + 2, v + n + 1});
         }
+    return {pts, quads};
+}
+} // namespace
+
+// A wavy 12x12 quad sheet queried from points around it: a walked set, with any hint or none,
+// gives every distance the set built for queries anywhere gives.
+TEST(QuadSetDistance, AWalkedSetGivesTheSameDistancesWithAnyHint) {
+    const auto [pts, quads] = wavy_sheet();
     const QuadSetDistance anywhere(pts, quads);
     const QuadSetDistance walked(pts, quads, QuadSetDistance::Queries::walked);
     Vec3 last = pts.front();
@@ -185,17 +193,7 @@ TEST(QuadSetDistance, AWalkedSetGivesTheSameDistancesWithAnyHint) {
 // from the threshold, where the two computations may round differently), for radii from far
 // below to far above the distances; an empty set has nothing within any radius.
 TEST(QuadSetDistance, WithinIsTheDistanceComparedWithTheRadius) {
-    const int n = 12;
-    std::vector<Vec3> pts;
-    std::vector<Quad> quads;
-    for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i)
-            pts.push_back({0.1 * i, 0.1 * j, 0.05 * std::sin(i) * std::cos(0.7 * j)});
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            const Index v = j * (n + 1) + i;
-            quads.push_back({v, v + 1, v + n + 2, v + n + 1});
-        }
+    const auto [pts, quads] = wavy_sheet();
     const QuadSetDistance walked(pts, quads, QuadSetDistance::Queries::walked);
     int inside = 0, outside = 0;
     for (int k = 0; k < 300; ++k) {
