@@ -15,6 +15,22 @@ std::array<Vec3, 8> unit_cube() {
     return {
         {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
 }
+
+using Offset = std::uniform_real_distribution<double>;
+
+// p moved by a random offset in each coordinate (x, then y, then z).
+Vec3 shifted(Vec3 p, std::mt19937& rng, Offset& offset) {
+    const double dx = offset(rng), dy = offset(rng), dz = offset(rng);
+    return {p.x + dx, p.y + dy, p.z + dz};
+}
+
+// The unit cube with every corner shifted.
+std::array<Vec3, 8> jittered_cube(std::mt19937& rng, Offset& offset) {
+    auto c = unit_cube();
+    for (auto& p : c)
+        p = shifted(p, rng, offset);
+    return c;
+}
 } // namespace
 
 TEST(ScaledJacobian, CubeIsOneAndScaleDoesNotMatter) {
@@ -78,9 +94,7 @@ TEST(HexJacobians, SmallestCornerDeterminantIsMinCornerJacobians) {
     std::uniform_real_distribution<double> jitter(-0.6, 0.6);
     int inverted = 0;
     for (int n = 0; n < 2000; ++n) {
-        auto c = unit_cube();
-        for (auto& p : c)
-            p = Vec3{p.x + jitter(rng), p.y + jitter(rng), p.z + jitter(rng)};
+        const auto c = jittered_cube(rng, jitter);
         const HexJacobians j = hex_jacobians(c);
         EXPECT_EQ(j.min_corner, min_corner_jacobian(c)) << n;
         inverted += j.min_corner <= 0;
@@ -100,9 +114,7 @@ TEST(ScaledJacobianAwayFrom, BoundsEveryMoveOfThatCorner) {
     std::uniform_real_distribution<double> jitter(-0.3, 0.3), far(-2, 2);
     int reached = 0;
     for (int n = 0; n < 500; ++n) {
-        auto c = unit_cube();
-        for (auto& p : c)
-            p = Vec3{p.x + jitter(rng), p.y + jitter(rng), p.z + jitter(rng)};
+        const auto c = jittered_cube(rng, jitter);
         const int k = n % 8;
         const double bound = scaled_jacobian_away_from(c, k);
         const double now = scaled_jacobian(c).value_or(-1);
@@ -110,7 +122,7 @@ TEST(ScaledJacobianAwayFrom, BoundsEveryMoveOfThatCorner) {
         reached += now == bound;
         for (int m = 0; m < 20; ++m) {
             auto moved = c;
-            moved[k] = Vec3{moved[k].x + far(rng), moved[k].y + far(rng), moved[k].z + far(rng)};
+            moved[k] = shifted(moved[k], rng, far);
             EXPECT_LE(scaled_jacobian(moved).value_or(-1), bound + 1e-15) << n << " " << m;
         }
     }
@@ -129,15 +141,13 @@ TEST(MovingCorner, IsHexJacobiansOfTheMovedHexBitForBit) {
     std::uniform_real_distribution<double> jitter(-0.3, 0.3), far(-1.5, 1.5);
     int inverted = 0;
     for (int n = 0; n < 400; ++n) {
-        auto c = unit_cube();
-        for (auto& p : c)
-            p = Vec3{p.x + jitter(rng), p.y + jitter(rng), p.z + jitter(rng)};
+        const auto c = jittered_cube(rng, jitter);
         const int k = n % 8;
         const MovingCorner moving(c, k);
         EXPECT_EQ(moving.away(), scaled_jacobian_away_from(c, k)) << n;
         for (int m = 0; m < 10; ++m) {
             auto moved = c;
-            moved[k] = Vec3{c[k].x + far(rng), c[k].y + far(rng), c[k].z + far(rng)};
+            moved[k] = shifted(c[k], rng, far);
             const HexJacobians want = hex_jacobians(moved), got = moving.at(moved[k]);
             ASSERT_EQ(got.scaled.has_value(), want.scaled.has_value()) << n << " " << m;
             if (want.scaled) {
