@@ -245,6 +245,38 @@ TEST(Match, APillowedStripIsNotTakenBackByTheNextExtraction) {
     EXPECT_GT(strips, 0);
 }
 
+// The operation list is a history: each operation starts from the hexes its side's region had
+// after the one before on that side. A local extraction is logged after the steps that made it
+// local (the layer sheet diced for it, the column collapse), and it starts where they ended.
+TEST(Match, EachOperationStartsWhereTheLastOneOnItsSideEnded) {
+    const HexMesh paved = io::read(resources / "paved-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-b.msh");
+    MatchOptions o = modify(Modify::a);
+    o.gamma = 1.0; // the run of the test above: dices a layer sheet, collapses columns
+    std::vector<MatchOperation> ops;
+    try {
+        ops = match_interface(paved, mapped, o).operations;
+    } catch (const MatchError& e) {
+        ops = e.operations();
+    }
+    int collapses = 0;
+    std::map<char, Index> last;
+    for (std::size_t k = 0; k < ops.size(); ++k) {
+        const MatchOperation& op = ops[k];
+        if (auto it = last.find(op.side); it != last.end()) {
+            EXPECT_EQ(op.hexes_before, it->second)
+                << "operation " << k << " (" << op.kind << ", " << op.detail << ")";
+        }
+        last[op.side] = op.hexes_after;
+        if (op.kind == "pillow" || op.kind == "dice")
+            EXPECT_GT(op.hexes_after, op.hexes_before) << "operation " << k;
+        else
+            EXPECT_LT(op.hexes_after, op.hexes_before) << "operation " << k;
+        collapses += op.kind == "column_collapse";
+    }
+    EXPECT_GT(collapses, 0);
+}
+
 // Both sides free on the paved face: B, the coarser, takes the insertions, and dices the same
 // sheet again and again (each dice's copies pair with none of A's winding chords), until the
 // run reaches 264 operations (4 per chord, plus 16) in a mesh grown tenfold, after half a minute.

@@ -1842,9 +1842,14 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                 const auto& order = t.order;
                 std::string why;
                 for (char op : order) {
-                    const Index before = (op == 'i' ? y : x).mesh->num_live_hexes();
+                    Index before = (op == 'i' ? y : x).mesh->num_live_hexes();
+                    const std::size_t logged = result.operations.size();
                     Attempt at = op == 'i' ? insert_chord(y, c.polyline, o, rep.delta, rep.gamma)
                                            : extract_chord(x, ix, c, o, rep, result.operations);
+                    // A local extraction logs the steps that made it local (a layer sheet, the
+                    // column collapse) first; it starts from where they left the side.
+                    if (result.operations.size() > logged)
+                        before = result.operations.back().hexes_after;
                     if (!at.done) {
                         why += std::string(why.empty() ? "" : "; ") +
                                (op == 'i' ? "insertion into " : "extraction from ") +
