@@ -95,20 +95,53 @@ TEST(CliMatch, CannotMatchExitsThreeAndWritesNothing) {
     const auto j = json_file(dir / "r.json");
     EXPECT_FALSE(j["conforming"].get<bool>());
     EXPECT_FALSE(j["unmatched"].empty());
-    // Only B was kept as it is: freeing it is worth a try.
-    EXPECT_NE(r.out.find("Try --modify both, a larger --depth"), std::string::npos) << r.out;
+    // The plate is thin: at depth 2 its region is all of it, so no deeper attempt follows and a
+    // larger depth is not advised. Only B was kept as it is: freeing it is worth a try.
+    ASSERT_EQ(j["attempts"].size(), 1u);
+    EXPECT_TRUE(j["attempts"][0]["changed_through"].get<bool>());
+    EXPECT_NE(r.out.find("Try --modify both, or a larger --gamma"), std::string::npos) << r.out;
 }
 
-// With both sides already free, the advice is what is left to try.
+// With both sides free, a failed attempt is followed by one with only the finer side (B, the
+// stiffener's 29 x 30 face) changing, then by deeper ones until B is changed through (depth 4:
+// its region is all of it). The message lists them, and advises only what was not tried.
 TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
     Dir dir;
     const auto r = run("match " + (resources / "plate-21x24.msh").string() + " " +
                        (resources / "stiffener-29x30.msh").string() + " -o " + (dir / "out.vtu") +
-                       " --modify both --max-operations 2");
+                       " --modify both --max-operations 2 --report " + (dir / "r.json"));
     EXPECT_EQ(r.code, 3) << r.out;
-    EXPECT_NE(r.out.find("Try a larger --depth, or a larger --gamma"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("Attempts: 1: both sides, depth 2, 12 chord(s) unpaired; 2: B only, "
+                         "depth 2, 12 chord(s) unpaired; 3: B only, depth 4, 12 chord(s) "
+                         "unpaired (changed through)."),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("Try a larger --gamma"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("--modify both"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("--depth"), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(dir / "out.vtu"));
+    const auto j = json_file(dir / "r.json");
+    ASSERT_EQ(j["attempts"].size(), 3u);
+    EXPECT_EQ(j["attempts"][1]["modify"], "b");
+    EXPECT_EQ(j["attempts"][2]["depth"], 4);
+    EXPECT_EQ(j["modify"], "b");
+    EXPECT_EQ(j["depth"], 4);
+}
+
+// --no-retry: the one attempt asked for. B is not changed through at depth 2, so a larger depth
+// is worth a try.
+TEST(CliMatch, NoRetryMakesOneAttempt) {
+    Dir dir;
+    const auto r = run("match " + (resources / "plate-21x24.msh").string() + " " +
+                       (resources / "stiffener-29x30.msh").string() + " -o " + (dir / "out.vtu") +
+                       " --modify both --max-operations 2 --no-retry --report " + (dir / "r.json"));
+    EXPECT_EQ(r.code, 3) << r.out;
+    EXPECT_EQ(r.out.find("Attempts:"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("Try a larger --depth, or a larger --gamma"), std::string::npos) << r.out;
+    const auto j = json_file(dir / "r.json");
+    ASSERT_EQ(j["attempts"].size(), 1u);
+    EXPECT_EQ(j["attempts"][0]["modify"], "both");
+    EXPECT_FALSE(j["attempts"][0]["changed_through"].get<bool>());
 }
 
 // Bad usage exits 2; two meshes that do not touch cannot be matched: exit 3.

@@ -180,6 +180,13 @@ MatchOptions modify(Modify which) {
     return o;
 }
 
+// Exactly one attempt, as asked: no retry with one side only, none deeper.
+MatchOptions one_attempt(MatchOptions o) {
+    o.one_side_on_failure = false;
+    o.max_depth = o.depth;
+    return o;
+}
+
 // ---- the paper's Section 5.1 ---------------------------------------------------------------
 
 // The paved sweep (A) against the mapped 15 x 15 block (B), only A changing. Paving left A with
@@ -212,6 +219,40 @@ TEST(Match, PavedAgainstMappedSection51) {
     EXPECT_NEAR(volume(r.mesh), volume(paved) + volume(mapped), 1e-9 * volume(r.mesh));
 }
 
+// The same pair with every option at its default. With both sides free, B (the coarser) dices one
+// sheet again and again and the run stops making progress; with only A (the finer) changing, a
+// few of A's chords cannot be extracted within two layers, nor within four (their local
+// extractions would leave a hex with two faces on one flat side); at depth 8 the changes reach
+// through A, whose sheets are then extracted whole (the paper's Figure 16), and A takes B's
+// 15 x 15 structure. Each attempt starts again from the inputs, and the report lists them all.
+TEST(Match, PavedAgainstMappedWithTheDefaultsMatchesAfterTryingLessDeeplyFirst) {
+    const HexMesh paved = io::read(resources / "paved-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-b.msh");
+    const MatchResult r = match_interface(paved, mapped);
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming);
+    ASSERT_EQ(rep.attempts.size(), 4u);
+    const std::vector<std::pair<Modify, int>> tried{
+        {Modify::both, 2}, {Modify::a, 2}, {Modify::a, 4}, {Modify::a, 8}};
+    for (std::size_t k = 0; k < tried.size(); ++k) {
+        EXPECT_EQ(rep.attempts[k].modify, tried[k].first) << k;
+        EXPECT_EQ(rep.attempts[k].depth, tried[k].second) << k;
+        EXPECT_EQ(rep.attempts[k].matched, k + 1 == tried.size()) << k;
+        EXPECT_EQ(rep.attempts[k].unpaired > 0, k + 1 < tried.size()) << k;
+    }
+    EXPECT_TRUE(rep.attempts.back().whole); // A's 8 layers are all in its region at depth 8
+    EXPECT_EQ(rep.modify, Modify::a);
+    EXPECT_EQ(rep.depth, 8);
+    EXPECT_EQ(rep.quads_after, 15 * 15);
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335);
+    // Only the attempt that matched is in the result: B as it was, A with its structure.
+    EXPECT_EQ(rep.after.elements_b, mapped.num_hexes());
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(mapped, nullptr, 'B'));
+    EXPECT_EQ(static_cast<Index>(r.operations.size()), rep.attempts.back().operations);
+    expect_conforming(r.mesh, 4.0, 10, 10);
+    EXPECT_NEAR(volume(r.mesh), volume(paved) + volume(mapped), 1e-9 * volume(r.mesh));
+}
+
 // At the default depth, A's last unpaired chords are inserted by pillowing strips of its
 // interface quads, each strip made of the quads of consecutive chords of a family. On the paved
 // face such chords wind around a quad now and then, and a strip with that hole, pillowed,
@@ -222,7 +263,7 @@ TEST(Match, PavedAgainstMappedSection51) {
 TEST(Match, APillowedStripIsNotTakenBackByTheNextExtraction) {
     const HexMesh paved = io::read(resources / "paved-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-b.msh");
-    MatchOptions o = modify(Modify::a);
+    MatchOptions o = one_attempt(modify(Modify::a));
     o.gamma = 1.0;
     std::vector<MatchOperation> ops;
     try {
@@ -251,7 +292,7 @@ TEST(Match, APillowedStripIsNotTakenBackByTheNextExtraction) {
 TEST(Match, EachOperationStartsWhereTheLastOneOnItsSideEnded) {
     const HexMesh paved = io::read(resources / "paved-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-b.msh");
-    MatchOptions o = modify(Modify::a);
+    MatchOptions o = one_attempt(modify(Modify::a));
     o.gamma = 1.0; // the run of the test above: dices a layer sheet, collapses columns
     std::vector<MatchOperation> ops;
     try {
@@ -287,10 +328,11 @@ TEST(Match, ARunThatStopsProgressingStopsBeforeTheOperationLimit) {
     const HexMesh paved = io::read(resources / "paved-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-b.msh");
     try {
-        match_interface(paved, mapped, modify(Modify::both));
+        match_interface(paved, mapped, one_attempt(modify(Modify::both)));
         FAIL() << "the paved face against the mapped one, both free, is not expected to match";
     } catch (const MatchError& e) {
         const MatchReport& rep = e.report();
+        ASSERT_EQ(rep.attempts.size(), 1u);
         const int unpaired = static_cast<int>(rep.chords_a + rep.chords_b - 2 * rep.pairs_relaxed);
         ASSERT_EQ(unpaired, 32);
         const int window = std::max(32, 2 * unpaired);
@@ -313,7 +355,7 @@ TEST(Match, ARunThatStopsProgressingStopsBeforeTheOperationLimit) {
 TEST(Match, AGivenOperationLimitIsTheOnlyOneThatStopsTheRun) {
     const HexMesh paved = io::read(resources / "paved-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-b.msh");
-    MatchOptions o = modify(Modify::both);
+    MatchOptions o = one_attempt(modify(Modify::both));
     o.max_operations = 70; // past the 64 after which the automatic limit stops this run
     try {
         match_interface(paved, mapped, o);
@@ -636,6 +678,8 @@ TEST(Match, DifferentBoundariesAreRefusedNamingTheCorner) {
         EXPECT_NE(what.find("nearest: 1)"), std::string::npos) << what;
         EXPECT_NE(what.find("4.1"), std::string::npos) << what;
         EXPECT_TRUE(e.report().unmatched.empty());
+        // Deeper or with one side only, the footprints differ just the same: no retry.
+        EXPECT_EQ(e.report().attempts.size(), 1u);
     }
 }
 

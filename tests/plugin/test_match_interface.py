@@ -87,20 +87,39 @@ check(all(x <= y for (x, _), (y, _) in zip(seen, seen[1:])), "progress never goe
 check("matching chords" in steps and "merging" in steps,
       "progress names the library's steps (%s)" % sorted(set(steps)))
 
-# The paper's Section 5.1 pair, which hexmatch cannot match yet: the plugin refuses it with the
-# CLI's words, and no output passes for a result.
+# The paper's Section 5.1 pair with one attempt only (Retry off, the CLI's --no-retry), which
+# cannot match it: the plugin refuses it with the CLI's words, and no output passes for a result.
 a, b = as_vtu("paved-a.msh"), as_vtu("mapped-b.msh")
-_, cli_err = hexmatch("match", a, b, "-o", os.path.join(common.WORK, "never.vtu"), expect=3)
+_, cli_err = hexmatch("match", a, b, "-o", os.path.join(common.WORK, "never.vtu"), "--no-retry",
+                      expect=3)
 f = MatchInterface(InputA=reader(a), InputB=reader(b))
+f.Retry = 0
 errors = common.Errors(f)
 out = fetch(f)
-check(out is None or out.GetNumberOfCells() == 0, "5.1 paved: the output is empty")
+check(out is None or out.GetNumberOfCells() == 0, "5.1 paved, one attempt: the output is empty")
 mine = next((m for m in errors.messages if "Match Interface: " in m), "")
 mine = mine[mine.find("Match Interface: ") + len("Match Interface: "):].replace(
     " (A is InputA, B InputB)", "").strip()
 cli = cli_err[cli_err.index("hexmatch match: ") + len("hexmatch match: "):].replace(
     " (A is %s, B %s)" % (a, b), "").strip()
-check(bool(mine) and mine == cli, "5.1 paved: the plugin's refusal is the CLI's, chord by chord "
-      "(%d lines)" % len(cli.splitlines()))
+check(bool(mine) and mine == cli, "5.1 paved, one attempt: the plugin's refusal is the CLI's, "
+      "chord by chord (%d lines)" % len(cli.splitlines()))
+
+# With the defaults both retry until the pair matches (only A changing, through its 8 layers),
+# and agree on every attempt and on the result.
+cli_out = os.path.join(common.WORK, "paved-defaults-cli.vtu")
+cli_report = os.path.join(common.WORK, "paved-defaults-cli.json")
+hexmatch("match", a, b, "-o", cli_out, "--report", cli_report, "-q")
+want = json.load(open(cli_report))
+f = MatchInterface(InputA=reader(a), InputB=reader(b))
+out = fetch(f)
+report = json.loads(field_string(out, "MatchReport") or "{}") if out else {}
+strip = lambda tries: [{k: v for k, v in t.items() if k != "seconds"} for t in tries]
+check(report.get("conforming") is True and len(want["attempts"]) > 1
+      and strip(report.get("attempts", [])) == strip(want["attempts"]),
+      "5.1 paved, the defaults: matched after the CLI's attempts (%s)"
+      % [(t["modify"], t["depth"], t["matched"]) for t in report.get("attempts", [])])
+check(out is not None and out.GetNumberOfCells() == want["after"]["elements"],
+      "5.1 paved, the defaults: the CLI's %d hexes" % want["after"]["elements"])
 
 common.finish()

@@ -40,7 +40,18 @@ enum class Modify { a, b, both };
 
 struct MatchOptions {
     Modify modify = Modify::both; // which sides may change (input requirement 3)
-    int depth = 2;                // layers the changes may reach (input requirement 2)
+    int depth = 2;                // layers the changes reach (input requirement 2), at first
+    // When the interface cannot be matched as asked (chords are left unpaired), matching tries
+    // again, each time from the inputs (nothing of a failed attempt is kept):
+    //   1. if both sides were free and `one_side_on_failure`, with only the finer side changing
+    //      (the one with more interface chords: it gives up those it has in excess and takes the
+    //      other's);
+    //   2. then with the depth doubled, up to `max_depth`, until the side that changes is
+    //      changed through (its region is the whole of it: deeper changes nothing).
+    // A run matched at the first attempt is unaffected. max_depth <= depth and
+    // one_side_on_failure = false make exactly one attempt. The report lists every attempt.
+    bool one_side_on_failure = true;
+    int max_depth = 8;
     // Tolerances as lengths; 0 derives them from h, the smaller mean edge length of the two
     // interface surfaces.
     double delta = 0; // chord equality, Definition 1: 0.2 h
@@ -72,6 +83,17 @@ struct MatchOperation {
     Index hexes_before = 0, hexes_after = 0; // of that side's region
 };
 
+// One attempt of a run (MatchOptions::one_side_on_failure, max_depth).
+struct MatchAttempt {
+    Modify modify = Modify::both;
+    int depth = 0;
+    bool matched = false;
+    Index unpaired = 0;   // chords left unpaired when it gave up
+    Index operations = 0; // sheet operations it performed
+    bool whole = false;   // the region of every side that changed was all of that side
+    double seconds = 0;
+};
+
 struct UnmatchedChord {
     char side = 'A';
     Index chord = -1; // index among the side's interface chords at the time
@@ -89,7 +111,10 @@ struct MatchReport {
     std::int32_t surface_a = -1, surface_b = -1;
     std::string surface_a_name, surface_b_name;
     double delta = 0, gamma = 0, beta = 0;
-    Modify modify = Modify::both; // the sides that were free to change
+    Modify modify = Modify::both; // the sides that were free to change (in the attempt reported)
+    int depth = 0;                // the depth of the attempt reported
+    // Every attempt, in order: one when the first matched; the last is the one reported.
+    std::vector<MatchAttempt> attempts;
     Index chords_a = 0, chords_b = 0;
     Index pairs_initial = 0; // strict pairs (Definition 1, delta)
     Index pairs_relaxed = 0; // pairs after the relaxed alignment, before any operation

@@ -2006,11 +2006,12 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
 }
 
 MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& o,
-                      bool one_model) {
+                      bool one_model, bool& whole) {
     const auto t_start = Clock::now();
     MatchResult result;
     MatchReport& rep = result.report;
     rep.modify = o.modify;
+    rep.depth = o.depth;
     auto t_step = t_start;
     auto lap = [&](const std::string& step) {
         const auto now = Clock::now();
@@ -2030,6 +2031,10 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
         o.progress("cutting out the interface regions", 0);
     build_region(a, region_layers(a, o));
     build_region(b, region_layers(b, o));
+    whole = true;
+    for (const Side* s : {&a, &b})
+        whole = whole &&
+                (!s->modifiable || static_cast<Index>(s->region.size()) == s->input->num_hexes());
     const Side* fixed = !a.modifiable ? &a : !b.modifiable ? &b : nullptr;
     std::future<Outside> pending = std::async(std::launch::async, [&a, &b, fixed] {
         Outside r{side_quality(a, false), side_quality(b, false), {}};
@@ -2081,6 +2086,73 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     return result;
 }
 
+const char* sides_name(Modify m) {
+    return m == Modify::a ? "A only" : m == Modify::b ? "B only" : "both sides";
+}
+
+// run_match() as many times as MatchOptions::one_side_on_failure and max_depth allow, until an
+// attempt matches; the report says what each attempt did.
+MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& asked,
+                         bool one_model) {
+    const auto t_start = Clock::now();
+    MatchOptions o = asked;
+    std::vector<MatchAttempt> attempts;
+    bool one_side_tried = false;
+    double earlier = 0;
+    for (;;) {
+        const auto t_attempt = Clock::now();
+        if (!attempts.empty() && asked.progress) {
+            const std::string label = "attempt " + std::to_string(attempts.size() + 1) + " (" +
+                                      sides_name(o.modify) + ", depth " + std::to_string(o.depth) +
+                                      "): ";
+            o.progress = [&asked, label](const std::string& step, double f) {
+                asked.progress(label + step, f);
+            };
+        }
+        MatchAttempt at;
+        at.modify = o.modify;
+        at.depth = o.depth;
+        auto seconds = [&] {
+            return std::chrono::duration<double>(Clock::now() - t_attempt).count();
+        };
+        try {
+            MatchResult r = run_match(a_in, b_in, o, one_model, at.whole);
+            at.matched = true;
+            at.operations = static_cast<Index>(r.operations.size());
+            at.seconds = seconds();
+            attempts.push_back(at);
+            MatchReport& rep = r.report;
+            if (attempts.size() > 1)
+                rep.seconds.insert(rep.seconds.begin(), {"earlier attempts", earlier});
+            rep.attempts = std::move(attempts);
+            rep.seconds_total = std::chrono::duration<double>(Clock::now() - t_start).count();
+            return r;
+        } catch (const MatchError& e) {
+            at.unpaired = static_cast<Index>(e.report().unmatched.size());
+            at.operations = static_cast<Index>(e.operations().size());
+            at.seconds = seconds();
+            earlier += at.seconds;
+            attempts.push_back(at);
+            // Deeper or with fewer sides free, an interface that fails 4.1 fails it again.
+            bool again = !e.report().unmatched.empty();
+            if (again && o.modify == Modify::both && asked.one_side_on_failure && !one_side_tried) {
+                one_side_tried = true;
+                o.modify = e.report().chords_a >= e.report().chords_b ? Modify::a : Modify::b;
+            } else if (again && !at.whole && o.depth < asked.max_depth) {
+                o.depth = std::min(2 * o.depth, asked.max_depth);
+            } else {
+                again = false;
+            }
+            if (!again) {
+                MatchReport rep = e.report();
+                rep.depth = at.depth;
+                rep.attempts = std::move(attempts);
+                throw MatchError(e.what(), std::move(rep), e.operations());
+            }
+        }
+    }
+}
+
 } // namespace
 
 InterfaceChords interface_chords(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& o) {
@@ -2113,7 +2185,7 @@ InterfaceChords interface_chords(const HexMesh& a_in, const HexMesh& b_in, const
 }
 
 MatchResult match_interface(const HexMesh& a, const HexMesh& b, const MatchOptions& options) {
-    return run_match(a, b, options, false);
+    return run_attempts(a, b, options, false);
 }
 
 MatchResult match_blocks(const HexMesh& model, std::int32_t block_a, std::int32_t block_b,
@@ -2143,7 +2215,7 @@ MatchResult match_blocks(const HexMesh& model, std::int32_t block_a, std::int32_
         refuse_invalid_hexes(bad, "block " + std::to_string(blk) + " (" +
                                       (blk == block_a ? "A" : "B") + ")");
     }
-    MatchResult r = run_match(a, b, options, true);
+    MatchResult r = run_attempts(a, b, options, true);
     // Other blocks come through unchanged.
     std::vector<Index> to(model.num_points(), -1);
     for (Index h = 0; h < model.num_hexes(); ++h) {

@@ -22,6 +22,30 @@ nlohmann::json counts_json(const MatchReport::Counts& c) {
             {"min_scaled_jacobian_a", c.min_a}, {"min_scaled_jacobian_b", c.min_b}};
 }
 
+const char* modify_name(Modify m) {
+    return m == Modify::a ? "a" : m == Modify::b ? "b" : "both";
+}
+
+const char* sides_text(Modify m) {
+    return m == Modify::a ? "A only" : m == Modify::b ? "B only" : "both sides";
+}
+
+// "1: both sides, depth 2, 61 chords unpaired; 2: A only, depth 2, 6 chords unpaired; ..."
+std::string attempts_text(const std::vector<MatchAttempt>& attempts) {
+    std::ostringstream os;
+    for (std::size_t k = 0; k < attempts.size(); ++k) {
+        const MatchAttempt& a = attempts[k];
+        os << (k ? "; " : "") << k + 1 << ": " << sides_text(a.modify) << ", depth " << a.depth
+           << ", ";
+        if (a.matched)
+            os << "matched";
+        else
+            os << a.unpaired << " chord(s) unpaired";
+        os << (a.whole ? " (changed through)" : "");
+    }
+    return os.str();
+}
+
 } // namespace
 
 std::string report_json(const MatchReport& r, const std::vector<MatchOperation>& ops,
@@ -47,6 +71,17 @@ std::string report_json(const MatchReport& r, const std::vector<MatchOperation>&
                       {"nodes_moved_a", r.nodes_moved_a},
                       {"nodes_moved_b", r.nodes_moved_b}};
     j["tolerances"] = {{"delta", r.delta}, {"gamma", r.gamma}, {"beta", r.beta}};
+    j["modify"] = modify_name(r.modify);
+    j["depth"] = r.depth;
+    auto& tries = j["attempts"] = nlohmann::json::array();
+    for (const MatchAttempt& a : r.attempts)
+        tries.push_back({{"modify", modify_name(a.modify)},
+                         {"depth", a.depth},
+                         {"matched", a.matched},
+                         {"unpaired", a.unpaired},
+                         {"operations", a.operations},
+                         {"changed_through", a.whole},
+                         {"seconds", a.seconds}});
     j["operations"] = r.operations;
     auto& list = j["operation_list"] = nlohmann::json::array();
     for (const auto& op : ops)
@@ -88,7 +123,10 @@ std::string report_text(const MatchReport& r) {
         os << " " << k << " " << n;
     os << "\n";
     os << "  interface quads " << r.quads_after << " (nodes moved: A " << r.nodes_moved_a << ", B "
-       << r.nodes_moved_b << ")\n\n";
+       << r.nodes_moved_b << ")\n";
+    if (r.attempts.size() > 1)
+        os << "  attempts      " << attempts_text(r.attempts) << "\n";
+    os << "\n";
     os << "                     elements    min scaled Jacobian\n";
     auto row = [&](const char* name, const MatchReport::Counts& c) {
         os << "  " << std::left << std::setw(18) << name << std::right << std::setw(9) << c.elements
@@ -117,10 +155,21 @@ std::string failure_text(const MatchError& e, const std::string& sides,
         os << "  chord " << u.chord << " of " << u.side << ", from " << point(u.polyline.front())
            << " to " << point(u.polyline.back()) << ": " << u.reason << "\n";
     }
+    if (r.attempts.size() > 1)
+        os << "  Attempts: " << attempts_text(r.attempts) << ".\n";
     os << nothing_written;
-    if (!r.unmatched.empty())
-        os << " Try " << (r.modify == Modify::both ? "" : "--modify both, ")
-           << "a larger --depth, or a larger --gamma for chords that are almost paired.";
+    if (!r.unmatched.empty()) {
+        // What was not tried already.
+        bool tried_both = r.modify == Modify::both;
+        for (const MatchAttempt& a : r.attempts)
+            tried_both = tried_both || a.modify == Modify::both;
+        const bool through = !r.attempts.empty() && r.attempts.back().whole;
+        os << " Try " << (tried_both ? "" : "--modify both, ");
+        if (!through)
+            os << (r.attempts.size() > 1 ? "a larger --max-depth, " : "a larger --depth, ");
+        os << (tried_both && through ? "" : "or ")
+           << "a larger --gamma for chords that are almost paired.";
+    }
     os << "\n";
     return os.str();
 }

@@ -24,10 +24,10 @@ namespace {
 struct MatchArgs {
     std::vector<std::string> inputs;
     std::string out, report, modify = "both", surface_a, surface_b;
-    int depth = 2, max_operations = 0;
+    int depth = 2, max_depth = 8, max_operations = 0;
     double delta = 0, gamma = 0, beta = 0;
     std::int32_t block_a = -1, block_b = -1;
-    bool no_smooth = false, quiet = false, fix_orientation = false;
+    bool no_smooth = false, quiet = false, fix_orientation = false, no_retry = false;
     double msh_version = 4.1;
 };
 
@@ -100,6 +100,8 @@ int run(const MatchArgs& args) {
     MatchOptions o;
     o.modify = args.modify == "a" ? Modify::a : args.modify == "b" ? Modify::b : Modify::both;
     o.depth = args.depth;
+    o.max_depth = args.no_retry ? args.depth : args.max_depth;
+    o.one_side_on_failure = !args.no_retry;
     o.delta = args.delta;
     o.gamma = args.gamma;
     o.beta = args.beta;
@@ -171,8 +173,15 @@ int run(const MatchArgs& args) {
         write_text(args.report, report_json(r, result.operations, seconds, total) + "\n");
     if (!args.quiet) {
         auto& os = std::cout;
-        os << "hexmatch match: " << label << " -> " << args.out << " (modify " << args.modify
-           << ", depth " << args.depth << ")\n";
+        os << "hexmatch match: " << label << " -> " << args.out << " (modify "
+           << (r.modify == Modify::a   ? "a"
+               : r.modify == Modify::b ? "b"
+                                       : "both")
+           << ", depth " << r.depth
+           << (r.attempts.size() > 1
+                   ? ", attempt " + std::to_string(r.attempts.size()) + ": see below"
+                   : "")
+           << ")\n";
         os << report_text(r);
         os << "\n  time " << std::setprecision(3) << total << " s:";
         for (const auto& [name, s] : seconds)
@@ -195,6 +204,11 @@ Action add_match(CLI::App& app) {
         "and then merged into one all-hex mesh. Sheets are inserted --depth layers deep; only "
         "hexes within --depth + 3 layers of the interface are ever touched (smoothing, local "
         "extractions), and the rest of each mesh is copied as it is.\n\n"
+        "When the interface cannot be matched so (chords are left unpaired), matching tries "
+        "again from the inputs: with --modify both, with only the finer side changing (the one "
+        "with more interface chords gives up its extra ones and takes the other's); then with "
+        "the depth doubled, up to --max-depth, until the side that changes is changed through. "
+        "The report lists every attempt; --no-retry makes exactly one.\n\n"
         "The interface surfaces are found automatically (the boundary surfaces of A and B that "
         "lie on each other within --beta) unless named. Chords (rows of quads) are paired "
         "across the interface; unpaired ones are inserted into the other side or extracted. "
@@ -211,9 +225,17 @@ Action add_match(CLI::App& app) {
     cmd->add_option("--modify", args->modify, "which sides may change")
         ->check(CLI::IsMember({"a", "b", "both"}))
         ->default_val("both");
-    cmd->add_option("--depth", args->depth, "layers of hexes the changes may reach")
+    cmd->add_option("--depth", args->depth, "layers of hexes the changes reach, at first")
         ->default_val(2)
         ->check(CLI::Range(1, 1000));
+    cmd->add_option("--max-depth", args->max_depth,
+                    "how deep the changes may reach when the interface cannot be matched at "
+                    "--depth (the depth is doubled up to this); at most --depth: never deeper")
+        ->default_val(8)
+        ->check(CLI::Range(1, 1000));
+    cmd->add_flag("--no-retry", args->no_retry,
+                  "one attempt, as asked: with --modify both, no attempt with one side only, "
+                  "and none deeper than --depth");
     cmd->add_option("--delta", args->delta, "chord equality tolerance (Definition 1); 0: 0.2 h")
         ->default_val(0)
         ->check(CLI::NonNegativeNumber);

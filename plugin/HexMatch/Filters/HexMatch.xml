@@ -48,9 +48,23 @@
       <IntVectorProperty name="Depth" command="SetDepth" number_of_elements="1"
                          default_values="2">
         <IntRangeDomain name="range" min="1" max="1000"/>
-        <Documentation>Layers of hexes the changes may reach (--depth). Sheets are inserted this
-        many layers deep; only hexes within Depth + 3 layers of the interface are
+        <Documentation>Layers of hexes the changes reach, at first (--depth). Sheets are inserted
+        this many layers deep; only hexes within Depth + 3 layers of the interface are
         touched.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Retry" command="SetRetry" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>When the interface cannot be matched as asked, try again from the inputs:
+        with Both, with only the finer side changing; then with the depth doubled, up to Max
+        Depth, until the side that changes is changed through. The report lists every attempt.
+        Off: one attempt (the CLI's --no-retry).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxDepth" command="SetMaxDepth" number_of_elements="1"
+                         default_values="8">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>How deep the changes may reach when the interface cannot be matched at
+        Depth (--max-depth): the depth is doubled up to this.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Delta" command="SetDelta" number_of_elements="1"
                             default_values="0">

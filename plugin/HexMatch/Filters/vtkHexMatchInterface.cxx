@@ -32,6 +32,8 @@ void vtkHexMatchInterface::PrintSelf(ostream& os, vtkIndent indent) {
     this->Superclass::PrintSelf(os, indent);
     os << indent << "Modify: " << this->Modify << "\n"
        << indent << "Depth: " << this->Depth << "\n"
+       << indent << "MaxDepth: " << this->MaxDepth << "\n"
+       << indent << "Retry: " << this->Retry << "\n"
        << indent << "Delta: " << this->Delta << "\n"
        << indent << "Gamma: " << this->Gamma << "\n"
        << indent << "Beta: " << this->Beta << "\n"
@@ -68,6 +70,8 @@ int vtkHexMatchInterface::RequestData(vtkInformation*, vtkInformationVector** in
         MatchOptions o;
         o.modify = this->Modify == 1 ? Modify::a : this->Modify == 2 ? Modify::b : Modify::both;
         o.depth = this->Depth;
+        o.max_depth = this->Retry ? this->MaxDepth : this->Depth;
+        o.one_side_on_failure = this->Retry != 0;
         o.delta = this->Delta;
         o.gamma = this->Gamma;
         o.beta = this->Beta;

@@ -19,9 +19,17 @@ public:
     // Which sides may change: 0 both, 1 only A, 2 only B (the CLI's --modify).
     vtkSetClampMacro(Modify, int, 0, 2);
     vtkGetMacro(Modify, int);
-    // Layers of hexes the changes may reach (--depth).
+    // Layers of hexes the changes reach, at first (--depth).
     vtkSetClampMacro(Depth, int, 1, 1000);
     vtkGetMacro(Depth, int);
+    // When the interface cannot be matched at Depth, the depth is doubled up to this (--max-depth).
+    vtkSetClampMacro(MaxDepth, int, 1, 1000);
+    vtkGetMacro(MaxDepth, int);
+    // Try again when the interface cannot be matched as asked: with Both, with only the finer side
+    // changing; then deeper, up to MaxDepth (off: the CLI's --no-retry).
+    vtkSetMacro(Retry, vtkTypeBool);
+    vtkGetMacro(Retry, vtkTypeBool);
+    vtkBooleanMacro(Retry, vtkTypeBool);
     // Tolerances as lengths; 0 derives them from the interface's mean edge length h.
     vtkSetClampMacro(Delta, double, 0.0, VTK_DOUBLE_MAX);
     vtkGetMacro(Delta, double);
@@ -51,6 +59,8 @@ private:
 
     int Modify = 0;
     int Depth = 2;
+    int MaxDepth = 8;
+    vtkTypeBool Retry = 1;
     double Delta = 0;
     double Gamma = 0;
     double Beta = 0;
