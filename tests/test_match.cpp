@@ -253,6 +253,20 @@ TEST(Match, PavedAgainstMappedWithTheDefaultsMatchesAfterTryingLessDeeplyFirst) 
     EXPECT_NEAR(volume(r.mesh), volume(paved) + volume(mapped), 1e-9 * volume(r.mesh));
 }
 
+// The operations of one attempt on the paved pair at the default depth, only A changing, with
+// gamma = 1 (it ends unmatched: one chord of A cannot be extracted locally).
+std::vector<MatchOperation> paved_at_depth_2_operations() {
+    const HexMesh paved = io::read(resources / "paved-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-b.msh");
+    MatchOptions o = one_attempt(modify(Modify::a));
+    o.gamma = 1.0;
+    try {
+        return match_interface(paved, mapped, o).operations;
+    } catch (const MatchError& e) {
+        return e.operations();
+    }
+}
+
 // At the default depth, A's last unpaired chords are inserted by pillowing strips of its
 // interface quads, each strip made of the quads of consecutive chords of a family. On the paved
 // face such chords wind around a quad now and then, and a strip with that hole, pillowed,
@@ -261,16 +275,7 @@ TEST(Match, PavedAgainstMappedWithTheDefaultsMatchesAfterTryingLessDeeplyFirst) 
 // so it makes only the two chords it is for and no extraction takes a pillow straight back.
 // (This run still ends unmatched: one chord of A cannot be extracted locally.)
 TEST(Match, APillowedStripIsNotTakenBackByTheNextExtraction) {
-    const HexMesh paved = io::read(resources / "paved-a.msh");
-    const HexMesh mapped = io::read(resources / "mapped-b.msh");
-    MatchOptions o = one_attempt(modify(Modify::a));
-    o.gamma = 1.0;
-    std::vector<MatchOperation> ops;
-    try {
-        ops = match_interface(paved, mapped, o).operations;
-    } catch (const MatchError& e) {
-        ops = e.operations();
-    }
+    const std::vector<MatchOperation> ops = paved_at_depth_2_operations();
     int strips = 0;
     for (std::size_t k = 0; k < ops.size(); ++k) {
         if (ops[k].kind != "pillow" || ops[k].detail.rfind("strip", 0) != 0)
@@ -290,16 +295,8 @@ TEST(Match, APillowedStripIsNotTakenBackByTheNextExtraction) {
 // after the one before on that side. A local extraction is logged after the steps that made it
 // local (the layer sheet diced for it, the column collapse), and it starts where they ended.
 TEST(Match, EachOperationStartsWhereTheLastOneOnItsSideEnded) {
-    const HexMesh paved = io::read(resources / "paved-a.msh");
-    const HexMesh mapped = io::read(resources / "mapped-b.msh");
-    MatchOptions o = one_attempt(modify(Modify::a));
-    o.gamma = 1.0; // the run of the test above: dices a layer sheet, collapses columns
-    std::vector<MatchOperation> ops;
-    try {
-        ops = match_interface(paved, mapped, o).operations;
-    } catch (const MatchError& e) {
-        ops = e.operations();
-    }
+    // (The run of the test above: it dices a layer sheet and collapses columns.)
+    const std::vector<MatchOperation> ops = paved_at_depth_2_operations();
     int collapses = 0;
     std::map<char, Index> last;
     for (std::size_t k = 0; k < ops.size(); ++k) {
