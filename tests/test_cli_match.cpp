@@ -96,15 +96,22 @@ TEST(CliMatch, CannotMatchExitsThreeAndWritesNothing) {
     EXPECT_FALSE(j["conforming"].get<bool>());
     EXPECT_FALSE(j["unmatched"].empty());
     // The plate is thin: at depth 2 its region is all of it, so no deeper attempt follows and a
-    // larger depth is not advised. Only B was kept as it is: freeing it is worth a try.
-    ASSERT_EQ(j["attempts"].size(), 1u);
+    // larger depth is not advised; the second attempt pairs more loosely (twice the gamma).
+    // Only B was kept as it is: freeing it is worth a try.
+    ASSERT_EQ(j["attempts"].size(), 2u);
     EXPECT_TRUE(j["attempts"][0]["changed_through"].get<bool>());
-    EXPECT_NE(r.out.find("Try --modify both, or a larger --gamma"), std::string::npos) << r.out;
+    EXPECT_EQ(j["attempts"][1]["depth"], 2);
+    // (0.572, the derived gamma of the first attempt, twice; the report is the last attempt's.)
+    EXPECT_NEAR(j["attempts"][1]["gamma"].get<double>(), 2 * 0.5716, 1e-3);
+    EXPECT_EQ(j["tolerances"]["gamma"], j["attempts"][1]["gamma"]);
+    EXPECT_NE(r.out.find("Try --modify both, or a --gamma larger than"), std::string::npos)
+        << r.out;
 }
 
 // With both sides free, a failed attempt is followed by one with only the finer side (B, the
-// stiffener's 29 x 30 face) changing, then by deeper ones until B is changed through (depth 4:
-// its region is all of it). The message lists them, and advises only what was not tried.
+// stiffener's 29 x 30 face: neither face has irregular nodes) changing, then by a deeper one
+// until B is changed through (depth 4: its region is all of it), then by one with twice the
+// gamma. The message lists them, and advises only what was not tried.
 TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
     Dir dir;
     const auto r = run("match " + (resources / "plate-21x24.msh").string() + " " +
@@ -113,17 +120,18 @@ TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
     EXPECT_EQ(r.code, 3) << r.out;
     EXPECT_NE(r.out.find("Attempts: 1: both sides, depth 2, 12 chord(s) unpaired; 2: B only, "
                          "depth 2, 12 chord(s) unpaired; 3: B only, depth 4, 12 chord(s) "
-                         "unpaired (changed through)."),
+                         "unpaired (changed through); 4: B only, depth 4, gamma "),
               std::string::npos)
         << r.out;
-    EXPECT_NE(r.out.find("Try a larger --gamma"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("Try a --gamma larger than"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("--modify both"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("--depth"), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(dir / "out.vtu"));
     const auto j = json_file(dir / "r.json");
-    ASSERT_EQ(j["attempts"].size(), 3u);
+    ASSERT_EQ(j["attempts"].size(), 4u);
     EXPECT_EQ(j["attempts"][1]["modify"], "b");
     EXPECT_EQ(j["attempts"][2]["depth"], 4);
+    EXPECT_GT(j["attempts"][3]["gamma"].get<double>(), 0);
     EXPECT_EQ(j["modify"], "b");
     EXPECT_EQ(j["depth"], 4);
 }

@@ -180,10 +180,11 @@ MatchOptions modify(Modify which) {
     return o;
 }
 
-// Exactly one attempt, as asked: no retry with one side only, none deeper.
+// Exactly one attempt, as asked: no retry with one side only, none deeper, none looser.
 MatchOptions one_attempt(MatchOptions o) {
     o.one_side_on_failure = false;
     o.max_depth = o.depth;
+    o.relax_gamma_on_failure = false;
     return o;
 }
 
@@ -265,6 +266,57 @@ std::vector<MatchOperation> paved_at_depth_2_operations() {
     } catch (const MatchError& e) {
         return e.operations();
     }
+}
+
+// A finer paved face (resources/paved-fine-a.geo, 36 chords) against a 10 x 10 mapped one: with
+// only A changing, the attempt at depth 4 matches, but with a hex of scaled Jacobian 0.03, below
+// MatchOptions::acceptable_quality (0.3). That does not end the retries: at depth 8 A is changed
+// through and matched with a minimum of 0.98, and that result, the best, is returned.
+TEST(Match, AMatchWithAPoorHexDoesNotEndTheRetries) {
+    const HexMesh paved = io::read(resources / "paved-fine-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
+    const MatchResult r = match_interface(paved, mapped);
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming);
+    ASSERT_EQ(rep.attempts.size(), 4u);
+    EXPECT_FALSE(rep.attempts[1].matched);
+    ASSERT_TRUE(rep.attempts[2].matched);
+    EXPECT_EQ(rep.attempts[2].depth, 4);
+    EXPECT_LT(rep.attempts[2].min_scaled_jacobian, 0.3);
+    ASSERT_TRUE(rep.attempts[3].matched);
+    EXPECT_EQ(rep.depth, 8);
+    EXPECT_EQ(rep.after.min_scaled_jacobian, rep.attempts[3].min_scaled_jacobian);
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.9);
+    EXPECT_EQ(rep.quads_after, 10 * 10);
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(mapped, nullptr, 'B'));
+    expect_conforming(r.mesh, 4.0, 10, 10);
+    EXPECT_NEAR(volume(r.mesh), volume(paved) + volume(mapped), 1e-9 * volume(r.mesh));
+}
+
+// A coarser paved face (resources/paved-coarse-a.geo) against the 10 x 10 mapped one: one chord
+// of A stays unpaired at every depth with the derived gamma (0.75 h). The last attempt, as deep,
+// pairs with twice that, and matches.
+TEST(Match, ALooserPairingIsTheLastAttempt) {
+    const HexMesh paved = io::read(resources / "paved-coarse-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
+    const MatchResult r = match_interface(paved, mapped);
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming);
+    ASSERT_EQ(rep.attempts.size(), 5u);
+    for (std::size_t k = 0; k + 1 < rep.attempts.size(); ++k) {
+        EXPECT_FALSE(rep.attempts[k].matched) << k;
+        EXPECT_EQ(rep.attempts[k].gamma, 0) << k; // derived
+    }
+    EXPECT_EQ(rep.attempts[3].depth, 8);
+    EXPECT_EQ(rep.attempts[4].depth, 8);
+    EXPECT_GT(rep.attempts[4].gamma, 0);
+    EXPECT_EQ(rep.gamma, rep.attempts[4].gamma); // the report is the attempt that matched
+    EXPECT_NEAR(rep.gamma, 2 * interface_chords(paved, mapped).gamma, 1e-12);
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335);
+    EXPECT_EQ(rep.quads_after, 10 * 10);
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(mapped, nullptr, 'B'));
+    expect_conforming(r.mesh, 4.0, 10, 10);
+    EXPECT_NEAR(volume(r.mesh), volume(paved) + volume(mapped), 1e-9 * volume(r.mesh));
 }
 
 // At the default depth, A's last unpaired chords are inserted by pillowing strips of its
@@ -424,6 +476,22 @@ TEST(Match, DeepPlateGetsItsChordsFromPillowsWithinTheDepth) {
     };
     EXPECT_EQ(low(r.mesh, &r.origin), low(plate, nullptr));
     EXPECT_EQ(low(plate, nullptr).size(), 21u * 24u * 3u);
+}
+
+// Rule 3.a.iii steers a side thinned out to half its interface quads towards insertions. A 12 x 12
+// face that must become a 5 x 5 one, against a side that may not change, can have none: its
+// chords can only be extracted, 7 of each family, down to a quarter of its quads, and they are.
+TEST(Match, AThinnedOutSideStillGivesUpChordsWhenNothingCanBeInserted) {
+    const HexMesh fine = block(12, 12, 4, 12, 12, 1, -4, 1);
+    const HexMesh coarse = block(5, 5, 4, 12, 12, 1, 0, 2);
+    const MatchResult r = match_interface(fine, coarse, one_attempt(modify(Modify::a)));
+    ASSERT_TRUE(r.report.conforming);
+    EXPECT_EQ(r.report.extracted_a, 7 + 7);
+    EXPECT_EQ(r.report.inserted_a, 0);
+    EXPECT_EQ(r.report.quads_after, 5 * 5);
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(coarse, nullptr, 'B'));
+    expect_conforming(r.mesh, 0.0, 12, 12);
+    EXPECT_NEAR(volume(r.mesh), 12.0 * 12.0 * 8, 1e-10 * (12.0 * 12.0 * 8));
 }
 
 // `modified` marks exactly the hexes matching changed: on the deep plate (only it may change),

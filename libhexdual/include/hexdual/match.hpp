@@ -43,15 +43,24 @@ struct MatchOptions {
     int depth = 2;                // layers the changes reach (input requirement 2), at first
     // When the interface cannot be matched as asked (chords are left unpaired), matching tries
     // again, each time from the inputs (nothing of a failed attempt is kept):
-    //   1. if both sides were free and `one_side_on_failure`, with only the finer side changing
-    //      (the one with more interface chords: it gives up those it has in excess and takes the
-    //      other's);
+    //   1. if both sides were free and `one_side_on_failure`, with only one side changing: the
+    //      less structured (more irregular interface nodes: a paved face against a mapped one
+    //      takes the mapped structure), or between two alike the finer (more chords: it gives
+    //      up those it has in excess and takes the other's);
     //   2. then with the depth doubled, up to `max_depth`, until the side that changes is
-    //      changed through (its region is the whole of it: deeper changes nothing).
-    // A run matched at the first attempt is unaffected. max_depth <= depth and
-    // one_side_on_failure = false make exactly one attempt. The report lists every attempt.
+    //      changed through (its region is the whole of it: deeper changes nothing);
+    //   3. then, as deep, with twice the derived gamma (a looser pairing), if
+    //      `relax_gamma_on_failure` and gamma was not given.
+    // An attempt that matches but leaves a hex with a scaled Jacobian below `acceptable_quality`
+    // (or below the input's own minimum, if that is lower) is kept, and the next attempt made
+    // too; the best that matched is returned. A run matched well at the first attempt is
+    // unaffected. max_depth <= depth, one_side_on_failure = false and relax_gamma_on_failure =
+    // false make exactly one attempt.
+    // The report lists every attempt.
     bool one_side_on_failure = true;
     int max_depth = 8;
+    bool relax_gamma_on_failure = true;
+    double acceptable_quality = 0.3;
     // Tolerances as lengths; 0 derives them from h, the smaller mean edge length of the two
     // interface surfaces.
     double delta = 0; // chord equality, Definition 1: 0.2 h
@@ -90,7 +99,9 @@ struct MatchAttempt {
     bool matched = false;
     Index unpaired = 0;   // chords left unpaired when it gave up
     Index operations = 0; // sheet operations it performed
+    double gamma = 0;     // given or relaxed; 0: derived from h (MatchReport::gamma says how much)
     bool whole = false;   // the region of every side that changed was all of that side
+    double min_scaled_jacobian = 0; // of the result, when it matched
     double seconds = 0;
 };
 
@@ -113,9 +124,13 @@ struct MatchReport {
     double delta = 0, gamma = 0, beta = 0;
     Modify modify = Modify::both; // the sides that were free to change (in the attempt reported)
     int depth = 0;                // the depth of the attempt reported
-    // Every attempt, in order: one when the first matched; the last is the one reported.
+    // Every attempt, in order: one when the first matched well. The one reported is the best
+    // that matched (the highest minimum scaled Jacobian), or the last if none did.
     std::vector<MatchAttempt> attempts;
+    double acceptable_quality = 0; // MatchOptions::acceptable_quality
     Index chords_a = 0, chords_b = 0;
+    // Interface nodes off the boundary with other than four quads (0 on a mapped face).
+    Index irregular_a = 0, irregular_b = 0;
     Index pairs_initial = 0; // strict pairs (Definition 1, delta)
     Index pairs_relaxed = 0; // pairs after the relaxed alignment, before any operation
     Index quads_after = 0;   // interface quads once matched

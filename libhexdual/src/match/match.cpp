@@ -1302,6 +1302,19 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
 
 // ---- checks 4.1 --------------------------------------------------------------------------
 
+// Interface nodes off the boundary loops with other than four quads: none on a mapped face, many
+// on a paved one.
+Index irregular_nodes(const InterfaceMesh& I) {
+    std::unordered_map<Index, int> valence;
+    for (const Quad& q : I.quads)
+        for (Index v : q)
+            ++valence[v];
+    Index n = 0;
+    for (const auto& [v, k] : valence)
+        n += k != 4 && !I.is_boundary_node(v);
+    return n;
+}
+
 // The requirements of 4.1; a failure is an interface that cannot be matched (MatchError, exit 3)
 // naming the loop, corner, curve or node that differs and by how much.
 void check_requirements(const Side& a, const InterfaceMesh& ia, const Side& b,
@@ -1611,6 +1624,8 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
     const Index quads_b0 = static_cast<Index>(ib.quads.size());
     rep.chords_a = static_cast<Index>(ia.chords.size());
     rep.chords_b = static_cast<Index>(ib.chords.size());
+    rep.irregular_a = irregular_nodes(ia);
+    rep.irregular_b = irregular_nodes(ib);
     lap("checks");
 
     const int max_ops =
@@ -1812,7 +1827,11 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                 const double dens_y =
                     double(iy.quads.size()) / double(sname == 'A' ? quads_b0 : quads_a0);
                 const bool can_insert = y.modifiable && !c.closed;
-                const bool can_extract = x.modifiable && dens_x > o.min_density_ratio;
+                // Rule 3.a.iii steers a thinned-out side towards insertions; where there can be
+                // none (the other side may not change, or the chord is closed), extraction is
+                // the only way left, and the density bound does not take it away.
+                const bool can_extract =
+                    x.modifiable && (dens_x > o.min_density_ratio || !can_insert);
                 bool extract_first = can_extract && dens_y >= o.max_density_increase;
                 if (x.modifiable && y.modifiable && x.name == primary)
                     extract_first = can_extract;
@@ -2012,6 +2031,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     MatchReport& rep = result.report;
     rep.modify = o.modify;
     rep.depth = o.depth;
+    rep.acceptable_quality = o.acceptable_quality;
     auto t_step = t_start;
     auto lap = [&](const std::string& step) {
         const auto now = Clock::now();
@@ -2091,20 +2111,57 @@ const char* sides_name(Modify m) {
 }
 
 // run_match() as many times as MatchOptions::one_side_on_failure and max_depth allow, until an
-// attempt matches; the report says what each attempt did.
+// attempt matches with a good enough minimum scaled Jacobian; the best attempt that matched is
+// returned, and the report says what each attempt did.
 MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& asked,
                          bool one_model) {
     const auto t_start = Clock::now();
     MatchOptions o = asked;
     std::vector<MatchAttempt> attempts;
-    bool one_side_tried = false;
-    double earlier = 0;
+    bool one_side_tried = false, gamma_relaxed = false;
+    std::optional<MatchResult> best;
+    double best_seconds = 0;
+    // The next attempt's options, if there is one after an attempt that ended so.
+    auto advance = [&](const MatchReport& rep, bool whole) {
+        if (o.modify == Modify::both && asked.one_side_on_failure && !one_side_tried) {
+            // The less structured side takes the other's structure (a paved face that of a
+            // mapped one); between two alike, the finer gives up its extra chords.
+            one_side_tried = true;
+            const bool a_changes = rep.irregular_a != rep.irregular_b
+                                       ? rep.irregular_a > rep.irregular_b
+                                       : rep.chords_a >= rep.chords_b;
+            o.modify = a_changes ? Modify::a : Modify::b;
+            return true;
+        }
+        if (!whole && o.depth < asked.max_depth) {
+            o.depth = std::min(2 * o.depth, asked.max_depth);
+            return true;
+        }
+        // Last, as deep as it went: a looser pairing (twice the derived gamma), unless gamma was
+        // given.
+        if (asked.gamma <= 0 && asked.relax_gamma_on_failure && !gamma_relaxed && rep.gamma > 0) {
+            gamma_relaxed = true;
+            o.gamma = 2 * rep.gamma;
+            return true;
+        }
+        return false;
+    };
+    auto finish = [&]() {
+        MatchResult r = std::move(*best);
+        MatchReport& rep = r.report;
+        const double total = std::chrono::duration<double>(Clock::now() - t_start).count();
+        if (attempts.size() > 1)
+            rep.seconds.insert(rep.seconds.begin(), {"other attempts", total - best_seconds});
+        rep.attempts = std::move(attempts);
+        rep.seconds_total = total;
+        return r;
+    };
     for (;;) {
         const auto t_attempt = Clock::now();
         if (!attempts.empty() && asked.progress) {
             const std::string label = "attempt " + std::to_string(attempts.size() + 1) + " (" +
                                       sides_name(o.modify) + ", depth " + std::to_string(o.depth) +
-                                      "): ";
+                                      (gamma_relaxed ? ", gamma x 2" : "") + "): ";
             o.progress = [&asked, label](const std::string& step, double f) {
                 asked.progress(label + step, f);
             };
@@ -2112,6 +2169,7 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
         MatchAttempt at;
         at.modify = o.modify;
         at.depth = o.depth;
+        at.gamma = o.gamma; // 0 until relaxed: derived from h
         auto seconds = [&] {
             return std::chrono::duration<double>(Clock::now() - t_attempt).count();
         };
@@ -2119,31 +2177,29 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
             MatchResult r = run_match(a_in, b_in, o, one_model, at.whole);
             at.matched = true;
             at.operations = static_cast<Index>(r.operations.size());
+            at.min_scaled_jacobian = r.report.after.min_scaled_jacobian;
             at.seconds = seconds();
             attempts.push_back(at);
-            MatchReport& rep = r.report;
-            if (attempts.size() > 1)
-                rep.seconds.insert(rep.seconds.begin(), {"earlier attempts", earlier});
-            rep.attempts = std::move(attempts);
-            rep.seconds_total = std::chrono::duration<double>(Clock::now() - t_start).count();
-            return r;
+            // Good enough: the floor asked for, or the input's own minimum if that is lower.
+            const bool good =
+                at.min_scaled_jacobian >=
+                std::min(asked.acceptable_quality, r.report.before.min_scaled_jacobian);
+            if (!best || at.min_scaled_jacobian > best->report.after.min_scaled_jacobian) {
+                best_seconds = at.seconds;
+                best = std::move(r);
+            }
+            if (good || !advance(best->report, at.whole))
+                return finish();
         } catch (const MatchError& e) {
             at.unpaired = static_cast<Index>(e.report().unmatched.size());
             at.operations = static_cast<Index>(e.operations().size());
             at.seconds = seconds();
-            earlier += at.seconds;
             attempts.push_back(at);
             // Deeper or with fewer sides free, an interface that fails 4.1 fails it again.
-            bool again = !e.report().unmatched.empty();
-            if (again && o.modify == Modify::both && asked.one_side_on_failure && !one_side_tried) {
-                one_side_tried = true;
-                o.modify = e.report().chords_a >= e.report().chords_b ? Modify::a : Modify::b;
-            } else if (again && !at.whole && o.depth < asked.max_depth) {
-                o.depth = std::min(2 * o.depth, asked.max_depth);
-            } else {
-                again = false;
-            }
+            const bool again = !e.report().unmatched.empty() && advance(e.report(), at.whole);
             if (!again) {
+                if (best)
+                    return finish();
                 MatchReport rep = e.report();
                 rep.depth = at.depth;
                 rep.attempts = std::move(attempts);

@@ -35,10 +35,13 @@ std::string attempts_text(const std::vector<MatchAttempt>& attempts) {
     std::ostringstream os;
     for (std::size_t k = 0; k < attempts.size(); ++k) {
         const MatchAttempt& a = attempts[k];
-        os << (k ? "; " : "") << k + 1 << ": " << sides_text(a.modify) << ", depth " << a.depth
-           << ", ";
+        os << (k ? "; " : "") << k + 1 << ": " << sides_text(a.modify) << ", depth " << a.depth;
+        if (a.gamma > 0)
+            os << ", gamma " << std::setprecision(3) << a.gamma;
+        os << ", ";
         if (a.matched)
-            os << "matched";
+            os << "matched, min scaled Jacobian " << std::fixed << std::setprecision(3)
+               << a.min_scaled_jacobian << std::defaultfloat;
         else
             os << a.unpaired << " chord(s) unpaired";
         os << (a.whole ? " (changed through)" : "");
@@ -77,7 +80,9 @@ std::string report_json(const MatchReport& r, const std::vector<MatchOperation>&
     for (const MatchAttempt& a : r.attempts)
         tries.push_back({{"modify", modify_name(a.modify)},
                          {"depth", a.depth},
+                         {"gamma", a.gamma},
                          {"matched", a.matched},
+                         {"min_scaled_jacobian", a.min_scaled_jacobian},
                          {"unpaired", a.unpaired},
                          {"operations", a.operations},
                          {"changed_through", a.whole},
@@ -126,6 +131,11 @@ std::string report_text(const MatchReport& r) {
        << r.nodes_moved_b << ")\n";
     if (r.attempts.size() > 1)
         os << "  attempts      " << attempts_text(r.attempts) << "\n";
+    if (r.conforming && r.after.min_scaled_jacobian < r.acceptable_quality &&
+        r.after.min_scaled_jacobian < r.before.min_scaled_jacobian)
+        os << "  note          the minimum scaled Jacobian is below " << r.acceptable_quality
+           << " (--acceptable-quality) and no attempt did better: look at the worst hexes "
+              "before using the mesh (hexmatch info)\n";
     os << "\n";
     os << "                     elements    min scaled Jacobian\n";
     auto row = [&](const char* name, const MatchReport::Counts& c) {
@@ -167,8 +177,15 @@ std::string failure_text(const MatchError& e, const std::string& sides,
         os << " Try " << (tried_both ? "" : "--modify both, ");
         if (!through)
             os << (r.attempts.size() > 1 ? "a larger --max-depth, " : "a larger --depth, ");
-        os << (tried_both && through ? "" : "or ")
-           << "a larger --gamma for chords that are almost paired.";
+        double gamma = 0; // the loosest pairing tried, if one was relaxed
+        for (const MatchAttempt& a : r.attempts)
+            gamma = std::max(gamma, a.gamma);
+        os << (tried_both && through ? "" : "or ");
+        if (gamma > 0)
+            os << "a --gamma larger than " << std::setprecision(3) << gamma;
+        else
+            os << "a larger --gamma";
+        os << " for chords that are almost paired.";
     }
     os << "\n";
     return os.str();

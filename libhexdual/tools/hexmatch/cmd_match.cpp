@@ -25,7 +25,7 @@ struct MatchArgs {
     std::vector<std::string> inputs;
     std::string out, report, modify = "both", surface_a, surface_b;
     int depth = 2, max_depth = 8, max_operations = 0;
-    double delta = 0, gamma = 0, beta = 0;
+    double delta = 0, gamma = 0, beta = 0, acceptable_quality = 0.3;
     std::int32_t block_a = -1, block_b = -1;
     bool no_smooth = false, quiet = false, fix_orientation = false, no_retry = false;
     double msh_version = 4.1;
@@ -102,6 +102,8 @@ int run(const MatchArgs& args) {
     o.depth = args.depth;
     o.max_depth = args.no_retry ? args.depth : args.max_depth;
     o.one_side_on_failure = !args.no_retry;
+    o.relax_gamma_on_failure = !args.no_retry;
+    o.acceptable_quality = args.acceptable_quality;
     o.delta = args.delta;
     o.gamma = args.gamma;
     o.beta = args.beta;
@@ -207,8 +209,11 @@ Action add_match(CLI::App& app) {
         "When the interface cannot be matched so (chords are left unpaired), matching tries "
         "again from the inputs: with --modify both, with only the finer side changing (the one "
         "with more interface chords gives up its extra ones and takes the other's); then with "
-        "the depth doubled, up to --max-depth, until the side that changes is changed through. "
-        "The report lists every attempt; --no-retry makes exactly one.\n\n"
+        "the depth doubled, up to --max-depth, until the side that changes is changed through; "
+        "then, unless --gamma is given, as deep with twice the derived gamma. "
+        "So it does, too, after a result whose minimum scaled Jacobian is below "
+        "--acceptable-quality; the best result is kept. The report lists every attempt; "
+        "--no-retry makes exactly one.\n\n"
         "The interface surfaces are found automatically (the boundary surfaces of A and B that "
         "lie on each other within --beta) unless named. Chords (rows of quads) are paired "
         "across the interface; unpaired ones are inserted into the other side or extracted. "
@@ -233,6 +238,12 @@ Action add_match(CLI::App& app) {
                     "--depth (the depth is doubled up to this); at most --depth: never deeper")
         ->default_val(8)
         ->check(CLI::Range(1, 1000));
+    cmd->add_option("--acceptable-quality", args->acceptable_quality,
+                    "a result whose minimum scaled Jacobian is below this (and below the "
+                    "input's) does not end the retries: the next attempt is made too, and the "
+                    "best result kept")
+        ->default_val(0.3)
+        ->check(CLI::Range(0.0, 1.0));
     cmd->add_flag("--no-retry", args->no_retry,
                   "one attempt, as asked: with --modify both, no attempt with one side only, "
                   "and none deeper than --depth");

@@ -72,6 +72,7 @@ int vtkHexMatchInterface::RequestData(vtkInformation*, vtkInformationVector** in
         o.depth = this->Depth;
         o.max_depth = this->Retry ? this->MaxDepth : this->Depth;
         o.one_side_on_failure = this->Retry != 0;
+        o.relax_gamma_on_failure = this->Retry != 0;
         o.delta = this->Delta;
         o.gamma = this->Gamma;
         o.beta = this->Beta;

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Robustness run (issue #4, "paved/mapped mixes"): Section 5.1's paved block against the mapped
+# one, made with Gmsh from resources/paved-a.geo and resources/mapped-b.geo at other densities
+# (paved element sizes x mapped quads per side), each pair matched by `hexmatch match` with
+# every option at its default. Prints, per pair, the interface quads, the outcome (the minimum
+# scaled Jacobian, or the chords left unpaired), the attempts and the time.
+#   bench/paved.sh [BUILD_DIR] [-- extra hexmatch match options]
+set -euo pipefail
+build=${1:-build}
+shift || true
+[ "${1:-}" = "--" ] && shift
+here=$(cd "$(dirname "$0")/.." && pwd)
+hexmatch="$build/libhexdual/tools/hexmatch/hexmatch"
+work=${PAVED_WORK:-/tmp/hexmatch-paved}
+mkdir -p "$work"
+sizes=(1.0 0.85 0.7 0.6)
+quads=(10 12 15 20)
+for s in "${sizes[@]}"; do
+  [ -f "$work/paved-$s.msh" ] && continue
+  sed "s/DefineNumber\[0.7,/DefineNumber[$s,/" "$here/resources/paved-a.geo" >"$work/paved-$s.geo"
+  gmsh -3 -format msh41 -o "$work/paved-$s.msh" "$work/paved-$s.geo" -v 1 >/dev/null
+done
+for n in "${quads[@]}"; do
+  [ -f "$work/mapped-$n.msh" ] && continue
+  sed "s/DefineNumber\[15,/DefineNumber[$n,/" "$here/resources/mapped-b.geo" >"$work/mapped-$n.geo"
+  gmsh -3 -format msh41 -o "$work/mapped-$n.msh" "$work/mapped-$n.geo" -v 1 >/dev/null
+done
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); options: ${*:-(defaults)}"
+printf "%-7s %-7s %13s  %-28s %7s  %s\n" paved mapped "quads A/B" outcome seconds attempts
+for s in "${sizes[@]}"; do
+  for n in "${quads[@]}"; do
+    rep="$work/report-$s-$n.json"
+    rm -f "$rep"
+    "$hexmatch" match "$work/paved-$s.msh" "$work/mapped-$n.msh" -o "$work/out.vtu" \
+      --report "$rep" -q "$@" >/dev/null 2>&1 || true
+    python3 - "$rep" "$s" "$n" "$work/paved-$s.msh" <<'PY'
+import json, sys
+rep, s, n = sys.argv[1], sys.argv[2], sys.argv[3]
+r = json.load(open(rep))
+# The interface quads before matching: A is swept in 8 layers, so its face has a layer's hexes.
+quads_a = r["before"]["elements_a"] // 8
+quads_b = int(n) * int(n)
+if r["conforming"]:
+    outcome = "matched, min SJ %.3f" % r["after"]["min_scaled_jacobian"]
+else:
+    outcome = "not matched: %d chord(s)" % len(r["unmatched"])
+tries = "; ".join("%s d%d%s %s" % (t["modify"], t["depth"],
+                                   " g%.2f" % t["gamma"] if t["gamma"] > 0 else "",
+                                   ("%.2f" % t["min_scaled_jacobian"]) if t["matched"]
+                                   else "%d left" % t["unpaired"])
+                  for t in r.get("attempts", []))
+print("%-7s %-7s %6d/%-6d  %-28s %7.1f  %s" % (s, n + "x" + n, quads_a, quads_b, outcome,
+                                              r["seconds"], tries))
+PY
+  done
+done
