@@ -190,6 +190,17 @@ MatchOptions one_attempt(MatchOptions o) {
 
 // ---- the paper's Section 5.1 ---------------------------------------------------------------
 
+// What a match of a paved block (A) against a mapped one (B, n x n quads on its face) must be: A
+// has taken B's quads, B comes through exactly as it was, the mesh is conforming, the volume kept.
+void expect_paved_took_the_mapped_face(const MatchResult& r, const HexMesh& paved,
+                                       const HexMesh& mapped, Index n) {
+    EXPECT_EQ(r.report.quads_after, n * n);
+    EXPECT_EQ(r.report.after.elements_b, mapped.num_hexes());
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(mapped, nullptr, 'B'));
+    expect_conforming(r.mesh, 4.0, 10, 10);
+    EXPECT_NEAR(volume(r.mesh), volume(paved) + volume(mapped), 1e-9 * volume(r.mesh));
+}
+
 // The paved sweep (A) against the mapped 15 x 15 block (B), only A changing. Paving left A with
 // chords that cut the square's corners and cross each other in ways B's never do. With the
 // changes allowed through A's eight layers (depth 6) and the pairing relaxed to gamma = 1.0
@@ -212,16 +223,12 @@ TEST(Match, PavedAgainstMappedSection51) {
     EXPECT_EQ(rep.chords_b, 30);
     EXPECT_EQ(rep.chords_a + rep.inserted_a - rep.extracted_a, 30); // A ends with B's chords
     EXPECT_EQ(rep.inserted_b + rep.extracted_b, 0);
-    EXPECT_EQ(rep.quads_after, 15 * 15);
     EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335);
-    EXPECT_EQ(rep.after.elements_b, mapped.num_hexes());
-    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(mapped, nullptr, 'B'));
-    expect_conforming(r.mesh, 4.0, 10, 10);
-    EXPECT_NEAR(volume(r.mesh), volume(paved) + volume(mapped), 1e-9 * volume(r.mesh));
+    expect_paved_took_the_mapped_face(r, paved, mapped, 15);
 }
 
 // The same pair with every option at its default. With both sides free, B (the coarser) dices one
-// sheet again and again and the run stops making progress; with only A (the finer) changing, a
+// sheet again and again and the run stops making progress; with only A (paved) changing, a
 // few of A's chords cannot be extracted within two layers, nor within four (their local
 // extractions would leave a hex with two faces on one flat side); at depth 8 the changes reach
 // through A, whose sheets are then extracted whole (the paper's Figure 16), and A takes B's
@@ -244,14 +251,10 @@ TEST(Match, PavedAgainstMappedWithTheDefaultsMatchesAfterTryingLessDeeplyFirst) 
     EXPECT_TRUE(rep.attempts.back().whole); // A's 8 layers are all in its region at depth 8
     EXPECT_EQ(rep.modify, Modify::a);
     EXPECT_EQ(rep.depth, 8);
-    EXPECT_EQ(rep.quads_after, 15 * 15);
     EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335);
     // Only the attempt that matched is in the result: B as it was, A with its structure.
-    EXPECT_EQ(rep.after.elements_b, mapped.num_hexes());
-    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(mapped, nullptr, 'B'));
     EXPECT_EQ(static_cast<Index>(r.operations.size()), rep.attempts.back().operations);
-    expect_conforming(r.mesh, 4.0, 10, 10);
-    EXPECT_NEAR(volume(r.mesh), volume(paved) + volume(mapped), 1e-9 * volume(r.mesh));
+    expect_paved_took_the_mapped_face(r, paved, mapped, 15);
 }
 
 // The operations of one attempt on the paved pair at the default depth, only A changing, with
@@ -287,10 +290,7 @@ TEST(Match, AMatchWithAPoorHexDoesNotEndTheRetries) {
     EXPECT_EQ(rep.depth, 8);
     EXPECT_EQ(rep.after.min_scaled_jacobian, rep.attempts[3].min_scaled_jacobian);
     EXPECT_GE(rep.after.min_scaled_jacobian, 0.9);
-    EXPECT_EQ(rep.quads_after, 10 * 10);
-    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(mapped, nullptr, 'B'));
-    expect_conforming(r.mesh, 4.0, 10, 10);
-    EXPECT_NEAR(volume(r.mesh), volume(paved) + volume(mapped), 1e-9 * volume(r.mesh));
+    expect_paved_took_the_mapped_face(r, paved, mapped, 10);
 }
 
 // A coarser paved face (resources/paved-coarse-a.geo) against the 10 x 10 mapped one: one chord
@@ -313,10 +313,7 @@ TEST(Match, ALooserPairingIsTheLastAttempt) {
     EXPECT_EQ(rep.gamma, rep.attempts[4].gamma); // the report is the attempt that matched
     EXPECT_NEAR(rep.gamma, 2 * interface_chords(paved, mapped).gamma, 1e-12);
     EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335);
-    EXPECT_EQ(rep.quads_after, 10 * 10);
-    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(mapped, nullptr, 'B'));
-    expect_conforming(r.mesh, 4.0, 10, 10);
-    EXPECT_NEAR(volume(r.mesh), volume(paved) + volume(mapped), 1e-9 * volume(r.mesh));
+    expect_paved_took_the_mapped_face(r, paved, mapped, 10);
 }
 
 // At the default depth, A's last unpaired chords are inserted by pillowing strips of its
