@@ -257,6 +257,25 @@ TEST(Match, PavedAgainstMappedWithTheDefaultsMatchesAfterTryingLessDeeplyFirst) 
     expect_paved_took_the_mapped_face(r, paved, mapped, 15);
 }
 
+// A paved face of element size 0.85 (resources/paved-mid-a.geo) against the 10 x 10 mapped one:
+// one of A's unpaired chords runs along the boundary row, and extracting its sheet would flatten
+// a hex against the side. The chord next to it in its family goes instead (its sheet can), and
+// the first takes its place in the alignment; the pair matches (on the last attempt, with twice
+// the gamma), where the chord used to be left unpaired at every attempt.
+TEST(Match, AChordThatCannotGoGivesWayToItsNeighbour) {
+    const HexMesh paved = io::read(resources / "paved-mid-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
+    const MatchResult r = match_interface(paved, mapped);
+    ASSERT_TRUE(r.report.conforming);
+    int instead = 0;
+    for (const MatchOperation& op : r.operations)
+        instead += op.kind == "extract" &&
+                   op.detail.find("next to a chord that could not go") != std::string::npos;
+    EXPECT_GT(instead, 0);
+    EXPECT_GE(r.report.after.min_scaled_jacobian, 0.5335);
+    expect_paved_took_the_mapped_face(r, paved, mapped, 10);
+}
+
 // The operations of one attempt on the paved pair at the default depth, only A changing, with
 // gamma = 1 (it ends unmatched: one chord of A cannot be extracted locally).
 std::vector<MatchOperation> paved_at_depth_2_operations() {

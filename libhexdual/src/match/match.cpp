@@ -1889,6 +1889,48 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                 }
                 if (progressed)
                     break;
+                // Its sheet cannot go, but a neighbour's in the same family may: the chords of
+                // a family are aligned in order, so giving up the chord next to it leaves this
+                // one to pair in its place (a chord along the boundary row of a paved face,
+                // whose own extraction would flatten a hex against the side, has such a
+                // neighbour further in). Only on a side changed through, where sheets go whole:
+                // locally, the neighbour's extraction is as hard as the chord's, and costly.
+                const bool through = static_cast<Index>(x.region.size()) == x.input->num_hexes();
+                if (!why.empty() && x.modifiable && through &&
+                    std::find(t.order.begin(), t.order.end(), 'x') != t.order.end()) {
+                    for (const auto& seq : P.sequences) {
+                        std::size_t k = 0;
+                        while (k < seq.size() && (sname == 'A' ? seq[k].a : seq[k].b) != t.chord)
+                            ++k;
+                        if (k == seq.size())
+                            continue;
+                        for (const std::size_t n : {k + 1, k - 1}) {
+                            if (progressed || n >= seq.size())
+                                continue;
+                            const int nc = sname == 'A' ? seq[n].a : seq[n].b;
+                            if (nc < 0 || is_stuck(sname, ix.chords[nc]))
+                                continue;
+                            const Index before = x.mesh->num_live_hexes();
+                            const std::size_t logged = result.operations.size();
+                            Attempt at =
+                                extract_chord(x, ix, ix.chords[nc], o, rep, result.operations);
+                            if (!at.done)
+                                continue;
+                            ++rep.operations[at.kind];
+                            result.operations.push_back(
+                                {at.kind, x.name, at.detail + ", next to a chord that could not go",
+                                 result.operations.size() > logged
+                                     ? result.operations.back().hexes_after
+                                     : before,
+                                 x.mesh->num_live_hexes()});
+                            ++ops_done;
+                            progressed = true;
+                        }
+                        break;
+                    }
+                    if (progressed)
+                        break;
+                }
                 if (why.empty())
                     why = std::string("neither side that may change can take it (--modify ") +
                           (o.modify == Modify::a   ? "a"
