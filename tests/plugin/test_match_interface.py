@@ -122,4 +122,22 @@ check(report.get("conforming") is True and len(want["attempts"]) > 1
 check(out is not None and out.GetNumberOfCells() == want["after"]["elements"],
       "5.1 paved, the defaults: the CLI's %d hexes" % want["after"]["elements"])
 
+# AcceptableQuality is the CLI's --acceptable-quality: at 0, the finer paved face against the
+# 10 x 10 mapped one ends at the first attempt that matches (depth 4, a hex near 0.03), as the CLI
+# does with --acceptable-quality 0.
+a, b = as_vtu("paved-fine-a.msh"), as_vtu("mapped-10-b.msh")
+cli_report = os.path.join(common.WORK, "paved-fine-q0-cli.json")
+hexmatch("match", a, b, "-o", os.path.join(common.WORK, "paved-fine-q0-cli.vtu"),
+         "--acceptable-quality", "0", "--report", cli_report, "-q")
+want = json.load(open(cli_report))
+f = MatchInterface(InputA=reader(a), InputB=reader(b))
+f.AcceptableQuality = 0
+out = fetch(f)
+report = json.loads(field_string(out, "MatchReport") or "{}") if out else {}
+check(report.get("conforming") is True and report.get("depth") == want["depth"] == 4
+      and abs(report["after"]["min_scaled_jacobian"] - want["after"]["min_scaled_jacobian"]) < 1e-9
+      and want["after"]["min_scaled_jacobian"] < 0.3,
+      "AcceptableQuality 0: the CLI's first good-or-not match (depth %s, min %s)"
+      % (report.get("depth"), report.get("after", {}).get("min_scaled_jacobian")))
+
 common.finish()

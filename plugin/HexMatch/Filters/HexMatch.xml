@@ -56,9 +56,10 @@
                          default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>When the interface cannot be matched as asked, try again from the inputs:
-        with Both, with only the finer side changing; then with the depth doubled, up to Max
-        Depth, until the side that changes is changed through. The report lists every attempt.
-        Off: one attempt (the CLI's --no-retry).</Documentation>
+        with Both, with only one side changing (the less structured, or the finer); then with the
+        depth doubled, up to Max Depth, until the side that changes is changed through; last,
+        with twice the derived Gamma. The report lists every attempt. Off: one attempt (the
+        CLI's --no-retry).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaxDepth" command="SetMaxDepth" number_of_elements="1"
                          default_values="8">
@@ -66,6 +67,13 @@
         <Documentation>How deep the changes may reach when the interface cannot be matched at
         Depth (--max-depth): the depth is doubled up to this.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="AcceptableQuality" command="SetAcceptableQuality"
+                            number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>With Retry: a result whose minimum scaled Jacobian is below this (and below
+        the input's) does not end the retries; the best result is kept
+        (--acceptable-quality).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Delta" command="SetDelta" number_of_elements="1"
                             default_values="0">
         <DoubleRangeDomain name="range" min="0"/>

@@ -34,6 +34,7 @@ void vtkHexMatchInterface::PrintSelf(ostream& os, vtkIndent indent) {
        << indent << "Depth: " << this->Depth << "\n"
        << indent << "MaxDepth: " << this->MaxDepth << "\n"
        << indent << "Retry: " << this->Retry << "\n"
+       << indent << "AcceptableQuality: " << this->AcceptableQuality << "\n"
        << indent << "Delta: " << this->Delta << "\n"
        << indent << "Gamma: " << this->Gamma << "\n"
        << indent << "Beta: " << this->Beta << "\n"
@@ -73,6 +74,7 @@ int vtkHexMatchInterface::RequestData(vtkInformation*, vtkInformationVector** in
         o.max_depth = this->Retry ? this->MaxDepth : this->Depth;
         o.one_side_on_failure = this->Retry != 0;
         o.relax_gamma_on_failure = this->Retry != 0;
+        o.acceptable_quality = this->AcceptableQuality;
         o.delta = this->Delta;
         o.gamma = this->Gamma;
         o.beta = this->Beta;

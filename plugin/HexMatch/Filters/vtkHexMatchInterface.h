@@ -30,6 +30,10 @@ public:
     vtkSetMacro(Retry, vtkTypeBool);
     vtkGetMacro(Retry, vtkTypeBool);
     vtkBooleanMacro(Retry, vtkTypeBool);
+    // A result whose minimum scaled Jacobian is below this does not end the retries
+    // (--acceptable-quality).
+    vtkSetClampMacro(AcceptableQuality, double, 0.0, 1.0);
+    vtkGetMacro(AcceptableQuality, double);
     // Tolerances as lengths; 0 derives them from the interface's mean edge length h.
     vtkSetClampMacro(Delta, double, 0.0, VTK_DOUBLE_MAX);
     vtkGetMacro(Delta, double);
@@ -61,6 +65,7 @@ private:
     int Depth = 2;
     int MaxDepth = 8;
     vtkTypeBool Retry = 1;
+    double AcceptableQuality = 0.3;
     double Delta = 0;
     double Gamma = 0;
     double Beta = 0;
