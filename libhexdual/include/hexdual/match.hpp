@@ -37,6 +37,9 @@
 namespace hexdual {
 
 enum class Modify { a, b, both };
+// "a", "b" or "both", as --modify spells it; and "A only", "B only" or "both sides".
+const char* modify_name(Modify m);
+const char* sides_name(Modify m);
 
 struct MatchOptions {
     Modify modify = Modify::both; // which sides may change (input requirement 3)

@@ -1933,10 +1933,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                 }
                 if (why.empty())
                     why = std::string("neither side that may change can take it (--modify ") +
-                          (o.modify == Modify::a   ? "a"
-                           : o.modify == Modify::b ? "b"
-                                                   : "both") +
-                          ")";
+                          modify_name(o.modify) + ")";
                 stuck.push_back({sname, c.polyline, PolylineDistance(c.polyline), why});
             }
         }
@@ -2148,10 +2145,6 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     return result;
 }
 
-const char* sides_name(Modify m) {
-    return m == Modify::a ? "A only" : m == Modify::b ? "B only" : "both sides";
-}
-
 // run_match() as many times as MatchOptions::one_side_on_failure and max_depth allow, until an
 // attempt matches with a good enough minimum scaled Jacobian; the best attempt that matched is
 // returned, and the report says what each attempt did.
@@ -2280,6 +2273,14 @@ InterfaceChords interface_chords(const HexMesh& a_in, const HexMesh& b_in, const
         out.a[i].strict = out.b[j].strict = P.is_strict[k];
     }
     return out;
+}
+
+const char* modify_name(Modify m) {
+    return m == Modify::a ? "a" : m == Modify::b ? "b" : "both";
+}
+
+const char* sides_name(Modify m) {
+    return m == Modify::a ? "A only" : m == Modify::b ? "B only" : "both sides";
 }
 
 MatchResult match_interface(const HexMesh& a, const HexMesh& b, const MatchOptions& options) {

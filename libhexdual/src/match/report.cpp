@@ -22,20 +22,12 @@ nlohmann::json counts_json(const MatchReport::Counts& c) {
             {"min_scaled_jacobian_a", c.min_a}, {"min_scaled_jacobian_b", c.min_b}};
 }
 
-const char* modify_name(Modify m) {
-    return m == Modify::a ? "a" : m == Modify::b ? "b" : "both";
-}
-
-const char* sides_text(Modify m) {
-    return m == Modify::a ? "A only" : m == Modify::b ? "B only" : "both sides";
-}
-
 // "1: both sides, depth 2, 61 chords unpaired; 2: A only, depth 2, 6 chords unpaired; ..."
 std::string attempts_text(const std::vector<MatchAttempt>& attempts) {
     std::ostringstream os;
     for (std::size_t k = 0; k < attempts.size(); ++k) {
         const MatchAttempt& a = attempts[k];
-        os << (k ? "; " : "") << k + 1 << ": " << sides_text(a.modify) << ", depth " << a.depth;
+        os << (k ? "; " : "") << k + 1 << ": " << sides_name(a.modify) << ", depth " << a.depth;
         if (a.gamma > 0)
             os << ", gamma " << std::setprecision(3) << a.gamma;
         os << ", ";

@@ -176,10 +176,7 @@ int run(const MatchArgs& args) {
     if (!args.quiet) {
         auto& os = std::cout;
         os << "hexmatch match: " << label << " -> " << args.out << " (modify "
-           << (r.modify == Modify::a   ? "a"
-               : r.modify == Modify::b ? "b"
-                                       : "both")
-           << ", depth " << r.depth
+           << modify_name(r.modify) << ", depth " << r.depth
            << (r.attempts.size() > 1
                    ? ", attempt " + std::to_string(r.attempts.size()) + ": see below"
                    : "")
