@@ -1858,33 +1858,34 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                 const IChord& c = ix.chords[t.chord];
                 if (is_stuck(sname, c))
                     continue;
+                // Logs an operation done on side s, which had `before` live hexes and the log
+                // `logged` entries when it began. A local extraction logs the steps that made
+                // it local (a layer sheet, the column collapse) first; it starts from where
+                // they left the side.
+                auto record = [&](const Side& s, const Attempt& at, Index before,
+                                  std::size_t logged, const std::string& detail) {
+                    if (result.operations.size() > logged)
+                        before = result.operations.back().hexes_after;
+                    ++rep.operations[at.kind];
+                    result.operations.push_back(
+                        {at.kind, s.name, detail, before, s.mesh->num_live_hexes()});
+                    ++ops_done;
+                    progressed = true;
+                };
                 const auto& order = t.order;
                 std::string why;
                 for (char op : order) {
-                    Index before = (op == 'i' ? y : x).mesh->num_live_hexes();
+                    const Index before = (op == 'i' ? y : x).mesh->num_live_hexes();
                     const std::size_t logged = result.operations.size();
                     Attempt at = op == 'i' ? insert_chord(y, c.polyline, o, rep.delta, rep.gamma)
                                            : extract_chord(x, ix, c, o, rep, result.operations);
-                    // A local extraction logs the steps that made it local (a layer sheet, the
-                    // column collapse) first; it starts from where they left the side.
-                    if (result.operations.size() > logged)
-                        before = result.operations.back().hexes_after;
                     if (!at.done) {
                         why += std::string(why.empty() ? "" : "; ") +
                                (op == 'i' ? "insertion into " : "extraction from ") +
                                (op == 'i' ? y.name : x.name) + ": " + at.refusal;
                         continue;
                     }
-                    ++rep.operations[at.kind];
-                    MatchOperation rec;
-                    rec.kind = at.kind;
-                    rec.side = op == 'i' ? y.name : x.name;
-                    rec.detail = at.detail;
-                    rec.hexes_before = before;
-                    rec.hexes_after = (op == 'i' ? y : x).mesh->num_live_hexes();
-                    result.operations.push_back(rec);
-                    ++ops_done;
-                    progressed = true;
+                    record(op == 'i' ? y : x, at, before, logged, at.detail);
                     break;
                 }
                 if (progressed)
@@ -1895,8 +1896,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                 // whose own extraction would flatten a hex against the side, has such a
                 // neighbour further in). Only on a side changed through, where sheets go whole:
                 // locally, the neighbour's extraction is as hard as the chord's, and costly.
-                const bool through = static_cast<Index>(x.region.size()) == x.input->num_hexes();
-                if (!why.empty() && x.modifiable && through &&
+                if (!why.empty() && x.modifiable && x.changed_through() &&
                     std::find(t.order.begin(), t.order.end(), 'x') != t.order.end()) {
                     for (const auto& seq : P.sequences) {
                         std::size_t k = 0;
@@ -1914,17 +1914,9 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                             const std::size_t logged = result.operations.size();
                             Attempt at =
                                 extract_chord(x, ix, ix.chords[nc], o, rep, result.operations);
-                            if (!at.done)
-                                continue;
-                            ++rep.operations[at.kind];
-                            result.operations.push_back(
-                                {at.kind, x.name, at.detail + ", next to a chord that could not go",
-                                 result.operations.size() > logged
-                                     ? result.operations.back().hexes_after
-                                     : before,
-                                 x.mesh->num_live_hexes()});
-                            ++ops_done;
-                            progressed = true;
+                            if (at.done)
+                                record(x, at, before, logged,
+                                       at.detail + ", next to a chord that could not go");
                         }
                         break;
                     }
@@ -2092,8 +2084,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     build_region(b, region_layers(b, o));
     whole = true;
     for (const Side* s : {&a, &b})
-        whole = whole &&
-                (!s->modifiable || static_cast<Index>(s->region.size()) == s->input->num_hexes());
+        whole = whole && (!s->modifiable || s->changed_through());
     const Side* fixed = !a.modifiable ? &a : !b.modifiable ? &b : nullptr;
     std::future<Outside> pending = std::async(std::launch::async, [&a, &b, fixed] {
         Outside r{side_quality(a, false), side_quality(b, false), {}};
@@ -2145,9 +2136,9 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     return result;
 }
 
-// run_match() as many times as MatchOptions::one_side_on_failure and max_depth allow, until an
-// attempt matches with a good enough minimum scaled Jacobian; the best attempt that matched is
-// returned, and the report says what each attempt did.
+// run_match() as many times as one_side_on_failure, max_depth and relax_gamma_on_failure allow,
+// until an attempt matches with a good enough minimum scaled Jacobian; the best attempt that
+// matched is returned, and the report says what each attempt did.
 MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& asked,
                          bool one_model) {
     const auto t_start = Clock::now();

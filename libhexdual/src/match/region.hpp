@@ -40,6 +40,8 @@ struct Side {
     int layers_wanted = 0;      // local extractions expected: layer sheets to make by dicing
 
     bool is_cut(Index v) const { return v < sub_nodes && cut[v]; }
+    // Every hex of the side is in its region: it is changed through, its sheets go whole.
+    bool changed_through() const { return static_cast<Index>(region.size()) == input->num_hexes(); }
 };
 
 // Cuts out the hexes within `layers` layers (hexes sharing a node with the previous layer) of
