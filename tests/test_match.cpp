@@ -276,6 +276,38 @@ TEST(Match, AChordThatCannotGoGivesWayToItsNeighbour) {
     expect_paved_took_the_mapped_face(r, paved, mapped, 10);
 }
 
+// The 0.85 paved face (resources/paved-mid-a.geo) against the 15 x 15 mapped one, changed
+// through (depth 8), only A changing: when everything else is paired, two of A's chords are left,
+// each L-shaped (one runs down from the top and turns to the left side, the other up from the
+// bottom and along the top row), and neither sheet can be extracted: either would leave an
+// inverted hex. They cross; collapsing the column under their crossing (Section 4: a sheet is
+// "redirected before the extraction using a column collapse") joins the halves the other way,
+// into a straight chord that pairs and one that can be extracted. Without it the attempt ends
+// with the two chords unpaired.
+TEST(Match, ASheetThatCannotBeExtractedIsRedirectedWhereItsChordCrossesAnother) {
+    const HexMesh paved = io::read(resources / "paved-mid-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-b.msh");
+    MatchOptions o = one_attempt(modify(Modify::a));
+    o.depth = 8;
+    const MatchResult r = match_interface(paved, mapped, o);
+    ASSERT_TRUE(r.report.conforming);
+    std::size_t redirected = r.operations.size();
+    for (std::size_t k = 0; k < r.operations.size() && redirected == r.operations.size(); ++k)
+        if (r.operations[k].kind == "column_collapse" &&
+            r.operations[k].detail.find("redirecting its sheet") != std::string::npos)
+            redirected = k;
+    ASSERT_LT(redirected, r.operations.size());
+    // The collapse removes the column's hexes, and the chord it leaves unpaired goes next.
+    EXPECT_EQ(r.operations[redirected].side, 'A');
+    EXPECT_LT(r.operations[redirected].hexes_after, r.operations[redirected].hexes_before);
+    ASSERT_LT(redirected + 1, r.operations.size());
+    EXPECT_EQ(r.operations[redirected + 1].kind, "extract");
+    EXPECT_EQ(r.operations[redirected + 1].hexes_before, r.operations[redirected].hexes_after);
+    EXPECT_EQ(r.report.operations.at("column_collapse"), 1);
+    EXPECT_GE(r.report.after.min_scaled_jacobian, 0.5335);
+    expect_paved_took_the_mapped_face(r, paved, mapped, 15);
+}
+
 // The operations of one attempt on the paved pair at the default depth, only A changing, with
 // gamma = 1 (it ends unmatched: one chord of A cannot be extracted locally).
 std::vector<MatchOperation> paved_at_depth_2_operations() {
@@ -312,12 +344,12 @@ TEST(Match, AMatchWithAPoorHexDoesNotEndTheRetries) {
     expect_paved_took_the_mapped_face(r, paved, mapped, 10);
 }
 
-// A coarser paved face (resources/paved-coarse-a.geo) against the 10 x 10 mapped one: one chord
-// of A stays unpaired at every depth with the derived gamma (0.75 h). The last attempt, as deep,
-// pairs with twice that, and matches.
+// A coarser paved face (resources/paved-coarse-a.geo, 119 quads) against the 15 x 15 mapped
+// one: chords of A stay unpaired at every depth with the derived gamma (0.75 h; 59 of them when
+// A is changed through). The last attempt, as deep, pairs with twice that, and matches.
 TEST(Match, ALooserPairingIsTheLastAttempt) {
     const HexMesh paved = io::read(resources / "paved-coarse-a.msh");
-    const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
+    const HexMesh mapped = io::read(resources / "mapped-b.msh");
     const MatchResult r = match_interface(paved, mapped);
     const MatchReport& rep = r.report;
     ASSERT_TRUE(rep.conforming);
@@ -332,7 +364,7 @@ TEST(Match, ALooserPairingIsTheLastAttempt) {
     EXPECT_EQ(rep.gamma, rep.attempts[4].gamma); // the report is the attempt that matched
     EXPECT_NEAR(rep.gamma, 2 * interface_chords(paved, mapped).gamma, 1e-12);
     EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335);
-    expect_paved_took_the_mapped_face(r, paved, mapped, 10);
+    expect_paved_took_the_mapped_face(r, paved, mapped, 15);
 }
 
 // At the default depth, A's last unpaired chords are inserted by pillowing strips of its

@@ -1841,10 +1841,143 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                         t.order.push_back(op);
                 todo.push_back(std::move(t));
             };
+            // The redirection of chord ci of side x (named sname) at a crossing with another
+            // chord of its side (see its use below). Each column collapse is tried with what
+            // follows it: the pairing of the chords it leaves, and the extraction of one of
+            // them that is still unpaired. The best (fewest unpaired chords after both) is
+            // done, if it leaves fewer than now.
+            auto redirect = [&](Side& x, char sname, int ci) {
+                const InterfaceMesh& ix = sname == 'A' ? ia : ib;
+                const auto& un = sname == 'A' ? P.un_a : P.un_b;
+                const std::size_t unpaired = P.un_a.size() + P.un_b.size();
+                EditableMesh& m = *x.mesh;
+                const auto& mine = ix.chords[static_cast<std::size_t>(ci)].quads;
+                // The column under interface quad qi must go through to another boundary
+                // surface: not reach the cut, nor come back to the interface (a column that
+                // runs into a pillowed layer follows it and turns up again).
+                auto column_is_local = [&](int qi) {
+                    const Quad& q = ix.quads[static_cast<std::size_t>(qi)];
+                    Index hc = ix.hexes[static_cast<std::size_t>(qi)];
+                    int f = m.local_face(hc, q);
+                    for (int d = 0; d < 4096; ++d) {
+                        if (touches_cut(x, hc))
+                            return false;
+                        const Quad back = m.face_nodes(hc, hex::opposite_face(f));
+                        const Index next = other_hex(m, hc, back);
+                        if (next < 0) {
+                            for (Index v : back)
+                                if (!on_surface(m, v, x.surface))
+                                    return true;
+                            return false;
+                        }
+                        f = m.local_face(next, back);
+                        hc = next;
+                        if (f < 0)
+                            return false;
+                    }
+                    return false;
+                };
+                auto collapse = [&](const Quad& q, int dg) {
+                    return carry(o, [&](const OpOptions& opt) {
+                        return ops::collapse_column(m, q, q[dg], q[dg + 2], opt);
+                    });
+                };
+                // Extracts the first chord of side x left unpaired by the pairing of nx whose
+                // sheet is local and goes; its edge, or {-1, -1}.
+                auto extract_one = [&](const InterfaceMesh& nx, const Pairing& np) {
+                    for (int k : sname == 'A' ? np.un_a : np.un_b) {
+                        const auto e = nx.chords[static_cast<std::size_t>(k)].edges.front();
+                        if (local_sheet(x, e[0], e[1]).stopped || ops::check_extract(m, e[0], e[1]))
+                            continue;
+                        if (carry(o, [&](const OpOptions& opt) {
+                                return ops::extract_sheet(m, e[0], e[1], opt);
+                            }))
+                            return e;
+                    }
+                    return std::array<Index, 2>{-1, -1};
+                };
+                auto repair = [&]() {
+                    const InterfaceMesh nx = build_interface(m, x.surface);
+                    Pairing np = sname == 'A'
+                                     ? pair_chords(*a.mesh, nx, *b.mesh, ib, rep.delta, rep.gamma,
+                                                   nullptr, b.modifiable ? nullptr : &kept_b)
+                                     : pair_chords(*a.mesh, ia, *b.mesh, nx, rep.delta, rep.gamma,
+                                                   a.modifiable ? nullptr : &kept_a, nullptr);
+                    return std::pair{nx, np};
+                };
+                struct Choice {
+                    int quad = -1, diagonal = 0;
+                    std::array<Index, 2> extracted{-1, -1};
+                    std::size_t unpaired = 0;
+                };
+                std::optional<Choice> best;
+                // The unpaired chords first, then the paired ones: a collapse with a paired
+                // chord gives it a new half too, but the pairing after it says whether that is
+                // worse.
+                std::vector<int> others(un.begin(), un.end());
+                for (int k = 0; k < static_cast<int>(ix.chords.size()); ++k)
+                    if (std::find(un.begin(), un.end(), k) == un.end())
+                        others.push_back(k);
+                for (int other : others) {
+                    if (other == ci)
+                        continue;
+                    const auto& theirs = ix.chords[static_cast<std::size_t>(other)].quads;
+                    for (int qi : mine) {
+                        if (std::find(theirs.begin(), theirs.end(), qi) == theirs.end() ||
+                            !column_is_local(qi))
+                            continue;
+                        const Quad& q = ix.quads[static_cast<std::size_t>(qi)];
+                        for (int dg : {0, 1}) {
+                            if (ops::check_collapse(m, q, q[dg], q[dg + 2]))
+                                continue;
+                            m.begin_edit();
+                            if (collapse(q, dg)) {
+                                auto [nx, np] = repair();
+                                Choice c{qi, dg, {-1, -1}, np.un_a.size() + np.un_b.size()};
+                                if (c.unpaired > 0) {
+                                    c.extracted = extract_one(nx, np);
+                                    if (c.extracted[0] >= 0) {
+                                        auto [nx2, np2] = repair();
+                                        c.unpaired = np2.un_a.size() + np2.un_b.size();
+                                    }
+                                }
+                                if (c.unpaired < unpaired && (!best || c.unpaired < best->unpaired))
+                                    best = c;
+                            }
+                            m.rollback();
+                        }
+                    }
+                }
+                if (!best)
+                    return false;
+                const Quad q = ix.quads[static_cast<std::size_t>(best->quad)];
+                Index before = m.num_live_hexes();
+                if (!collapse(q, best->diagonal))
+                    return false;
+                ++rep.operations["column_collapse"];
+                result.operations.push_back({"column_collapse", x.name,
+                                             "where a chord that could not be extracted crosses "
+                                             "another, redirecting its sheet",
+                                             before, m.num_live_hexes()});
+                ++ops_done;
+                before = m.num_live_hexes();
+                const auto e = best->extracted;
+                if (e[0] >= 0 && carry(o, [&](const OpOptions& opt) {
+                        return ops::extract_sheet(m, e[0], e[1], opt);
+                    })) {
+                    ++rep.operations["extract"];
+                    result.operations.push_back({"extract", x.name,
+                                                 "a chord left unpaired by the redirection", before,
+                                                 m.num_live_hexes()});
+                    ++ops_done;
+                }
+                return true;
+            };
             for (int i : P.un_a)
                 plan('A', i);
             for (int j : P.un_b)
                 plan('B', j);
+            std::vector<std::pair<char, int>> refused; // chords whose extraction was refused
             std::stable_sort(todo.begin(), todo.end(), [](const Todo& p, const Todo& q) {
                 const char fp = p.order.empty() ? 'z' : p.order.front();
                 const char fq = q.order.empty() ? 'z' : q.order.front();
@@ -1856,8 +1989,13 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                 Side& y = sname == 'A' ? b : a;
                 const InterfaceMesh& ix = sname == 'A' ? ia : ib;
                 const IChord& c = ix.chords[t.chord];
-                if (is_stuck(sname, c))
+                const bool extractable =
+                    x.modifiable && std::find(t.order.begin(), t.order.end(), 'x') != t.order.end();
+                if (is_stuck(sname, c)) {
+                    if (extractable)
+                        refused.emplace_back(sname, t.chord);
                     continue;
+                }
                 // Logs an operation done on side s, which had `before` live hexes and the log
                 // `logged` entries when it began. A local extraction logs the steps that made
                 // it local (a layer sheet, the column collapse) first; it starts from where
@@ -1896,8 +2034,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                 // whose own extraction would flatten a hex against the side, has such a
                 // neighbour further in). Only on a side changed through, where sheets go whole:
                 // locally, the neighbour's extraction is as hard as the chord's, and costly.
-                if (!why.empty() && x.modifiable && x.changed_through() &&
-                    std::find(t.order.begin(), t.order.end(), 'x') != t.order.end()) {
+                if (!why.empty() && extractable && x.changed_through()) {
                     for (const auto& seq : P.sequences) {
                         std::size_t k = 0;
                         while (k < seq.size() && (sname == 'A' ? seq[k].a : seq[k].b) != t.chord)
@@ -1923,10 +2060,26 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                     if (progressed)
                         break;
                 }
+                if (!why.empty() && extractable)
+                    refused.emplace_back(sname, t.chord);
                 if (why.empty())
                     why = std::string("neither side that may change can take it (--modify ") +
                           modify_name(o.modify) + ")";
                 stuck.push_back({sname, c.polyline, PolylineDistance(c.polyline), why});
+            }
+            // Section 4: "If extraction of a sheet is required that would result in invalid
+            // geometric associativity, this sheet can be redirected before the extraction using
+            // a column collapse". Once nothing else goes, each chord whose extraction was refused
+            // is tried so, where it crosses another chord of its side (an unpaired one first)
+            // and the column under the crossing goes through to another boundary surface:
+            // collapsing that column joins each half of the one to a half of the other (Figure
+            // 8), so an L-shaped chord of a paved face and one crossing it can become a straight
+            // chord that pairs and one that can go. (Locally, a column from the interface ends
+            // at the region's cut, so this is for a side changed through.)
+            for (const auto& [sname, ci] : refused) {
+                if (progressed || out_of_ops())
+                    break;
+                progressed = redirect(sname == 'A' ? a : b, sname, ci);
             }
         }
         op_seconds += std::chrono::duration<double>(Clock::now() - to).count();
