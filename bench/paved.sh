@@ -3,7 +3,8 @@
 # one, made with Gmsh from resources/paved-a.geo and resources/mapped-b.geo at other densities
 # (paved element sizes x mapped quads per side), each pair matched by `hexmatch match` with
 # every option at its default. Prints, per pair, the interface quads, the outcome (the minimum
-# scaled Jacobian, or the chords left unpaired), the attempts and the time.
+# scaled Jacobian, or the chords left unpaired), the attempts and the time (per attempt: sides,
+# dN depth, gX a gamma given or relaxed, nfd without repeating fruitless dices).
 #   bench/paved.sh [BUILD_DIR] [-- extra hexmatch match options]
 set -euo pipefail
 build=${1:-build}
@@ -44,8 +45,9 @@ if r["conforming"]:
     outcome = "matched, min SJ %.3f" % r["after"]["min_scaled_jacobian"]
 else:
     outcome = "not matched: %d chord(s)" % len(r["unmatched"])
-tries = "; ".join("%s d%d%s %s" % (t["modify"], t["depth"],
+tries = "; ".join("%s d%d%s%s %s" % (t["modify"], t["depth"],
                                    " g%.2f" % t["gamma"] if t["gamma"] > 0 else "",
+                                   "" if t.get("repeat_fruitless_dice", True) else " nfd",
                                    ("%.2f" % t["min_scaled_jacobian"]) if t["matched"]
                                    else "%d left" % t["unpaired"])
                   for t in r.get("attempts", []))

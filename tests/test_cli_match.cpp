@@ -132,6 +132,9 @@ TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
     EXPECT_EQ(j["attempts"][1]["modify"], "b");
     EXPECT_EQ(j["attempts"][2]["depth"], 4);
     EXPECT_GT(j["attempts"][3]["gamma"].get<double>(), 0);
+    // No dice left as many chords unpaired as before it, so no attempt is made without them.
+    for (const auto& a : j["attempts"])
+        EXPECT_TRUE(a["repeat_fruitless_dice"].get<bool>());
     EXPECT_EQ(j["modify"], "b");
     EXPECT_EQ(j["depth"], 4);
 }

@@ -185,6 +185,7 @@ MatchOptions one_attempt(MatchOptions o) {
     o.one_side_on_failure = false;
     o.max_depth = o.depth;
     o.relax_gamma_on_failure = false;
+    o.stop_fruitless_dice_on_failure = false;
     return o;
 }
 
@@ -306,6 +307,34 @@ TEST(Match, ASheetThatCannotBeExtractedIsRedirectedWhereItsChordCrossesAnother) 
     EXPECT_EQ(r.report.operations.at("column_collapse"), 1);
     EXPECT_GE(r.report.after.min_scaled_jacobian, 0.5335);
     expect_paved_took_the_mapped_face(r, paved, mapped, 15);
+}
+
+// The 0.85 paved face against a 12 x 12 mapped one (resources/mapped-12-b.geo), changed through,
+// only A changing, with twice the derived gamma: a winding chord of A is diced for B's straight
+// chords beside it, but its copies wind too and pair with nothing, and the same chord and its
+// copies are diced again and again until the run stops with chords unpaired. Without repeating
+// such a fruitless dice (MatchOptions::repeat_fruitless_dice = false) the other operations
+// match the pair. The retries make this last attempt (MatchOptions::stop_fruitless_dice_on_
+// failure), so with the defaults the pair matches on the 6th.
+TEST(Match, AFruitlessDiceIsNotRepeatedWhenAsked) {
+    const HexMesh paved = io::read(resources / "paved-mid-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-12-b.msh");
+    MatchOptions o = one_attempt(modify(Modify::a));
+    o.depth = 8;
+    o.gamma = 2 * interface_chords(paved, mapped).gamma;
+    try {
+        match_interface(paved, mapped, o);
+        ADD_FAILURE() << "matched with fruitless dices repeated";
+    } catch (const MatchError& e) {
+        EXPECT_GT(e.report().fruitless_dice, 1);
+        EXPECT_FALSE(e.report().unmatched.empty());
+    }
+    o.repeat_fruitless_dice = false;
+    const MatchResult r = match_interface(paved, mapped, o);
+    ASSERT_TRUE(r.report.conforming);
+    EXPECT_EQ(r.report.fruitless_dice, 1); // the first one is not known to be fruitless before
+    EXPECT_GE(r.report.after.min_scaled_jacobian, 0.5335);
+    expect_paved_took_the_mapped_face(r, paved, mapped, 12);
 }
 
 // The operations of one attempt on the paved pair at the default depth, only A changing, with

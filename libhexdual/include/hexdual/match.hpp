@@ -53,17 +53,26 @@ struct MatchOptions {
     //   2. then with the depth doubled, up to `max_depth`, until the side that changes is
     //      changed through (its region is the whole of it: deeper changes nothing);
     //   3. then, as deep, with twice the derived gamma (a looser pairing), if
-    //      `relax_gamma_on_failure` and gamma was not given.
+    //      `relax_gamma_on_failure` and gamma was not given;
+    //   4. last, if `stop_fruitless_dice_on_failure`, the side that changes is changed through
+    //      and a dice of the attempt before was fruitless: as that attempt, then (after a
+    //      looser pairing) with the derived gamma, each without `repeat_fruitless_dice`.
     // An attempt that matches but leaves a hex with a scaled Jacobian below `acceptable_quality`
     // (or below the input's own minimum, if that is lower) is kept, and the next attempt made
     // too; the best that matched is returned. A run matched well at the first attempt is
-    // unaffected. max_depth <= depth, one_side_on_failure = false and relax_gamma_on_failure =
-    // false make exactly one attempt.
+    // unaffected. max_depth <= depth and one_side_on_failure, relax_gamma_on_failure and
+    // stop_fruitless_dice_on_failure all false make exactly one attempt.
     // The report lists every attempt.
     bool one_side_on_failure = true;
     int max_depth = 8;
     bool relax_gamma_on_failure = true;
+    bool stop_fruitless_dice_on_failure = true;
     double acceptable_quality = 0.3;
+    // A dice after which no fewer chords are unpaired (its copies pair with nothing: the chord
+    // it copied winds across the other side's straight ones, as on a paved face) may be
+    // repeated, on a copy or near it; false: not on a side changed through (the retries' last
+    // step sets it so).
+    bool repeat_fruitless_dice = true;
     // Tolerances as lengths; 0 derives them from h, the smaller mean edge length of the two
     // interface surfaces.
     double delta = 0; // chord equality, Definition 1: 0.2 h
@@ -104,7 +113,8 @@ struct MatchAttempt {
     Index operations = 0; // sheet operations it performed
     double gamma = 0;     // given or relaxed; 0: derived from h (MatchReport::gamma says how much)
     bool whole = false;   // the region of every side that changed was all of that side
-    double min_scaled_jacobian = 0; // of the result, when it matched
+    bool repeat_fruitless_dice = true; // MatchOptions::repeat_fruitless_dice
+    double min_scaled_jacobian = 0;    // of the result, when it matched
     double seconds = 0;
 };
 
@@ -141,7 +151,9 @@ struct MatchReport {
     // a strip pillow two, an edge-string pillow one).
     Index inserted_a = 0, inserted_b = 0, extracted_a = 0, extracted_b = 0;
     Index nodes_moved_a = 0, nodes_moved_b = 0; // interface nodes snapped
-    std::map<std::string, int> operations;      // pillow, dice, extract, column_collapse, inflate
+    // Dices after which no fewer chords were unpaired (MatchOptions::repeat_fruitless_dice).
+    Index fruitless_dice = 0;
+    std::map<std::string, int> operations; // pillow, dice, extract, column_collapse, inflate
     std::vector<std::pair<std::string, double>> seconds; // per step, in order
     double seconds_total = 0;
     std::vector<UnmatchedChord> unmatched; // when not conforming

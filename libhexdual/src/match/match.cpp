@@ -1632,22 +1632,28 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
         o.max_operations > 0 ? o.max_operations : 4 * (rep.chords_a + rep.chords_b) + 16;
     for (const char* k : {"pillow", "dice", "extract", "column_collapse", "inflate"})
         rep.operations[k] = 0;
-    struct Stuck {
+    // Chords set aside (their polylines, with distance trees): one is near a chord of the
+    // same side that lies within `tol` of it (Definition 1's distance).
+    struct Marked {
         char side;
         std::vector<Vec3> polyline;
         PolylineDistance distance;
         std::string reason;
     };
-    std::vector<Stuck> stuck;
-    auto is_stuck = [&](char side, const IChord& c) {
-        for (const Stuck& s : stuck) {
+    auto near_one_of = [](const std::vector<Marked>& marked, char side, const IChord& c,
+                          double tol) {
+        for (const Marked& s : marked) {
             if (s.side != side)
                 continue;
             const PolylineDistance dc(c.polyline);
-            if (chord_gap(s.polyline, s.distance, c.polyline, dc, rep.delta) < rep.delta)
+            if (chord_gap(s.polyline, s.distance, c.polyline, dc, tol) < tol)
                 return true;
         }
         return false;
+    };
+    std::vector<Marked> stuck; // every operation on them was refused
+    auto is_stuck = [&](char side, const IChord& c) {
+        return near_one_of(stuck, side, c, rep.delta);
     };
     // With both sides free, the coarser interface takes the insertions (like the corner plate of
     // Section 5.2, which receives the stiffener's finer chords).
@@ -1673,6 +1679,14 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
     int ops_at_fewest = 0, stall_after = 0;
     bool stalled = false;
     auto out_of_ops = [&] { return ops_done >= max_ops || stalled; };
+    // Dices that left no fewer chords unpaired, for MatchOptions::repeat_fruitless_dice.
+    struct Diced {
+        char side;
+        std::vector<Vec3> polyline;
+        std::size_t unpaired_before = 0;
+    };
+    std::optional<Diced> last_dice;
+    std::vector<Marked> fruitless;
     Index last_chords_a = 0, last_chords_b = 0;
     double pairing_seconds = 0, op_seconds = 0;
     for (bool first = true;; first = false) {
@@ -1702,6 +1716,12 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
             b.layers_wanted = static_cast<int>(P.un_b.size()) + 2;
             stall_after = std::max(32, 2 * static_cast<int>(first_unpaired));
         }
+        if (last_dice && P.un_a.size() + P.un_b.size() >= last_dice->unpaired_before) {
+            ++rep.fruitless_dice;
+            fruitless.push_back({last_dice->side, last_dice->polyline,
+                                 PolylineDistance(last_dice->polyline), "fruitless dice"});
+        }
+        last_dice.reset();
         if (const std::size_t un = P.un_a.size() + P.un_b.size(); un < fewest) {
             fewest = un;
             ops_at_fewest = ops_done;
@@ -1741,6 +1761,10 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
             const auto plans = dice_plans(P, t->name, 1.5 * it.mean_edge);
             std::vector<DicePlan> global;
             for (const DicePlan& d : plans) {
+                // (The copies of a fruitless dice lie within gamma of the chord it copied.)
+                if (!o.repeat_fruitless_dice && t->changed_through() && !fruitless.empty() &&
+                    near_one_of(fruitless, t->name, it.chords[d.chord], rep.gamma))
+                    continue;
                 const Index before = t->mesh->num_live_hexes();
                 Attempt at = dice_chord(*t, it, d.chord, d.copies, o);
                 if (!at.done) {
@@ -1753,6 +1777,8 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                     {at.kind, t->name, at.detail, before, t->mesh->num_live_hexes()});
                 ++ops_done;
                 progressed = true;
+                last_dice =
+                    Diced{t->name, it.chords[d.chord].polyline, P.un_a.size() + P.un_b.size()};
                 break;
             }
             if (progressed)
@@ -2091,7 +2117,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                 rep.unmatched.push_back({'B', j, ib.chords[j].polyline, ""});
             for (auto& u : rep.unmatched) {
                 const IChord& c = (u.side == 'A' ? ia : ib).chords[u.chord];
-                for (const Stuck& s : stuck)
+                for (const Marked& s : stuck)
                     if (s.side == u.side) {
                         const PolylineDistance dc(c.polyline);
                         if (chord_gap(s.polyline, s.distance, c.polyline, dc, rep.delta) <
@@ -2289,7 +2315,8 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     return result;
 }
 
-// run_match() as many times as one_side_on_failure, max_depth and relax_gamma_on_failure allow,
+// run_match() as many times as one_side_on_failure, max_depth, relax_gamma_on_failure and
+// stop_fruitless_dice_on_failure allow,
 // until an attempt matches with a good enough minimum scaled Jacobian; the best attempt that
 // matched is returned, and the report says what each attempt did.
 MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& asked,
@@ -2323,6 +2350,19 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
             o.gamma = 2 * rep.gamma;
             return true;
         }
+        // Then, changed through, if a dice was fruitless, without repeating such dices: as
+        // last, then (if the pairing was loosened) with the gamma asked for.
+        if (whole && rep.fruitless_dice > 0 && asked.stop_fruitless_dice_on_failure &&
+            asked.repeat_fruitless_dice) {
+            if (o.repeat_fruitless_dice) {
+                o.repeat_fruitless_dice = false;
+                return true;
+            }
+            if (gamma_relaxed && o.gamma != asked.gamma) {
+                o.gamma = asked.gamma;
+                return true;
+            }
+        }
         return false;
     };
     auto finish = [&]() {
@@ -2338,9 +2378,11 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
     for (;;) {
         const auto t_attempt = Clock::now();
         if (!attempts.empty() && asked.progress) {
-            const std::string label = "attempt " + std::to_string(attempts.size() + 1) + " (" +
-                                      sides_name(o.modify) + ", depth " + std::to_string(o.depth) +
-                                      (gamma_relaxed ? ", gamma x 2" : "") + "): ";
+            const std::string label =
+                "attempt " + std::to_string(attempts.size() + 1) + " (" + sides_name(o.modify) +
+                ", depth " + std::to_string(o.depth) +
+                (o.gamma != asked.gamma ? ", gamma x 2" : "") +
+                (o.repeat_fruitless_dice ? "" : ", no fruitless dice repeated") + "): ";
             o.progress = [&asked, label](const std::string& step, double f) {
                 asked.progress(label + step, f);
             };
@@ -2349,6 +2391,7 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
         at.modify = o.modify;
         at.depth = o.depth;
         at.gamma = o.gamma; // 0 until relaxed: derived from h
+        at.repeat_fruitless_dice = o.repeat_fruitless_dice;
         auto seconds = [&] {
             return std::chrono::duration<double>(Clock::now() - t_attempt).count();
         };

@@ -30,6 +30,8 @@ std::string attempts_text(const std::vector<MatchAttempt>& attempts) {
         os << (k ? "; " : "") << k + 1 << ": " << sides_name(a.modify) << ", depth " << a.depth;
         if (a.gamma > 0)
             os << ", gamma " << std::setprecision(3) << a.gamma;
+        if (!a.repeat_fruitless_dice)
+            os << ", no fruitless dice repeated";
         os << ", ";
         if (a.matched)
             os << "matched, min scaled Jacobian " << std::fixed << std::setprecision(3)
@@ -78,6 +80,7 @@ std::string report_json(const MatchReport& r, const std::vector<MatchOperation>&
                          {"unpaired", a.unpaired},
                          {"operations", a.operations},
                          {"changed_through", a.whole},
+                         {"repeat_fruitless_dice", a.repeat_fruitless_dice},
                          {"seconds", a.seconds}});
     j["operations"] = r.operations;
     auto& list = j["operation_list"] = nlohmann::json::array();

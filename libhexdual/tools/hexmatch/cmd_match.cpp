@@ -103,6 +103,7 @@ int run(const MatchArgs& args) {
     o.max_depth = args.no_retry ? args.depth : args.max_depth;
     o.one_side_on_failure = !args.no_retry;
     o.relax_gamma_on_failure = !args.no_retry;
+    o.stop_fruitless_dice_on_failure = !args.no_retry;
     o.acceptable_quality = args.acceptable_quality;
     o.delta = args.delta;
     o.gamma = args.gamma;
@@ -208,7 +209,10 @@ Action add_match(CLI::App& app) {
         "structured one, with more irregular interface nodes; when both are alike, the one "
         "with more chords); then with "
         "the depth doubled, up to --max-depth, until the side that changes is changed through; "
-        "then, unless --gamma is given, as deep with twice the derived gamma. "
+        "then, unless --gamma is given, as deep with twice the derived gamma; last, when the "
+        "side is changed through, as the attempt before and then with the gamma asked for, "
+        "each without repeating a dice whose copies paired with nothing (a paved face's "
+        "winding chord diced again and again). "
         "So it does, too, after a result whose minimum scaled Jacobian is below "
         "--acceptable-quality; the best result is kept. The report lists every attempt; "
         "--no-retry makes exactly one.\n\n"

@@ -57,8 +57,9 @@
         <BooleanDomain name="bool"/>
         <Documentation>When the interface cannot be matched as asked, try again from the inputs:
         with Both, with only one side changing (the less structured, or the finer); then with the
-        depth doubled, up to Max Depth, until the side that changes is changed through; last,
-        with twice the derived Gamma. The report lists every attempt. Off: one attempt (the
+        depth doubled, up to Max Depth, until the side that changes is changed through; then
+        with twice the derived Gamma; last, changed through, without repeating a dice whose
+        copies paired with nothing. The report lists every attempt. Off: one attempt (the
         CLI's --no-retry).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaxDepth" command="SetMaxDepth" number_of_elements="1"

@@ -74,6 +74,7 @@ int vtkHexMatchInterface::RequestData(vtkInformation*, vtkInformationVector** in
         o.max_depth = this->Retry ? this->MaxDepth : this->Depth;
         o.one_side_on_failure = this->Retry != 0;
         o.relax_gamma_on_failure = this->Retry != 0;
+        o.stop_fruitless_dice_on_failure = this->Retry != 0;
         o.acceptable_quality = this->AcceptableQuality;
         o.delta = this->Delta;
         o.gamma = this->Gamma;
