@@ -1881,7 +1881,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                 // The column under interface quad qi must go through to another boundary
                 // surface: not reach the cut, nor come back to the interface (a column that
                 // runs into a pillowed layer follows it and turns up again).
-                auto column_is_local = [&](int qi) {
+                auto column_goes_through = [&](int qi) {
                     const Quad& q = ix.quads[static_cast<std::size_t>(qi)];
                     Index hc = ix.hexes[static_cast<std::size_t>(qi)];
                     int f = m.local_face(hc, q);
@@ -1950,7 +1950,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                     const auto& theirs = ix.chords[static_cast<std::size_t>(other)].quads;
                     for (int qi : mine) {
                         if (std::find(theirs.begin(), theirs.end(), qi) == theirs.end() ||
-                            !column_is_local(qi))
+                            !column_goes_through(qi))
                             continue;
                         const Quad& q = ix.quads[static_cast<std::size_t>(qi)];
                         for (int dg : {0, 1}) {
