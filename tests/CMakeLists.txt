@@ -46,6 +46,7 @@ add_test(NAME install.consumer_project_links_hexdual_core
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+                 -DMSH_FILE=${PROJECT_SOURCE_DIR}/resources/paved-a.msh
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 endif()
 hexdual_test(test_match hexdual::io)

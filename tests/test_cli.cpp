@@ -100,6 +100,27 @@ TEST(Cli, HelpTeachesAndExitsZero) {
     EXPECT_NE(sub.out.find("--json"), std::string::npos);
 }
 
+// The Gmsh API brings some 90 shared libraries, which took most of hexmatch's start-up: it is
+// loaded (by the dynamic linker, which LD_DEBUG=files makes name every library it opens) only
+// when a .msh file is read or written.
+TEST(Cli, GmshIsLoadedOnlyWhenAMshFileIsReadOrWritten) {
+    Dir d;
+    hexdual::io::write(make_grid(2, 2, 2), d / "grid.vtu");
+    hexdual::io::write(make_grid(2, 2, 2), d / "grid.msh");
+    auto loads_gmsh = [](const std::string& args) {
+        const Result r =
+            run_shell("LD_DEBUG=files " + std::string(HEXMATCH_EXE) + " " + args + " 2>&1");
+        EXPECT_EQ(r.code, 0) << args << "\n" << r.out.substr(0, 2000);
+        return r.out.find("libgmsh") != std::string::npos;
+    };
+    EXPECT_FALSE(loads_gmsh("--version"));
+    EXPECT_FALSE(loads_gmsh("info " + d / "grid.vtu"));
+    EXPECT_FALSE(loads_gmsh("convert " + d / "grid.vtu" + " " + d / "copy.exo"));
+    EXPECT_TRUE(loads_gmsh("info " + d / "grid.msh"));
+    EXPECT_TRUE(loads_gmsh("convert " + d / "grid.vtu" + " " + d / "copy.msh"));
+    EXPECT_EQ(hexdual::io::read(d / "copy.msh").num_hexes(), 8);
+}
+
 TEST(Cli, InputFileIsNeverModified) {
     Dir d;
     hexdual::io::write(make_grid(2, 2, 2), d / "in.exo");

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <system_error>
 #include <unistd.h>
 
 namespace {
@@ -19,9 +20,19 @@ const std::filesystem::path& scratch() {
     return p;
 }
 
+// The scratch file goes when the input is done, so that a run leaves nothing in the temporary
+// directory (each fuzzing process had left one file there).
+struct RemoveScratch {
+    ~RemoveScratch() {
+        std::error_code ignored;
+        std::filesystem::remove(scratch(), ignored);
+    }
+};
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const RemoveScratch remove_when_done;
     {
         std::FILE* f = std::fopen(scratch().c_str(), "wb");
         if (!f)

@@ -20,8 +20,19 @@ void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file);
 // Legacy .vtk, parsed by hexdual itself (legacy_vtk.cpp).
 HexMesh read_legacy_vtk(const std::filesystem::path& file, ReadReport& report);
 
+// .msh goes through the Gmsh API, whose library brings some 90 others (OpenCASCADE, FLTK, MPI,
+// ...): loading them at start-up took 0.13 s of every hexmatch command. So gmsh_io.cpp is a
+// module of its own, libhexdual_io_gmsh.so, next to libhexdual_io.so, which these two load the
+// first time a .msh file is read or written (gmsh_module.cpp). (Built into hexdual_io instead
+// when the libraries are static: HEXDUAL_IO_GMSH_BUILTIN.)
 HexMesh read_msh(const std::filesystem::path& file, ReadReport& report);
 void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double version);
+
+// What the module exports, by the C name hexdual_io_gmsh_module.
+struct MshModule {
+    HexMesh (*read)(const std::filesystem::path& file, ReadReport& report);
+    void (*write)(const HexMesh& mesh, const std::filesystem::path& file, double version);
+};
 
 HexMesh read_exodus(const std::filesystem::path& file, ReadReport& report);
 void write_exodus(const HexMesh& mesh, const std::filesystem::path& file);
@@ -51,8 +62,17 @@ std::string vtk_cell_name(int vtk_type);
 int vtk_cell_dimension(long long type);
 
 // Throws the InputError for volume cells that are not linear hexes, by type name and count;
-// returns when `counts` is empty.
-void refuse_non_hex(const std::map<std::string, long long>& counts);
+// returns when `counts` is empty. (Inline: the Gmsh module, which does not link hexdual_io,
+// needs it too.)
+inline void refuse_non_hex(const std::map<std::string, long long>& counts) {
+    if (counts.empty())
+        return;
+    std::string what;
+    for (const auto& [name, count] : counts)
+        what += (what.empty() ? "" : ", ") + std::to_string(count) + " " + name;
+    throw InputError("the mesh holds volume cells that are not linear hexahedra (" + what +
+                     "); hexmatch works on all-hex meshes only: convert or remove them");
+}
 
 // For the VTK readers: refuses the non-hex volume cells counted by VTK type, and notes the
 // lower-dimensional cells that were skipped.

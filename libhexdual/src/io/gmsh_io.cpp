@@ -1,6 +1,8 @@
 // .msh (Gmsh 2.2 and 4.1) through the Gmsh API. A block is a physical volume (else a volume
 // entity), a surface a physical surface (else a surface entity) holding 4-node quads. Nodes and
 // hexes keep their file order: readers sort by tag, the writer numbers them 1..n.
+// This file is the module libhexdual_io_gmsh.so (see formats.hpp): read_gmsh and write_gmsh
+// are what it exports.
 #include "formats.hpp"
 
 #include <gmsh.h>
@@ -194,9 +196,7 @@ void check_declared_counts(const std::filesystem::path& file) {
     }
 }
 
-} // namespace
-
-HexMesh read_msh(const std::filesystem::path& file, ReadReport& report) {
+HexMesh read_gmsh(const std::filesystem::path& file, ReadReport& report) {
     check_declared_counts(file);
     std::lock_guard lock(gmsh_mutex());
     ensure_gmsh();
@@ -220,7 +220,7 @@ HexMesh read_msh(const std::filesystem::path& file, ReadReport& report) {
     }
 }
 
-void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double version) {
+void write_gmsh(const HexMesh& mesh, const std::filesystem::path& file, double version) {
     std::lock_guard lock(gmsh_mutex());
     ensure_gmsh();
     gmsh::clear();
@@ -304,4 +304,24 @@ void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double ve
     gmsh::clear();
 }
 
+} // namespace
+
+#ifdef HEXDUAL_IO_GMSH_BUILTIN
+HexMesh read_msh(const std::filesystem::path& file, ReadReport& report) {
+    return read_gmsh(file, report);
+}
+void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double version) {
+    write_gmsh(mesh, file, version);
+}
+#endif
+
 } // namespace hexdual::io::detail
+
+#ifndef HEXDUAL_IO_GMSH_BUILTIN
+extern "C" __attribute__((visibility("default"))) const hexdual::io::detail::MshModule*
+hexdual_io_gmsh_module() {
+    static const hexdual::io::detail::MshModule module{&hexdual::io::detail::read_gmsh,
+                                                       &hexdual::io::detail::write_gmsh};
+    return &module;
+}
+#endif

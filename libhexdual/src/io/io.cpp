@@ -8,18 +8,6 @@
 
 namespace hexdual::io {
 
-namespace detail {
-void refuse_non_hex(const std::map<std::string, long long>& counts) {
-    if (counts.empty())
-        return;
-    std::string what;
-    for (const auto& [name, count] : counts)
-        what += (what.empty() ? "" : ", ") + std::to_string(count) + " " + name;
-    throw InputError("the mesh holds volume cells that are not linear hexahedra (" + what +
-                     "); hexmatch works on all-hex meshes only: convert or remove them");
-}
-} // namespace detail
-
 namespace fs = std::filesystem;
 
 const char* supported_extensions() {
