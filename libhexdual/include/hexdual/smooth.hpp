@@ -51,6 +51,8 @@ struct SmoothOptions {
 struct SmoothReport {
     double min_before = 0, min_after = 0; // smallest scaled Jacobian around the region
     Index inverted_before = 0, inverted_after = 0;
+    // After: the lowest-numbered hex around the region that is inverted or degenerate, or -1.
+    Index first_bad_after = -1;
     Index moves = 0; // accepted node moves
     int rounds = 0;  // rounds run (fewer than asked when the minimum stopped rising)
 };

@@ -492,14 +492,17 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
     region_of(mesh, nodes, movable, &hexes);
     Smoother s{mesh};
     // (From the cache: a hex is measured again only after one of its nodes has moved.)
-    auto measure = [&](double& mn, Index& inverted) {
+    auto measure = [&](double& mn, Index& inverted, Index* first_bad = nullptr) {
         mn = 2;
         inverted = 0;
         for (Index h : hexes) {
             if (!mesh.alive(h))
                 continue;
-            mn = std::min(mn, s.hex_quality(h));
+            const double q = s.hex_quality(h);
+            mn = std::min(mn, q);
             inverted += s.is_inverted(h) ? 1 : 0;
+            if (first_bad && *first_bad < 0 && (s.is_inverted(h) || !(q > 0)))
+                *first_bad = h; // (hexes ascend)
         }
         if (hexes.empty())
             mn = 0;
@@ -614,7 +617,7 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
         if (options.patience > 0 && flat >= options.patience)
             break;
     }
-    measure(rep.min_after, rep.inverted_after);
+    measure(rep.min_after, rep.inverted_after, &rep.first_bad_after);
     return rep;
 }
 
@@ -624,30 +627,7 @@ void finish_operation(EditableMesh& mesh, EditResult& r, const OpOptions& option
         mesh.rollback();
         return;
     }
-    if (options.smooth) {
-        const SmoothReport rep = smooth(mesh, r.region, {options.smooth_iterations});
-        r.quality = {true, rep.min_before, rep.min_after, rep.inverted_after};
-    }
-    if (!options.refuse_inverted) {
-        mesh.commit();
-        return;
-    }
-    std::vector<Index> around;
-    std::vector<char> seen(static_cast<std::size_t>(mesh.num_hex_slots()), 0);
-    for (Index v : r.region)
-        for (Index h : mesh.hexes_of_node(v))
-            if (!seen[h]) {
-                seen[h] = 1;
-                around.push_back(h);
-            }
-    std::sort(around.begin(), around.end()); // (the lowest-numbered bad hex is the one named)
-    double worst = 2;
-    for (Index h : around) {
-        const HexJacobians j = hex_jacobians(mesh.corners(h));
-        const double q = quality(j.scaled);
-        worst = std::min(worst, q);
-        if (j.min_corner > 0 && q > 0)
-            continue;
+    auto refuse = [&](Index h) {
         mesh.rollback();
         EditResult refused;
         refused.refusal = Refusal{
@@ -659,10 +639,51 @@ void finish_operation(EditableMesh& mesh, EditResult& r, const OpOptions& option
             {h},
             true};
         r = std::move(refused);
+    };
+    // The hexes around the region, ascending (the lowest-numbered bad hex is the one named),
+    // with the worst scaled Jacobian and the first that is inverted or degenerate (or -1).
+    auto measure = [&](double& worst) {
+        std::vector<Index> around;
+        std::vector<char> seen(static_cast<std::size_t>(mesh.num_hex_slots()), 0);
+        for (Index v : r.region)
+            for (Index h : mesh.hexes_of_node(v))
+                if (!seen[h]) {
+                    seen[h] = 1;
+                    around.push_back(h);
+                }
+        std::sort(around.begin(), around.end());
+        worst = 2;
+        for (Index h : around) {
+            const HexJacobians j = hex_jacobians(mesh.corners(h));
+            const double q = quality(j.scaled);
+            worst = std::min(worst, q);
+            if (!(j.min_corner > 0 && q > 0))
+                return h;
+        }
+        return Index{-1};
+    };
+    if (options.smooth) {
+        // The smoother measures the same hexes last; its figures are taken as they are.
+        const SmoothReport rep = smooth(mesh, r.region, {options.smooth_iterations});
+        r.quality = {true, rep.min_before, rep.min_after, rep.inverted_after};
+#ifndef NDEBUG // (the sanitizer build checks that they are the same)
+        if (double worst = 0; options.refuse_inverted && measure(worst) != rep.first_bad_after)
+            throw std::logic_error("finish_operation: the smoother's first bad hex is not " +
+                                   std::to_string(measure(worst)));
+#endif
+        if (options.refuse_inverted && rep.first_bad_after >= 0)
+            return refuse(rep.first_bad_after);
+        mesh.commit();
         return;
     }
-    if (!options.smooth)
-        r.quality = {false, worst, worst, 0};
+    if (!options.refuse_inverted) {
+        mesh.commit();
+        return;
+    }
+    double worst = 2;
+    if (const Index bad = measure(worst); bad >= 0)
+        return refuse(bad);
+    r.quality = {false, worst, worst, 0};
     mesh.commit();
 }
 
