@@ -35,30 +35,34 @@ target_compile_definitions(hexdual_core PUBLIC _USE_MATH_DEFINES)
 target_compile_features(hexdual_core PUBLIC cxx_std_20)
 
 # hexdual::io — .vtu/.vtk (VTK), .msh (Gmsh API), .exo/.e (Exodus II); VTK stays private.
-add_library(hexdual_io src/io/io.cpp src/io/vtk_io.cpp src/io/gmsh_module.cpp
-                       src/io/exodus_io.cpp src/io/atomic_file.cpp src/io/vtu_native.cpp
-                       src/io/legacy_vtk.cpp)
+add_library(hexdual_io src/io/io.cpp src/io/vtk_io.cpp src/io/modules.cpp
+                       src/io/atomic_file.cpp src/io/vtu_native.cpp src/io/legacy_vtk.cpp)
 add_library(hexdual::io ALIAS hexdual_io)
 set_target_properties(hexdual_io PROPERTIES OUTPUT_NAME hexdual_io EXPORT_NAME io
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_link_libraries(hexdual_io PUBLIC hexdual_core
-  PRIVATE hexdual_warnings VTK::CommonCore VTK::CommonDataModel VTK::IOCore
-          VTK::IOLegacy VTK::exodusII ${HEXDUAL_NETCDF_LIBRARY} lz4 z lzma)
-# The Gmsh API (and the ~90 libraries it loads) only when a .msh file is read or written: a
-# module next to libhexdual_io, which loads it (src/io/formats.hpp). Static libraries have
-# Gmsh built in.
+  PRIVATE hexdual_warnings VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOLegacy
+          lz4 z lzma)
+# The Gmsh API and Exodus II (and the ~130 libraries they load) only when such a file is read
+# or written: modules next to libhexdual_io, which loads them (src/io/formats.hpp). Static
+# libraries have them built in.
+set(hexdual_gmsh_links hexdual_gmsh)
+set(hexdual_exodus_links VTK::exodusII ${HEXDUAL_NETCDF_LIBRARY})
 if(BUILD_SHARED_LIBS)
-  add_library(hexdual_io_gmsh MODULE src/io/gmsh_io.cpp)
-  target_link_libraries(hexdual_io_gmsh PRIVATE hexdual_core hexdual_warnings hexdual_gmsh)
-  set_target_properties(hexdual_io_gmsh PROPERTIES CXX_VISIBILITY_PRESET hidden
-                        LIBRARY_OUTPUT_DIRECTORY $<TARGET_FILE_DIR:hexdual_io>)
+  foreach(format gmsh exodus)
+    add_library(hexdual_io_${format} MODULE src/io/${format}_io.cpp)
+    target_link_libraries(hexdual_io_${format}
+                          PRIVATE hexdual_core hexdual_warnings ${hexdual_${format}_links})
+    set_target_properties(hexdual_io_${format} PROPERTIES CXX_VISIBILITY_PRESET hidden
+                          LIBRARY_OUTPUT_DIRECTORY $<TARGET_FILE_DIR:hexdual_io>)
+    add_dependencies(hexdual_io hexdual_io_${format}) # whatever links hexdual_io can use it
+    install(TARGETS hexdual_io_${format} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  endforeach()
   target_link_libraries(hexdual_io PRIVATE ${CMAKE_DL_LIBS})
-  add_dependencies(hexdual_io hexdual_io_gmsh) # whatever links hexdual_io can read .msh
-  install(TARGETS hexdual_io_gmsh LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 else()
-  target_sources(hexdual_io PRIVATE src/io/gmsh_io.cpp)
-  target_compile_definitions(hexdual_io PRIVATE HEXDUAL_IO_GMSH_BUILTIN)
-  target_link_libraries(hexdual_io PRIVATE hexdual_gmsh)
+  target_sources(hexdual_io PRIVATE src/io/gmsh_io.cpp src/io/exodus_io.cpp)
+  target_compile_definitions(hexdual_io PRIVATE HEXDUAL_IO_MODULES_BUILTIN)
+  target_link_libraries(hexdual_io PRIVATE ${hexdual_gmsh_links} ${hexdual_exodus_links})
 endif()
 
 add_subdirectory(tools/hexmatch)

@@ -9,8 +9,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 #include "cli_support.hpp"
 
@@ -100,25 +102,45 @@ TEST(Cli, HelpTeachesAndExitsZero) {
     EXPECT_NE(sub.out.find("--json"), std::string::npos);
 }
 
-// The Gmsh API brings some 90 shared libraries, which took most of hexmatch's start-up: it is
-// loaded (by the dynamic linker, which LD_DEBUG=files makes name every library it opens) only
-// when a .msh file is read or written.
-TEST(Cli, GmshIsLoadedOnlyWhenAMshFileIsReadOrWritten) {
+// The Gmsh API and Exodus II bring some 130 shared libraries, which took most of hexmatch's
+// start-up: each is loaded (by the dynamic linker, which LD_DEBUG=files makes name every
+// library it opens) only when a file of its format is read or written.
+TEST(Cli, GmshAndExodusAreLoadedOnlyWhenTheirFilesAreReadOrWritten) {
     Dir d;
     hexdual::io::write(make_grid(2, 2, 2), d / "grid.vtu");
     hexdual::io::write(make_grid(2, 2, 2), d / "grid.msh");
-    auto loads_gmsh = [](const std::string& args) {
+    hexdual::io::write(make_grid(2, 2, 2), d / "grid.exo");
+    struct Loaded {
+        bool gmsh, exodus;
+    };
+    auto loads = [](const std::string& args) {
         const Result r =
             run_shell("LD_DEBUG=files " + std::string(HEXMATCH_EXE) + " " + args + " 2>&1");
         EXPECT_EQ(r.code, 0) << args << "\n" << r.out.substr(0, 2000);
-        return r.out.find("libgmsh") != std::string::npos;
+        return Loaded{r.out.find("libgmsh") != std::string::npos,
+                      r.out.find("libnetcdf") != std::string::npos};
     };
-    EXPECT_FALSE(loads_gmsh("--version"));
-    EXPECT_FALSE(loads_gmsh("info " + d / "grid.vtu"));
-    EXPECT_FALSE(loads_gmsh("convert " + d / "grid.vtu" + " " + d / "copy.exo"));
-    EXPECT_TRUE(loads_gmsh("info " + d / "grid.msh"));
-    EXPECT_TRUE(loads_gmsh("convert " + d / "grid.vtu" + " " + d / "copy.msh"));
+    for (const std::string& args :
+         std::vector<std::string>{"--version", "info " + d / "grid.vtu",
+                                  "convert " + d / "grid.vtu" + " " + d / "copy.vtk"}) {
+        const Loaded l = loads(args);
+        EXPECT_FALSE(l.gmsh) << args;
+        EXPECT_FALSE(l.exodus) << args;
+    }
+    for (const std::string& args : std::vector<std::string>{
+             "info " + d / "grid.msh", "convert " + d / "grid.vtu" + " " + d / "copy.msh"}) {
+        const Loaded l = loads(args);
+        EXPECT_TRUE(l.gmsh) << args;
+        EXPECT_FALSE(l.exodus) << args;
+    }
+    for (const std::string& args : std::vector<std::string>{
+             "info " + d / "grid.exo", "convert " + d / "grid.vtu" + " " + d / "copy.exo"}) {
+        const Loaded l = loads(args);
+        EXPECT_FALSE(l.gmsh) << args;
+        EXPECT_TRUE(l.exodus) << args;
+    }
     EXPECT_EQ(hexdual::io::read(d / "copy.msh").num_hexes(), 8);
+    EXPECT_EQ(hexdual::io::read(d / "copy.exo").num_hexes(), 8);
 }
 
 TEST(Cli, InputFileIsNeverModified) {

@@ -16,9 +16,10 @@ if(NOT last_output MATCHES "sheets 9")
   message(FATAL_ERROR "unexpected consumer output: ${last_output}")
 endif()
 message(STATUS "consumer: ${last_output}")
-# The installed hexmatch finds the Gmsh module installed next to libhexdual_io (it is loaded
-# only when a .msh file is read).
-run("${prefix}/bin/hexmatch" info "${MSH_FILE}")
+# The installed hexmatch finds the Gmsh and Exodus modules installed next to libhexdual_io
+# (each is loaded only when a file of its format is read or written).
+run("${prefix}/bin/hexmatch" convert "${MSH_FILE}" "${WORK_DIR}/copy.exo")
+run("${prefix}/bin/hexmatch" info "${WORK_DIR}/copy.exo")
 if(NOT last_output MATCHES "hexes 2424")
   message(FATAL_ERROR "the installed hexmatch did not read ${MSH_FILE}: ${last_output}")
 endif()

@@ -2,6 +2,8 @@
 // hexes (type HEX/HEX8); side sets (element, side) tag the boundary surfaces. The element number
 // map records each hex's position in the HexMesh, so hex order survives a round trip even when
 // blocks interleave.
+// This file is the module libhexdual_io_exodus.so (see formats.hpp): read_exo and write_exo
+// are what it exports.
 #include "formats.hpp"
 
 #include "hexdual/hex_tables.hpp"
@@ -237,9 +239,7 @@ bool looks_like_netcdf(const std::filesystem::path& file) {
            m == std::string("\x89HDF\r\n\x1a\n", 8);
 }
 
-} // namespace
-
-HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
+HexMesh read_exo(const std::filesystem::path& file, ReadReport& /*report*/) {
     if (!looks_like_netcdf(file))
         throw InputError("not an Exodus II file (no netCDF or HDF5 signature)");
     {
@@ -389,7 +389,7 @@ HexMesh read_exodus(const std::filesystem::path& file, ReadReport& /*report*/) {
     return mesh;
 }
 
-void write_exodus(const HexMesh& mesh, const std::filesystem::path& file) {
+void write_exo(const HexMesh& mesh, const std::filesystem::path& file) {
     ex_opts(0);
     int cpu_ws = 8, io_ws = 8;
     ExodusFile exo(ex_create(file.c_str(), EX_CLOBBER, &cpu_ws, &io_ws));
@@ -461,4 +461,24 @@ void write_exodus(const HexMesh& mesh, const std::filesystem::path& file) {
     }
 }
 
+} // namespace
+
+#ifdef HEXDUAL_IO_MODULES_BUILTIN
+HexMesh read_exodus(const std::filesystem::path& file, ReadReport& report) {
+    return read_exo(file, report);
+}
+void write_exodus(const HexMesh& mesh, const std::filesystem::path& file) {
+    write_exo(mesh, file);
+}
+#endif
+
 } // namespace hexdual::io::detail
+
+#ifndef HEXDUAL_IO_MODULES_BUILTIN
+extern "C" __attribute__((visibility("default"))) const hexdual::io::detail::ExodusModule*
+hexdual_io_exodus_module() {
+    static const hexdual::io::detail::ExodusModule module{&hexdual::io::detail::read_exo,
+                                                          &hexdual::io::detail::write_exo};
+    return &module;
+}
+#endif

@@ -21,21 +21,26 @@ void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file);
 HexMesh read_legacy_vtk(const std::filesystem::path& file, ReadReport& report);
 
 // .msh goes through the Gmsh API, whose library brings some 90 others (OpenCASCADE, FLTK, MPI,
-// ...): loading them at start-up took 0.13 s of every hexmatch command. So gmsh_io.cpp is a
-// module of its own, libhexdual_io_gmsh.so, next to libhexdual_io.so, which these two load the
-// first time a .msh file is read or written (gmsh_module.cpp). (Built into hexdual_io instead
-// when the libraries are static: HEXDUAL_IO_GMSH_BUILTIN.)
+// ...), and Exodus II through exodusII and netCDF, which bring HDF5 and more: loading them at
+// start-up took 0.15 s of every hexmatch command. So gmsh_io.cpp and exodus_io.cpp are modules
+// of their own, libhexdual_io_gmsh.so and libhexdual_io_exodus.so, next to libhexdual_io.so,
+// which these four load the first time a file of theirs is read or written (modules.cpp).
+// (Built into hexdual_io instead when the libraries are static: HEXDUAL_IO_MODULES_BUILTIN.)
 HexMesh read_msh(const std::filesystem::path& file, ReadReport& report);
 void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double version);
 
-// What the module exports, by the C name hexdual_io_gmsh_module.
+HexMesh read_exodus(const std::filesystem::path& file, ReadReport& report);
+void write_exodus(const HexMesh& mesh, const std::filesystem::path& file);
+
+// What the modules export, by the C names hexdual_io_gmsh_module and hexdual_io_exodus_module.
 struct MshModule {
     HexMesh (*read)(const std::filesystem::path& file, ReadReport& report);
     void (*write)(const HexMesh& mesh, const std::filesystem::path& file, double version);
 };
-
-HexMesh read_exodus(const std::filesystem::path& file, ReadReport& report);
-void write_exodus(const HexMesh& mesh, const std::filesystem::path& file);
+struct ExodusModule {
+    HexMesh (*read)(const std::filesystem::path& file, ReadReport& report);
+    void (*write)(const HexMesh& mesh, const std::filesystem::path& file);
+};
 
 // A temporary path in the folder of `target`, with the same extension (writers choose their
 // format by it), removed on destruction unless commit() renamed it onto the target.

@@ -306,7 +306,7 @@ void write_gmsh(const HexMesh& mesh, const std::filesystem::path& file, double v
 
 } // namespace
 
-#ifdef HEXDUAL_IO_GMSH_BUILTIN
+#ifdef HEXDUAL_IO_MODULES_BUILTIN
 HexMesh read_msh(const std::filesystem::path& file, ReadReport& report) {
     return read_gmsh(file, report);
 }
@@ -317,7 +317,7 @@ void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double ve
 
 } // namespace hexdual::io::detail
 
-#ifndef HEXDUAL_IO_GMSH_BUILTIN
+#ifndef HEXDUAL_IO_MODULES_BUILTIN
 extern "C" __attribute__((visibility("default"))) const hexdual::io::detail::MshModule*
 hexdual_io_gmsh_module() {
     static const hexdual::io::detail::MshModule module{&hexdual::io::detail::read_gmsh,
