@@ -113,6 +113,26 @@ TEST(Edit, WithoutProjectionItClassifiesTheSameAndRefusesToProject) {
     EXPECT_THROW(without.geometry(), std::logic_error);
 }
 
+TEST(Edit, ProjectingANodeStartsWhereItIsAndFindsTheSamePoint) {
+    const EditableMesh m(make_grid(3, 2, 2));
+    int checked[3] = {0, 0, 0}; // vertex, curve, surface
+    for (Index v = 0; v < m.num_nodes(); ++v) {
+        const Entity e = m.entity(v);
+        if (e.dim == Dim::volume)
+            continue;
+        const Vec3 p = m.point(v) + Vec3{0.3, -0.2, 0.45};
+        const Vec3 from_node = m.project_node(v, p), plain = m.project(e, p);
+        EXPECT_NEAR(norm(from_node - plain), 0.0, 1e-12) << "node " << v;
+        ++checked[static_cast<int>(e.dim)];
+        if (e.dim == Dim::vertex) {
+            EXPECT_EQ(from_node, m.point(v)) << "a geometric vertex stays where it is";
+        }
+    }
+    EXPECT_EQ(checked[0], 8);
+    EXPECT_GT(checked[1], 8);
+    EXPECT_GT(checked[2], 8);
+}
+
 TEST(Edit, QuadSurfaceOfANewBoundaryQuadFollowsItsNodes) {
     EditableMesh m(make_grid(2, 2, 2));
     // Nodes of the z = 0 plane that are not an existing quad: all on surface 5.

@@ -436,6 +436,10 @@ Vec3 EditableMesh::project(Entity e, Vec3 p) const {
     return geometry().project(e, p);
 }
 
+Vec3 EditableMesh::project_node(Index v, Vec3 p) const {
+    return geometry().project(entity(v), p, point(v));
+}
+
 std::vector<SurfaceQuad> EditableMesh::surface_quads() const {
     // A face on the boundary has its four nodes on it, classified on a surface, curve or vertex
     // (the operators keep that), so only such faces are looked up; no table of every face is

@@ -197,6 +197,9 @@ public:
     void set_entity(Index v, Entity e);
     // p put back on entity e of the original boundary (vertices: their original point).
     Vec3 project(Entity e, Vec3 p) const;
+    // The same for node v moved to p: the search starts from where v is (on its entity), not
+    // from the trees' nearest reference point, whose kd-tree search allocates on every query.
+    Vec3 project_node(Index v, Vec3 p) const;
 
     // --- transactions ------------------------------------------------------------------
     // Between begin_edit() and commit() every change is journalled, so rollback() restores the

@@ -125,14 +125,16 @@ std::variant<MergePlan, Refusal> plan_merge(const EditableMesh& mesh,
             continue;
         Vec3 sum{};
         int n = 0;
+        Index on_most = -1; // a member on the most constrained entity: where projection starts
         for (Index v : members)
             if (mesh.entity(v) == *most || most->dim == Dim::volume) {
                 sum = sum + mesh.point(v);
                 ++n;
+                on_most = v;
             }
         Vec3 p = (1.0 / n) * sum;
         if (most->dim != Dim::volume)
-            p = mesh.project(*most, p);
+            p = mesh.project_node(on_most, p);
         plan.position[root] = p;
         plan.entity[root] = *most;
         for (Index v : members)

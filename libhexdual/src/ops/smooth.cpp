@@ -187,8 +187,7 @@ struct Smoother {
     }
 
     Vec3 onto(Index v, Vec3 p) const {
-        const Entity e = mesh.entity(v);
-        return e.dim == Dim::volume ? p : mesh.project(e, p);
+        return mesh.entity(v).dim == Dim::volume ? p : mesh.project_node(v, p);
     }
 
     // Moves v to p if that raises its local minimum `before` by more than `gain`.
@@ -448,9 +447,8 @@ void carry_in(EditableMesh& m, Smoother& s, const std::vector<Index>& nodes,
     auto place = [&](std::size_t from, std::size_t to) {
         for (std::size_t i = from; i < to; ++i) {
             const Index v = movable[i];
-            const Entity e = m.entity(v);
             const Vec3 p = m.point(v) + target[i];
-            target[i] = e.dim == Dim::volume ? p : m.project(e, p);
+            target[i] = m.entity(v).dim == Dim::volume ? p : m.project_node(v, p);
         }
     };
     auto in_halves = [two_threads](std::size_t size, auto&& work) {
