@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
 #include <unordered_set>
+#include <utility>
 
 namespace hexdual::ops::detail {
 
@@ -165,10 +165,10 @@ std::variant<MergePlan, Refusal> plan_merge(const EditableMesh& mesh,
     }
     for (Index h : flattened) {
         Hex hx = mesh.hex(h);
-        std::set<Index> distinct;
-        for (Index v : hx)
-            distinct.insert(mapped(v));
-        if (distinct.size() > 6)
+        for (Index& v : hx)
+            v = mapped(v);
+        std::sort(hx.begin(), hx.end());
+        if (std::unique(hx.begin(), hx.end()) - hx.begin() > 6)
             return Refusal{what + ": hex " + std::to_string(h) + " would not flatten (internal " +
                                "inconsistency in the merge set); please report this mesh.",
                            {h}};
@@ -210,18 +210,30 @@ std::variant<MergePlan, Refusal> plan_merge(const EditableMesh& mesh,
                                " share one face (a face may have at most two hexes).",
                            hs};
     }
+    std::vector<Index> unmerged_face;          // (scratch)
+    std::vector<std::pair<Index, int>> across; // (scratch, kept between hexes: no allocation)
     for (Index h : affected) {
         const Hex& hx = plan.changed.at(h);
-        std::map<Index, int> across;
+        // The hexes across h's faces, each with how many faces it shares with h (a few).
+        across.clear();
+        auto count = [&](Index o) {
+            for (auto& [x, n] : across)
+                if (x == o)
+                    return ++n;
+            across.emplace_back(o, 1);
+            return 1;
+        };
         for (int f = 0; f < 6; ++f) {
             Quad q;
             for (int i = 0; i < 4; ++i)
                 q[i] = hx[hex::faces[f][i]];
             // Faces without a merged node keep the neighbours they have now.
-            const std::vector<Index> others =
-                has_merged(q) ? face_hexes.at(QuadKey(q)) : mesh.hexes_of_face(q);
+            const bool merged = has_merged(q);
+            if (!merged)
+                unmerged_face = mesh.hexes_of_face(q);
+            const std::vector<Index>& others = merged ? face_hexes.at(QuadKey(q)) : unmerged_face;
             for (Index o : others)
-                if (o != h && !flat.count(o) && ++across[o] == 2)
+                if (o != h && !flat.count(o) && count(o) == 2)
                     return Refusal{what + " would make hexes " + std::to_string(h) + " and " +
                                        std::to_string(o) +
                                        " share two faces (a doublet, which cannot be shaped "
