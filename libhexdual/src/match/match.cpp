@@ -1051,10 +1051,8 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
     EditableMesh& m = *side.mesh;
     const auto e = c.edges.front();
     auto extract = [&](const LocalSheet& sheet) {
-        if (auto refusal = ops::check_extract(m, e[0], e[1])) {
-            at.refusal = "extract: " + refusal->reason;
-            return at;
-        }
+        // (extract_sheet refuses what check_extract would, with the same reason, before it
+        // changes anything: the sheet is planned once.)
         auto r = carry(o, [&](const OpOptions& x) { return ops::extract_sheet(m, e[0], e[1], x); });
         if (!r) {
             at.refusal = "extract: " + r.refusal->reason;
@@ -1211,11 +1209,6 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
             if (local.stopped) {
                 m.rollback();
                 r.refusal = "its sheet still leaves the region after the column collapse";
-                return r;
-            }
-            if (auto refusal = ops::check_extract(m, e[0], e[1])) {
-                m.rollback();
-                r.refusal = "extract: " + refusal->reason;
                 return r;
             }
             auto ex = ops::extract_sheet(m, e[0], e[1], step);
@@ -1913,7 +1906,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                 auto extract_one = [&](const InterfaceMesh& nx, const Pairing& np) {
                     for (int k : sname == 'A' ? np.un_a : np.un_b) {
                         const auto e = nx.chords[static_cast<std::size_t>(k)].edges.front();
-                        if (local_sheet(x, e[0], e[1]).stopped || ops::check_extract(m, e[0], e[1]))
+                        if (local_sheet(x, e[0], e[1]).stopped)
                             continue;
                         if (carry(o, [&](const OpOptions& opt) {
                                 return ops::extract_sheet(m, e[0], e[1], opt);
