@@ -463,22 +463,11 @@ void write_exo(const HexMesh& mesh, const std::filesystem::path& file) {
 
 } // namespace
 
-#ifdef HEXDUAL_IO_MODULES_BUILTIN
-HexMesh read_exodus(const std::filesystem::path& file, ReadReport& report) {
-    return read_exo(file, report);
-}
-void write_exodus(const HexMesh& mesh, const std::filesystem::path& file) {
-    write_exo(mesh, file);
-}
-#endif
-
 } // namespace hexdual::io::detail
 
-#ifndef HEXDUAL_IO_MODULES_BUILTIN
 extern "C" __attribute__((visibility("default"))) const hexdual::io::detail::ExodusModule*
 hexdual_io_exodus_module() {
     static const hexdual::io::detail::ExodusModule module{&hexdual::io::detail::read_exo,
                                                           &hexdual::io::detail::write_exo};
     return &module;
 }
-#endif

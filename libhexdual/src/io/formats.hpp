@@ -32,7 +32,8 @@ void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double ve
 HexMesh read_exodus(const std::filesystem::path& file, ReadReport& report);
 void write_exodus(const HexMesh& mesh, const std::filesystem::path& file);
 
-// What the modules export, by the C names hexdual_io_gmsh_module and hexdual_io_exodus_module.
+// What the modules export, by the C names hexdual_io_gmsh_module and hexdual_io_exodus_module
+// (declared below, outside the namespace).
 struct MshModule {
     HexMesh (*read)(const std::filesystem::path& file, ReadReport& report);
     void (*write)(const HexMesh& mesh, const std::filesystem::path& file, double version);
@@ -67,8 +68,8 @@ std::string vtk_cell_name(int vtk_type);
 int vtk_cell_dimension(long long type);
 
 // Throws the InputError for volume cells that are not linear hexes, by type name and count;
-// returns when `counts` is empty. (Inline: the Gmsh module, which does not link hexdual_io,
-// needs it too.)
+// returns when `counts` is empty. (Inline: the Gmsh and Exodus modules, which do not
+// link hexdual_io, need it too.)
 inline void refuse_non_hex(const std::map<std::string, long long>& counts) {
     if (counts.empty())
         return;
@@ -85,3 +86,7 @@ void tally_vtk_cells(const std::map<int, long long>& unsupported,
                      const std::map<int, long long>& skipped, ReadReport& report);
 
 } // namespace hexdual::io::detail
+
+// Each module's one export (gmsh_io.cpp, exodus_io.cpp): its table.
+extern "C" const hexdual::io::detail::MshModule* hexdual_io_gmsh_module();
+extern "C" const hexdual::io::detail::ExodusModule* hexdual_io_exodus_module();

@@ -306,22 +306,11 @@ void write_gmsh(const HexMesh& mesh, const std::filesystem::path& file, double v
 
 } // namespace
 
-#ifdef HEXDUAL_IO_MODULES_BUILTIN
-HexMesh read_msh(const std::filesystem::path& file, ReadReport& report) {
-    return read_gmsh(file, report);
-}
-void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double version) {
-    write_gmsh(mesh, file, version);
-}
-#endif
-
 } // namespace hexdual::io::detail
 
-#ifndef HEXDUAL_IO_MODULES_BUILTIN
 extern "C" __attribute__((visibility("default"))) const hexdual::io::detail::MshModule*
 hexdual_io_gmsh_module() {
     static const hexdual::io::detail::MshModule module{&hexdual::io::detail::read_gmsh,
                                                        &hexdual::io::detail::write_gmsh};
     return &module;
 }
-#endif

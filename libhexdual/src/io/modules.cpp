@@ -1,18 +1,29 @@
 // .msh and Exodus II through libhexdual_io_gmsh.so and libhexdual_io_exodus.so, each loaded on
 // first use (formats.hpp says why): from the folder libhexdual_io.so itself was loaded from,
 // where the build and the install put all three, or else by the dynamic linker's search
-// (LD_LIBRARY_PATH, the runpath).
+// (LD_LIBRARY_PATH, the runpath). Static libraries have both built in
+// (HEXDUAL_IO_MODULES_BUILTIN): the same tables, taken directly.
 #include "formats.hpp"
 
 #ifndef HEXDUAL_IO_MODULES_BUILTIN
-
 #include <dlfcn.h>
 
 #include <string>
+#endif
 
 namespace hexdual::io::detail {
 
 namespace {
+
+#ifdef HEXDUAL_IO_MODULES_BUILTIN
+const MshModule& msh_module() {
+    return *hexdual_io_gmsh_module();
+}
+
+const ExodusModule& exodus_module() {
+    return *hexdual_io_exodus_module();
+}
+#else
 
 // Something of this library's own, whose address dladdr() turns into its file's path.
 const char anchor = 0;
@@ -65,6 +76,7 @@ const ExodusModule& exodus_module() {
         "libhexdual_io_exodus.so", "hexdual_io_exodus_module", "Exodus II files");
     return m;
 }
+#endif
 
 } // namespace
 
@@ -85,5 +97,3 @@ void write_exodus(const HexMesh& mesh, const std::filesystem::path& file) {
 }
 
 } // namespace hexdual::io::detail
-
-#endif
