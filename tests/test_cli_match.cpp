@@ -96,22 +96,31 @@ TEST(CliMatch, CannotMatchExitsThreeAndWritesNothing) {
     EXPECT_FALSE(j["conforming"].get<bool>());
     EXPECT_FALSE(j["unmatched"].empty());
     // The plate is thin: at depth 2 its region is all of it, so no deeper attempt follows and a
-    // larger depth is not advised; the second attempt pairs more loosely (twice the gamma).
-    // Only B was kept as it is: freeing it is worth a try.
-    ASSERT_EQ(j["attempts"].size(), 2u);
-    EXPECT_TRUE(j["attempts"][0]["changed_through"].get<bool>());
-    EXPECT_EQ(j["attempts"][1]["depth"], 2);
-    // (0.572, the derived gamma of the first attempt, twice; the report is the last attempt's.)
-    EXPECT_NEAR(j["attempts"][1]["gamma"].get<double>(), 2 * 0.5716, 1e-3);
-    EXPECT_EQ(j["tolerances"]["gamma"], j["attempts"][1]["gamma"]);
-    EXPECT_NE(r.out.find("Try --modify both, or a --gamma larger than"), std::string::npos)
+    // larger depth is not advised; the next attempts pair more loosely (two, three and four
+    // times the derived gamma, 0.572). Each stops after 2 operations with 12 chords unpaired, so
+    // the first is the one reported. Only B was kept as it is: freeing it is worth a try.
+    ASSERT_EQ(j["attempts"].size(), 4u);
+    for (std::size_t k = 0; k < 4; ++k) {
+        EXPECT_TRUE(j["attempts"][k]["changed_through"].get<bool>()) << k;
+        EXPECT_EQ(j["attempts"][k]["depth"], 2) << k;
+        EXPECT_EQ(j["attempts"][k]["unpaired"], 12) << k;
+        EXPECT_NEAR(j["attempts"][k]["gamma"].get<double>(), k == 0 ? 0 : (k + 1) * 0.5716, 1e-3)
+            << k;
+    }
+    EXPECT_EQ(j["attempt_reported"], 0);
+    EXPECT_NEAR(j["tolerances"]["gamma"].get<double>(), 0.5716, 1e-3);
+    EXPECT_NE(r.out.find("The chords above are attempt 1's, which left the fewest unpaired."),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("Try --modify both, or a --gamma larger than 2.29"), std::string::npos)
         << r.out;
 }
 
 // With both sides free, a failed attempt is followed by one with only the finer side (B, the
 // stiffener's 29 x 30 face: neither face has irregular nodes) changing, then by a deeper one
-// until B is changed through (depth 4: its region is all of it), then by one with twice the
-// gamma. The message lists them, and advises only what was not tried.
+// until B is changed through (depth 4: its region is all of it), then by ones with two, three
+// and four times the derived gamma. The message lists them, and advises only what was not tried.
+// Every attempt leaves 12 chords unpaired: the first is the one reported.
 TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
     Dir dir;
     const auto r = run("match " + (resources / "plate-21x24.msh").string() + " " +
@@ -120,7 +129,11 @@ TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
     EXPECT_EQ(r.code, 3) << r.out;
     EXPECT_NE(r.out.find("Attempts: 1: both sides, depth 2, 12 chord(s) unpaired; 2: B only, "
                          "depth 2, 12 chord(s) unpaired; 3: B only, depth 4, 12 chord(s) "
-                         "unpaired (changed through); 4: B only, depth 4, gamma "),
+                         "unpaired (changed through); 4: B only, depth 4, gamma 1.14, 12 "
+                         "chord(s) unpaired (changed through); 5: B only, depth 4, gamma 1.71, "
+                         "12 chord(s) unpaired (changed through); 6: B only, depth 4, gamma "
+                         "2.29, 12 chord(s) unpaired (changed through). The chords above are "
+                         "attempt 1's"),
               std::string::npos)
         << r.out;
     EXPECT_NE(r.out.find("Try a --gamma larger than"), std::string::npos) << r.out;
@@ -128,15 +141,17 @@ TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
     EXPECT_EQ(r.out.find("--depth"), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(dir / "out.vtu"));
     const auto j = json_file(dir / "r.json");
-    ASSERT_EQ(j["attempts"].size(), 4u);
+    ASSERT_EQ(j["attempts"].size(), 6u);
     EXPECT_EQ(j["attempts"][1]["modify"], "b");
     EXPECT_EQ(j["attempts"][2]["depth"], 4);
     EXPECT_GT(j["attempts"][3]["gamma"].get<double>(), 0);
+    EXPECT_EQ(j["attempts"][5]["depth"], 4);
     // No dice left as many chords unpaired as before it, so no attempt is made without them.
     for (const auto& a : j["attempts"])
         EXPECT_TRUE(a["repeat_fruitless_dice"].get<bool>());
-    EXPECT_EQ(j["modify"], "b");
-    EXPECT_EQ(j["depth"], 4);
+    EXPECT_EQ(j["attempt_reported"], 0);
+    EXPECT_EQ(j["modify"], "both");
+    EXPECT_EQ(j["depth"], 2);
 }
 
 // --no-retry: the one attempt asked for. B is not changed through at depth 2, so a larger depth

@@ -396,6 +396,70 @@ TEST(Match, ALooserPairingIsTheLastAttempt) {
     expect_paved_took_the_mapped_face(r, paved, mapped, 15);
 }
 
+// The 0.85 paved face against the 12 x 12 mapped one, only A changing, changed through (depth
+// 8): with the derived gamma 22 chords are left unpaired, with twice it 24. Three times it
+// matches, but with a hex of scaled Jacobian below MatchOptions::acceptable_quality (0.3); four
+// times it matches with at least 0.8, and that is the result.
+TEST(Match, LooserPairingsGoUpToFourTimesTheDerivedGamma) {
+    const HexMesh paved = io::read(resources / "paved-mid-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-12-b.msh");
+    MatchOptions o = modify(Modify::a);
+    o.depth = 8;
+    const double derived = interface_chords(paved, mapped, o).gamma;
+    const MatchResult r = match_interface(paved, mapped, o);
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming);
+    ASSERT_EQ(rep.attempts.size(), 4u);
+    EXPECT_EQ(rep.attempts[0].gamma, 0);
+    for (std::size_t k = 0; k < 4; ++k) {
+        EXPECT_EQ(rep.attempts[k].depth, 8) << k;
+        EXPECT_TRUE(rep.attempts[k].whole) << k;
+        if (k > 0) {
+            EXPECT_NEAR(rep.attempts[k].gamma, static_cast<double>(k + 1) * derived, 1e-12) << k;
+        }
+    }
+    EXPECT_FALSE(rep.attempts[0].matched);
+    EXPECT_FALSE(rep.attempts[1].matched);
+    ASSERT_TRUE(rep.attempts[2].matched);
+    EXPECT_LT(rep.attempts[2].min_scaled_jacobian, o.acceptable_quality);
+    ASSERT_TRUE(rep.attempts[3].matched);
+    EXPECT_EQ(rep.attempt_reported, 3u);
+    EXPECT_EQ(rep.gamma, rep.attempts[3].gamma);
+    EXPECT_EQ(rep.after.min_scaled_jacobian, rep.attempts[3].min_scaled_jacobian);
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.8);
+    expect_paved_took_the_mapped_face(r, paved, mapped, 12);
+}
+
+// The 0.85 paved face against the 10 x 10 mapped one, without the looser pairings: only A
+// changing, A is left with 2 chords unpaired at depth 2 and at depth 4, and with 48 at depth 8.
+// The failure reported is the first that came closest (A only, depth 2), not the last.
+TEST(Match, AFailedRunReportsTheAttemptThatCameClosest) {
+    const HexMesh paved = io::read(resources / "paved-mid-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
+    MatchOptions o;
+    o.relax_gamma_on_failure = false;
+    o.stop_fruitless_dice_on_failure = false;
+    try {
+        match_interface(paved, mapped, o);
+        ADD_FAILURE() << "matched without the looser pairings";
+    } catch (const MatchError& e) {
+        const MatchReport& rep = e.report();
+        ASSERT_EQ(rep.attempts.size(), 4u);
+        EXPECT_EQ(rep.attempts[0].modify, Modify::both);
+        for (const MatchAttempt& at : rep.attempts)
+            EXPECT_FALSE(at.matched);
+        EXPECT_EQ(rep.attempt_reported, 1u);
+        EXPECT_EQ(rep.modify, Modify::a);
+        EXPECT_EQ(rep.depth, 2);
+        EXPECT_EQ(rep.unmatched.size(), 2u);
+        EXPECT_EQ(rep.attempts[1].unpaired, 2);
+        EXPECT_EQ(rep.attempts[2].unpaired, 2);
+        EXPECT_GT(rep.attempts[3].unpaired, 2);
+        for (const UnmatchedChord& u : rep.unmatched)
+            EXPECT_EQ(u.side, 'A');
+    }
+}
+
 // At the default depth, A's last unpaired chords are inserted by pillowing strips of its
 // interface quads, each strip made of the quads of consecutive chords of a family. On the paved
 // face such chords wind around a quad now and then, and a strip with that hole, pillowed,

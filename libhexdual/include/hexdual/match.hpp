@@ -52,8 +52,8 @@ struct MatchOptions {
     //      up those it has in excess and takes the other's);
     //   2. then with the depth doubled, up to `max_depth`, until the side that changes is
     //      changed through (its region is the whole of it: deeper changes nothing);
-    //   3. then, as deep, with twice the derived gamma (a looser pairing), if
-    //      `relax_gamma_on_failure` and gamma was not given;
+    //   3. then, as deep, with two, three and then four times the derived gamma (looser
+    //      pairings), if `relax_gamma_on_failure` and gamma was not given;
     //   4. last, if `stop_fruitless_dice_on_failure`, the side that changes is changed through
     //      and a dice of the attempt before was fruitless: as that attempt, then (after a
     //      looser pairing) with the derived gamma, each without `repeat_fruitless_dice`.
@@ -138,8 +138,10 @@ struct MatchReport {
     Modify modify = Modify::both; // the sides that were free to change (in the attempt reported)
     int depth = 0;                // the depth of the attempt reported
     // Every attempt, in order: one when the first matched well. The one reported is the best
-    // that matched (the highest minimum scaled Jacobian), or the last if none did.
+    // that matched (the highest minimum scaled Jacobian) or, if none did, the first of those
+    // that left the fewest chords unpaired; attempts[attempt_reported].
     std::vector<MatchAttempt> attempts;
+    std::size_t attempt_reported = 0;
     double acceptable_quality = 0; // MatchOptions::acceptable_quality
     Index chords_a = 0, chords_b = 0;
     // Interface nodes off the boundary with other than four quads (0 on a mapped face).

@@ -2317,9 +2317,18 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
     const auto t_start = Clock::now();
     MatchOptions o = asked;
     std::vector<MatchAttempt> attempts;
-    bool one_side_tried = false, gamma_relaxed = false;
+    bool one_side_tried = false;
+    // Once relaxed, the gamma is the derived one (of the first attempt) times gamma_factor.
+    constexpr int max_gamma_factor = 4;
+    int gamma_factor = 1;
+    double derived_gamma = 0;
     std::optional<MatchResult> best;
+    std::size_t best_attempt = 0;
     double best_seconds = 0;
+    // Of the attempts that failed, the first that left the fewest chords unpaired: what is
+    // reported when none matches (the last one may have gone further astray).
+    std::optional<MatchError> closest;
+    std::size_t closest_attempt = 0;
     // The next attempt's options, if there is one after an attempt that ended so.
     auto advance = [&](const MatchReport& rep, bool whole) {
         if (o.modify == Modify::both && asked.one_side_on_failure && !one_side_tried) {
@@ -2336,11 +2345,14 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
             o.depth = std::min(2 * o.depth, asked.max_depth);
             return true;
         }
-        // Last, as deep as it went: a looser pairing (twice the derived gamma), unless gamma was
-        // given.
-        if (asked.gamma <= 0 && asked.relax_gamma_on_failure && !gamma_relaxed && rep.gamma > 0) {
-            gamma_relaxed = true;
-            o.gamma = 2 * rep.gamma;
+        // Then, as deep as it went, looser pairings (two, three, then four times the derived
+        // gamma), unless gamma was given.
+        if (gamma_factor == 1)
+            derived_gamma = rep.gamma;
+        if (asked.gamma <= 0 && asked.relax_gamma_on_failure && gamma_factor < max_gamma_factor &&
+            derived_gamma > 0) {
+            ++gamma_factor;
+            o.gamma = gamma_factor * derived_gamma;
             return true;
         }
         // Then, changed through, if a dice was fruitless, without repeating such dices: as
@@ -2351,7 +2363,7 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
                 o.repeat_fruitless_dice = false;
                 return true;
             }
-            if (gamma_relaxed && o.gamma != asked.gamma) {
+            if (gamma_factor > 1 && o.gamma != asked.gamma) {
                 o.gamma = asked.gamma;
                 return true;
             }
@@ -2365,6 +2377,7 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
         if (attempts.size() > 1)
             rep.seconds.insert(rep.seconds.begin(), {"other attempts", total - best_seconds});
         rep.attempts = std::move(attempts);
+        rep.attempt_reported = best_attempt;
         rep.seconds_total = total;
         return r;
     };
@@ -2374,7 +2387,7 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
             const std::string label =
                 "attempt " + std::to_string(attempts.size() + 1) + " (" + sides_name(o.modify) +
                 ", depth " + std::to_string(o.depth) +
-                (o.gamma != asked.gamma ? ", gamma x 2" : "") +
+                (o.gamma != asked.gamma ? ", gamma x " + std::to_string(gamma_factor) : "") +
                 (o.repeat_fruitless_dice ? "" : ", no fruitless dice repeated") + "): ";
             o.progress = [&asked, label](const std::string& step, double f) {
                 asked.progress(label + step, f);
@@ -2401,6 +2414,7 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
                 std::min(asked.acceptable_quality, r.report.before.min_scaled_jacobian);
             if (!best || at.min_scaled_jacobian > best->report.after.min_scaled_jacobian) {
                 best_seconds = at.seconds;
+                best_attempt = attempts.size() - 1;
                 best = std::move(r);
             }
             if (good || !advance(best->report, at.whole))
@@ -2410,15 +2424,20 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
             at.operations = static_cast<Index>(e.operations().size());
             at.seconds = seconds();
             attempts.push_back(at);
+            if (!closest || at.unpaired < static_cast<Index>(closest->report().unmatched.size())) {
+                closest = e;
+                closest_attempt = attempts.size() - 1;
+            }
             // Deeper or with fewer sides free, an interface that fails 4.1 fails it again.
             const bool again = !e.report().unmatched.empty() && advance(e.report(), at.whole);
             if (!again) {
                 if (best)
                     return finish();
-                MatchReport rep = e.report();
-                rep.depth = at.depth;
+                MatchReport rep = closest->report();
+                rep.depth = attempts[closest_attempt].depth;
                 rep.attempts = std::move(attempts);
-                throw MatchError(e.what(), std::move(rep), e.operations());
+                rep.attempt_reported = closest_attempt;
+                throw MatchError(closest->what(), std::move(rep), closest->operations());
             }
         }
     }

@@ -70,6 +70,7 @@ std::string report_json(const MatchReport& r, const std::vector<MatchOperation>&
     j["tolerances"] = {{"delta", r.delta}, {"gamma", r.gamma}, {"beta", r.beta}};
     j["modify"] = modify_name(r.modify);
     j["depth"] = r.depth;
+    j["attempt_reported"] = r.attempt_reported; // index into "attempts"
     auto& tries = j["attempts"] = nlohmann::json::array();
     for (const MatchAttempt& a : r.attempts)
         tries.push_back({{"modify", modify_name(a.modify)},
@@ -160,8 +161,13 @@ std::string failure_text(const MatchError& e, const std::string& sides,
         os << "  chord " << u.chord << " of " << u.side << ", from " << point(u.polyline.front())
            << " to " << point(u.polyline.back()) << ": " << u.reason << "\n";
     }
-    if (r.attempts.size() > 1)
-        os << "  Attempts: " << attempts_text(r.attempts) << ".\n";
+    if (r.attempts.size() > 1) {
+        os << "  Attempts: " << attempts_text(r.attempts) << ".";
+        if (r.attempt_reported + 1 < r.attempts.size())
+            os << " The chords above are attempt " << r.attempt_reported + 1
+               << "'s, which left the fewest unpaired.";
+        os << "\n";
+    }
     os << nothing_written;
     if (!r.unmatched.empty()) {
         // What was not tried already.
