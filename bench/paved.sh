@@ -6,6 +6,8 @@
 # scaled Jacobian, or the chords left unpaired), the attempts and the time (per attempt: sides,
 # dN depth, gX a gamma given or relaxed, nfd without repeating fruitless dices).
 #   bench/paved.sh [BUILD_DIR] [-- extra hexmatch match options]
+# PAVED_SIZES and PAVED_QUADS (space-separated) give other densities than the table's, e.g.
+#   PAVED_SIZES="1.2 0.9 0.75 0.5" PAVED_QUADS="8 18 25" bench/paved.sh
 set -euo pipefail
 build=${1:-build}
 shift || true
@@ -14,8 +16,8 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 hexmatch="$build/libhexdual/tools/hexmatch/hexmatch"
 work=${PAVED_WORK:-/tmp/hexmatch-paved}
 mkdir -p "$work"
-sizes=(1.0 0.85 0.7 0.6)
-quads=(10 12 15 20)
+read -r -a sizes <<<"${PAVED_SIZES:-1.0 0.85 0.7 0.6}"
+read -r -a quads <<<"${PAVED_QUADS:-10 12 15 20}"
 for s in "${sizes[@]}"; do
   [ -f "$work/paved-$s.msh" ] && continue
   sed "s/DefineNumber\[0.7,/DefineNumber[$s,/" "$here/resources/paved-a.geo" >"$work/paved-$s.geo"
