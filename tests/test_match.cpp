@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -256,6 +257,40 @@ TEST(Match, PavedAgainstMappedWithTheDefaultsMatchesAfterTryingLessDeeplyFirst) 
     // Only the attempt that matched is in the result: B as it was, A with its structure.
     EXPECT_EQ(static_cast<Index>(r.operations.size()), rep.attempts.back().operations);
     expect_paved_took_the_mapped_face(r, paved, mapped, 15);
+}
+
+// The coarse paved face (resources/paved-coarse-a.geo) against the 10 x 10 mapped one, only A
+// changing, at depth 2: one chord of A, from the bottom side (y = 0) to the left one (x = 0),
+// is left. Its sheet leaves the region, and the column collapse into a layer sheet with the
+// extraction after it (Figure 17) would leave a hex with two faces on the side y = 10, flat
+// against it: the refusal says so, where, and what to change, not only "an inverted hex".
+TEST(Match, ALocalExtractionThatFlattensAHexAgainstASideSaysWhere) {
+    const HexMesh paved = io::read(resources / "paved-coarse-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
+    try {
+        match_interface(paved, mapped, one_attempt(modify(Modify::a)));
+        ADD_FAILURE() << "matched at depth 2";
+    } catch (const MatchError& e) {
+        const auto& un = e.report().unmatched;
+        ASSERT_EQ(un.size(), 1u);
+        EXPECT_EQ(un[0].side, 'A');
+        EXPECT_NEAR(un[0].polyline.front().y, 0, 1e-9);
+        EXPECT_NEAR(un[0].polyline.back().x, 0, 1e-9);
+        const std::string& why = un[0].reason;
+        EXPECT_NE(why.find("with 2 faces on surface 5 'side_y10', which no node move can shape"),
+                  std::string::npos)
+            << why;
+        EXPECT_NE(why.find("--depth"), std::string::npos) << why;
+        // The hex named lies against that side: its centre within one element (1.0) of y = 10.
+        const auto at = why.find("a hex at (");
+        ASSERT_NE(at, std::string::npos) << why;
+        double x = 0, y = 0, z = 0;
+        ASSERT_EQ(std::sscanf(why.c_str() + at, "a hex at (%lf, %lf, %lf)", &x, &y, &z), 3) << why;
+        EXPECT_GT(y, 9.0);
+        EXPECT_LE(y, 10.0);
+        EXPECT_GE(x, 0.0);
+        EXPECT_LE(x, 10.0);
+    }
 }
 
 // A paved face of element size 0.85 (resources/paved-mid-a.geo) against the 10 x 10 mapped one:

@@ -1045,6 +1045,43 @@ Attempt add_layer(Side& side, const MatchOptions& o) {
 // first made local (paper Figure 17): a fresh layer sheet L goes in below the changed layers,
 // the column where S crosses L is collapsed, which joins S's part above L to L's half on the
 // chord's smaller side, and that local sheet is extracted.
+// Of the hexes `around` (some inverted or degenerate), what the lowest-numbered bad one is, for a
+// refusal: "a hex at (x, y, z) with two faces on surface 3 ..." when two of its faces lie on one
+// boundary surface (flat against one side of the block: no node move can shape it), else "an
+// inverted hex at (x, y, z)".
+std::string flat_or_inverted(const Side& side, const std::unordered_set<Index>& around) {
+    const EditableMesh& m = *side.mesh;
+    Index bad = -1;
+    for (Index h : around)
+        if (m.alive(h) && (bad < 0 || h < bad)) {
+            const auto q = m.scaled_jacobian(h);
+            if (!q || *q <= 0)
+                bad = h;
+        }
+    if (bad < 0)
+        return "an inverted hex";
+    Vec3 c{};
+    for (Index v : m.hex(bad))
+        c = c + 0.125 * m.point(v);
+    for (const std::int32_t s : m.classification().surface_ids) {
+        int faces = 0;
+        for (int f = 0; f < 6; ++f) {
+            bool all = true;
+            for (Index v : m.face_nodes(bad, f))
+                all = all && on_surface(m, v, s);
+            faces += all;
+        }
+        if (faces >= 2)
+            return "a hex at " + fmt(c) + " with " + std::to_string(faces) + " faces on " +
+                   (s == side.cut_surface ? std::string("the region's cut")
+                                          : surface_label(s, side.tags.names)) +
+                   ", which no node move can shape; allowed deeper (--depth), the whole sheet may "
+                   "be "
+                   "extracted instead";
+    }
+    return "an inverted hex at " + fmt(c);
+}
+
 Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const MatchOptions& o,
                       MatchReport& rep, std::vector<MatchOperation>& log) {
     Attempt at;
@@ -1245,9 +1282,10 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
                 smooth(m, nodes, {4});
             }
             if (inverted()) {
+                const std::string what = flat_or_inverted(side, around);
                 m.rollback();
                 r = {};
-                r.refusal = "the column collapse and extraction would leave an inverted hex";
+                r.refusal = "the column collapse and extraction would leave " + what;
                 return r;
             }
             m.commit();
