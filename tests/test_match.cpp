@@ -293,6 +293,39 @@ TEST(Match, ALocalExtractionThatFlattensAHexAgainstASideSaysWhere) {
     }
 }
 
+// The fine paved face against the 10 x 10 mapped one, only A changing, at depth 2: one of the
+// two chords left could not be made local, because the column collapse would make a doublet.
+// The operator names the two hexes by their ids in the region matching cut out, which the user
+// cannot look up; the reason also says where the first lies, inside A's block.
+TEST(Match, ARefusalNamingRegionHexesSaysWhereTheyLie) {
+    const HexMesh paved = io::read(resources / "paved-fine-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
+    try {
+        match_interface(paved, mapped, one_attempt(modify(Modify::a)));
+        ADD_FAILURE() << "matched at depth 2";
+    } catch (const MatchError& e) {
+        int doublets = 0;
+        for (const UnmatchedChord& u : e.report().unmatched) {
+            if (u.reason.find("share two faces (a doublet") == std::string::npos)
+                continue;
+            ++doublets;
+            EXPECT_NE(u.reason.find("these ids are of the region matching cut out, not of the "
+                                    "input"),
+                      std::string::npos)
+                << u.reason;
+            const auto at = u.reason.find(" lies at (");
+            ASSERT_NE(at, std::string::npos) << u.reason;
+            double x = -1, y = -1, z = -1;
+            ASSERT_EQ(std::sscanf(u.reason.c_str() + at, " lies at (%lf, %lf, %lf)", &x, &y, &z), 3)
+                << u.reason;
+            for (const double c : {x, y})
+                EXPECT_TRUE(c > 0 && c < 10) << u.reason;
+            EXPECT_TRUE(z > 0 && z < 4) << u.reason; // A spans z in [0, 4]
+        }
+        EXPECT_EQ(doublets, 1);
+    }
+}
+
 // A paved face of element size 0.85 (resources/paved-mid-a.geo) against the 10 x 10 mapped one:
 // one of A's unpaired chords runs along the boundary row, and extracting its sheet would flatten
 // a hex against the side. The chord next to it in its family goes instead (its sheet can), and

@@ -887,6 +887,18 @@ std::vector<std::vector<int>> strip_plans(const Pairing& P, const InterfaceMesh&
 const std::string not_local = "its sheet reaches beyond the region";
 
 // Dice the sheet of chord ci of `side` into k, if the sheet stays within the region.
+// An operator's refusal as matching reports it: the reason, and where its first element is,
+// since the ids it names are of the region matching cut out of the side, not of the input.
+std::string located(const EditableMesh& m, const Refusal& r) {
+    if (r.elements.empty() || r.elements.front() < 0 || r.elements.front() >= m.num_hex_slots())
+        return r.reason;
+    Vec3 c{};
+    for (Index v : m.hex(r.elements.front()))
+        c = c + 0.125 * m.point(v);
+    return r.reason + " (hex " + std::to_string(r.elements.front()) + " lies at " + fmt(c) +
+           "; these ids are of the region matching cut out, not of the input)";
+}
+
 Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const MatchOptions& o) {
     Attempt at;
     EditableMesh& m = *side.mesh;
@@ -897,13 +909,13 @@ Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const Matc
         return at;
     }
     if (auto r = ops::check_dice(m, e[0], e[1], k)) {
-        at.refusal = r->reason;
+        at.refusal = located(m, *r);
         return at;
     }
     const Index before = m.num_live_hexes();
     auto r = carry(o, [&](const OpOptions& x) { return ops::dice_sheet(m, e[0], e[1], k, x); });
     if (!r) {
-        at.refusal = r.refusal->reason;
+        at.refusal = located(m, *r.refusal);
         return at;
     }
     at.done = true;
@@ -965,13 +977,13 @@ Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions
             if (!local)
                 continue;
             if (auto refusal = ops::check_pillow(m, shrink)) {
-                at.refusal = "pillow: " + refusal->reason;
+                at.refusal = "pillow: " + located(m, *refusal);
                 continue;
             }
             const Index before = m.num_live_hexes();
             auto r = carry(o, [&](const OpOptions& x) { return ops::pillow(m, shrink, x); });
             if (!r) {
-                at.refusal = "pillow: " + r.refusal->reason;
+                at.refusal = "pillow: " + located(m, *r.refusal);
                 continue;
             }
             at.done = true;
@@ -1092,7 +1104,7 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         // changes anything: the sheet is planned once.)
         auto r = carry(o, [&](const OpOptions& x) { return ops::extract_sheet(m, e[0], e[1], x); });
         if (!r) {
-            at.refusal = "extract: " + r.refusal->reason;
+            at.refusal = "extract: " + located(m, *r.refusal);
             return at;
         }
         at.done = true;
@@ -1226,7 +1238,7 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         auto redirect = [&](Index ma, Index mb) {
             Attempt r;
             if (auto refusal = ops::check_collapse(m, q, ma, mb)) {
-                r.refusal = "column collapse: " + refusal->reason;
+                r.refusal = "column collapse: " + located(m, *refusal);
                 return r;
             }
             // The collapse shears the hexes around the column; the extraction right after it takes
