@@ -14,6 +14,7 @@
 #include "hexdual/smooth.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -889,13 +890,36 @@ const std::string not_local = "its sheet reaches beyond the region";
 // Dice the sheet of chord ci of `side` into k, if the sheet stays within the region.
 // An operator's refusal as matching reports it: the reason, and where its first element is,
 // since the ids it names are of the region matching cut out of the side, not of the input.
+// (Elements are hexes, nodes or quads: the reason says which, "hex 12" or "node 7".)
 std::string located(const EditableMesh& m, const Refusal& r) {
-    if (r.elements.empty() || r.elements.front() < 0 || r.elements.front() >= m.num_hex_slots())
+    if (r.elements.empty())
         return r.reason;
+    const Index id = r.elements.front();
+    const std::string n = std::to_string(id);
+    auto names = [&](const std::string& word) {
+        for (auto at = r.reason.find(word + n); at != std::string::npos;
+             at = r.reason.find(word + n, at + 1)) {
+            const std::size_t after = at + word.size() + n.size();
+            if ((at == 0 || r.reason[at - 1] == ' ') &&
+                (after == r.reason.size() ||
+                 !std::isdigit(static_cast<unsigned char>(r.reason[after]))))
+                return true;
+        }
+        return false;
+    };
     Vec3 c{};
-    for (Index v : m.hex(r.elements.front()))
-        c = c + 0.125 * m.point(v);
-    return r.reason + " (hex " + std::to_string(r.elements.front()) + " lies at " + fmt(c) +
+    std::string what;
+    if ((names("hex ") || names("hexes ")) && id >= 0 && id < m.num_hex_slots()) {
+        for (Index v : m.hex(id))
+            c = c + 0.125 * m.point(v);
+        what = "hex ";
+    } else if ((names("node ") || names("nodes ")) && id >= 0 && id < m.num_nodes()) {
+        c = m.point(id);
+        what = "node ";
+    } else {
+        return r.reason;
+    }
+    return r.reason + " (" + what + n + " lies at " + fmt(c) +
            "; these ids are of the region matching cut out, not of the input)";
 }
 
