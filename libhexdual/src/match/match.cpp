@@ -887,7 +887,14 @@ std::vector<std::vector<int>> strip_plans(const Pairing& P, const InterfaceMesh&
 
 const std::string not_local = "its sheet reaches beyond the region";
 
-// Dice the sheet of chord ci of `side` into k, if the sheet stays within the region.
+// The mean of a hex's corners, to say in a message where the hex is.
+Vec3 hex_centre(const EditableMesh& m, Index h) {
+    Vec3 c{};
+    for (Index v : m.hex(h))
+        c = c + 0.125 * m.point(v);
+    return c;
+}
+
 // An operator's refusal as matching reports it: the reason, and where its first element is,
 // since the ids it names are of the region matching cut out of the side, not of the input.
 // (Elements are hexes, nodes or quads: the reason says which, "hex 12" or "node 7".)
@@ -910,8 +917,7 @@ std::string located(const EditableMesh& m, const Refusal& r) {
     Vec3 c{};
     std::string what;
     if ((names("hex ") || names("hexes ")) && id >= 0 && id < m.num_hex_slots()) {
-        for (Index v : m.hex(id))
-            c = c + 0.125 * m.point(v);
+        c = hex_centre(m, id);
         what = "hex ";
     } else if ((names("node ") || names("nodes ")) && id >= 0 && id < m.num_nodes()) {
         c = m.point(id);
@@ -923,6 +929,7 @@ std::string located(const EditableMesh& m, const Refusal& r) {
            "; these ids are of the region matching cut out, not of the input)";
 }
 
+// Dice the sheet of chord ci of `side` into k, if the sheet stays within the region.
 Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const MatchOptions& o) {
     Attempt at;
     EditableMesh& m = *side.mesh;
@@ -1077,10 +1084,6 @@ Attempt add_layer(Side& side, const MatchOptions& o) {
     return at;
 }
 
-// Extract the chord's sheet from `side` (rules 3.a.i-ii). A sheet S that leaves the region is
-// first made local (paper Figure 17): a fresh layer sheet L goes in below the changed layers,
-// the column where S crosses L is collapsed, which joins S's part above L to L's half on the
-// chord's smaller side, and that local sheet is extracted.
 // Of the hexes `around` (some inverted or degenerate), what the lowest-numbered bad one is, for a
 // refusal: "a hex at (x, y, z) with two faces on surface 3 ..." when two of its faces lie on one
 // boundary surface (flat against one side of the block: no node move can shape it), else "an
@@ -1096,9 +1099,7 @@ std::string flat_or_inverted(const Side& side, const std::unordered_set<Index>& 
         }
     if (bad < 0)
         return "an inverted hex";
-    Vec3 c{};
-    for (Index v : m.hex(bad))
-        c = c + 0.125 * m.point(v);
+    const Vec3 c = hex_centre(m, bad);
     for (const std::int32_t s : m.classification().surface_ids) {
         int faces = 0;
         for (int f = 0; f < 6; ++f) {
@@ -1111,13 +1112,16 @@ std::string flat_or_inverted(const Side& side, const std::unordered_set<Index>& 
             return "a hex at " + fmt(c) + " with " + std::to_string(faces) + " faces on " +
                    (s == side.cut_surface ? std::string("the region's cut")
                                           : surface_label(s, side.tags.names)) +
-                   ", which no node move can shape; allowed deeper (--depth), the whole sheet may "
-                   "be "
-                   "extracted instead";
+                   ", which no node move can shape; " +
+                   "allowed deeper (--depth), the whole sheet may be extracted instead";
     }
     return "an inverted hex at " + fmt(c);
 }
 
+// Extract the chord's sheet from `side` (rules 3.a.i-ii). A sheet S that leaves the region is
+// first made local (paper Figure 17): a fresh layer sheet L goes in below the changed layers,
+// the column where S crosses L is collapsed, which joins S's part above L to L's half on the
+// chord's smaller side, and that local sheet is extracted.
 Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const MatchOptions& o,
                       MatchReport& rep, std::vector<MatchOperation>& log) {
     Attempt at;
