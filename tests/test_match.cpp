@@ -498,6 +498,37 @@ TEST(Match, LooserPairingsGoUpToFourTimesTheDerivedGamma) {
     expect_paved_took_the_mapped_face(r, paved, mapped, 12);
 }
 
+// The 0.85 paved face against a 20 x 20 mapped one (resources/mapped-20-b.geo), only A
+// changing, changed through, with gamma 1.5 (three times the derived). A's last unpaired chord
+// comes up from the bottom side and turns along the top side to end on the left one; where it
+// runs along the top, a node beside it has only one quad off the chord. The chord's sheet
+// cannot go as it is: that quad, three of its corners taken onto the top side, would be flat.
+// Collapsing the quad's column (the node with its opposite corner) leaves the next node beside
+// the chord so, and collapsing that one's lets the sheet go; then the interface matches.
+TEST(Match, AChordAlongASideGoesOnceTheLoneQuadsBesideItAreCollapsed) {
+    const HexMesh paved = io::read(resources / "paved-mid-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-20-b.msh");
+    MatchOptions o = one_attempt(modify(Modify::a));
+    o.depth = 8;
+    o.gamma = 1.5;
+    const MatchResult r = match_interface(paved, mapped, o);
+    ASSERT_TRUE(r.report.conforming);
+    const std::vector<MatchOperation>& ops = r.operations;
+    std::size_t k = 0;
+    while (k < ops.size() && ops[k].detail.rfind("beside a chord", 0) != 0)
+        ++k;
+    ASSERT_LT(k + 2, ops.size()) << "no column collapse beside a chord that could not go";
+    for (std::size_t j = k; j < k + 2; ++j) {
+        EXPECT_EQ(ops[j].kind, "column_collapse") << j;
+        EXPECT_EQ(ops[j].detail.rfind("beside a chord", 0), 0u) << j;
+        EXPECT_EQ(ops[j].hexes_before - ops[j].hexes_after, 8) << j; // a column of A's 8 layers
+    }
+    EXPECT_EQ(ops[k + 2].kind, "extract");
+    EXPECT_EQ(ops[k + 2].detail, "the chord that could not be extracted");
+    EXPECT_EQ(r.report.operations.at("column_collapse"), 2);
+    expect_paved_took_the_mapped_face(r, paved, mapped, 20);
+}
+
 // The 0.85 paved face against the 10 x 10 mapped one, without the looser pairings: only A
 // changing, A is left with 2 chords unpaired at depth 2 and at depth 4, and with 48 at depth 8.
 // The failure reported is the first that came closest (A only, depth 2), not the last.

@@ -887,6 +887,42 @@ std::vector<std::vector<int>> strip_plans(const Pairing& P, const InterfaceMesh&
 
 const std::string not_local = "its sheet reaches beyond the region";
 
+// The quads off a chord (its quads `chord`) that are alone at one of its inner nodes (not on
+// the interface's boundary loops): each with the corner that node is in it.
+std::vector<std::pair<int, int>> lone_quads(const InterfaceMesh& I, const std::vector<int>& chord) {
+    std::unordered_set<Index> on_chord;
+    for (int qi : chord)
+        for (Index v : I.quads[static_cast<std::size_t>(qi)])
+            if (!I.is_boundary_node(v))
+                on_chord.insert(v);
+    std::unordered_set<int> in_chord(chord.begin(), chord.end());
+    std::unordered_map<Index, std::vector<std::pair<int, int>>> off; // node -> (quad, corner)
+    for (int qi = 0; qi < static_cast<int>(I.quads.size()); ++qi) {
+        if (in_chord.count(qi))
+            continue;
+        const Quad& q = I.quads[static_cast<std::size_t>(qi)];
+        for (int k = 0; k < 4; ++k)
+            if (on_chord.count(q[k]))
+                off[q[k]].push_back({qi, k});
+    }
+    std::vector<std::pair<int, int>> lone;
+    for (const auto& at_node : off)
+        if (at_node.second.size() == 1)
+            lone.push_back(at_node.second.front());
+    std::sort(lone.begin(), lone.end());
+    return lone;
+}
+
+// The chord of I that crosses edge e, or nullptr.
+const IChord* chord_through(const InterfaceMesh& I, const std::array<Index, 2>& e) {
+    const std::uint64_t key = edge_key(e[0], e[1]);
+    for (const IChord& c : I.chords)
+        for (const auto& x : c.edges)
+            if (edge_key(x[0], x[1]) == key)
+                return &c;
+    return nullptr;
+}
+
 // The mean of a hex's corners, to say in a message where the hex is.
 Vec3 hex_centre(const EditableMesh& m, Index h) {
     Vec3 c{};
@@ -1949,12 +1985,12 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                 const std::size_t unpaired = P.un_a.size() + P.un_b.size();
                 EditableMesh& m = *x.mesh;
                 const auto& mine = ix.chords[static_cast<std::size_t>(ci)].quads;
-                // The column under interface quad qi must go through to another boundary
+                // The column under interface quad qi of I must go through to another boundary
                 // surface: not reach the cut, nor come back to the interface (a column that
                 // runs into a pillowed layer follows it and turns up again).
-                auto column_goes_through = [&](int qi) {
-                    const Quad& q = ix.quads[static_cast<std::size_t>(qi)];
-                    Index hc = ix.hexes[static_cast<std::size_t>(qi)];
+                auto column_goes_through = [&](const InterfaceMesh& I, int qi) {
+                    const Quad& q = I.quads[static_cast<std::size_t>(qi)];
+                    Index hc = I.hexes[static_cast<std::size_t>(qi)];
                     int f = m.local_face(hc, q);
                     for (int d = 0; d < 4096; ++d) {
                         if (touches_cut(x, hc))
@@ -1979,16 +2015,17 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                         return ops::collapse_column(m, q, q[dg], q[dg + 2], opt);
                     });
                 };
+                auto extract = [&](const std::array<Index, 2>& e) {
+                    return carry(o, [&](const OpOptions& opt) {
+                        return ops::extract_sheet(m, e[0], e[1], opt);
+                    });
+                };
                 // Extracts the first chord of side x left unpaired by the pairing of nx whose
                 // sheet is local and goes; its edge, or {-1, -1}.
                 auto extract_one = [&](const InterfaceMesh& nx, const Pairing& np) {
                     for (int k : sname == 'A' ? np.un_a : np.un_b) {
                         const auto e = nx.chords[static_cast<std::size_t>(k)].edges.front();
-                        if (local_sheet(x, e[0], e[1]).stopped)
-                            continue;
-                        if (carry(o, [&](const OpOptions& opt) {
-                                return ops::extract_sheet(m, e[0], e[1], opt);
-                            }))
+                        if (!local_sheet(x, e[0], e[1]).stopped && extract(e))
                             return e;
                     }
                     return std::array<Index, 2>{-1, -1};
@@ -2002,8 +2039,11 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                                                    a.modifiable ? nullptr : &kept_a, nullptr);
                     return std::pair{nx, np};
                 };
+                // The column collapses of a choice (each a quad's nodes and the diagonal whose
+                // two nodes merge), in order, then the extraction of a chord through `extracted`.
                 struct Choice {
-                    int quad = -1, diagonal = 0;
+                    std::vector<std::pair<Quad, int>> collapses;
+                    bool beside = false; // the collapses clear the way beside chord ci
                     std::array<Index, 2> extracted{-1, -1};
                     std::size_t unpaired = 0;
                 };
@@ -2021,7 +2061,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                     const auto& theirs = ix.chords[static_cast<std::size_t>(other)].quads;
                     for (int qi : mine) {
                         if (std::find(theirs.begin(), theirs.end(), qi) == theirs.end() ||
-                            !column_goes_through(qi))
+                            !column_goes_through(ix, qi))
                             continue;
                         const Quad& q = ix.quads[static_cast<std::size_t>(qi)];
                         for (int dg : {0, 1}) {
@@ -2030,7 +2070,8 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                             m.begin_edit();
                             if (collapse(q, dg)) {
                                 auto [nx, np] = repair();
-                                Choice c{qi, dg, {-1, -1}, np.un_a.size() + np.un_b.size()};
+                                Choice c{
+                                    {{q, dg}}, false, {-1, -1}, np.un_a.size() + np.un_b.size()};
                                 if (c.unpaired > 0) {
                                     c.extracted = extract_one(nx, np);
                                     if (c.extracted[0] >= 0) {
@@ -2039,33 +2080,102 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                                     }
                                 }
                                 if (c.unpaired < unpaired && (!best || c.unpaired < best->unpaired))
-                                    best = c;
+                                    best = std::move(c);
                             }
                             m.rollback();
                         }
                     }
                 }
+                // A node beside the chord with only one quad off it (where the chord bends round
+                // a node of valence 3) keeps only that quad when the sheet goes: on the side, if
+                // the chord runs along it, where the quad is flattened (three of its corners on
+                // one curve). Collapsing that quad's column, the node with its opposite corner,
+                // gives the node the other's quads. The next node may then be left so: each
+                // time the extraction is refused for a hex, the lone quad at that hex is
+                // collapsed so, up to four, until the chord's sheet goes.
+                const auto e = ix.chords[static_cast<std::size_t>(ci)].edges.front();
+                std::vector<std::pair<Quad, int>> done;
+                std::function<bool(int)> clear = [&](int levels) {
+                    const auto r = extract(e);
+                    if (r)
+                        return true;
+                    if (levels == 0 || !r.refusal->inverted || r.refusal->elements.empty())
+                        return false;
+                    const Index bad = r.refusal->elements.front();
+                    if (bad < 0 || bad >= m.num_hex_slots() || !m.alive(bad))
+                        return false;
+                    const InterfaceMesh nx = build_interface(m, x.surface);
+                    const IChord* c = chord_through(nx, e);
+                    if (!c)
+                        return false;
+                    for (const auto& [qi, corner] : lone_quads(nx, c->quads)) {
+                        const Quad q = nx.quads[static_cast<std::size_t>(qi)];
+                        const int dg = corner % 2;
+                        const Hex& hq = m.hex(nx.hexes[static_cast<std::size_t>(qi)]);
+                        const bool at_bad = std::any_of(hq.begin(), hq.end(), [&](Index v) {
+                            return m.local_corner(bad, v) >= 0;
+                        });
+                        if (!at_bad || !column_goes_through(nx, qi) ||
+                            ops::check_collapse(m, q, q[dg], q[dg + 2]))
+                            continue;
+                        m.begin_edit();
+                        if (collapse(q, dg)) {
+                            done.emplace_back(q, dg);
+                            if (clear(levels - 1)) {
+                                m.commit();
+                                return true;
+                            }
+                            done.pop_back();
+                        }
+                        m.rollback();
+                    }
+                    return false;
+                };
+                // The chord goes then, as rules 3.a.i-ii ask, even if the collapses leave more
+                // chords unpaired than before (they re-route the chords through the collapsed
+                // quads, which may then pair otherwise): only when no redirection leaves fewer,
+                // and the run's stall limit still ends a run that goes round in circles.
+                if (!best && !local_sheet(x, e[0], e[1]).stopped) {
+                    m.begin_edit();
+                    if (clear(4) && !done.empty())
+                        best = Choice{done, true, e, 0};
+                    m.rollback();
+                }
                 if (!best)
                     return false;
-                const Quad q = ix.quads[static_cast<std::size_t>(best->quad)];
-                Index before = m.num_live_hexes();
-                if (!collapse(q, best->diagonal))
-                    return false;
-                ++rep.operations["column_collapse"];
-                result.operations.push_back({"column_collapse", x.name,
-                                             "where a chord that could not be extracted crosses "
-                                             "another, redirecting its sheet",
-                                             before, m.num_live_hexes()});
-                ++ops_done;
-                before = m.num_live_hexes();
-                const auto e = best->extracted;
-                if (e[0] >= 0 && carry(o, [&](const OpOptions& opt) {
-                        return ops::extract_sheet(m, e[0], e[1], opt);
-                    })) {
-                    ++rep.operations["extract"];
-                    result.operations.push_back({"extract", x.name,
-                                                 "a chord left unpaired by the redirection", before,
-                                                 m.num_live_hexes()});
+                // Done again as found (the same edits of the same mesh), as one edit.
+                std::vector<MatchOperation> steps;
+                m.begin_edit();
+                for (const auto& [q, dg] : best->collapses) {
+                    const Index before = m.num_live_hexes();
+                    if (!collapse(q, dg)) {
+                        m.rollback();
+                        return false;
+                    }
+                    steps.push_back({"column_collapse", x.name,
+                                     best->beside
+                                         ? "beside a chord that could not be extracted, where it "
+                                           "bends round a node, so that its sheet can go"
+                                         : "where a chord that could not be extracted crosses "
+                                           "another, redirecting its sheet",
+                                     before, m.num_live_hexes()});
+                }
+                const Index before = m.num_live_hexes();
+                if (best->extracted[0] >= 0) {
+                    if (extract(best->extracted))
+                        steps.push_back({"extract", x.name,
+                                         best->beside ? "the chord that could not be extracted"
+                                                      : "a chord left unpaired by the redirection",
+                                         before, m.num_live_hexes()});
+                    else if (best->beside) {
+                        m.rollback();
+                        return false;
+                    }
+                }
+                m.commit();
+                for (MatchOperation& step : steps) {
+                    ++rep.operations[step.kind];
+                    result.operations.push_back(std::move(step));
                     ++ops_done;
                 }
                 return true;
