@@ -1835,11 +1835,11 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
         } else if (o.max_operations <= 0 && ops_done - ops_at_fewest >= stall_after) {
             stalled = true;
         }
+        bool forced = false; // every chord is paired, but one is given up for its crossings
         if (P.un_a.empty() && P.un_b.empty()) {
             // Every chord is paired. Where two chords cross differently from their partners,
             // a chord of a side that may change is given up (extracted) and taken again from
             // its partner, as if it were unpaired.
-            bool forced = false;
             for (Side* t : {&a, &b}) {
                 if (forced || !t->modifiable || (o.modify == Modify::both && t->name != primary))
                     continue;
@@ -2305,13 +2305,23 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
                             rep.delta)
                             u.reason = s.reason;
                     }
-                if (u.reason.empty())
-                    u.reason = ops_done >= max_ops ? "operation limit reached"
-                               : stalled           ? "no progress: the last " +
-                                               std::to_string(ops_done - ops_at_fewest) +
-                                               " operations left at least " +
-                                               std::to_string(fewest) + " chord(s) unpaired"
-                                         : "not attempted";
+                if (!u.reason.empty())
+                    continue;
+                const std::string since = std::to_string(ops_done - ops_at_fewest);
+                if (forced) {
+                    u.reason = "paired, but it crosses the other chords differently from its "
+                               "partner (the two quad meshes would differ), and giving it up and "
+                               "taking it again from its partner has not made them agree";
+                    if (stalled && fewest == 0)
+                        u.reason += " (every chord was paired " + since + " operations ago)";
+                } else if (ops_done >= max_ops) {
+                    u.reason = "operation limit reached";
+                } else if (stalled) {
+                    u.reason = "no progress: the last " + since + " operations left at least " +
+                               std::to_string(fewest) + " chord(s) unpaired";
+                } else {
+                    u.reason = "not attempted";
+                }
             }
             rep.seconds_total = std::chrono::duration<double>(Clock::now() - t_start).count();
             throw MatchError(
