@@ -443,31 +443,42 @@ TEST(Match, AMatchWithAPoorHexDoesNotEndTheRetries) {
 
 // A coarser paved face (resources/paved-coarse-a.geo, 119 quads) against the 15 x 15 mapped
 // one: chords of A stay unpaired at every depth with the derived gamma (0.75 h; 59 of them when
-// A is changed through). The last attempt, as deep, pairs with twice that, and matches.
-TEST(Match, ALooserPairingIsTheLastAttempt) {
+// A is changed through). As deep, twice that gamma matches, but with a minimum below the input's
+// own (0.705 against 0.725): a looser pairing's match must keep that, so three and four times
+// the gamma are tried too, and then the attempts without repeated fruitless dices. None does
+// better, and the result is the first match, twice the gamma's.
+TEST(Match, ALooserPairingsMatchBelowTheInputsMinimumGoesOnToTheNext) {
     const HexMesh paved = io::read(resources / "paved-coarse-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-b.msh");
     const MatchResult r = match_interface(paved, mapped);
     const MatchReport& rep = r.report;
     ASSERT_TRUE(rep.conforming);
-    ASSERT_EQ(rep.attempts.size(), 5u);
-    for (std::size_t k = 0; k + 1 < rep.attempts.size(); ++k) {
+    ASSERT_EQ(rep.attempts.size(), 9u);
+    for (std::size_t k = 0; k < 4; ++k) {
         EXPECT_FALSE(rep.attempts[k].matched) << k;
         EXPECT_EQ(rep.attempts[k].gamma, 0) << k; // derived
     }
     EXPECT_EQ(rep.attempts[3].depth, 8);
-    EXPECT_EQ(rep.attempts[4].depth, 8);
-    EXPECT_GT(rep.attempts[4].gamma, 0);
-    EXPECT_EQ(rep.gamma, rep.attempts[4].gamma); // the report is the attempt that matched
-    EXPECT_NEAR(rep.gamma, 2 * interface_chords(paved, mapped).gamma, 1e-12);
+    const double derived = interface_chords(paved, mapped).gamma;
+    for (std::size_t k = 4; k < 7; ++k) {
+        EXPECT_EQ(rep.attempts[k].depth, 8) << k;
+        EXPECT_NEAR(rep.attempts[k].gamma, static_cast<double>(k - 2) * derived, 1e-12) << k;
+        ASSERT_TRUE(rep.attempts[k].matched) << k;
+        EXPECT_LT(rep.attempts[k].min_scaled_jacobian, rep.before.min_scaled_jacobian) << k;
+        EXPECT_GT(rep.attempts[k].min_scaled_jacobian, MatchOptions{}.acceptable_quality) << k;
+    }
+    EXPECT_EQ(rep.attempt_reported, 4u);
+    EXPECT_EQ(rep.gamma, rep.attempts[4].gamma); // the report is the best attempt's
+    EXPECT_EQ(rep.after.min_scaled_jacobian, rep.attempts[4].min_scaled_jacobian);
     EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335);
     expect_paved_took_the_mapped_face(r, paved, mapped, 15);
 }
 
 // The 0.85 paved face against the 12 x 12 mapped one, only A changing, changed through (depth
 // 8): with the derived gamma 22 chords are left unpaired, with twice it 24. Three times it
-// matches, but with a hex of scaled Jacobian below MatchOptions::acceptable_quality (0.3); four
-// times it matches with at least 0.8, and that is the result.
+// matches, above MatchOptions::acceptable_quality (0.3) but below the input's own minimum (0.48
+// against 0.72), which a looser pairing's match must keep; four times it matches with at least
+// 0.8, and that is the result.
 TEST(Match, LooserPairingsGoUpToFourTimesTheDerivedGamma) {
     const HexMesh paved = io::read(resources / "paved-mid-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-12-b.msh");
@@ -489,7 +500,8 @@ TEST(Match, LooserPairingsGoUpToFourTimesTheDerivedGamma) {
     EXPECT_FALSE(rep.attempts[0].matched);
     EXPECT_FALSE(rep.attempts[1].matched);
     ASSERT_TRUE(rep.attempts[2].matched);
-    EXPECT_LT(rep.attempts[2].min_scaled_jacobian, o.acceptable_quality);
+    EXPECT_GT(rep.attempts[2].min_scaled_jacobian, o.acceptable_quality);
+    EXPECT_LT(rep.attempts[2].min_scaled_jacobian, rep.before.min_scaled_jacobian);
     ASSERT_TRUE(rep.attempts[3].matched);
     EXPECT_EQ(rep.attempt_reported, 3u);
     EXPECT_EQ(rep.gamma, rep.attempts[3].gamma);

@@ -260,6 +260,51 @@ TEST(Smooth, TheCarryTakesTheInterfaceMoveDownTheLayersFadingWithDepth) {
     EXPECT_GT(r.min_before, smooth(t.mesh, t.below, plain).min_before);
 }
 
+TEST(Smooth, ACarryThatWouldFoldAThinLayerSpreadsByDistanceInstead) {
+    // A thin layer (0.005 of an edge, as a sheet diced into several can be) a layer under the
+    // face, whose inner nodes moved by half an edge. Spread by edges, the displacement steps
+    // across the thin layer as across any other, which folds it (a scaled Jacobian below 0.1):
+    // that carry is not kept. Spread by distance, both sides of the thin layer move nearly
+    // alike, and the carry is kept.
+    auto thin = [] {
+        Sheared s = sheared({0.5, 0, 0});
+        for (Index j = 0; j <= 4; ++j)
+            for (Index i = 0; i <= 4; ++i) {
+                const Index v = grid_node(4, 4, i, j, 2);
+                s.mesh.move_node(v, s.mesh.point(v) + Vec3{0, 0, 0.995});
+            }
+        return s;
+    };
+    Sheared s = thin();
+    const Sheared untouched = thin();
+    SmoothOptions o;
+    o.iterations = 0;
+    o.carry = &s.disp;
+    const SmoothReport r = smooth(s.mesh, s.below, o);
+    for (Index j = 1; j < 4; ++j)
+        for (Index i = 1; i < 4; ++i) {
+            const Index over = grid_node(4, 4, i, j, 3), under = grid_node(4, 4, i, j, 2);
+            const double dx_over = s.mesh.point(over).x - untouched.mesh.point(over).x;
+            const double dx_under = s.mesh.point(under).x - untouched.mesh.point(under).x;
+            EXPECT_GT(dx_over, 0) << "node " << i << ", " << j;
+            EXPECT_LT(dx_over, 0.5) << "node " << i << ", " << j;
+            EXPECT_NEAR(dx_under, dx_over, 0.1 * 0.5) << "node " << i << ", " << j;
+        }
+    SmoothOptions plain = o;
+    plain.carry = nullptr;
+    Sheared t = thin();
+    EXPECT_GT(r.min_before, smooth(t.mesh, t.below, plain).min_before);
+    // On two threads, exactly the same.
+    Sheared two = thin();
+    SmoothOptions split = o;
+    split.carry = &two.disp;
+    split.threads = 2;
+    split.split_from = 1;
+    smooth(two.mesh, two.below, split);
+    for (Index v : s.below)
+        EXPECT_EQ(two.mesh.point(v), s.mesh.point(v)) << "node " << v;
+}
+
 TEST(Smooth, ACarryThatWouldLowerTheWorstHexIsUndone) {
     // The displacement handed over says the face's inner nodes moved by most of an edge, but
     // they did not: carried down, it would shear the layers under the face, so it is undone.

@@ -59,7 +59,8 @@ struct MatchOptions {
     //      looser pairing) with the derived gamma, each without `repeat_fruitless_dice`.
     // An attempt that matches but leaves a hex with a scaled Jacobian below `acceptable_quality`
     // (or below the input's own minimum, if that is lower) is kept, and the next attempt made
-    // too; the best that matched is returned. A run matched well at the first attempt is
+    // too; so is one with a looser pairing than asked for (step 3) that leaves a hex below the
+    // input's own minimum. The best that matched is returned. A run matched well at the first attempt is
     // unaffected. max_depth <= depth and one_side_on_failure, relax_gamma_on_failure and
     // stop_fruitless_dice_on_failure all false make exactly one attempt.
     // The report lists every attempt.

@@ -2606,10 +2606,14 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
             at.min_scaled_jacobian = r.report.after.min_scaled_jacobian;
             at.seconds = seconds();
             attempts.push_back(at);
-            // Good enough: the floor asked for, or the input's own minimum if that is lower.
-            const bool good =
-                at.min_scaled_jacobian >=
-                std::min(asked.acceptable_quality, r.report.before.min_scaled_jacobian);
+            // Good enough: the floor asked for, or the input's own minimum if that is lower. A
+            // looser pairing than asked for is a trade (chords pair that stray further from
+            // each other, and the snap moves the interface nodes further): its match must keep
+            // the input's own minimum, or the next looser is tried too (the best is kept).
+            const double input = r.report.before.min_scaled_jacobian;
+            const bool loosened = gamma_factor > 1 && o.gamma != asked.gamma;
+            const bool good = at.min_scaled_jacobian >=
+                              (loosened ? input : std::min(asked.acceptable_quality, input));
             if (!best || at.min_scaled_jacobian > best->report.after.min_scaled_jacobian) {
                 best_seconds = at.seconds;
                 best_attempt = attempts.size() - 1;

@@ -382,75 +382,106 @@ void carry_in(EditableMesh& m, Smoother& s, const std::vector<Index>& nodes,
                 q = std::min(q, quality(scaled_jacobian(m.corners(h))));
         return q;
     };
+    // The displacement spreads by edges: each node takes the mean of its neighbours'. Where that
+    // would fold a hex (a thin layer, a sheet diced into several, sheared by the step it takes
+    // across it as across any other), it spreads by distance instead, each edge weighing 1 / its
+    // length squared, so that a thin layer takes its neighbours' displacement nearly as it is.
+    // A carry that would lower the worst hex is undone.
+    //
     // The quality before is measured on a second thread while the sweeps are set up (neither
-    // moves a node); on two threads, that thread then takes the second half of every sweep.
-    // Each sweep reads only the last one's values, so the halves give exactly one thread's.
+    // moves a node). On two threads, each spread's second half of every sweep is on a second
+    // thread; each sweep reads only the last one's values, so the halves give exactly one
+    // thread's.
     const std::size_t n = movable.size();
-    std::array<std::vector<Vec3>, 2> d{std::vector<Vec3>(n, Vec3{0, 0, 0}), std::vector<Vec3>(n)};
+    std::array<std::vector<Vec3>, 2> d{std::vector<Vec3>(n), std::vector<Vec3>(n)};
+    // Per movable node (its row in the index): its moving neighbours' rows (col), and per spread
+    // the fixed part of the sum (the weighted displacement of neighbours outside) and 1 / the
+    // sum of the weights; for the spread by distance, the weight of each entry of col. (Those
+    // are set up only if it is needed.)
     std::vector<Index> col;
+    std::vector<double> by_distance;
     std::vector<std::size_t> row{0};
-    std::vector<Vec3> fixed(n, Vec3{0, 0, 0});
-    std::vector<double> weight(n, 0.0);
+    std::array<std::vector<Vec3>, 2> fixed{std::vector<Vec3>(n, Vec3{0, 0, 0}), {}};
+    std::array<std::vector<double>, 2> weight{std::vector<double>(n), {}};
     constexpr int sweeps = 60;
-    auto sweep = [&](int it, std::size_t from, std::size_t to) {
+    auto sweep = [&](int mode, int it, std::size_t from, std::size_t to) {
         const std::vector<Vec3>& src = d[static_cast<std::size_t>(it & 1)];
         std::vector<Vec3>& dst = d[static_cast<std::size_t>((it + 1) & 1)];
+        const auto& f = fixed[static_cast<std::size_t>(mode)];
+        const auto& w = weight[static_cast<std::size_t>(mode)];
         for (std::size_t i = from; i < to; ++i) {
-            Vec3 sum = fixed[i];
-            for (std::size_t k = row[i]; k < row[i + 1]; ++k)
-                sum = sum + src[col[k]];
-            dst[i] = weight[i] * sum;
+            Vec3 sum = f[i];
+            if (mode == 0)
+                for (std::size_t k = row[i]; k < row[i + 1]; ++k)
+                    sum = sum + src[col[k]];
+            else
+                for (std::size_t k = row[i]; k < row[i + 1]; ++k)
+                    sum = sum + by_distance[k] * src[col[k]];
+            dst[i] = w[i] * sum;
         }
     };
-    // (Everything is allocated before the second thread starts: nothing below can throw while
-    // it waits to sweep.)
     col.reserve(s.col.size());
     row.reserve(n + 1);
-    const std::size_t mid = two_threads ? n / 2 : n;
-    Rendezvous meet;
-    auto measured = std::async(std::launch::async, [&] {
-        const double q = worst();
-        if (two_threads) {
-            for (int it = 0; it < sweeps; ++it) {
-                meet.wait(); // the last sweep (or the set-up) is done on both
-                sweep(it, mid, n);
-            }
-            meet.wait();
-        }
-        return q;
-    });
-    // Per movable node (its row in the index): its moving neighbours' rows, the fixed part of
-    // the sum (the displacement of neighbours outside), and 1 / neighbour count.
+    auto measured = std::async(std::launch::async, worst);
     for (std::size_t i = 0; i < n; ++i) {
         const auto nb = s.neighbours(movable[i]);
-        for (Index w : nb)
-            if (s.slot[w] >= 0)
-                col.push_back(s.slot[w]);
-            else if (const auto it = disp.find(w); it != disp.end())
-                fixed[i] = fixed[i] + it->second;
+        for (Index v : nb)
+            if (s.slot[v] >= 0)
+                col.push_back(s.slot[v]);
+            else if (const auto it = disp.find(v); it != disp.end())
+                fixed[0][i] = fixed[0][i] + it->second;
         row.push_back(col.size());
         if (!nb.empty())
-            weight[i] = 1.0 / static_cast<double>(nb.size());
+            weight[0][i] = 1.0 / static_cast<double>(nb.size());
     }
-    for (int it = 0; it < sweeps; ++it) {
-        if (two_threads)
-            meet.wait();
-        sweep(it, 0, mid);
-    }
-    if (two_threads)
-        meet.wait();
-    const double before = measured.get();
-    // The carried positions, boundary nodes projected back (the trees are safe to query from
-    // two threads; nothing moves until both halves are done), then the moves, then the worst
-    // hex after, measured by halves of `around` (each thread fills its own hexes' cache).
-    std::vector<Vec3>& target = d[sweeps & 1];
-    auto place = [&](std::size_t from, std::size_t to) {
-        for (std::size_t i = from; i < to; ++i) {
-            const Index v = movable[i];
-            const Vec3 p = m.point(v) + target[i];
-            target[i] = m.entity(v).dim == Dim::volume ? p : m.project_node(v, p);
+    auto set_up_by_distance = [&] {
+        by_distance.reserve(col.size());
+        fixed[1].assign(n, Vec3{0, 0, 0});
+        weight[1].assign(n, 0.0);
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec3 p = m.point(movable[i]);
+            double total = 0;
+            for (Index v : s.neighbours(movable[i])) {
+                const Vec3 e = m.point(v) - p;
+                const double len2 = dot(e, e);
+                const double wt = len2 > 0 ? 1.0 / len2 : 0.0;
+                if (s.slot[v] >= 0)
+                    by_distance.push_back(wt);
+                else if (const auto it = disp.find(v); it != disp.end())
+                    fixed[1][i] = fixed[1][i] + wt * it->second;
+                total += wt;
+            }
+            if (total > 0)
+                weight[1][i] = 1.0 / total;
         }
     };
+    const std::size_t mid = two_threads ? n / 2 : n;
+    // The displacement of spread `mode`, after the sweeps (in d). (Nothing in here can throw
+    // while the second thread waits to sweep.)
+    auto spread = [&](int mode) -> std::vector<Vec3>& {
+        std::fill(d[0].begin(), d[0].end(), Vec3{0, 0, 0});
+        if (!two_threads) {
+            for (int it = 0; it < sweeps; ++it)
+                sweep(mode, it, 0, n);
+            return d[sweeps & 1];
+        }
+        Rendezvous meet;
+        auto other = std::async(std::launch::async, [&] {
+            for (int it = 0; it < sweeps; ++it) {
+                meet.wait(); // the last sweep is done on both
+                sweep(mode, it, mid, n);
+            }
+            meet.wait();
+        });
+        for (int it = 0; it < sweeps; ++it) {
+            meet.wait();
+            sweep(mode, it, 0, mid);
+        }
+        meet.wait();
+        other.get();
+        return d[sweeps & 1];
+    };
+    const double before = measured.get();
     auto in_halves = [two_threads](std::size_t size, auto&& work) {
         const std::size_t half = two_threads ? size / 2 : size;
         auto other = std::async(two_threads ? std::launch::async : std::launch::deferred,
@@ -458,26 +489,50 @@ void carry_in(EditableMesh& m, Smoother& s, const std::vector<Index>& nodes,
         const auto mine = work(0, half);
         return std::pair{mine, other.get()};
     };
-    in_halves(n, [&](std::size_t from, std::size_t to) {
-        place(from, to);
-        return 0;
-    });
     std::vector<Vec3> old(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i)
         old[i] = m.point(movable[i]);
-        s.move(movable[i], target[i]);
-    }
-    const auto [after0, after1] = in_halves(around.size(), [&](std::size_t from, std::size_t to) {
-        double q = 2;
-        for (std::size_t k = from; k < to; ++k)
-            if (m.alive(around[k]))
-                q = std::min(q, s.hex_quality(around[k]));
-        return q;
-    });
-    const double after = std::min(after0, after1);
-    if (after < before)
+    // A spread's positions, boundary nodes projected back (the trees are safe to query from two
+    // threads; nothing moves until both halves are done), then the moves, then the worst hex
+    // after, measured by halves of `around` (each thread fills its own hexes' cache).
+    auto carried = [&](std::vector<Vec3>& target) {
+        in_halves(n, [&](std::size_t from, std::size_t to) {
+            for (std::size_t i = from; i < to; ++i) {
+                const Index v = movable[i];
+                const Vec3 p = old[i] + target[i];
+                target[i] = m.entity(v).dim == Dim::volume ? p : m.project_node(v, p);
+            }
+            return 0;
+        });
+        for (std::size_t i = 0; i < n; ++i)
+            s.move(movable[i], target[i]);
+        const auto [q0, q1] = in_halves(around.size(), [&](std::size_t from, std::size_t to) {
+            double q = 2;
+            for (std::size_t k = from; k < to; ++k)
+                if (m.alive(around[k]))
+                    q = std::min(q, s.hex_quality(around[k]));
+            return q;
+        });
+        return std::min(q0, q1);
+    };
+    auto undo = [&] {
         for (std::size_t i = 0; i < n; ++i)
             s.move(movable[i], old[i]);
+    };
+    const double by_edges = carried(spread(0));
+    if (by_edges >= before)
+        return;
+    undo();
+    // (One that lowers the worst hex without folding one is undone as it is: the spread by
+    // distance is for folds, and costs as much again; on the matching benchmark, a carry by
+    // edges that lowers the worst hex from 0.220 to 0.218 would cost 5 % more matching time.)
+    constexpr double folded = 0.1; // a scaled Jacobian below this: a corner under about 6 degrees
+    if (by_edges >= folded)
+        return;
+    set_up_by_distance();
+    if (carried(spread(1)) >= before)
+        return;
+    undo();
 }
 
 } // namespace
