@@ -442,34 +442,33 @@ TEST(Match, AMatchWithAPoorHexDoesNotEndTheRetries) {
 }
 
 // A coarser paved face (resources/paved-coarse-a.geo, 119 quads) against the 15 x 15 mapped
-// one: chords of A stay unpaired at every depth with the derived gamma (0.75 h; 59 of them when
-// A is changed through). As deep, twice that gamma matches, but with a minimum below the input's
-// own (0.705 against 0.725): a looser pairing's match must keep that, so three and four times
-// the gamma are tried too, and then the attempts without repeated fruitless dices. None does
-// better, and the result is the first match, twice the gamma's.
+// one, only A changing, changed through (depth 8): with the derived gamma 59 chords are left
+// unpaired. Twice that gamma matches, but with a minimum below the input's own (0.705 against
+// 0.725): a looser pairing's match must keep that, so three and four times the gamma are tried
+// too, and then the attempts without repeated fruitless dices. None does better, and the
+// result is the first match, twice the gamma's.
 TEST(Match, ALooserPairingsMatchBelowTheInputsMinimumGoesOnToTheNext) {
     const HexMesh paved = io::read(resources / "paved-coarse-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-b.msh");
-    const MatchResult r = match_interface(paved, mapped);
+    MatchOptions o = modify(Modify::a);
+    o.depth = 8;
+    const double derived = interface_chords(paved, mapped, o).gamma;
+    const MatchResult r = match_interface(paved, mapped, o);
     const MatchReport& rep = r.report;
     ASSERT_TRUE(rep.conforming);
-    ASSERT_EQ(rep.attempts.size(), 9u);
-    for (std::size_t k = 0; k < 4; ++k) {
-        EXPECT_FALSE(rep.attempts[k].matched) << k;
-        EXPECT_EQ(rep.attempts[k].gamma, 0) << k; // derived
-    }
-    EXPECT_EQ(rep.attempts[3].depth, 8);
-    const double derived = interface_chords(paved, mapped).gamma;
-    for (std::size_t k = 4; k < 7; ++k) {
+    ASSERT_EQ(rep.attempts.size(), 6u);
+    EXPECT_FALSE(rep.attempts[0].matched);
+    EXPECT_EQ(rep.attempts[0].gamma, 0); // derived
+    for (std::size_t k = 1; k < 4; ++k) {
         EXPECT_EQ(rep.attempts[k].depth, 8) << k;
-        EXPECT_NEAR(rep.attempts[k].gamma, static_cast<double>(k - 2) * derived, 1e-12) << k;
+        EXPECT_NEAR(rep.attempts[k].gamma, static_cast<double>(k + 1) * derived, 1e-12) << k;
         ASSERT_TRUE(rep.attempts[k].matched) << k;
         EXPECT_LT(rep.attempts[k].min_scaled_jacobian, rep.before.min_scaled_jacobian) << k;
-        EXPECT_GT(rep.attempts[k].min_scaled_jacobian, MatchOptions{}.acceptable_quality) << k;
+        EXPECT_GT(rep.attempts[k].min_scaled_jacobian, o.acceptable_quality) << k;
     }
-    EXPECT_EQ(rep.attempt_reported, 4u);
-    EXPECT_EQ(rep.gamma, rep.attempts[4].gamma); // the report is the best attempt's
-    EXPECT_EQ(rep.after.min_scaled_jacobian, rep.attempts[4].min_scaled_jacobian);
+    EXPECT_EQ(rep.attempt_reported, 1u);
+    EXPECT_EQ(rep.gamma, rep.attempts[1].gamma); // the report is the best attempt's
+    EXPECT_EQ(rep.after.min_scaled_jacobian, rep.attempts[1].min_scaled_jacobian);
     EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335);
     expect_paved_took_the_mapped_face(r, paved, mapped, 15);
 }
