@@ -60,8 +60,8 @@ struct MatchOptions {
     // An attempt that matches but leaves a hex with a scaled Jacobian below `acceptable_quality`
     // (or below the input's own minimum, if that is lower) is kept, and the next attempt made
     // too; so is one with a looser pairing than asked for (step 3) that leaves a hex below the
-    // input's own minimum. The best that matched is returned. A run matched well at the first attempt is
-    // unaffected. max_depth <= depth and one_side_on_failure, relax_gamma_on_failure and
+    // input's own minimum. The best that matched is returned. A run matched well at the first
+    // attempt is unaffected. max_depth <= depth and one_side_on_failure, relax_gamma_on_failure and
     // stop_fruitless_dice_on_failure all false make exactly one attempt.
     // The report lists every attempt.
     bool one_side_on_failure = true;
