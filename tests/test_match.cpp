@@ -509,6 +509,15 @@ TEST(Match, LooserPairingsGoUpToFourTimesTheDerivedGamma) {
     expect_paved_took_the_mapped_face(r, paved, mapped, 12);
 }
 
+// The 0.85 paved face against the 20 x 20 mapped one, as the next two tests match it: one
+// attempt, only A changing, changed through, gamma 1.5.
+MatchOptions mid_against_20() {
+    MatchOptions o = one_attempt(modify(Modify::a));
+    o.depth = 8;
+    o.gamma = 1.5;
+    return o;
+}
+
 // The 0.85 paved face against a 20 x 20 mapped one (resources/mapped-20-b.geo), only A
 // changing, changed through, with gamma 1.5 (three times the derived). A's last unpaired chord
 // comes up from the bottom side and turns along the top side to end on the left one; where it
@@ -519,10 +528,7 @@ TEST(Match, LooserPairingsGoUpToFourTimesTheDerivedGamma) {
 TEST(Match, AChordAlongASideGoesOnceTheLoneQuadsBesideItAreCollapsed) {
     const HexMesh paved = io::read(resources / "paved-mid-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-20-b.msh");
-    MatchOptions o = one_attempt(modify(Modify::a));
-    o.depth = 8;
-    o.gamma = 1.5;
-    const MatchResult r = match_interface(paved, mapped, o);
+    const MatchResult r = match_interface(paved, mapped, mid_against_20());
     ASSERT_TRUE(r.report.conforming);
     const std::vector<MatchOperation>& ops = r.operations;
     std::size_t k = 0;
@@ -538,6 +544,25 @@ TEST(Match, AChordAlongASideGoesOnceTheLoneQuadsBesideItAreCollapsed) {
     EXPECT_EQ(ops[k + 2].detail, "the chord that could not be extracted");
     EXPECT_EQ(r.report.operations.at("column_collapse"), 2);
     expect_paved_took_the_mapped_face(r, paved, mapped, 20);
+}
+
+// The same match (the 0.85 paved face against the 20 x 20 mapped one, gamma 1.5, A changed
+// through): A's interface nodes are snapped by up to two and a half edges onto B's, across thin
+// sheets left by the dices. Carried down by edges, the snap folds one of them, so it is undone;
+// the guarded passes alone then leave the top layer sheared, at 0.26. Below acceptable_quality
+// (0.3), the region is smoothed again from the carried positions, and ends above the paper's
+// 0.5335 for a paved face against a mapped one (Table 1).
+TEST(Match, ASnapBySeveralEdgesIsSmoothedFromItsCarryWhenThatEndsBetter) {
+    const HexMesh paved = io::read(resources / "paved-mid-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-20-b.msh");
+    MatchOptions o = mid_against_20();
+    const MatchResult r = match_interface(paved, mapped, o);
+    ASSERT_TRUE(r.report.conforming);
+    EXPECT_GE(r.report.after.min_scaled_jacobian, 0.5335);
+    expect_paved_took_the_mapped_face(r, paved, mapped, 20);
+    // Without smoothing, the snap leaves a hex near folded.
+    o.smooth = false;
+    EXPECT_LT(match_interface(paved, mapped, o).report.after.min_scaled_jacobian, 0.1);
 }
 
 // The 0.85 paved face against a 25 x 25 mapped one (resources/mapped-25-b.geo), only A changing,

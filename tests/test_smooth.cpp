@@ -201,27 +201,32 @@ TEST(Smooth, InsideAnEditItRunsOnOneThreadInTheOrderGiven) {
 }
 
 namespace {
-// A 4x4x4 grid whose top face's inner nodes were moved by `shift` (as a match's snap moves an
-// interface), and the nodes of the three layers under it.
+// An n x n x nz grid whose top face's inner nodes (i, j) were moved by shift(i, j) (as a
+// match's snap moves an interface), and the nodes of the layers under it but the bottom one.
 struct Sheared {
     EditableMesh mesh;
     std::unordered_map<Index, Vec3> disp;
     std::vector<Index> below;
 };
-Sheared sheared(Vec3 shift) {
-    const Index n = 4;
-    Sheared s{EditableMesh(make_grid(n, n, n)), {}, {}};
+template <class Shift>
+Sheared sheared(Index n, Index nz, Shift shift) {
+    Sheared s{EditableMesh(make_grid(n, n, nz)), {}, {}};
     for (Index j = 1; j < n; ++j)
         for (Index i = 1; i < n; ++i) {
-            const Index v = grid_node(n, n, i, j, n);
-            s.mesh.move_node(v, s.mesh.point(v) + shift);
-            s.disp[v] = shift;
+            const Index v = grid_node(n, n, i, j, nz);
+            const Vec3 d = shift(i, j);
+            s.mesh.move_node(v, s.mesh.point(v) + d);
+            s.disp[v] = d;
         }
-    for (Index k = 1; k < n; ++k)
+    for (Index k = 1; k < nz; ++k)
         for (Index j = 0; j <= n; ++j)
             for (Index i = 0; i <= n; ++i)
                 s.below.push_back(grid_node(n, n, i, j, k));
     return s;
+}
+// A 4x4x4 grid, its top face's inner nodes all moved by `shift`.
+Sheared sheared(Vec3 shift) {
+    return sheared(4, 4, [shift](Index, Index) { return shift; });
 }
 } // namespace
 
@@ -341,4 +346,85 @@ TEST(Smooth, TheCarryOnTwoThreadsIsExactlyTheCarryOnOne) {
         moved += one.mesh.point(v) == still.mesh.point(v) ? 0 : 1;
     }
     EXPECT_GT(moved, 20);
+}
+
+namespace {
+// An 8 x 8 x 6 grid whose top face's inner nodes moved in x by up to 2.3 edges (a bump, fading
+// to the face's sides), as a match's snap moves an interface where chords were paired loosely;
+// with a layer 0.01 thick (a diced sheet) between nodes k = 2 and 3, if `thin`. The region is
+// every layer but the top and bottom ones.
+Sheared bumped(bool thin) {
+    const Index n = 8;
+    const double pi = std::acos(-1.0);
+    Sheared s = sheared(n, 6, [&](Index i, Index j) {
+        return Vec3{2.3 * std::sin(pi * double(i) / n) * std::sin(pi * double(j) / n), 0, 0};
+    });
+    if (thin)
+        for (Index j = 0; j <= n; ++j)
+            for (Index i = 0; i <= n; ++i) {
+                const Index v = grid_node(n, n, i, j, 3);
+                s.mesh.move_node(v, s.mesh.point(v) - Vec3{0, 0, 0.99});
+            }
+    return s;
+}
+} // namespace
+
+TEST(Smooth, APoorResultIsSmoothedAgainFromTheCarryThatWasUndone) {
+    // Spread by edges, the bump's carry steps across the thin layer as across any other and
+    // lowers the worst hex, so it is undone; smoothed without it, the region ends at about 0.70.
+    // Below carry_retry_below, the rounds run again from where the carry put the nodes, and
+    // that ends higher: it is kept.
+    SmoothOptions o;
+    o.iterations = 10;
+    Sheared once = bumped(true);
+    o.carry = &once.disp;
+    const SmoothReport first = smooth(once.mesh, once.below, o);
+    EXPECT_FALSE(first.carried_again);
+    ASSERT_LT(first.min_after, 0.72);
+    ASSERT_GT(first.min_after, 0);
+
+    Sheared twice = bumped(true);
+    o.carry = &twice.disp;
+    o.carry_retry_below = 0.9;
+    const SmoothReport again = smooth(twice.mesh, twice.below, o);
+    EXPECT_TRUE(again.carried_again);
+    EXPECT_GT(again.min_after, first.min_after + 0.03);
+    EXPECT_EQ(again.inverted_after, 0);
+    EXPECT_EQ(again.min_before, first.min_before); // the region as the first run found it
+    EXPECT_GT(again.rounds, first.rounds);
+    EXPECT_GT(again.moves, first.moves);
+    // What it reports is what the mesh has.
+    double mn = 2;
+    for (Index h = 0; h < twice.mesh.num_hex_slots(); ++h)
+        if (twice.mesh.alive(h))
+            mn = std::min(mn, *scaled_jacobian(twice.mesh.corners(h)));
+    EXPECT_EQ(mn, again.min_after);
+
+    // A result at or above the bar is not smoothed again: the nodes end as without the bar.
+    Sheared above = bumped(true);
+    o.carry = &above.disp;
+    o.carry_retry_below = first.min_after;
+    EXPECT_FALSE(smooth(above.mesh, above.below, o).carried_again);
+    for (Index v : once.below)
+        EXPECT_EQ(above.mesh.point(v), once.mesh.point(v)) << "node " << v;
+
+    // Without the thin layer the carry is kept, and there is nothing to run again.
+    Sheared plain = bumped(false);
+    o.carry = &plain.disp;
+    o.carry_retry_below = 1;
+    EXPECT_FALSE(smooth(plain.mesh, plain.below, o).carried_again);
+
+    // Split on two threads (whose passes take the seam's nodes last): the same, from the
+    // same carry.
+    o.threads = 2;
+    o.split_from = 1;
+    Sheared two_once = bumped(true), two = bumped(true);
+    o.carry = &two_once.disp;
+    o.carry_retry_below = 0;
+    const SmoothReport split_first = smooth(two_once.mesh, two_once.below, o);
+    o.carry = &two.disp;
+    o.carry_retry_below = 0.9;
+    const SmoothReport split_again = smooth(two.mesh, two.below, o);
+    EXPECT_TRUE(split_again.carried_again);
+    EXPECT_GT(split_again.min_after, split_first.min_after + 0.03);
 }

@@ -2375,6 +2375,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
     }
     lap("snap");
     progress("smoothing", 0.995);
+    Outside& out = outside(); // (and the input's minimum: rep.before)
     if (o.smooth)
         for (Side* s : {&a, &b}) {
             if (!s->modifiable)
@@ -2386,12 +2387,14 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
             // stay: the hexes under the interface are sheared. The move is carried down first.
             so.carry = s == &a ? &moved_a : &moved_b;
             so.iterations = o.smooth_iterations;
+            // A result that would not end the retries (run_attempts) is smoothed again from
+            // the carry, if that was undone.
+            so.carry_retry_below = std::min(o.acceptable_quality, rep.before.min_scaled_jacobian);
             so.threads = 2; // (large regions only; the split is the same on any machine)
             smooth(*s->mesh, nodes, so);
         }
     lap("smooth");
     progress("merging", 0.998);
-    Outside& out = outside();
     // The regions' quality after, measured while they are spliced (both only read them).
     auto regions_after = std::async(std::launch::async, [&a, &b] {
         return std::pair{region_min_sj(*a.mesh), region_min_sj(*b.mesh)};

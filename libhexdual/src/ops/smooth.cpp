@@ -360,12 +360,14 @@ private:
 // harmonic (each movable node takes the mean displacement of its edge neighbours; `disp` holds
 // those outside, everything else outside stays at zero), boundary nodes projected back onto
 // their entity; undone if the worst hex around `nodes` got worse. Uses the smoother's
-// neighbour index and leaves its quality cache filled for the hexes around.
-void carry_in(EditableMesh& m, Smoother& s, const std::vector<Index>& nodes,
-              const std::vector<Index>& movable, const std::unordered_map<Index, Vec3>& disp,
-              bool two_threads) {
+// neighbour index and leaves its quality cache filled for the hexes around. Returns, when the
+// carry by edges was undone, the positions it gave the movable nodes (in their order), for
+// SmoothOptions::carry_retry_below; otherwise nothing.
+std::vector<Vec3> carry_in(EditableMesh& m, Smoother& s, const std::vector<Index>& nodes,
+                           const std::vector<Index>& movable,
+                           const std::unordered_map<Index, Vec3>& disp, bool two_threads) {
     if (movable.empty())
-        return;
+        return {};
     std::vector<Index> around; // the hexes at `nodes`, each once
     std::vector<char> seen(static_cast<std::size_t>(m.num_hex_slots()), 0);
     for (Index v : nodes)
@@ -521,18 +523,22 @@ void carry_in(EditableMesh& m, Smoother& s, const std::vector<Index>& nodes,
     };
     const double by_edges = carried(spread(0));
     if (by_edges >= before)
-        return;
+        return {};
+    std::vector<Vec3> edges_gave(n);
+    for (std::size_t i = 0; i < n; ++i)
+        edges_gave[i] = m.point(movable[i]);
     undo();
     // (One that lowers the worst hex without folding one is undone as it is: the spread by
     // distance is for folds, and costs as much again; on the matching benchmark, a carry by
     // edges that lowers the worst hex from 0.220 to 0.218 would cost 5 % more matching time.)
     constexpr double folded = 0.1; // a scaled Jacobian below this: a corner under about 6 degrees
     if (by_edges >= folded)
-        return;
+        return edges_gave;
     set_up_by_distance();
     if (carried(spread(1)) >= before)
-        return;
+        return edges_gave;
     undo();
+    return edges_gave;
 }
 
 } // namespace
@@ -569,8 +575,9 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
     // while it is split (both only read the mesh; each writes its own tables).
     const bool split_it = options.threads >= 2 && !mesh.editing() &&
                           static_cast<Index>(movable.size()) >= options.split_from;
+    std::vector<Vec3> by_edges; // where the carry by edges put the nodes, if it was undone
     if (options.carry && !options.carry->empty())
-        carry_in(mesh, s, nodes, movable, *options.carry, split_it);
+        by_edges = carry_in(mesh, s, nodes, movable, *options.carry, split_it);
     auto measured = std::async(split_it ? std::launch::async : std::launch::deferred,
                                [&] { measure(rep.min_before, rep.inverted_before); });
     std::vector<char> candidate(static_cast<std::size_t>(mesh.num_nodes()), 0);
@@ -619,58 +626,91 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
             moves += visit(v);
         return moves;
     };
-    double best = rep.min_before; // the region's minimum after the best round so far
-    int flat = 0;                 // rounds in a row that have not raised it
-    for (int it = 0; it < options.iterations; ++it) {
-        Index moves = 0;
-        // 1. Untangle: nodes of inverted hexes first.
-        for (Index h : hexes) {
-            if (!mesh.alive(h) || !s.is_inverted(h))
-                continue;
-            for (Index v : mesh.hex(h))
-                if (in_region[v])
-                    for (int k = 0; k < 4 && record(-1, v, s.climb(v)); ++k)
-                        ++moves;
+    // The rounds, from the nodes' positions as they are, into r (whose min_before is set).
+    auto run = [&](SmoothReport& r) {
+        std::fill(refused[0].begin(), refused[0].end(), 0);
+        std::fill(refused[1].begin(), refused[1].end(), 0);
+        double best = r.min_before; // the region's minimum after the best round so far
+        int flat = 0;               // rounds in a row that have not raised it
+        for (int it = 0; it < options.iterations; ++it) {
+            Index moves = 0;
+            // 1. Untangle: nodes of inverted hexes first.
+            for (Index h : hexes) {
+                if (!mesh.alive(h) || !s.is_inverted(h))
+                    continue;
+                for (Index v : mesh.hex(h))
+                    if (in_region[v])
+                        for (int k = 0; k < 4 && record(-1, v, s.climb(v)); ++k)
+                            ++moves;
+            }
+            // 2. Laplacian, guarded.
+            moves += pass([&](Index v) -> Index {
+                return !settled(0, v) && record(0, v, s.laplace(v)) ? 1 : 0;
+            });
+            // 3. Optimisation of the worst hex at each node, where that hex is among the region's
+            // worst: within `focus` of its minimum.
+            // (A node's local minimum is its worst hex's: only nodes of hexes at or below the floor
+            // qualify, and a move can bring only the moved node's hexes there.)
+            const double floor = best + options.focus;
+            auto nominate = [&](Index h) {
+                if (s.hex_quality(h) <= floor)
+                    for (Index w : mesh.hex(h))
+                        put(candidate, w, 1);
+            };
+            std::fill(candidate.begin(), candidate.end(), 0);
+            for (Index h : hexes)
+                if (mesh.alive(h))
+                    nominate(h);
+            moves += pass([&](Index v) -> Index {
+                if (!get(candidate, v) || settled(1, v) || !(s.local(v) <= floor))
+                    return 0;
+                if (!record(1, v, s.climb(v)))
+                    return 0;
+                for (Index h : mesh.hexes_of_node(v))
+                    nominate(h);
+                return 1;
+            });
+            r.moves += moves;
+            ++r.rounds;
+            if (moves == 0)
+                break;
+            double mn = 0;
+            Index inverted = 0;
+            measure(mn, inverted);
+            flat = inverted == 0 && mn < best + 1e-4 ? flat + 1 : 0;
+            best = std::max(best, mn);
+            if (options.patience > 0 && flat >= options.patience)
+                break;
         }
-        // 2. Laplacian, guarded.
-        moves += pass(
-            [&](Index v) -> Index { return !settled(0, v) && record(0, v, s.laplace(v)) ? 1 : 0; });
-        // 3. Optimisation of the worst hex at each node, where that hex is among the region's
-        // worst: within `focus` of its minimum.
-        // (A node's local minimum is its worst hex's: only nodes of hexes at or below the floor
-        // qualify, and a move can bring only the moved node's hexes there.)
-        const double floor = best + options.focus;
-        auto nominate = [&](Index h) {
-            if (s.hex_quality(h) <= floor)
-                for (Index w : mesh.hex(h))
-                    put(candidate, w, 1);
-        };
-        std::fill(candidate.begin(), candidate.end(), 0);
-        for (Index h : hexes)
-            if (mesh.alive(h))
-                nominate(h);
-        moves += pass([&](Index v) -> Index {
-            if (!get(candidate, v) || settled(1, v) || !(s.local(v) <= floor))
-                return 0;
-            if (!record(1, v, s.climb(v)))
-                return 0;
-            for (Index h : mesh.hexes_of_node(v))
-                nominate(h);
-            return 1;
-        });
-        rep.moves += moves;
-        ++rep.rounds;
-        if (moves == 0)
-            break;
-        double mn = 0;
-        Index inverted = 0;
-        measure(mn, inverted);
-        flat = inverted == 0 && mn < best + 1e-4 ? flat + 1 : 0;
-        best = std::max(best, mn);
-        if (options.patience > 0 && flat >= options.patience)
-            break;
+        measure(r.min_after, r.inverted_after, &r.first_bad_after);
+    };
+    run(rep);
+    // A carry by edges that lowered the worst hex was undone; but smoothed, it can end far
+    // above the region smoothed without it, which the guarded passes, moving one node at a
+    // time, leave sheared under an interface that moved by several edges. Where the result is
+    // poor, the rounds are run again from the carried positions, and the better kept.
+    if (!by_edges.empty() && rep.min_after < options.carry_retry_below) {
+        std::vector<Vec3> first(movable.size());
+        for (std::size_t i = 0; i < movable.size(); ++i) {
+            first[i] = mesh.point(movable[i]);
+            s.move(movable[i], by_edges[i]);
+        }
+        SmoothReport again;
+        measure(again.min_before, again.inverted_before);
+        run(again);
+        if (again.inverted_after < rep.inverted_after ||
+            (again.inverted_after == rep.inverted_after && again.min_after > rep.min_after)) {
+            again.min_before = rep.min_before;
+            again.inverted_before = rep.inverted_before;
+            again.moves += rep.moves;
+            again.rounds += rep.rounds;
+            again.carried_again = true;
+            rep = again;
+        } else {
+            for (std::size_t i = 0; i < movable.size(); ++i)
+                s.move(movable[i], first[i]);
+        }
     }
-    measure(rep.min_after, rep.inverted_after, &rep.first_bad_after);
     return rep;
 }
 
