@@ -443,11 +443,11 @@ TEST(Match, AMatchWithAPoorHexDoesNotEndTheRetries) {
 
 // A coarser paved face (resources/paved-coarse-a.geo, 119 quads) against the 15 x 15 mapped
 // one, only A changing, changed through (depth 8): with the derived gamma 59 chords are left
-// unpaired. Twice that gamma matches, but with a minimum below the input's own (0.705 against
-// 0.725): a looser pairing's match must keep that, so three and four times the gamma are tried
-// too, and then the attempts without repeated fruitless dices. None does better, and the
-// result is the first match, twice the gamma's.
-TEST(Match, ALooserPairingsMatchBelowTheInputsMinimumGoesOnToTheNext) {
+// unpaired; twice that gamma matches. A takes B's 15 x 15 x 8 structure, and smoothed it stopped
+// at 0.705, below the input's own 0.725, four hexes at one node tied there; smoothed again
+// after Laplacian sweeps (a looser pairing's match must keep the input's minimum, so it is
+// poor), it ends at 0.99. That keeps the input's minimum, and ends the retries.
+TEST(Match, ALooserPairingsMatchThatKeepsTheInputsMinimumEndsTheRetries) {
     const HexMesh paved = io::read(resources / "paved-coarse-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-b.msh");
     MatchOptions o = modify(Modify::a);
@@ -456,56 +456,59 @@ TEST(Match, ALooserPairingsMatchBelowTheInputsMinimumGoesOnToTheNext) {
     const MatchResult r = match_interface(paved, mapped, o);
     const MatchReport& rep = r.report;
     ASSERT_TRUE(rep.conforming);
-    ASSERT_EQ(rep.attempts.size(), 6u);
+    ASSERT_EQ(rep.attempts.size(), 2u);
     EXPECT_FALSE(rep.attempts[0].matched);
     EXPECT_EQ(rep.attempts[0].gamma, 0); // derived
-    for (std::size_t k = 1; k < 4; ++k) {
-        EXPECT_EQ(rep.attempts[k].depth, 8) << k;
-        EXPECT_NEAR(rep.attempts[k].gamma, static_cast<double>(k + 1) * derived, 1e-12) << k;
-        ASSERT_TRUE(rep.attempts[k].matched) << k;
-        EXPECT_LT(rep.attempts[k].min_scaled_jacobian, rep.before.min_scaled_jacobian) << k;
-        EXPECT_GT(rep.attempts[k].min_scaled_jacobian, o.acceptable_quality) << k;
-    }
+    ASSERT_TRUE(rep.attempts[1].matched);
+    EXPECT_NEAR(rep.attempts[1].gamma, 2 * derived, 1e-12);
     EXPECT_EQ(rep.attempt_reported, 1u);
-    EXPECT_EQ(rep.gamma, rep.attempts[1].gamma); // the report is the best attempt's
-    EXPECT_EQ(rep.after.min_scaled_jacobian, rep.attempts[1].min_scaled_jacobian);
-    EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335);
+    EXPECT_GE(rep.after.min_scaled_jacobian, rep.before.min_scaled_jacobian);
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.99);
     expect_paved_took_the_mapped_face(r, paved, mapped, 15);
 }
 
 // The 0.85 paved face against the 12 x 12 mapped one, only A changing, changed through (depth
-// 8): with the derived gamma 22 chords are left unpaired, with twice it 24. Three times it
-// matches, above MatchOptions::acceptable_quality (0.3) but below the input's own minimum (0.48
-// against 0.72), which a looser pairing's match must keep; four times it matches with at least
-// 0.8, and that is the result.
+// 8), without smoothing (so that the looser pairings' matches stay below the input's minimum,
+// 0.72): with the derived gamma and with twice it chords are left unpaired; three and four
+// times it match, below the input's minimum, which a looser pairing's match must keep, so each
+// goes on to the next: then to the attempts without repeated fruitless dices, at four times the
+// gamma and at the derived one. The best match is the result.
 TEST(Match, LooserPairingsGoUpToFourTimesTheDerivedGamma) {
     const HexMesh paved = io::read(resources / "paved-mid-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-12-b.msh");
     MatchOptions o = modify(Modify::a);
     o.depth = 8;
+    o.smooth = false;
     const double derived = interface_chords(paved, mapped, o).gamma;
     const MatchResult r = match_interface(paved, mapped, o);
     const MatchReport& rep = r.report;
     ASSERT_TRUE(rep.conforming);
-    ASSERT_EQ(rep.attempts.size(), 4u);
+    ASSERT_EQ(rep.attempts.size(), 6u);
     EXPECT_EQ(rep.attempts[0].gamma, 0);
-    for (std::size_t k = 0; k < 4; ++k) {
+    for (std::size_t k = 0; k < 6; ++k) {
         EXPECT_EQ(rep.attempts[k].depth, 8) << k;
         EXPECT_TRUE(rep.attempts[k].whole) << k;
-        if (k > 0) {
-            EXPECT_NEAR(rep.attempts[k].gamma, static_cast<double>(k + 1) * derived, 1e-12) << k;
-        }
+        EXPECT_EQ(rep.attempts[k].repeat_fruitless_dice, k < 4) << k;
     }
+    for (std::size_t k = 1; k < 4; ++k)
+        EXPECT_NEAR(rep.attempts[k].gamma, static_cast<double>(k + 1) * derived, 1e-12) << k;
+    EXPECT_EQ(rep.attempts[4].gamma, rep.attempts[3].gamma);
+    EXPECT_EQ(rep.attempts[5].gamma, 0);
     EXPECT_FALSE(rep.attempts[0].matched);
     EXPECT_FALSE(rep.attempts[1].matched);
-    ASSERT_TRUE(rep.attempts[2].matched);
-    EXPECT_GT(rep.attempts[2].min_scaled_jacobian, o.acceptable_quality);
-    EXPECT_LT(rep.attempts[2].min_scaled_jacobian, rep.before.min_scaled_jacobian);
-    ASSERT_TRUE(rep.attempts[3].matched);
-    EXPECT_EQ(rep.attempt_reported, 3u);
-    EXPECT_EQ(rep.gamma, rep.attempts[3].gamma);
-    EXPECT_EQ(rep.after.min_scaled_jacobian, rep.attempts[3].min_scaled_jacobian);
-    EXPECT_GE(rep.after.min_scaled_jacobian, 0.8);
+    std::size_t best = 0;
+    for (std::size_t k = 2; k < 4; ++k) {
+        ASSERT_TRUE(rep.attempts[k].matched) << k;
+        EXPECT_LT(rep.attempts[k].min_scaled_jacobian, rep.before.min_scaled_jacobian) << k;
+    }
+    for (std::size_t k = 0; k < 6; ++k)
+        if (rep.attempts[k].matched &&
+            (!rep.attempts[best].matched ||
+             rep.attempts[k].min_scaled_jacobian > rep.attempts[best].min_scaled_jacobian))
+            best = k;
+    EXPECT_EQ(rep.attempt_reported, best);
+    EXPECT_EQ(rep.gamma, rep.attempts[best].gamma == 0 ? derived : rep.attempts[best].gamma);
+    EXPECT_EQ(rep.after.min_scaled_jacobian, rep.attempts[best].min_scaled_jacobian);
     expect_paved_took_the_mapped_face(r, paved, mapped, 12);
 }
 
@@ -519,7 +522,7 @@ MatchOptions mid_against_20() {
 }
 
 // The 0.85 paved face against a 20 x 20 mapped one (resources/mapped-20-b.geo), only A
-// changing, changed through, with gamma 1.5 (three times the derived). A's last unpaired chord
+// changing, changed through, with gamma 1.5 (four times the derived). A's last unpaired chord
 // comes up from the bottom side and turns along the top side to end on the left one; where it
 // runs along the top, a node beside it has only one quad off the chord. The chord's sheet
 // cannot go as it is: that quad, three of its corners taken onto the top side, would be flat.

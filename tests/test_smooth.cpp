@@ -224,6 +224,14 @@ Sheared sheared(Index n, Index nz, Shift shift) {
                 s.below.push_back(grid_node(n, n, i, j, k));
     return s;
 }
+// The smallest scaled Jacobian of the mesh's hexes, measured afresh.
+double worst_hex(const EditableMesh& m) {
+    double mn = 2;
+    for (Index h = 0; h < m.num_hex_slots(); ++h)
+        if (m.alive(h))
+            mn = std::min(mn, *scaled_jacobian(m.corners(h)));
+    return mn;
+}
 // A 4x4x4 grid, its top face's inner nodes all moved by `shift`.
 Sheared sheared(Vec3 shift) {
     return sheared(4, 4, [shift](Index, Index) { return shift; });
@@ -372,10 +380,11 @@ Sheared bumped(bool thin) {
 TEST(Smooth, APoorResultIsSmoothedAgainFromTheCarryThatWasUndone) {
     // Spread by edges, the bump's carry steps across the thin layer as across any other and
     // lowers the worst hex, so it is undone; smoothed without it, the region ends at about 0.70.
-    // Below carry_retry_below, the rounds run again from where the carry put the nodes, and
+    // Below retry_below, the rounds run again from where the carry put the nodes, and
     // that ends higher: it is kept.
     SmoothOptions o;
     o.iterations = 10;
+    o.relax_sweeps = 0; // (the other second start: next test)
     Sheared once = bumped(true);
     o.carry = &once.disp;
     const SmoothReport first = smooth(once.mesh, once.below, o);
@@ -385,7 +394,7 @@ TEST(Smooth, APoorResultIsSmoothedAgainFromTheCarryThatWasUndone) {
 
     Sheared twice = bumped(true);
     o.carry = &twice.disp;
-    o.carry_retry_below = 0.9;
+    o.retry_below = 0.9;
     const SmoothReport again = smooth(twice.mesh, twice.below, o);
     EXPECT_TRUE(again.carried_again);
     EXPECT_GT(again.min_after, first.min_after + 0.03);
@@ -393,17 +402,12 @@ TEST(Smooth, APoorResultIsSmoothedAgainFromTheCarryThatWasUndone) {
     EXPECT_EQ(again.min_before, first.min_before); // the region as the first run found it
     EXPECT_GT(again.rounds, first.rounds);
     EXPECT_GT(again.moves, first.moves);
-    // What it reports is what the mesh has.
-    double mn = 2;
-    for (Index h = 0; h < twice.mesh.num_hex_slots(); ++h)
-        if (twice.mesh.alive(h))
-            mn = std::min(mn, *scaled_jacobian(twice.mesh.corners(h)));
-    EXPECT_EQ(mn, again.min_after);
+    EXPECT_EQ(worst_hex(twice.mesh), again.min_after);
 
     // A result at or above the bar is not smoothed again: the nodes end as without the bar.
     Sheared above = bumped(true);
     o.carry = &above.disp;
-    o.carry_retry_below = first.min_after;
+    o.retry_below = first.min_after;
     EXPECT_FALSE(smooth(above.mesh, above.below, o).carried_again);
     for (Index v : once.below)
         EXPECT_EQ(above.mesh.point(v), once.mesh.point(v)) << "node " << v;
@@ -411,7 +415,7 @@ TEST(Smooth, APoorResultIsSmoothedAgainFromTheCarryThatWasUndone) {
     // Without the thin layer the carry is kept, and there is nothing to run again.
     Sheared plain = bumped(false);
     o.carry = &plain.disp;
-    o.carry_retry_below = 1;
+    o.retry_below = 1;
     EXPECT_FALSE(smooth(plain.mesh, plain.below, o).carried_again);
 
     // Split on two threads (whose passes take the seam's nodes last): the same, from the
@@ -420,11 +424,49 @@ TEST(Smooth, APoorResultIsSmoothedAgainFromTheCarryThatWasUndone) {
     o.split_from = 1;
     Sheared two_once = bumped(true), two = bumped(true);
     o.carry = &two_once.disp;
-    o.carry_retry_below = 0;
+    o.retry_below = 0;
     const SmoothReport split_first = smooth(two_once.mesh, two_once.below, o);
     o.carry = &two.disp;
-    o.carry_retry_below = 0.9;
+    o.retry_below = 0.9;
     const SmoothReport split_again = smooth(two.mesh, two.below, o);
     EXPECT_TRUE(split_again.carried_again);
     EXPECT_GT(split_again.min_after, split_first.min_after + 0.03);
+}
+
+TEST(Smooth, APoorResultIsSmoothedAgainAfterLaplacianSweeps) {
+    // The bump moved the top face of an 8 x 8 x 4 grid by up to 1.5 edges, and nothing is
+    // carried: the guarded passes, one node at a time, stop at 0.83, where no single node's
+    // move raises its worst hex. Below retry_below, plain Laplacian sweeps move the columns
+    // together and the guarded rounds after them end higher: that is kept.
+    const double pi = std::acos(-1.0);
+    auto bump = [pi](Index i, Index j) {
+        return Vec3{1.5 * std::sin(pi * double(i) / 8) * std::sin(pi * double(j) / 8), 0, 0};
+    };
+    SmoothOptions o;
+    o.iterations = 10;
+    Sheared once = sheared(8, 4, bump);
+    const SmoothReport first = smooth(once.mesh, once.below, o);
+    EXPECT_FALSE(first.relaxed);
+    ASSERT_LT(first.min_after, 0.85);
+
+    Sheared twice = sheared(8, 4, bump);
+    o.retry_below = 0.9;
+    const SmoothReport again = smooth(twice.mesh, twice.below, o);
+    EXPECT_TRUE(again.relaxed);
+    EXPECT_FALSE(again.carried_again); // (nothing was carried)
+    EXPECT_GT(again.min_after, first.min_after + 0.02);
+    EXPECT_EQ(again.inverted_after, 0);
+    EXPECT_EQ(again.min_before, first.min_before);
+    EXPECT_EQ(worst_hex(twice.mesh), again.min_after);
+    // Boundary nodes stayed on their faces: the side x = 0 and the bottom.
+    for (Index k = 1; k < 4; ++k)
+        for (Index j = 0; j <= 8; ++j)
+            EXPECT_EQ(twice.mesh.point(grid_node(8, 8, 0, j, k)).x, 0.0) << j << ", " << k;
+
+    // No sweeps: the same as without the bar.
+    Sheared none = sheared(8, 4, bump);
+    o.relax_sweeps = 0;
+    EXPECT_FALSE(smooth(none.mesh, none.below, o).relaxed);
+    for (Index v : once.below)
+        EXPECT_EQ(none.mesh.point(v), once.mesh.point(v)) << "node " << v;
 }

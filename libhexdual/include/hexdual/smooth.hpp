@@ -46,12 +46,17 @@ struct SmoothOptions {
     // guarded passes move one node at a time and never lower the worst hex, so they can stay
     // stuck under an interface that moved by up to an edge length.)
     const std::unordered_map<Index, Vec3>* carry = nullptr;
-    // When the carry was undone and the smoothed region's smallest scaled Jacobian is below
-    // this, the rounds are run again from the positions the carry by edges gave, and that
-    // result kept if it is better (fewer inverted hexes, or a higher minimum). Smoothed, such a
-    // carry can end far above: the passes cannot shift a column of nodes under an interface
-    // that moved by several edges, and the carry does. (It costs the smoothing again; 0: never.)
-    double carry_retry_below = 0;
+    // A result whose smallest scaled Jacobian is below this is smoothed again from other
+    // starts, and the best result kept (fewer inverted hexes, or a higher minimum); each start
+    // costs the rounds again (0: never). The starts, each only while the result is still below:
+    //   1. if the carry was undone, the positions the carry by edges gave: smoothed, such a
+    //      carry can end far above, as the passes cannot shift a column of nodes under an
+    //      interface that moved by several edges, and the carry does;
+    //   2. the result after `relax_sweeps` plain Laplacian sweeps (unguarded, each node to the
+    //      centre of its edge neighbours, back onto its entity): the guarded passes stop where
+    //      no single node's move raises its worst hex, and the sweeps move them all together.
+    double retry_below = 0;
+    int relax_sweeps = 30;
 };
 
 struct SmoothReport {
@@ -61,9 +66,9 @@ struct SmoothReport {
     Index first_bad_after = -1;
     Index moves = 0; // accepted node moves
     int rounds = 0;  // rounds run (fewer than asked when the minimum stopped rising)
-    // The result is that of the rounds run again from the carry (carry_retry_below); moves and
-    // rounds count both runs, min_before is the first's.
-    bool carried_again = false;
+    // The result is that of a second start (retry_below): from the carry, after Laplacian
+    // sweeps. moves and rounds count every run; min_before is the first's.
+    bool carried_again = false, relaxed = false;
 };
 
 SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,

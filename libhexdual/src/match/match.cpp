@@ -1708,7 +1708,8 @@ struct Outside {
 
 // Steps 2 to 6 on the regions cut out of a and b, into `result` (whose report has the steps
 // before). `outside()` waits for the second thread, raises its refusals, and gives its work.
-void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
+// `loosened`: o.gamma is a looser pairing than asked for (run_attempts).
+void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool loosened,
                    const Clock::time_point t_start, const std::function<Outside&()>& outside,
                    MatchResult& result) {
     MatchReport& rep = result.report;
@@ -2387,9 +2388,10 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
             // stay: the hexes under the interface are sheared. The move is carried down first.
             so.carry = s == &a ? &moved_a : &moved_b;
             so.iterations = o.smooth_iterations;
-            // A result that would not end the retries (run_attempts) is smoothed again from
-            // the carry, if that was undone.
-            so.carry_retry_below = std::min(o.acceptable_quality, rep.before.min_scaled_jacobian);
+            // A result that would not end the retries (run_attempts) is smoothed again, from
+            // other starts.
+            const double input = rep.before.min_scaled_jacobian;
+            so.retry_below = loosened ? input : std::min(o.acceptable_quality, input);
             so.threads = 2; // (large regions only; the split is the same on any machine)
             smooth(*s->mesh, nodes, so);
         }
@@ -2429,7 +2431,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model,
 }
 
 MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& o,
-                      bool one_model, bool& whole) {
+                      bool one_model, bool loosened, bool& whole) {
     const auto t_start = Clock::now();
     MatchResult result;
     MatchReport& rep = result.report;
@@ -2494,7 +2496,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     lap("regions");
     // An invalid hex outside the regions is found late, but it is still what is reported.
     try {
-        match_regions(a, b, o, one_model, t_start, join, result);
+        match_regions(a, b, o, one_model, loosened, t_start, join, result);
     } catch (const MatchError& e) {
         if (!outside && pending.valid())
             join();
@@ -2603,7 +2605,8 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
             return std::chrono::duration<double>(Clock::now() - t_attempt).count();
         };
         try {
-            MatchResult r = run_match(a_in, b_in, o, one_model, at.whole);
+            const bool loosened = gamma_factor > 1 && o.gamma != asked.gamma;
+            MatchResult r = run_match(a_in, b_in, o, one_model, loosened, at.whole);
             at.matched = true;
             at.operations = static_cast<Index>(r.operations.size());
             at.min_scaled_jacobian = r.report.after.min_scaled_jacobian;
@@ -2614,7 +2617,6 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
             // each other, and the snap moves the interface nodes further): its match must keep
             // the input's own minimum, or the next looser is tried too (the best is kept).
             const double input = r.report.before.min_scaled_jacobian;
-            const bool loosened = gamma_factor > 1 && o.gamma != asked.gamma;
             const bool good = at.min_scaled_jacobian >=
                               (loosened ? input : std::min(asked.acceptable_quality, input));
             if (!best || at.min_scaled_jacobian > best->report.after.min_scaled_jacobian) {

@@ -685,32 +685,57 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
         measure(r.min_after, r.inverted_after, &r.first_bad_after);
     };
     run(rep);
-    // A carry by edges that lowered the worst hex was undone; but smoothed, it can end far
-    // above the region smoothed without it, which the guarded passes, moving one node at a
-    // time, leave sheared under an interface that moved by several edges. Where the result is
-    // poor, the rounds are run again from the carried positions, and the better kept.
-    if (!by_edges.empty() && rep.min_after < options.carry_retry_below) {
-        std::vector<Vec3> first(movable.size());
-        for (std::size_t i = 0; i < movable.size(); ++i) {
-            first[i] = mesh.point(movable[i]);
-            s.move(movable[i], by_edges[i]);
-        }
+    // Second starts, for a poor result (SmoothOptions::retry_below): the rounds run again from
+    // other positions, and the better result is kept (fewer inverted hexes, or a higher
+    // minimum); moves and rounds count every run, min_before is the first's.
+    const bool poor_result = options.retry_below > 0 && rep.min_after < options.retry_below;
+    auto start_again = [&](auto&& place) {
+        std::vector<Vec3> kept(movable.size());
+        for (std::size_t i = 0; i < movable.size(); ++i)
+            kept[i] = mesh.point(movable[i]);
+        place();
         SmoothReport again;
         measure(again.min_before, again.inverted_before);
         run(again);
+        rep.moves += again.moves;
+        rep.rounds += again.rounds;
         if (again.inverted_after < rep.inverted_after ||
             (again.inverted_after == rep.inverted_after && again.min_after > rep.min_after)) {
-            again.min_before = rep.min_before;
-            again.inverted_before = rep.inverted_before;
-            again.moves += rep.moves;
-            again.rounds += rep.rounds;
-            again.carried_again = true;
-            rep = again;
-        } else {
-            for (std::size_t i = 0; i < movable.size(); ++i)
-                s.move(movable[i], first[i]);
+            rep.min_after = again.min_after;
+            rep.inverted_after = again.inverted_after;
+            rep.first_bad_after = again.first_bad_after;
+            return true;
         }
-    }
+        for (std::size_t i = 0; i < movable.size(); ++i)
+            s.move(movable[i], kept[i]);
+        return false;
+    };
+    // 1. A carry by edges that lowered the worst hex was undone; but smoothed, it can end far
+    // above the region smoothed without it, which the guarded passes, moving one node at a
+    // time, leave sheared under an interface that moved by several edges.
+    if (poor_result && !by_edges.empty())
+        rep.carried_again = start_again([&] {
+            for (std::size_t i = 0; i < movable.size(); ++i)
+                s.move(movable[i], by_edges[i]);
+        });
+    // 2. The guarded passes stop where no single node's move raises its worst hex, which can
+    // be far from where the nodes should be: four hexes at one node tied at 0.705, a node of
+    // an equally bad hex beside each. Plain Laplacian sweeps (each node to the centre of its
+    // neighbours, back onto its entity, unguarded) move them all together; the guarded rounds
+    // after them mend what the sweeps made worse.
+    if (poor_result && options.relax_sweeps > 0 && rep.min_after < options.retry_below)
+        rep.relaxed = start_again([&] {
+            for (int sweep = 0; sweep < options.relax_sweeps; ++sweep)
+                for (Index v : movable) {
+                    const auto nb = s.neighbours(v);
+                    if (nb.empty())
+                        continue;
+                    Vec3 c{};
+                    for (Index w : nb)
+                        c = c + mesh.point(w);
+                    s.move(v, s.onto(v, (1.0 / static_cast<double>(nb.size())) * c));
+                }
+        });
     return rep;
 }
 
