@@ -85,13 +85,12 @@ struct MatchOptions {
     double max_density_increase = 8.0;
     double min_density_ratio = 0.5;
     // The changed layers are smoothed after the snap, its displacement carried down first
-    // (SmoothOptions::carry). A result that would not end the retries (below
-    // acceptable_quality or the input's own minimum, whichever is lower; with a looser pairing
-    // than asked for, below the input's own minimum) is smoothed again from other starts, and
-    // the best kept (SmoothOptions::retry_below): from the carried positions, if the carry was
-    // undone (it lowered the worst hex), and after plain Laplacian sweeps. A snap by several
-    // edges leaves the top layer sheared where the guarded passes, moving one node at a time,
-    // cannot shift the columns under it.
+    // (SmoothOptions::carry). A poor result (below acceptable_quality; with a looser pairing
+    // than asked for, below the input's own minimum, which its match must keep to end the
+    // retries) is smoothed again from other starts, and the best kept (SmoothOptions::retry_below):
+    // from the carried positions, if the carry was undone (it lowered the worst hex), and after
+    // plain Laplacian sweeps. A snap by several edges leaves the top layer sheared where the
+    // guarded passes, moving one node at a time, cannot shift the columns under it.
     bool smooth = true;
     int smooth_iterations = 10;
     // Interface surface of each side, by id or name; empty: found automatically (the surface

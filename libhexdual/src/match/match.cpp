@@ -2376,7 +2376,6 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
     }
     lap("snap");
     progress("smoothing", 0.995);
-    Outside& out = outside(); // (and the input's minimum: rep.before)
     if (o.smooth)
         for (Side* s : {&a, &b}) {
             if (!s->modifiable)
@@ -2388,15 +2387,21 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
             // stay: the hexes under the interface are sheared. The move is carried down first.
             so.carry = s == &a ? &moved_a : &moved_b;
             so.iterations = o.smooth_iterations;
-            // A result that would not end the retries (run_attempts) is smoothed again, from
-            // other starts.
-            const double input = rep.before.min_scaled_jacobian;
-            so.retry_below = loosened ? input : std::min(o.acceptable_quality, input);
+            // A poor result is smoothed again, from other starts: below acceptable_quality, or,
+            // with a looser pairing (whose match must keep the input's own minimum to end the
+            // retries), below the input's minimum. (That is known once the second thread is
+            // joined, which is otherwise left to run on while smoothing.)
+            auto input_min = [&] {
+                outside();
+                return rep.before.min_scaled_jacobian;
+            };
+            so.retry_below = loosened ? input_min() : o.acceptable_quality;
             so.threads = 2; // (large regions only; the split is the same on any machine)
             smooth(*s->mesh, nodes, so);
         }
     lap("smooth");
     progress("merging", 0.998);
+    Outside& out = outside();
     // The regions' quality after, measured while they are spliced (both only read them).
     auto regions_after = std::async(std::launch::async, [&a, &b] {
         return std::pair{region_min_sj(*a.mesh), region_min_sj(*b.mesh)};

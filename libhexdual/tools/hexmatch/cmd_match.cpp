@@ -244,11 +244,11 @@ Action add_match(CLI::App& app) {
         ->default_val(8)
         ->check(CLI::Range(1, 1000));
     cmd->add_option("--acceptable-quality", args->acceptable_quality,
-                    "a result whose minimum scaled Jacobian is below this (and below the "
-                    "input's) is first smoothed again, from the snap carried down the layers "
-                    "if that carry was undone, and after plain Laplacian sweeps; if still "
-                    "below, it does not end the retries: the next attempt is made too, and the "
-                    "best result kept")
+                    "a result whose minimum scaled Jacobian is below this is first smoothed "
+                    "again, from the snap carried down the layers if that carry was undone, "
+                    "and after plain Laplacian sweeps; if still below (and below the input's "
+                    "own minimum), it does not end the retries: the next attempt is made too, "
+                    "and the best result kept")
         ->default_val(0.3)
         ->check(CLI::Range(0.0, 1.0));
     cmd->add_flag("--no-retry", args->no_retry,

@@ -71,11 +71,11 @@
       <DoubleVectorProperty name="AcceptableQuality" command="SetAcceptableQuality"
                             number_of_elements="1" default_values="0.3">
         <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>A result whose minimum scaled Jacobian is below this (and below the
-        input's) is smoothed again, from the snap carried down the layers if that carry was
-        undone, and after plain Laplacian sweeps. With Retry: a result still below does not end the retries, nor does one with a
-        looser pairing than asked for below the input's own minimum; the best result is kept
-        (--acceptable-quality).</Documentation>
+        <Documentation>A result whose minimum scaled Jacobian is below this is smoothed again,
+        from the snap carried down the layers if that carry was undone, and after plain
+        Laplacian sweeps. With Retry: a result still below (and below the input's) does not end
+        the retries, nor does one with a looser pairing than asked for below the input's own
+        minimum; the best result is kept (--acceptable-quality).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Delta" command="SetDelta" number_of_elements="1"
                             default_values="0">
