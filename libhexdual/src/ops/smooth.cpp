@@ -362,7 +362,7 @@ private:
 // their entity; undone if the worst hex around `nodes` got worse. Uses the smoother's
 // neighbour index and leaves its quality cache filled for the hexes around. Returns, when the
 // carry by edges was undone, the positions it gave the movable nodes (in their order), for
-// SmoothOptions::carry_retry_below; otherwise nothing.
+// SmoothOptions::retry_below; otherwise nothing.
 std::vector<Vec3> carry_in(EditableMesh& m, Smoother& s, const std::vector<Index>& nodes,
                            const std::vector<Index>& movable,
                            const std::unordered_map<Index, Vec3>& disp, bool two_threads) {
@@ -628,8 +628,6 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
     };
     // The rounds, from the nodes' positions as they are, into r (whose min_before is set).
     auto run = [&](SmoothReport& r) {
-        std::fill(refused[0].begin(), refused[0].end(), 0);
-        std::fill(refused[1].begin(), refused[1].end(), 0);
         double best = r.min_before; // the region's minimum after the best round so far
         int flat = 0;               // rounds in a row that have not raised it
         for (int it = 0; it < options.iterations; ++it) {
@@ -694,6 +692,8 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
         for (std::size_t i = 0; i < movable.size(); ++i)
             kept[i] = mesh.point(movable[i]);
         place();
+        for (auto& flags : refused) // (every node has moved, or may have)
+            std::fill(flags.begin(), flags.end(), 0);
         SmoothReport again;
         measure(again.min_before, again.inverted_before);
         run(again);
@@ -719,10 +719,10 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
                 s.move(movable[i], by_edges[i]);
         });
     // 2. The guarded passes stop where no single node's move raises its worst hex, which can
-    // be far from where the nodes should be: four hexes at one node tied at 0.705, a node of
-    // an equally bad hex beside each. Plain Laplacian sweeps (each node to the centre of its
-    // neighbours, back onto its entity, unguarded) move them all together; the guarded rounds
-    // after them mend what the sweeps made worse.
+    // be far from where the nodes should be (1.0 x 15 of bench/paved.sh: four hexes at one node
+    // tied at 0.705, where the nodes could give 0.99). Plain Laplacian sweeps (each node to the
+    // centre of its neighbours, back onto its entity, unguarded) move them all together; the
+    // guarded rounds after them mend what the sweeps made worse.
     if (poor_result && options.relax_sweeps > 0 && rep.min_after < options.retry_below)
         rep.relaxed = start_again([&] {
             for (int sweep = 0; sweep < options.relax_sweeps; ++sweep)
