@@ -458,7 +458,7 @@ TEST(Smooth, APoorResultIsSmoothedAgainAfterLaplacianSweeps) {
     EXPECT_EQ(again.inverted_after, 0);
     EXPECT_EQ(again.min_before, first.min_before);
     EXPECT_EQ(worst_hex(twice.mesh), again.min_after);
-    // Boundary nodes stayed on their faces: the side x = 0 and the bottom.
+    // The nodes of the side x = 0 stayed on it.
     for (Index k = 1; k < 4; ++k)
         for (Index j = 0; j <= 8; ++j)
             EXPECT_EQ(twice.mesh.point(grid_node(8, 8, 0, j, k)).x, 0.0) << j << ", " << k;
