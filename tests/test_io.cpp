@@ -22,10 +22,13 @@ namespace {
 
 class TempDir {
 public:
+    // One directory per process and test. A parameterised test's name has a '/' ("Keeps.../vtu"),
+    // which would make a directory inside another that the destructor does not remove.
     TempDir() {
-        path_ = fs::temp_directory_path() /
-                ("hexdual-io-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                 "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        std::replace(name.begin(), name.end(), '/', '-');
+        path_ =
+            fs::temp_directory_path() / ("hexdual-io-" + std::to_string(::getpid()) + "-" + name);
         fs::remove_all(path_);
         fs::create_directories(path_);
     }
