@@ -33,6 +33,15 @@ target_link_libraries(hexdual_core PUBLIC OpenMeshCore PRIVATE hexdual_warnings 
                       CGAL::CGAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_definitions(hexdual_core PUBLIC _USE_MATH_DEFINES)
 target_compile_features(hexdual_core PUBLIC cxx_std_20)
+# The sanitizer build is the test suite's debug configuration (assertions on, -g). Its tests ran
+# 3.5x longer with everything at -O0 than with the core at -O1 (571 s against 165 s on 2 cores),
+# nearly all of that time inside the core; so the core alone is built at -O1, which ASan and
+# UBSan support fully. At -O1 with ASan, GCC 12 warns "may be used uninitialized" inside
+# OpenMesh's property containers, where nothing is: that warning alone is off, in this build only.
+if(HEXDUAL_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Debug")
+  target_compile_options(hexdual_core PRIVATE -O1
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+endif()
 
 # hexdual::io — .vtu/.vtk (VTK), .msh (Gmsh API), .exo/.e (Exodus II); VTK stays private.
 add_library(hexdual_io src/io/io.cpp src/io/vtk_io.cpp src/io/modules.cpp
