@@ -676,37 +676,64 @@ TEST(Match, EachOperationStartsWhereTheLastOneOnItsSideEnded) {
     EXPECT_GT(collapses, 0);
 }
 
+// The one attempt's failure of a paved face against a mapped one, both free (a test failure if
+// they match).
+MatchError both_free_failure(const std::string& paved, const std::string& mapped) {
+    try {
+        match_interface(io::read(resources / paved), io::read(resources / mapped),
+                        one_attempt(modify(Modify::both)));
+    } catch (const MatchError& e) {
+        return e;
+    }
+    ADD_FAILURE() << paved << " against " << mapped << ", both free, is not expected to match";
+    return MatchError("matched", {}, {});
+}
+
 // Both sides free on the paved face: B, the coarser, takes the insertions, and dices the same
-// sheet again and again (each dice's copies pair with none of A's winding chords), until the
-// run reaches 264 operations (4 per chord, plus 16) in a mesh grown tenfold, after half a minute.
+// sheet again and again (each dice's copies pair with none of A's winding chords), each dice
+// cutting it to a half or a third. Without a floor it went on until the progress rule below
+// stopped it, after 64 operations (on 0.9 x 25 of bench/paved.sh the copies were 1e-15 thick
+// by then). A dice whose copies would be thinner than 0.001 of the interface's mean edge is
+// refused in the region, and the run stops there, long before the progress rule (32 operations
+// at least) would; each chord says why.
+TEST(Match, ASheetDicedAgainAndAgainStopsTheRunAtAThousandthOfAnEdge) {
+    const MatchError e = both_free_failure("paved-a.msh", "mapped-b.msh");
+    const MatchReport& rep = e.report();
+    ASSERT_EQ(rep.attempts.size(), 1u);
+    const auto& ops = e.operations();
+    EXPECT_LT(ops.size(), 32u);
+    int dices = 0;
+    for (const MatchOperation& op : ops)
+        dices += op.kind == "dice";
+    EXPECT_GE(dices, 5); // a floor, not a ban on dicing a diced sheet again
+    ASSERT_FALSE(rep.unmatched.empty());
+    for (const UnmatchedChord& u : rep.unmatched)
+        EXPECT_EQ(u.reason.rfind("no progress: a sheet diced again and again", 0), 0u) << u.reason;
+}
+
 // A run stops once twice as many operations as there were unpaired chords (at least 32) have
 // not left fewer chords unpaired than the fewest so far, each chord saying so; nothing else
-// changes, so every run that does progress ends as before.
+// changes, so every run that does progress ends as before. (The finer paved face against the
+// 20 x 20 mapped one, both free, pairs all chords but one and then goes round in circles.)
 TEST(Match, ARunThatStopsProgressingStopsBeforeTheOperationLimit) {
-    const HexMesh paved = io::read(resources / "paved-a.msh");
-    const HexMesh mapped = io::read(resources / "mapped-b.msh");
-    try {
-        match_interface(paved, mapped, one_attempt(modify(Modify::both)));
-        FAIL() << "the paved face against the mapped one, both free, is not expected to match";
-    } catch (const MatchError& e) {
-        const MatchReport& rep = e.report();
-        ASSERT_EQ(rep.attempts.size(), 1u);
-        const int unpaired = static_cast<int>(rep.chords_a + rep.chords_b - 2 * rep.pairs_relaxed);
-        ASSERT_EQ(unpaired, 32);
-        const int window = std::max(32, 2 * unpaired);
-        const auto ops = static_cast<int>(e.operations().size());
-        EXPECT_LT(ops, 4 * static_cast<int>(rep.chords_a + rep.chords_b) + 16);
-        EXPECT_GE(ops, window);
-        ASSERT_FALSE(rep.unmatched.empty());
-        int said = 0;
-        for (const UnmatchedChord& u : rep.unmatched)
-            if (u.reason.rfind("no progress: the last " + std::to_string(window) + " operations",
-                               0) == 0)
-                ++said;
-        EXPECT_GT(said, 0);
-        for (const UnmatchedChord& u : rep.unmatched)
-            EXPECT_EQ(u.reason.find("operation limit"), std::string::npos) << u.reason;
-    }
+    const MatchError e = both_free_failure("paved-fine-a.msh", "mapped-20-b.msh");
+    const MatchReport& rep = e.report();
+    ASSERT_EQ(rep.attempts.size(), 1u);
+    const int unpaired = static_cast<int>(rep.chords_a + rep.chords_b - 2 * rep.pairs_relaxed);
+    ASSERT_EQ(unpaired, 20);
+    const int window = std::max(32, 2 * unpaired);
+    const auto ops = static_cast<int>(e.operations().size());
+    EXPECT_LT(ops, 4 * static_cast<int>(rep.chords_a + rep.chords_b) + 16);
+    EXPECT_GE(ops, window);
+    ASSERT_FALSE(rep.unmatched.empty());
+    int said = 0;
+    for (const UnmatchedChord& u : rep.unmatched)
+        if (u.reason.rfind("no progress: the last " + std::to_string(window) + " operations", 0) ==
+            0)
+            ++said;
+    EXPECT_GT(said, 0);
+    for (const UnmatchedChord& u : rep.unmatched)
+        EXPECT_EQ(u.reason.find("operation limit"), std::string::npos) << u.reason;
 }
 
 // An operation limit given is the user's: the run goes on to it, progress or not.

@@ -98,7 +98,10 @@ struct MatchOptions {
     std::string surface_a, surface_b;
     // 0: 4 per chord of both sides, plus 16; and a run stops sooner once twice as many
     // operations as it started with unpaired chords (at least 32) have not left fewer chords
-    // unpaired than the fewest so far. A number given: only it stops the run.
+    // unpaired than the fewest so far, or once a dice on a side not changed through would make
+    // copies thinner than 0.001 of the interface's mean edge (a sheet diced again and again,
+    // its copies pairing with nothing). A number given: only it stops the run (such a dice is
+    // still refused).
     int max_operations = 0;
     // Called with a step name and the fraction done (0..1), for progress display.
     std::function<void(const std::string&, double)> progress;

@@ -886,6 +886,16 @@ std::vector<std::vector<int>> strip_plans(const Pairing& P, const InterfaceMesh&
 }
 
 const std::string not_local = "its sheet reaches beyond the region";
+// A sheet diced again and again within the region (its copies pairing with nothing, as on a
+// paved face) is cut to a third or a half each time: on 0.9 x 25 (bench/paved.sh) its edges were
+// 1e-15 long, nodes on top of each other, after 40 dices. A dice that would make the sheet's
+// edges shorter than this fraction of the interface's mean edge is refused there, and the
+// attempt (with the automatic operation limit) is going round in circles: it stops, as at the
+// limit. On a side changed through it is not refused: such thin copies are taken out again by
+// the extractions that follow (the bundled paved pair matches so at 0.955, and at 0.868 with
+// the floor).
+constexpr double min_diced_edge = 0.001;
+const std::string too_thin = "its copies would be thinner than 0.001 of the interface's mean edge";
 
 // The quads off a chord (its quads `chord`) that are alone at one of its inner nodes (not on
 // the interface's boundary loops): each with the corner that node is in it.
@@ -977,6 +987,13 @@ Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const Matc
     }
     if (auto r = ops::check_dice(m, e[0], e[1], k)) {
         at.refusal = located(m, *r);
+        return at;
+    }
+    double shortest = std::numeric_limits<double>::infinity();
+    for (const auto& x : I.chords[ci].edges)
+        shortest = std::min(shortest, norm(m.point(x[1]) - m.point(x[0])));
+    if (!side.changed_through() && shortest / k < min_diced_edge * I.mean_edge) {
+        at.refusal = too_thin;
         return at;
     }
     const Index before = m.num_live_hexes();
@@ -1786,6 +1803,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
     std::size_t fewest = std::numeric_limits<std::size_t>::max();
     int ops_at_fewest = 0, stall_after = 0;
     bool stalled = false;
+    bool diced_thin = false; // stalled by min_diced_edge
     auto out_of_ops = [&] { return ops_done >= max_ops || stalled; };
     // Dices that left no fewer chords unpaired, for MatchOptions::repeat_fruitless_dice.
     struct Diced {
@@ -1878,6 +1896,11 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                 if (!at.done) {
                     if (at.refusal == not_local)
                         global.push_back(d);
+                    // (As the progress rule: only with the automatic operation limit.)
+                    if (at.refusal == too_thin && o.max_operations <= 0) {
+                        stalled = diced_thin = true;
+                        break;
+                    }
                     continue;
                 }
                 ++rep.operations[at.kind];
@@ -1889,7 +1912,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                     Diced{t->name, it.chords[d.chord].polyline, P.un_a.size() + P.un_b.size()};
                 break;
             }
-            if (progressed)
+            if (progressed || out_of_ops())
                 break;
             auto strips = strip_plans(P, it, global, t->name);
             std::stable_sort(strips.begin(), strips.end(),
@@ -2317,6 +2340,10 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                         u.reason += " (every chord was paired " + since + " operations ago)";
                 } else if (ops_done >= max_ops) {
                     u.reason = "operation limit reached";
+                } else if (diced_thin) {
+                    u.reason = "no progress: a sheet diced again and again, its copies pairing "
+                               "with nothing, would be diced into copies thinner than " +
+                               fmt(min_diced_edge) + " of the interface's mean edge";
                 } else if (stalled) {
                     u.reason = "no progress: the last " + since + " operations left at least " +
                                std::to_string(fewest) + " chord(s) unpaired";

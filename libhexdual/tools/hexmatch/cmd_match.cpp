@@ -271,7 +271,9 @@ Action add_match(CLI::App& app) {
     cmd->add_option("--max-operations", args->max_operations,
                     "give up after this many sheet operations; 0: 4 per chord of both sides + "
                     "16, and sooner once 2 x the chords unpaired at the start (at least 32) "
-                    "operations have not brought the unpaired chords below their fewest so far")
+                    "operations have not brought the unpaired chords below their fewest so far, "
+                    "or once a sheet diced again and again within --depth would be diced "
+                    "thinner than 0.001 of the interface's mean edge")
         ->default_val(0)
         ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--no-smooth", args->no_smooth, "do not smooth after the operations");
