@@ -570,32 +570,24 @@ TEST(Match, ASnapBySeveralEdgesIsSmoothedFromItsCarryWhenThatEndsBetter) {
 
 // The 0.85 paved face against a 25 x 25 mapped one (resources/mapped-25-b.geo), only A changing,
 // changed through, four times the derived gamma, no fruitless dice repeated. Every chord comes
-// to be paired, but one of A's, along the top side, crosses the others differently from its
-// partner; it is given up and taken again, and 80 operations later the crossings still differ.
-// The chord reported says so, not that "at least 0" chords were left unpaired.
-TEST(Match, AChordPairedButCrossingDifferentlyIsReportedSo) {
+// to be paired, but one of A's, along the top side, crosses three of its own family: paved
+// chords that turn a corner to end on the top side, where their partners end on the left one.
+// Given up and taken again from its partner, it crosses them again; so the next time one of
+// those is given up in its place, and then the next. (When the most mismatched chord was given
+// up every time, the run went round for 80 operations and ended with that chord unmatched.)
+TEST(Match, ChordsCrossingDifferentlyAreGivenUpInTurn) {
     const HexMesh paved = io::read(resources / "paved-mid-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-25-b.msh");
     MatchOptions o = one_attempt(modify(Modify::a));
     o.depth = 8;
     o.gamma = 4 * interface_chords(paved, mapped, o).gamma;
     o.repeat_fruitless_dice = false;
-    try {
-        match_interface(paved, mapped, o);
-        ADD_FAILURE() << "matched";
-    } catch (const MatchError& e) {
-        const MatchReport& rep = e.report();
-        ASSERT_EQ(rep.unmatched.size(), 1u);
-        EXPECT_EQ(rep.unmatched[0].side, 'A');
-        EXPECT_EQ(rep.unmatched[0].reason.rfind("paired, but it crosses the other chords "
-                                                "differently from its partner",
-                                                0),
-                  0u)
-            << rep.unmatched[0].reason;
-        EXPECT_NE(rep.unmatched[0].reason.find("every chord was paired"), std::string::npos)
-            << rep.unmatched[0].reason;
-        EXPECT_EQ(rep.unmatched[0].reason.find("at least 0"), std::string::npos);
-    }
+    const MatchResult r = match_interface(paved, mapped, o);
+    ASSERT_TRUE(r.report.conforming);
+    EXPECT_GT(r.report.crossing_give_ups, 1);
+    EXPECT_GE(r.report.crossing_give_ups_in_turn, 1);
+    EXPECT_GE(r.report.after.min_scaled_jacobian, 0.5335); // the paper's Table 1
+    expect_paved_took_the_mapped_face(r, paved, mapped, 25);
 }
 
 // The 0.85 paved face against the 10 x 10 mapped one, without the looser pairings: only A

@@ -166,6 +166,10 @@ struct MatchReport {
     Index nodes_moved_a = 0, nodes_moved_b = 0; // interface nodes snapped
     // Dices after which no fewer chords were unpaired (MatchOptions::repeat_fruitless_dice).
     Index fruitless_dice = 0;
+    // Every chord paired, but some crossing differently from their partners: chords given up
+    // (extracted and taken again from their partners), and of those, how many were taken in
+    // place of a more mismatched one that had been given up more often before.
+    Index crossing_give_ups = 0, crossing_give_ups_in_turn = 0;
     std::map<std::string, int> operations; // pillow, dice, extract, column_collapse, inflate
     std::vector<std::pair<std::string, double>> seconds; // per step, in order
     double seconds_total = 0;

@@ -1776,7 +1776,17 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
         }
         return false;
     };
-    std::vector<Marked> stuck; // every operation on them was refused
+    auto times_near = [](const std::vector<Marked>& marked, char side, const IChord& c,
+                         double tol) {
+        int n = 0;
+        const PolylineDistance dc(c.polyline);
+        for (const Marked& s : marked)
+            if (s.side == side && chord_gap(s.polyline, s.distance, c.polyline, dc, tol) < tol)
+                ++n;
+        return n;
+    };
+    std::vector<Marked> stuck;    // every operation on them was refused
+    std::vector<Marked> given_up; // given up for their crossings, once per time
     auto is_stuck = [&](char side, const IChord& c) {
         return near_one_of(stuck, side, c, rep.delta);
     };
@@ -1863,12 +1873,34 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                 if (forced || !t->modifiable || (o.modify == Modify::both && t->name != primary))
                     continue;
                 const InterfaceMesh& it = t == &a ? ia : ib;
-                for (int c : crossing_mismatches(ia, ib, P, t->name))
-                    if (!is_stuck(t->name, it.chords[static_cast<std::size_t>(c)])) {
-                        (t == &a ? P.un_a : P.un_b).push_back(c);
-                        forced = true;
-                        break;
+                // Of the chords crossing differently, the one given up so the fewest times
+                // before (the most mismatched first): taken again from its partner, a chord
+                // often crosses as it did (the chords it crosses wrongly are what differs, such
+                // as a paved chord turning a corner to end on the wrong side), so then those go.
+                int chosen = -1, chosen_times = 0, most = -1;
+                for (int c : crossing_mismatches(ia, ib, P, t->name)) {
+                    const IChord& ch = it.chords[static_cast<std::size_t>(c)];
+                    if (is_stuck(t->name, ch))
+                        continue;
+                    const int times = times_near(given_up, t->name, ch, rep.delta);
+                    if (most < 0)
+                        most = c;
+                    if (chosen < 0 || times < chosen_times) {
+                        chosen = c;
+                        chosen_times = times;
                     }
+                    if (times == 0)
+                        break;
+                }
+                if (chosen >= 0) {
+                    const IChord& ch = it.chords[static_cast<std::size_t>(chosen)];
+                    given_up.push_back(
+                        {t->name, ch.polyline, PolylineDistance(ch.polyline), "given up"});
+                    (t == &a ? P.un_a : P.un_b).push_back(chosen);
+                    forced = true;
+                    ++rep.crossing_give_ups;
+                    rep.crossing_give_ups_in_turn += chosen != most;
+                }
             }
             if (!forced)
                 break;

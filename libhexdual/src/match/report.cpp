@@ -66,7 +66,9 @@ std::string report_json(const MatchReport& r, const std::vector<MatchOperation>&
                       {"chords_extracted_a", r.extracted_a},
                       {"chords_extracted_b", r.extracted_b},
                       {"nodes_moved_a", r.nodes_moved_a},
-                      {"nodes_moved_b", r.nodes_moved_b}};
+                      {"nodes_moved_b", r.nodes_moved_b},
+                      {"chords_given_up_for_crossings", r.crossing_give_ups},
+                      {"chords_given_up_in_turn", r.crossing_give_ups_in_turn}};
     j["tolerances"] = {{"delta", r.delta}, {"gamma", r.gamma}, {"beta", r.beta}};
     j["modify"] = modify_name(r.modify);
     j["depth"] = r.depth;
