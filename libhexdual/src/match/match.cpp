@@ -1765,26 +1765,23 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
         PolylineDistance distance;
         std::string reason;
     };
-    auto near_one_of = [](const std::vector<Marked>& marked, char side, const IChord& c,
-                          double tol) {
+    // How many of `marked` (up to `enough`) are on `side` within `tol` of chord c.
+    auto times_near = [](const std::vector<Marked>& marked, char side, const IChord& c, double tol,
+                         int enough = std::numeric_limits<int>::max()) {
+        int n = 0;
+        std::optional<PolylineDistance> dc; // (c's tree: built once, if a mark is on its side)
         for (const Marked& s : marked) {
             if (s.side != side)
                 continue;
-            const PolylineDistance dc(c.polyline);
-            if (chord_gap(s.polyline, s.distance, c.polyline, dc, tol) < tol)
-                return true;
+            if (!dc)
+                dc.emplace(c.polyline);
+            if (chord_gap(s.polyline, s.distance, c.polyline, *dc, tol) < tol && ++n == enough)
+                break;
         }
-        return false;
-    };
-    auto times_near = [](const std::vector<Marked>& marked, char side, const IChord& c,
-                         double tol) {
-        int n = 0;
-        const PolylineDistance dc(c.polyline);
-        for (const Marked& s : marked)
-            if (s.side == side && chord_gap(s.polyline, s.distance, c.polyline, dc, tol) < tol)
-                ++n;
         return n;
     };
+    auto near_one_of = [&](const std::vector<Marked>& marked, char side, const IChord& c,
+                           double tol) { return times_near(marked, side, c, tol, 1) > 0; };
     std::vector<Marked> stuck;    // every operation on them was refused
     std::vector<Marked> given_up; // given up for their crossings, once per time
     auto is_stuck = [&](char side, const IChord& c) {
