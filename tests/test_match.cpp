@@ -590,6 +590,34 @@ TEST(Match, ChordsCrossingDifferentlyAreGivenUpInTurn) {
     expect_paved_took_the_mapped_face(r, paved, mapped, 25);
 }
 
+// The coarse paved face swept 20 layers deep (resources/paved-deep-a.geo) against the 10 x 10
+// mapped block, with the defaults. Within 2, 4, 8 and 16 layers some of A's chords cannot be
+// extracted (they run along a side); doubled once more, the depth takes in all 20 layers, A is
+// changed through, its sheets go whole, and it takes B's structure, as the 8-layer block does at
+// depth 8. With the depth doubled only up to 8, as it used to be by default, it is not matched.
+TEST(Match, AThickPavedBlockIsChangedThroughWhenItsChordsCannotGoLocally) {
+    const HexMesh paved = io::read(resources / "paved-deep-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
+    ASSERT_EQ(paved.num_hexes(), 119 * 20);
+    const MatchResult r = match_interface(paved, mapped, MatchOptions{});
+    ASSERT_TRUE(r.report.conforming);
+    const auto& tries = r.report.attempts;
+    ASSERT_GE(tries.size(), 2u);
+    EXPECT_TRUE(tries.back().matched);
+    EXPECT_TRUE(tries.back().whole);
+    EXPECT_GE(tries.back().depth, 20);
+    for (std::size_t k = 0; k + 1 < tries.size(); ++k) {
+        EXPECT_FALSE(tries[k].matched) << "attempt " << k;
+        EXPECT_FALSE(tries[k].whole) << "attempt " << k;
+    }
+    EXPECT_GE(r.report.after.min_scaled_jacobian, 0.5335); // the paper's Table 1
+    expect_paved_took_the_mapped_face(r, paved, mapped, 10);
+
+    MatchOptions eight;
+    eight.max_depth = 8;
+    EXPECT_THROW(match_interface(paved, mapped, eight), MatchError);
+}
+
 // The 0.85 paved face against the 10 x 10 mapped one, without the looser pairings: only A
 // changing, A is left with 2 chords unpaired at depth 2 and at depth 4, and with 48 at depth 8.
 // The failure reported is the first that came closest (A only, depth 2), not the last.

@@ -50,8 +50,10 @@ struct MatchOptions {
     //      less structured (more irregular interface nodes: a paved face against a mapped one
     //      takes the mapped structure), or between two alike the finer (more chords: it gives
     //      up those it has in excess and takes the other's);
-    //   2. then with the depth doubled, up to `max_depth`, until the side that changes is
-    //      changed through (its region is the whole of it: deeper changes nothing);
+    //   2. then with the depth doubled, up to `max_depth` (0: no limit), until the side that
+    //      changes is changed through (its region is the whole of it: deeper changes nothing);
+    //      a paved face, whose chords cannot all be extracted locally, matches so however
+    //      many layers its block has;
     //   3. then, as deep, with two, three and then four times the derived gamma (looser
     //      pairings), if `relax_gamma_on_failure` and gamma was not given;
     //   4. last, if `stop_fruitless_dice_on_failure`, the side that changes is changed through
@@ -61,11 +63,12 @@ struct MatchOptions {
     // (or below the input's own minimum, if that is lower) is kept, and the next attempt made
     // too; so is one with a looser pairing than asked for (step 3) that leaves a hex below the
     // input's own minimum. The best that matched is returned. A run matched well at the first
-    // attempt is unaffected. max_depth <= depth and one_side_on_failure, relax_gamma_on_failure and
-    // stop_fruitless_dice_on_failure all false make exactly one attempt.
+    // attempt is unaffected. 0 < max_depth <= depth and one_side_on_failure,
+    // relax_gamma_on_failure and stop_fruitless_dice_on_failure all false make exactly one
+    // attempt.
     // The report lists every attempt.
     bool one_side_on_failure = true;
-    int max_depth = 8;
+    int max_depth = 0;
     bool relax_gamma_on_failure = true;
     bool stop_fruitless_dice_on_failure = true;
     double acceptable_quality = 0.3;
@@ -123,7 +126,8 @@ struct MatchAttempt {
     Index unpaired = 0;   // chords left unpaired when it gave up
     Index operations = 0; // sheet operations it performed
     double gamma = 0;     // given or relaxed; 0: derived from h (MatchReport::gamma says how much)
-    bool whole = false;   // the region of every side that changed was all of that side
+    bool whole = false;   // the region of every side that changed was all of that side (or
+                          // stopped growing short of it: deeper would add nothing)
     bool repeat_fruitless_dice = true; // MatchOptions::repeat_fruitless_dice
     double min_scaled_jacobian = 0;    // of the result, when it matched
     double seconds = 0;

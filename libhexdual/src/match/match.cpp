@@ -2518,9 +2518,11 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
         o.progress("cutting out the interface regions", 0);
     build_region(a, region_layers(a, o));
     build_region(b, region_layers(b, o));
+    // (Deeper would change nothing: the side is changed through, or its region has stopped
+    // growing, as when part of it is not connected to the interface.)
     whole = true;
     for (const Side* s : {&a, &b})
-        whole = whole && (!s->modifiable || s->changed_through());
+        whole = whole && (!s->modifiable || s->changed_through() || s->exhausted);
     const Side* fixed = !a.modifiable ? &a : !b.modifiable ? &b : nullptr;
     std::future<Outside> pending = std::async(std::launch::async, [&a, &b, fixed] {
         Outside r{side_quality(a, false), side_quality(b, false), {}};
@@ -2605,8 +2607,9 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
             o.modify = a_changes ? Modify::a : Modify::b;
             return true;
         }
-        if (!whole && o.depth < asked.max_depth) {
-            o.depth = std::min(2 * o.depth, asked.max_depth);
+        // (No max_depth: until the side that changes is changed through, however thick.)
+        if (!whole && (asked.max_depth <= 0 || o.depth < asked.max_depth)) {
+            o.depth = asked.max_depth <= 0 ? 2 * o.depth : std::min(2 * o.depth, asked.max_depth);
             return true;
         }
         // Then, as deep as it went, looser pairings (two, three, then four times the derived

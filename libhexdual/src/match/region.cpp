@@ -48,6 +48,7 @@ void build_region(Side& side, int layers) {
                 mark[v] = 1;
     side.in_region.assign(nh, 0);
     std::vector<int> layer_of(nh, 0);
+    side.exhausted = false;
     for (int layer = 0; layer < layers; ++layer) {
         std::vector<Index> fresh;
         for (Index h = 0; h < nh; ++h) {
@@ -59,8 +60,10 @@ void build_region(Side& side, int layers) {
                     break;
                 }
         }
-        if (fresh.empty())
+        if (fresh.empty()) {
+            side.exhausted = true;
             break;
+        }
         for (Index h : fresh) {
             side.in_region[h] = 1;
             layer_of[h] = layer + 1;

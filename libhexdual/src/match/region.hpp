@@ -38,6 +38,8 @@ struct Side {
     std::unique_ptr<EditableMesh> mesh;
     std::vector<int> hex_layer; // per original sub hex: its layer (1: at the interface)
     int layers_wanted = 0;      // local extractions expected: layer sheets to make by dicing
+    // The region stopped growing before the layers asked for: deeper would add no hex.
+    bool exhausted = false;
 
     bool is_cut(Index v) const { return v < sub_nodes && cut[v]; }
     // Every hex of the side is in its region: it is changed through, its sheets go whole.

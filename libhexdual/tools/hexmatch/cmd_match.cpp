@@ -24,7 +24,7 @@ namespace {
 struct MatchArgs {
     std::vector<std::string> inputs;
     std::string out, report, modify = "both", surface_a, surface_b;
-    int depth = 2, max_depth = 8, max_operations = 0;
+    int depth = 2, max_depth = 0, max_operations = 0;
     double delta = 0, gamma = 0, beta = 0, acceptable_quality = 0.3;
     std::int32_t block_a = -1, block_b = -1;
     bool no_smooth = false, quiet = false, fix_orientation = false, no_retry = false;
@@ -240,9 +240,10 @@ Action add_match(CLI::App& app) {
         ->check(CLI::Range(1, 1000));
     cmd->add_option("--max-depth", args->max_depth,
                     "how deep the changes may reach when the interface cannot be matched at "
-                    "--depth (the depth is doubled up to this); at most --depth: never deeper")
-        ->default_val(8)
-        ->check(CLI::Range(1, 1000));
+                    "--depth (the depth is doubled up to this); 0: no limit, until the side that "
+                    "changes is changed through (all its layers); at most --depth: never deeper")
+        ->default_val(0)
+        ->check(CLI::Range(0, 1000));
     cmd->add_option("--acceptable-quality", args->acceptable_quality,
                     "a result whose minimum scaled Jacobian is below this is first smoothed "
                     "again, from the snap carried down the layers if that carry was undone, "

@@ -63,10 +63,11 @@
         Off: one attempt (the CLI's --no-retry).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaxDepth" command="SetMaxDepth" number_of_elements="1"
-                         default_values="8">
-        <IntRangeDomain name="range" min="1" max="1000"/>
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>How deep the changes may reach when the interface cannot be matched at
-        Depth (--max-depth): the depth is doubled up to this.</Documentation>
+        Depth (--max-depth): the depth is doubled up to this. 0: no limit, until the side that
+        changes is changed through (all its layers), however thick its block.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="AcceptableQuality" command="SetAcceptableQuality"
                             number_of_elements="1" default_values="0.3">

@@ -22,8 +22,9 @@ public:
     // Layers of hexes the changes reach, at first (--depth).
     vtkSetClampMacro(Depth, int, 1, 1000);
     vtkGetMacro(Depth, int);
-    // When the interface cannot be matched at Depth, the depth is doubled up to this (--max-depth).
-    vtkSetClampMacro(MaxDepth, int, 1, 1000);
+    // When the interface cannot be matched at Depth, the depth is doubled up to this (--max-depth);
+    // 0: no limit, until the side that changes is changed through.
+    vtkSetClampMacro(MaxDepth, int, 0, 1000);
     vtkGetMacro(MaxDepth, int);
     // Try again when the interface cannot be matched as asked: with Both, with only the finer side
     // changing; then deeper, up to MaxDepth (off: the CLI's --no-retry).
@@ -63,7 +64,7 @@ private:
 
     int Modify = 0;
     int Depth = 2;
-    int MaxDepth = 8;
+    int MaxDepth = 0;
     vtkTypeBool Retry = 1;
     double AcceptableQuality = 0.3;
     double Delta = 0;
