@@ -590,6 +590,38 @@ TEST(Match, ChordsCrossingDifferentlyAreGivenUpInTurn) {
     expect_paved_took_the_mapped_face(r, paved, mapped, 25);
 }
 
+// Two paved faces (resources/paved-mid-b.geo: the 0.85 one, swept up as block B) against each
+// other: only B changing, changed through, twice the derived gamma. Every chord comes to be
+// paired, but one of B's crosses the others differently from its partner, and giving up the
+// chords that cross differently and taking them again (16 times) does not make them agree;
+// after 32 operations the progress rule stops the run. The chord reported says so, not that "at
+// least 0" chords were left unpaired. (Paved against paved is matched on 1 of 6 pairs: see the
+// README.)
+TEST(Match, AChordPairedButCrossingDifferentlyIsReportedSo) {
+    const HexMesh a = io::read(resources / "paved-coarse-a.msh");
+    const HexMesh b = io::read(resources / "paved-mid-b.msh");
+    MatchOptions o = one_attempt(modify(Modify::b));
+    o.depth = 8;
+    o.gamma = 2 * interface_chords(a, b, o).gamma;
+    try {
+        match_interface(a, b, o);
+        ADD_FAILURE() << "matched";
+    } catch (const MatchError& e) {
+        const MatchReport& rep = e.report();
+        ASSERT_EQ(rep.unmatched.size(), 1u);
+        EXPECT_EQ(rep.unmatched[0].side, 'B');
+        EXPECT_EQ(rep.unmatched[0].reason.rfind("paired, but it crosses the other chords "
+                                                "differently from its partner",
+                                                0),
+                  0u)
+            << rep.unmatched[0].reason;
+        EXPECT_NE(rep.unmatched[0].reason.find("every chord was paired"), std::string::npos)
+            << rep.unmatched[0].reason;
+        EXPECT_EQ(rep.unmatched[0].reason.find("at least 0"), std::string::npos);
+        EXPECT_GT(rep.crossing_give_ups, 1);
+    }
+}
+
 // The coarse paved face swept 20 layers deep (resources/paved-deep-a.geo) against the 10 x 10
 // mapped block, with the defaults. Within 2, 4, 8 and 16 layers some of A's chords cannot be
 // extracted (they run along a side); doubled once more, the depth takes in all 20 layers, A is
