@@ -2518,11 +2518,9 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
         o.progress("cutting out the interface regions", 0);
     build_region(a, region_layers(a, o));
     build_region(b, region_layers(b, o));
-    // (Deeper would change nothing: the side is changed through, or its region has stopped
-    // growing, as when part of it is not connected to the interface.)
-    whole = true;
+    whole = true; // (deeper would change nothing)
     for (const Side* s : {&a, &b})
-        whole = whole && (!s->modifiable || s->changed_through() || s->exhausted);
+        whole = whole && (!s->modifiable || s->changed_through());
     const Side* fixed = !a.modifiable ? &a : !b.modifiable ? &b : nullptr;
     std::future<Outside> pending = std::async(std::launch::async, [&a, &b, fixed] {
         Outside r{side_quality(a, false), side_quality(b, false), {}};

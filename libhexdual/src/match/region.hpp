@@ -42,8 +42,12 @@ struct Side {
     bool exhausted = false;
 
     bool is_cut(Index v) const { return v < sub_nodes && cut[v]; }
-    // Every hex of the side is in its region: it is changed through, its sheets go whole.
-    bool changed_through() const { return static_cast<Index>(region.size()) == input->num_hexes(); }
+    // Every hex of the side is in its region, or every hex connected to the interface (the region
+    // stopped growing: the rest shares no node with it): it is changed through, its sheets go
+    // whole, and deeper would change nothing.
+    bool changed_through() const {
+        return exhausted || static_cast<Index>(region.size()) == input->num_hexes();
+    }
 };
 
 // Cuts out the hexes within `layers` layers (hexes sharing a node with the previous layer) of
