@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -69,15 +70,25 @@ struct Validation {
     Index boundary_quads_on_plane = 0; // boundary quads lying in the interface plane
 };
 
-// The interface is the surface z = plane_z + bend(x) over [0, x1] x [0, y1]: a boundary quad
-// strictly inside it would be a leftover of the interface.
+// The interface: which points lie on it, and which quad centres lie strictly inside its
+// boundary. A boundary quad with its nodes on it and its centre inside would be a leftover of the
+// interface.
+struct InterfaceShape {
+    std::function<bool(Vec3)> on, inside;
+};
+
+// The surface z = plane_z + bend(x) over [0, x1] x [0, y1].
 using Bend = double (*)(double);
 double flat(double) {
     return 0;
 }
 
-Validation validate_conforming(const HexMesh& m, double plane_z, double x1, double y1,
-                               Bend bend = flat) {
+InterfaceShape graph_of(double plane_z, double x1, double y1, Bend bend) {
+    return {[=](Vec3 p) { return std::abs(p.z - plane_z - bend(p.x)) < 1e-9; },
+            [=](Vec3 c) { return c.x > 1e-9 && c.x < x1 - 1e-9 && c.y > 1e-9 && c.y < y1 - 1e-9; }};
+}
+
+Validation validate_conforming(const HexMesh& m, const InterfaceShape& interface) {
     Validation r;
     std::map<std::array<Index, 4>, int> faces;
     for (Index h = 0; h < m.num_hexes(); ++h)
@@ -95,11 +106,10 @@ Validation validate_conforming(const HexMesh& m, double plane_z, double x1, doub
         bool on_plane = true;
         Vec3 c{};
         for (Index v : q) {
-            const Vec3 p = m.points[v];
-            on_plane = on_plane && std::abs(p.z - plane_z - bend(p.x)) < 1e-9;
+            on_plane = on_plane && interface.on(m.points[v]);
             c = c + 0.25 * m.points[v];
         }
-        if (on_plane && c.x > 1e-9 && c.x < x1 - 1e-9 && c.y > 1e-9 && c.y < y1 - 1e-9)
+        if (on_plane && interface.inside(c))
             ++r.boundary_quads_on_plane;
     }
     const double t[2] = {0.0, 1.0};
@@ -130,13 +140,17 @@ Validation validate_conforming(const HexMesh& m, double plane_z, double x1, doub
     return r;
 }
 
-void expect_conforming(const HexMesh& m, double plane_z, double x1, double y1, Bend bend = flat) {
-    const Validation v = validate_conforming(m, plane_z, x1, y1, bend);
+void expect_conforming(const HexMesh& m, const InterfaceShape& interface) {
+    const Validation v = validate_conforming(m, interface);
     EXPECT_EQ(v.overfull_faces, 0);
     EXPECT_EQ(v.inverted, 0);
     EXPECT_EQ(v.duplicate_nodes, 0);
     EXPECT_EQ(v.unused_nodes, 0);
     EXPECT_EQ(v.boundary_quads_on_plane, 0);
+}
+
+void expect_conforming(const HexMesh& m, double plane_z, double x1, double y1, Bend bend = flat) {
+    expect_conforming(m, graph_of(plane_z, x1, y1, bend));
 }
 
 // The hexes of `side` in the output, as the sorted list of their corner positions: equal to
@@ -1048,6 +1062,87 @@ TEST(Match, CurvedInterface) {
     // The plate's interface moved onto B's discretisation of the curve: its volume changes by
     // no more than the difference between the two bilinear approximations.
     EXPECT_NEAR(volume(r.mesh), volume(a) + volume(b), 1e-3 * volume(r.mesh));
+}
+
+// ---- a curved interface made with Gmsh ------------------------------------------------------
+
+// resources/shell-*.geo: sectors of cylindrical shells that meet on the patch r = 2, theta 0 to
+// 90 degrees, z 0 to 3, whose nodes Gmsh put on the cylinder.
+double radius(Vec3 p) {
+    return std::hypot(p.x, p.y);
+}
+const InterfaceShape cylinder{
+    [](Vec3 p) { return std::abs(radius(p) - 2) < 1e-9; },
+    [](Vec3 c) { return c.x > 1e-9 && c.y > 1e-9 && c.z > 1e-9 && c.z < 3 - 1e-9; }};
+const double cylinder_area = 0.5 * M_PI * 2 * 3;
+
+// The nodes the output's A and B hexes share: the interface, merged.
+std::vector<Vec3> merged_interface(const MatchResult& r) {
+    std::vector<char> in_a(r.mesh.num_points(), 0), in_b(r.mesh.num_points(), 0);
+    for (Index h = 0; h < r.mesh.num_hexes(); ++h)
+        for (Index v : r.mesh.hexes[h])
+            (r.origin[h] == 'A' ? in_a : in_b)[v] = 1;
+    std::vector<Vec3> out;
+    for (Index v = 0; v < r.mesh.num_points(); ++v)
+        if (in_a[v] && in_b[v])
+            out.push_back(r.mesh.points[v]);
+    return out;
+}
+
+// What a match onto shell-b (17 x 13 quads on the interface, only A changing) must be: B as it
+// was, conforming, the interface B's 18 x 14 nodes on the cylinder, and the volume changed by no
+// more than the interface's area times beta (A's quads, cutting across the curve, moved onto B's).
+void expect_took_the_shell(const MatchResult& r, const HexMesh& a, const HexMesh& b) {
+    EXPECT_EQ(r.report.quads_after, 17 * 13);
+    EXPECT_EQ(r.report.after.elements_b, b.num_hexes());
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(b, nullptr, 'B'));
+    expect_conforming(r.mesh, cylinder);
+    const auto nodes = merged_interface(r);
+    EXPECT_EQ(nodes.size(), 18u * 14u);
+    for (Vec3 p : nodes)
+        EXPECT_NEAR(radius(p), 2.0, 1e-12);
+    EXPECT_NEAR(volume(r.mesh), volume(a) + volume(b), cylinder_area * r.report.beta);
+}
+
+// Mapped on both sides, 12 x 10 quads against 17 x 13: as on the flat plate, exactly the
+// missing 5 + 3 chords are inserted (the shell 6 layers deep: from pillows of strips), and the
+// quality is at least the paper's 0.5872 for its mapped pair (Table 2).
+TEST(Match, CurvedShellsFromGmshGetExactlyTheMissingChords) {
+    const HexMesh a = io::read(resources / "shell-mapped-a.msh");
+    const HexMesh b = io::read(resources / "shell-b.msh");
+    const MatchResult r = match_interface(a, b, modify(Modify::a));
+    ASSERT_TRUE(r.report.conforming);
+    EXPECT_EQ(r.report.chords_a, 12 + 10);
+    EXPECT_EQ(r.report.chords_b, 17 + 13);
+    EXPECT_EQ(r.report.inserted_a, (17 - 12) + (13 - 10));
+    EXPECT_EQ(r.report.extracted_a, 0);
+    EXPECT_GE(r.report.after.min_scaled_jacobian, 0.5872);
+    expect_took_the_shell(r, a, b);
+}
+
+// A coarse paved patch of the cylinder (quads of about 0.5) against the mapped 17 x 13 one: flat
+// quads cut across the curve, and B's nodes lie up to 0.025 from A's quads, more than the beta
+// derived for flat surfaces (0.1 h, 0.023). Beta then allows for both meshes' sags (0.054),
+// and the pair is matched with the defaults, at least at the paper's 0.5335 for paved against
+// mapped (Table 1). With a beta below the gap given, the meshes are refused as apart.
+TEST(Match, APavedPatchOfACylinderCoincidesWithAFinerMeshOfItWithinTheirSags) {
+    const HexMesh a = io::read(resources / "shell-paved-a.msh");
+    const HexMesh b = io::read(resources / "shell-b.msh");
+    const MatchResult r = match_interface(a, b, MatchOptions{});
+    ASSERT_TRUE(r.report.conforming);
+    EXPECT_GT(r.report.beta, 0.025);
+    EXPECT_LT(r.report.beta, 0.1); // (the sags, not a gap of any size)
+    EXPECT_GE(r.report.after.min_scaled_jacobian, 0.5335);
+    expect_took_the_shell(r, a, b);
+    MatchOptions tight;
+    tight.beta = 0.02;
+    try {
+        (void)match_interface(a, b, tight);
+        ADD_FAILURE() << "matched with beta 0.02";
+    } catch (const MatchError& e) {
+        EXPECT_NE(std::string(e.what()).find("the surfaces do not coincide"), std::string::npos)
+            << e.what();
+    }
 }
 
 // With --modify b the plate (A) is the one left exactly as it was.

@@ -81,7 +81,9 @@ struct MatchOptions {
     // interface surfaces.
     double delta = 0; // chord equality, Definition 1: 0.2 h
     double gamma = 0; // relaxed pairing and dicing, >> delta: 0.75 h
-    double beta = 0;  // surface coincidence (4.1): 0.1 h of the boundary quads
+    double beta = 0;  // surface coincidence (4.1): 0.1 h of the boundary quads, or, if the
+                      // interface is curved and that is too tight, the sum of the two
+                      // surfaces' sags (how far their flat quads leave the curve)
     // Rules 3.a.iii-iv: a side whose interface quad count has grown by more than this factor
     // gets extractions rather than insertions; one that has shrunk below the second gets
     // insertions only.

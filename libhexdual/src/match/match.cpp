@@ -1507,6 +1507,57 @@ void check_requirements(const Side& a, const InterfaceMesh& ia, const Side& b,
              "--beta.");
 }
 
+// How far the quads of a curved interface may lie from the smooth surface they stand for: flat
+// (bilinear) quads cut across a curved surface and leave it by their sag, about k d^2 / 8 for a
+// quad of diagonal d on a surface of curvature k. Two meshes of one curved surface lie apart by
+// up to the sum of their sags, however well each is made (a coarse paved patch of a cylinder of
+// radius 2, quads of 0.5, lies 0.025 from a finer mapped mesh of it, where 0.1 h is 0.023; the
+// sags come to 0.054). k is estimated at each edge between two quads, as the angle between their
+// normals over the distance between their centres; an angle above 30 degrees is a crease (a corner
+// of the geometry inside one surface), not curvature, and is left out. 0 on a flat surface.
+double facet_sag(const EditableMesh& m, const InterfaceMesh& I) {
+    constexpr double crease = 30.0 * M_PI / 180.0;
+    auto normal = [&](const Quad& q) {
+        return cross(m.point(q[2]) - m.point(q[0]), m.point(q[3]) - m.point(q[1]));
+    };
+    auto centre = [&](const Quad& q) {
+        return 0.25 * (m.point(q[0]) + m.point(q[1]) + m.point(q[2]) + m.point(q[3]));
+    };
+    auto diagonal = [&](const Quad& q) {
+        return std::max(norm(m.point(q[2]) - m.point(q[0])), norm(m.point(q[3]) - m.point(q[1])));
+    };
+    double sag = 0;
+    for (const auto& [edge, qs] : I.edge_quads) {
+        if (qs[1] < 0)
+            continue;
+        const Quad &q0 = I.quads[qs[0]], &q1 = I.quads[qs[1]];
+        const Vec3 n0 = normal(q0), n1 = normal(q1);
+        const double angle = std::atan2(norm(cross(n0, n1)), dot(n0, n1));
+        const double apart = norm(centre(q1) - centre(q0));
+        if (!(angle <= crease) || !(apart > 0))
+            continue;
+        const double d = std::max(diagonal(q0), diagonal(q1));
+        sag = std::max(sag, angle / apart * d * d / 8);
+    }
+    return sag;
+}
+
+// check_requirements() with beta as given, or derived: 0.1 h, or, where the surfaces are curved
+// and a check fails with that, the sum of their sags (facet_sag) if that is more, so
+// that two meshes of one curved surface are taken to coincide (rep.beta says which was used).
+void check_requirements(const Side& a, const InterfaceMesh& ia, const Side& b,
+                        const InterfaceMesh& ib, const MatchOptions& o, MatchReport& rep) {
+    try {
+        check_requirements(a, ia, b, ib, rep.beta, rep);
+    } catch (const MatchError&) {
+        const double curved = facet_sag(*a.mesh, ia) + facet_sag(*b.mesh, ib);
+        if (o.beta > 0 || !(curved > rep.beta))
+            throw;
+        rep.beta = curved;
+        check_requirements(a, ia, b, ib, rep.beta, rep);
+    }
+}
+
 // Smallest scaled Jacobian (a degenerate hex counts as -1) of a side's input hexes outside its
 // region and inside it: one pass over the input, so that after matching only the region's hexes
 // need measuring again.
@@ -1742,7 +1793,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
     };
     InterfaceMesh ia = build_interface(*a.mesh, a.surface);
     InterfaceMesh ib = build_interface(*b.mesh, b.surface);
-    check_requirements(a, ia, b, ib, rep.beta, rep);
+    check_requirements(a, ia, b, ib, o, rep);
     const double h = std::min(ia.mean_edge, ib.mean_edge);
     set_tolerances(o, h, rep);
     const Index quads_a0 = static_cast<Index>(ia.quads.size());
@@ -2722,7 +2773,7 @@ InterfaceChords interface_chords(const HexMesh& a_in, const HexMesh& b_in, const
     build_region(b, region_layers(b, o));
     const InterfaceMesh ia = build_interface(*a.mesh, a.surface);
     const InterfaceMesh ib = build_interface(*b.mesh, b.surface);
-    check_requirements(a, ia, b, ib, rep.beta, rep);
+    check_requirements(a, ia, b, ib, o, rep);
     set_tolerances(o, std::min(ia.mean_edge, ib.mean_edge), rep);
     InterfaceChords out;
     out.surface_a = a.surface;

@@ -223,7 +223,9 @@ Action add_match(CLI::App& app) {
         "lie on each other within --beta) unless named. Chords (rows of quads) are paired "
         "across the interface; unpaired ones are inserted into the other side or extracted. "
         "Tolerances default to fractions of the interface's mean edge length h: delta 0.2 h, "
-        "gamma 0.75 h, beta 0.1 h. The output keeps each hex's block. A side that may not "
+        "gamma 0.75 h, beta 0.1 h (on a curved interface, if that is too tight, the sum of "
+        "the two surfaces' sags: flat quads cut across a curve). The output keeps each hex's "
+        "block. A side that may not "
         "change comes first in it, exactly as it was: its nodes and hexes keep their numbers "
         "(with --modify both, A comes first). The second side's block and surface ids are "
         "shifted if they collide with the first's.");
@@ -261,7 +263,9 @@ Action add_match(CLI::App& app) {
     cmd->add_option("--gamma", args->gamma, "relaxed pairing and dicing tolerance; 0: 0.75 h")
         ->default_val(0)
         ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--beta", args->beta, "surface coincidence tolerance (4.1); 0: 0.1 h")
+    cmd->add_option(
+           "--beta", args->beta,
+           "surface coincidence tolerance (4.1); 0: 0.1 h, or the sags of a curved interface")
         ->default_val(0)
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--surface-a", args->surface_a, "A's interface surface, id or name");

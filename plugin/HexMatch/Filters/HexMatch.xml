@@ -94,7 +94,9 @@
                             default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Surface coincidence tolerance, a length (Section 4.1, --beta): how far the
-        two interface surfaces may lie apart. 0: 0.1 h of the boundary quads.</Documentation>
+        two interface surfaces may lie apart. 0: 0.1 h of the boundary quads, or, on a curved
+        interface where that is too tight, the sum of the two surfaces' sags (how far their flat
+        quads leave the curve).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Smooth" command="SetSmooth" number_of_elements="1"
                          default_values="1">
