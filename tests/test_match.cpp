@@ -848,6 +848,38 @@ TEST(Match, PlateAgainstStiffenerInsertsExactlyTheMissingChords) {
     EXPECT_NEAR(volume(r.mesh), 21.0 * 24.0 * (4 + 6), 1e-10 * (21.0 * 24.0 * (4 + 6)));
 }
 
+// The plate graded (plate-graded-21x24.geo: along x by 1.08 per quad, along y finer at both
+// ends) against the same uniform stiffener. Its chords lie farther from the partners their order
+// gives them than the relaxed pairing allows (up to 9.5 of the stiffener's edges), which left
+// some unpaired: 4 of the plate's chords were extracted and 4 more inserted. On two mapped faces
+// the family is aligned again with the fewest unpaired, so again exactly the 8 + 6 missing
+// chords are inserted (or, with only the stiffener changing, its 8 + 6 extra ones extracted),
+// and the snap by many edges is smoothed from plain Laplacian sweeps too (without them, 0.572).
+TEST(Match, AGradedPlateStillGetsExactlyTheMissingChords) {
+    const HexMesh plate = io::read(resources / "plate-graded-21x24.msh");
+    const HexMesh stiffener = io::read(resources / "stiffener-29x30.msh");
+    for (Modify which : {Modify::a, Modify::b}) {
+        const MatchResult r = match_interface(plate, stiffener, modify(which));
+        const MatchReport& rep = r.report;
+        ASSERT_TRUE(rep.conforming);
+        EXPECT_EQ(rep.pairs_relaxed, 45);
+        if (which == Modify::a) {
+            EXPECT_EQ(rep.inserted_a, 8 + 6);
+            EXPECT_EQ(rep.quads_after, 29 * 30);
+            EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'),
+                      hex_positions(stiffener, nullptr, 'B'));
+        } else {
+            EXPECT_EQ(rep.extracted_b, 8 + 6);
+            EXPECT_EQ(rep.quads_after, 21 * 24);
+            EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'A'), hex_positions(plate, nullptr, 'A'));
+        }
+        EXPECT_EQ(rep.inserted_a + rep.extracted_a + rep.inserted_b + rep.extracted_b, 8 + 6);
+        EXPECT_GE(rep.after.min_scaled_jacobian, 0.5872);
+        expect_conforming(r.mesh, 0.0, 21, 24);
+        EXPECT_NEAR(volume(r.mesh), 21.0 * 24.0 * (4 + 6), 1e-10 * (21.0 * 24.0 * (4 + 6)));
+    }
+}
+
 // The same plate 8 layers deep: the plate's sheets now reach below the region matching may
 // change (depth 2 + 3 layers), so dicing is out and pairs of chords come from strip pillows.
 TEST(Match, DeepPlateGetsItsChordsFromPillowsWithinTheDepth) {
@@ -999,12 +1031,16 @@ TEST(Match, ReportedQualityIsThatOfTheMeshes) {
                      std::min(r.report.after.min_a, r.report.after.min_b));
 }
 
-// Table 2's fine stiffener: 2.3 : 1 (48 x 55 against 21 x 24), quality at least 0.4924.
+// Table 2's fine stiffener: 2.3 : 1 (48 x 55 against 21 x 24), quality at least 0.4924, and
+// exactly the 27 + 31 missing chords inserted (one of the plate's used to be extracted and
+// inserted again, its partner beyond the relaxed pairing's reach).
 TEST(Match, DensityRatioOf2Point3) {
     const HexMesh plate = io::read(resources / "plate-21x24.msh");
     const HexMesh fine = block(48, 55, 3, 21, 24, 1, 0, 2);
     const MatchResult r = match_interface(plate, fine, modify(Modify::a));
     ASSERT_TRUE(r.report.conforming);
+    EXPECT_EQ(r.report.inserted_a, (48 - 21) + (55 - 24));
+    EXPECT_EQ(r.report.extracted_a, 0);
     EXPECT_EQ(r.report.quads_after, 48 * 55);
     EXPECT_GE(r.report.after.min_scaled_jacobian, 0.4924);
     EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(fine, nullptr, 'B'));

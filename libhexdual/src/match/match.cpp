@@ -337,10 +337,14 @@ struct Pairing {
 };
 
 // Strict pairs (delta) and the relaxed, order-preserving alignment (gamma) per family.
+// `structured`: both interfaces were mapped (no irregular node) when matching began. A family
+// whose alignment then leaves more chords unpaired than the difference of its counts (a graded
+// side, whose chords lie farther from their partners than 2 gamma) is aligned again with the
+// fewest unpaired: each extra one would cost an extraction and an insertion where node moves do.
 // `kept_a` / `kept_b`: the distance trees of a side's chords, if that side keeps them from
 // round to round (a side that may not change keeps its interface); built here otherwise.
 Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const EditableMesh& mb,
-                    const InterfaceMesh& b, double delta, double gamma,
+                    const InterfaceMesh& b, double delta, double gamma, bool structured,
                     const std::vector<PolylineDistance>* kept_a = nullptr,
                     const std::vector<PolylineDistance>* kept_b = nullptr) {
     const auto to_b = segment_map(ma, a, mb, b);
@@ -381,7 +385,7 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
         std::vector<char> is_strict;
         std::vector<Aligned> seq;
     };
-    auto align = [&](std::vector<FrameChord>& la, std::vector<FrameChord>& lb) {
+    auto align = [&](std::vector<FrameChord>& la, std::vector<FrameChord>& lb, bool fewest_skips) {
         Aligned1 r;
         auto by_pos = [](const FrameChord& x, const FrameChord& y) {
             return x.position < y.position;
@@ -392,48 +396,90 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
         if (m == 0 || n == 0)
             return std::optional<Aligned1>{};
         // Monotone alignment: a gap costs gamma, a match its Definition-1 distance, allowed up
-        // to 2 gamma (where it is cheaper than leaving both chords unpaired).
+        // to 2 gamma (where it is cheaper than leaving both chords unpaired). With
+        // `fewest_skips`, the fewest chords are left unpaired (|m - n|: every chord of the
+        // family's smaller side is paired), any match allowed, and of those alignments the one
+        // whose matches lie closest in sum is taken.
         std::vector<double> cost((m + 1) * (n + 1), inf);
+        std::vector<std::size_t> skips(fewest_skips ? (m + 1) * (n + 1) : 0, 0);
         std::vector<char> how((m + 1) * (n + 1), 0);         // 1 match, 2 skip a, 3 skip b
         std::vector<double> matched((m + 1) * (n + 1), inf); // the gap of the match into (i, j)
         auto at = [&](std::size_t i, std::size_t j) { return i * (n + 1) + j; };
-        // Each cell takes the first cheapest of: the match from (i-1, j-1), skipping a's chord
-        // from (i-1, j), skipping b's from (i, j-1). The skips are priced first, so the match's
-        // gap need only be found exactly when it could win: the walk stops as soon as it cannot.
         cost[at(0, 0)] = 0;
-        for (std::size_t i = 0; i <= m; ++i)
-            for (std::size_t j = 0; j <= n; ++j) {
-                if (i == 0 && j == 0)
-                    continue;
-                const double sa = i > 0 ? cost[at(i - 1, j)] + gamma : inf;
-                const double sb = j > 0 ? cost[at(i, j - 1)] + gamma : inf;
-                double cur = inf;
-                char h = 0;
-                if (i > 0 && j > 0 && cost[at(i - 1, j - 1)] < inf &&
-                    std::abs(la[i - 1].position - lb[j - 1].position) < 3 * gamma) {
-                    const double c = cost[at(i - 1, j - 1)];
-                    // (The margin keeps every gap that could tie with a skip exact.)
-                    const double stop = std::min(2 * gamma, std::min(sa, sb) - c + 1e-9 * gamma);
-                    if (stop > 0) {
-                        const double g = gap(la[i - 1].index, lb[j - 1].index, stop);
-                        matched[at(i, j)] = g; // (exact when below stop)
-                        if (g < 2 * gamma) {
-                            cur = c + g;
-                            h = 1;
+        if (fewest_skips) {
+            // (Only cells from which |m - n| skips are still enough can be on such a path: the
+            // smaller side's chords are all matched, so i - j stays between 0 and m - n, or
+            // j - i between 0 and n - m.)
+            auto before = [&](std::size_t i, std::size_t j, std::size_t ki, std::size_t kj) {
+                return std::pair{skips[at(ki, kj)] + (ki != i - 1 || kj != j - 1 ? 1 : 0),
+                                 cost[at(ki, kj)]};
+            };
+            for (std::size_t i = 0; i <= m; ++i)
+                for (std::size_t j = 0; j <= n; ++j) {
+                    if ((i == 0 && j == 0) ||
+                        (m <= n ? j < i || j - i > n - m : i < j || i - j > m - n))
+                        continue;
+                    std::pair<std::size_t, double> best{0, inf};
+                    char h = 0;
+                    if (i > 0 && j > 0 && cost[at(i - 1, j - 1)] < inf) {
+                        const double g = gap(la[i - 1].index, lb[j - 1].index, inf);
+                        matched[at(i, j)] = g;
+                        best = before(i, j, i - 1, j - 1);
+                        best.second += g;
+                        h = 1;
+                    }
+                    if (i > 0 && cost[at(i - 1, j)] < inf && before(i, j, i - 1, j) < best) {
+                        best = before(i, j, i - 1, j);
+                        h = 2;
+                    }
+                    if (j > 0 && cost[at(i, j - 1)] < inf && before(i, j, i, j - 1) < best) {
+                        best = before(i, j, i, j - 1);
+                        h = 3;
+                    }
+                    skips[at(i, j)] = best.first;
+                    cost[at(i, j)] = best.second;
+                    how[at(i, j)] = h;
+                }
+        } else {
+            // Each cell takes the first cheapest of: the match from (i-1, j-1), skipping a's
+            // chord from (i-1, j), skipping b's from (i, j-1). The skips are priced first, so the
+            // match's gap need only be found exactly when it could win: the walk stops as soon as
+            // it cannot.
+            for (std::size_t i = 0; i <= m; ++i)
+                for (std::size_t j = 0; j <= n; ++j) {
+                    if (i == 0 && j == 0)
+                        continue;
+                    const double sa = i > 0 ? cost[at(i - 1, j)] + gamma : inf;
+                    const double sb = j > 0 ? cost[at(i, j - 1)] + gamma : inf;
+                    double cur = inf;
+                    char h = 0;
+                    if (i > 0 && j > 0 && cost[at(i - 1, j - 1)] < inf &&
+                        std::abs(la[i - 1].position - lb[j - 1].position) < 3 * gamma) {
+                        const double c = cost[at(i - 1, j - 1)];
+                        // (The margin keeps every gap that could tie with a skip exact.)
+                        const double stop =
+                            std::min(2 * gamma, std::min(sa, sb) - c + 1e-9 * gamma);
+                        if (stop > 0) {
+                            const double g = gap(la[i - 1].index, lb[j - 1].index, stop);
+                            matched[at(i, j)] = g; // (exact when below stop)
+                            if (g < 2 * gamma) {
+                                cur = c + g;
+                                h = 1;
+                            }
                         }
                     }
+                    if (sa < cur) {
+                        cur = sa;
+                        h = 2;
+                    }
+                    if (sb < cur) {
+                        cur = sb;
+                        h = 3;
+                    }
+                    cost[at(i, j)] = cur;
+                    how[at(i, j)] = h;
                 }
-                if (sa < cur) {
-                    cur = sa;
-                    h = 2;
-                }
-                if (sb < cur) {
-                    cur = sb;
-                    h = 3;
-                }
-                cost[at(i, j)] = cur;
-                how[at(i, j)] = h;
-            }
+        }
         for (std::size_t i = m, j = n; i > 0 || j > 0;) {
             const char h = how[at(i, j)];
             if (h == 1) {
@@ -460,12 +506,18 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
         fams.push_back(&lists);
     std::vector<std::optional<Aligned1>> aligned(fams.size());
     const std::size_t half = fams.size() / 2;
+    auto align_family = [&](std::size_t f) {
+        auto& [la, lb] = *fams[f];
+        aligned[f] = align(la, lb, false);
+        if (structured && aligned[f] && aligned[f]->pairs.size() < std::min(la.size(), lb.size()))
+            aligned[f] = align(la, lb, true);
+    };
     auto later = std::async(fams.size() >= 2 ? std::launch::async : std::launch::deferred, [&] {
         for (std::size_t f = half; f < fams.size(); ++f)
-            aligned[f] = align(fams[f]->first, fams[f]->second);
+            align_family(f);
     });
     for (std::size_t f = 0; f < half; ++f)
-        aligned[f] = align(fams[f]->first, fams[f]->second);
+        align_family(f);
     later.get();
     Pairing out;
     std::vector<char> used_a(a.chords.size(), 0), used_b(b.chords.size(), 0);
@@ -1802,6 +1854,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
     rep.chords_b = static_cast<Index>(ib.chords.size());
     rep.irregular_a = irregular_nodes(ia);
     rep.irregular_b = irregular_nodes(ib);
+    const bool structured = rep.irregular_a == 0 && rep.irregular_b == 0; // mapped on both
     lap("checks");
 
     const int max_ops =
@@ -1889,7 +1942,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
         }
         last_chords_a = static_cast<Index>(ia.chords.size());
         last_chords_b = static_cast<Index>(ib.chords.size());
-        Pairing P = pair_chords(*a.mesh, ia, *b.mesh, ib, rep.delta, rep.gamma,
+        Pairing P = pair_chords(*a.mesh, ia, *b.mesh, ib, rep.delta, rep.gamma, structured,
                                 a.modifiable ? nullptr : &kept_a, b.modifiable ? nullptr : &kept_b);
         pairing_seconds += std::chrono::duration<double>(Clock::now() - tp).count();
         if (first) {
@@ -2136,11 +2189,12 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                 };
                 auto repair = [&]() {
                     const InterfaceMesh nx = build_interface(m, x.surface);
-                    Pairing np = sname == 'A'
-                                     ? pair_chords(*a.mesh, nx, *b.mesh, ib, rep.delta, rep.gamma,
-                                                   nullptr, b.modifiable ? nullptr : &kept_b)
-                                     : pair_chords(*a.mesh, ia, *b.mesh, nx, rep.delta, rep.gamma,
-                                                   a.modifiable ? nullptr : &kept_a, nullptr);
+                    Pairing np =
+                        sname == 'A'
+                            ? pair_chords(*a.mesh, nx, *b.mesh, ib, rep.delta, rep.gamma,
+                                          structured, nullptr, b.modifiable ? nullptr : &kept_b)
+                            : pair_chords(*a.mesh, ia, *b.mesh, nx, rep.delta, rep.gamma,
+                                          structured, a.modifiable ? nullptr : &kept_a, nullptr);
                     return std::pair{nx, np};
                 };
                 // The column collapses of a choice (each a quad's nodes and the diagonal whose
@@ -2497,12 +2551,23 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
             // A poor result is smoothed again, from other starts: below acceptable_quality, or,
             // with a looser pairing (whose match must keep the input's own minimum to end the
             // retries), below the input's minimum. (That is known once the second thread is
-            // joined, which is otherwise left to run on while smoothing.)
+            // joined, which is otherwise left to run on while smoothing.) After a snap by more
+            // than two edges, also below the input's minimum: such a snap (a graded side's
+            // chords paired across its grading, 9.5 edges on a plate graded 1.08 against a
+            // uniform one) shears the layers under the interface further than the guarded
+            // passes, moving one node at a time, can undo (0.572 there; 0.985 after the plain
+            // sweeps of the second start). On the benchmark the snap is 1.2 edges at most.
             auto input_min = [&] {
                 outside();
                 return rep.before.min_scaled_jacobian;
             };
-            so.retry_below = loosened ? input_min() : o.acceptable_quality;
+            double farthest = 0;
+            for (const auto& [v, d] : *so.carry)
+                farthest = std::max(farthest, norm(d));
+            const bool far_snap = farthest > 2 * std::min(ia.mean_edge, ib.mean_edge);
+            so.retry_below = loosened   ? input_min()
+                             : far_snap ? std::max(o.acceptable_quality, input_min())
+                                        : o.acceptable_quality;
             so.threads = 2; // (large regions only; the split is the same on any machine)
             smooth(*s->mesh, nodes, so);
         }
@@ -2784,7 +2849,8 @@ InterfaceChords interface_chords(const HexMesh& a_in, const HexMesh& b_in, const
     for (const auto& [I, list] : {std::pair{&ia, &out.a}, std::pair{&ib, &out.b}})
         for (const IChord& c : I->chords)
             list->push_back({c.polyline, c.closed, -1, false});
-    const Pairing P = pair_chords(*a.mesh, ia, *b.mesh, ib, out.delta, out.gamma);
+    const Pairing P = pair_chords(*a.mesh, ia, *b.mesh, ib, out.delta, out.gamma,
+                                  irregular_nodes(ia) == 0 && irregular_nodes(ib) == 0);
     for (std::size_t k = 0; k < P.pairs.size(); ++k) {
         const auto [i, j] = P.pairs[k];
         out.a[i].partner = j;
