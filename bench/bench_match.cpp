@@ -85,6 +85,15 @@ void BM_Match_shallow(benchmark::State& state) {
 }
 BENCHMARK(BM_Match_shallow)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// A thin plate (B, 100 x 100 x 4, changing) against a finer face (A, 140 x 140 x 6): B's sheets
+// stay within the region it may change, so its 40 + 40 missing chords come from dicing. On two
+// mapped faces every planned dice is done in one round; one dice per round of pairing took 80
+// rounds.
+void BM_Match_thin_plate(benchmark::State& state) {
+    match_files(state, blocks(140, 6, 100, 4));
+}
+BENCHMARK(BM_Match_thin_plate)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 } // namespace
 
 BENCHMARK_MAIN();

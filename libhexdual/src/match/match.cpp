@@ -2019,11 +2019,24 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
             const InterfaceMesh& it = t == &a ? ia : ib;
             const auto plans = dice_plans(P, t->name, 1.5 * it.mean_edge);
             std::vector<DicePlan> global;
+            // On two mapped faces every planned dice is done in this round: the plans' sheets
+            // are distinct (each unpaired chord is given to one pair), and a dice's copies pair
+            // with the run it was planned for. (A plate of 100 x 100 quads against 140 x 140 took
+            // 80 rounds of pairing, one per dice, 1.8 s of its 2.4 s.) A chord whose first edge
+            // a dice of this round has split shares that sheet: it was diced with it. Elsewhere
+            // one dice per round: on a paved face the copies may pair with nothing, which the
+            // next pairing shows.
+            bool diced = false;
             for (const DicePlan& d : plans) {
                 // (The copies of a fruitless dice lie within gamma of the chord it copied.)
                 if (!o.repeat_fruitless_dice && t->changed_through() && !fruitless.empty() &&
                     near_one_of(fruitless, t->name, it.chords[d.chord], rep.gamma))
                     continue;
+                if (diced) {
+                    const auto e = it.chords[d.chord].edges.front();
+                    if (t->mesh->hexes_of_edge(e[0], e[1]).empty())
+                        continue;
+                }
                 const Index before = t->mesh->num_live_hexes();
                 Attempt at = dice_chord(*t, it, d.chord, d.copies, o);
                 if (!at.done) {
@@ -2041,9 +2054,12 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                     {at.kind, t->name, at.detail, before, t->mesh->num_live_hexes()});
                 ++ops_done;
                 progressed = true;
-                last_dice =
-                    Diced{t->name, it.chords[d.chord].polyline, P.un_a.size() + P.un_b.size()};
-                break;
+                if (!diced)
+                    last_dice =
+                        Diced{t->name, it.chords[d.chord].polyline, P.un_a.size() + P.un_b.size()};
+                diced = true;
+                if (!structured || out_of_ops())
+                    break;
             }
             if (progressed || out_of_ops())
                 break;
