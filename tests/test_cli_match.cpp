@@ -120,7 +120,9 @@ TEST(CliMatch, CannotMatchExitsThreeAndWritesNothing) {
 // stiffener's 29 x 30 face: neither face has irregular nodes) changing, then by a deeper one
 // until B is changed through (depth 4: its region is all of it), then by ones with two, three
 // and four times the derived gamma. The message lists them, and advises only what was not tried.
-// Every attempt leaves 12 chords unpaired: the first is the one reported.
+// Every attempt leaves 12 chords unpaired but the second: B alone would give up all 14 of its
+// extra chords within its region of 5 layers, a layer sheet each, so it stops at once. The first
+// is the one reported.
 TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
     Dir dir;
     const auto r = run("match " + (resources / "plate-21x24.msh").string() + " " +
@@ -128,7 +130,7 @@ TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
                        " --modify both --max-operations 2 --report " + (dir / "r.json"));
     EXPECT_EQ(r.code, 3) << r.out;
     EXPECT_NE(r.out.find("Attempts: 1: both sides, depth 2, 12 chord(s) unpaired; 2: B only, "
-                         "depth 2, 12 chord(s) unpaired; 3: B only, depth 4, 12 chord(s) "
+                         "depth 2, 14 chord(s) unpaired; 3: B only, depth 4, 12 chord(s) "
                          "unpaired (changed through); 4: B only, depth 4, gamma 1.14, 12 "
                          "chord(s) unpaired (changed through); 5: B only, depth 4, gamma 1.71, "
                          "12 chord(s) unpaired (changed through); 6: B only, depth 4, gamma "

@@ -880,6 +880,40 @@ TEST(Match, AGradedPlateStillGetsExactlyTheMissingChords) {
     }
 }
 
+// Only the stiffener changing, it must give up 8 + 6 chords. At depth 2 its region (5 of its 6
+// layers) is not all of it, and each chord would go through a layer sheet of its own (Figure
+// 17), a layer of the interface's quads diced in for it: 14 of them turned 5,220 hexes into
+// 12,684 at a minimum of 0.017. Such an attempt stops before any operation, saying why; the
+// next, at depth 4, takes the 14 sheets out whole.
+TEST(Match, AMappedSideGivingUpMoreChordsThanItsRegionHasLayersGoesDeeper) {
+    const HexMesh plate = io::read(resources / "plate-21x24.msh");
+    const HexMesh stiffener = io::read(resources / "stiffener-29x30.msh");
+    try {
+        (void)match_interface(plate, stiffener, one_attempt(modify(Modify::b)));
+        ADD_FAILURE() << "matched within 2 layers";
+    } catch (const MatchError& e) {
+        EXPECT_TRUE(e.operations().empty());
+        ASSERT_EQ(e.report().unmatched.size(), 14u);
+        for (const auto& u : e.report().unmatched) {
+            EXPECT_EQ(u.side, 'B');
+            EXPECT_NE(u.reason.find("would take a layer sheet each"), std::string::npos)
+                << u.reason;
+        }
+    }
+    const MatchResult r = match_interface(plate, stiffener, modify(Modify::b));
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming);
+    ASSERT_EQ(rep.attempts.size(), 2u);
+    EXPECT_EQ(rep.attempts[0].operations, 0);
+    EXPECT_EQ(rep.attempts[1].depth, 4);
+    EXPECT_EQ(rep.extracted_b, 8 + 6);
+    EXPECT_EQ(rep.operations.at("column_collapse"), 0);
+    EXPECT_EQ(rep.after.elements_b, 21 * 24 * 6);
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.5872);
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'A'), hex_positions(plate, nullptr, 'A'));
+    expect_conforming(r.mesh, 0.0, 21, 24);
+}
+
 // The same plate 8 layers deep: the plate's sheets now reach below the region matching may
 // change (depth 2 + 3 layers), so dicing is out and pairs of chords come from strip pillows.
 TEST(Match, DeepPlateGetsItsChordsFromPillowsWithinTheDepth) {

@@ -1914,7 +1914,8 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
     std::size_t fewest = std::numeric_limits<std::size_t>::max();
     int ops_at_fewest = 0, stall_after = 0;
     bool stalled = false;
-    bool diced_thin = false; // stalled by min_diced_edge
+    bool diced_thin = false;  // stalled by min_diced_edge
+    char thinned_locally = 0; // stalled: the side that would give up too many chords locally
     auto out_of_ops = [&] { return ops_done >= max_ops || stalled; };
     // Dices that left no fewer chords unpaired, for MatchOptions::repeat_fruitless_dice.
     struct Diced {
@@ -1952,6 +1953,22 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
             a.layers_wanted = static_cast<int>(P.un_a.size()) + 2;
             b.layers_wanted = static_cast<int>(P.un_b.size()) + 2;
             stall_after = std::max(32, 2 * static_cast<int>(first_unpaired));
+            // On two mapped faces, a side that can only give its unpaired chords up (the other
+            // may not change) and is not changed through extracts each through a layer sheet
+            // of its own (Figure 17), a layer of the interface's quads diced or pillowed in for
+            // it. More of them than the region has layers make it a stack of thin layers with
+            // sheared transitions (the stiffener giving up 14 chords at depth 2: 5,220 hexes
+            // to 12,684, at 0.017; 140 x 140 giving up 80: 78 s, and no match). Such an attempt
+            // stops at once; the next, deeper, takes the sheets out whole.
+            for (Side* t : {&a, &b}) {
+                const Side& other = t == &a ? b : a;
+                const auto& un = t == &a ? P.un_a : P.un_b;
+                if (structured && t->modifiable && !other.modifiable && !t->changed_through() &&
+                    static_cast<int>(un.size()) > region_layers(*t, o)) {
+                    thinned_locally = t->name;
+                    stalled = true;
+                }
+            }
         }
         if (last_dice && P.un_a.size() + P.un_b.size() >= last_dice->unpaired_before) {
             ++rep.fruitless_dice;
@@ -2490,6 +2507,14 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                         u.reason += " (every chord was paired " + since + " operations ago)";
                 } else if (ops_done >= max_ops) {
                     u.reason = "operation limit reached";
+                } else if (thinned_locally == u.side) {
+                    u.reason = "giving up " +
+                               std::to_string(u.side == 'A' ? P.un_a.size() : P.un_b.size()) +
+                               " chords within " +
+                               std::to_string(region_layers(u.side == 'A' ? a : b, o)) +
+                               " layers (depth " + std::to_string(o.depth) +
+                               " + 3) would take a layer sheet each (Figure 17), more layers "
+                               "than the region has: its sheets must go whole, deeper";
                 } else if (diced_thin) {
                     u.reason = "no progress: a sheet diced again and again, its copies pairing "
                                "with nothing, would be diced into copies thinner than " +
