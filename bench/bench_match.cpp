@@ -94,6 +94,16 @@ void BM_Match_thin_plate(benchmark::State& state) {
 }
 BENCHMARK(BM_Match_thin_plate)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The other way round: the finer face (B, 140 x 140 x 6) changing gives up its 40 + 40 extra
+// chords to a coarser one that stays (A, 100 x 100 x 4). At depth 2 it would give up more chords
+// than its region has layers, a layer sheet each (Figure 17), so that attempt stops at once; at
+// depth 4 it is changed through, and the sheets go whole, all in one round. (Before both, 78 s
+// in the first attempt and 80 rounds of pairing in the second.)
+void BM_Match_thinning(benchmark::State& state) {
+    match_files(state, blocks(100, 4, 140, 6));
+}
+BENCHMARK(BM_Match_thinning)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 } // namespace
 
 BENCHMARK_MAIN();

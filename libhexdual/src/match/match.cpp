@@ -2381,6 +2381,12 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                 const char fq = q.order.empty() ? 'z' : q.order.front();
                 return fp < fq; // 'i' before 'x'
             });
+            // On two mapped faces, once a side changed through has given up a chord, its
+            // other chords to give up go in the same round: their sheets go whole and are
+            // distinct, so each extraction leaves the others as they were. (A 140 x 140 face
+            // giving up 80 chords took 80 rounds of pairing, 2.3 s of its 3.5 s.) A chord whose
+            // first edge an extraction of this round has taken away waits for the next round.
+            char batch = 0;
             for (const Todo& t : todo) {
                 const char sname = t.side;
                 Side& x = sname == 'A' ? a : b;
@@ -2408,8 +2414,24 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                     ++ops_done;
                     progressed = true;
                 };
+                if (batch) {
+                    if (sname != batch || t.order.empty() || t.order.front() != 'x')
+                        continue;
+                    const auto e = c.edges.front();
+                    if (x.mesh->hexes_of_edge(e[0], e[1]).empty())
+                        continue;
+                    const Index before = x.mesh->num_live_hexes();
+                    const std::size_t logged = result.operations.size();
+                    Attempt at = extract_chord(x, ix, c, o, rep, result.operations);
+                    if (at.done)
+                        record(x, at, before, logged, at.detail);
+                    if (out_of_ops())
+                        break;
+                    continue;
+                }
                 const auto& order = t.order;
                 std::string why;
+                char done = 0;
                 for (char op : order) {
                     const Index before = (op == 'i' ? y : x).mesh->num_live_hexes();
                     const std::size_t logged = result.operations.size();
@@ -2422,7 +2444,13 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                         continue;
                     }
                     record(op == 'i' ? y : x, at, before, logged, at.detail);
+                    done = op;
                     break;
+                }
+                if (progressed && done == 'x' && structured && x.changed_through() &&
+                    !out_of_ops()) {
+                    batch = sname;
+                    continue;
                 }
                 if (progressed)
                     break;
