@@ -1,7 +1,7 @@
 // plate-21x24.geo with graded spacing: along x the quads grow by 1.08 from one to the next (from
 // 0.42 to 1.94 wide), along y they are finer at both ends (a bump of 0.3). Against the uniform
-// 29 x 30 stiffener (stiffener-29x30.geo) its chords lie up to 9.5 of the stiffener's edges from
-// the partners the order of the chords gives them (tests/test_match.cpp).
+// 29 x 30 stiffener (stiffener-29x30.geo) its chords lie farther from the partners the order of
+// the chords gives them than the relaxed pairing allows (tests/test_match.cpp).
 SetFactory("Built-in");
 nx = DefineNumber[21, Name "Parameters/quads along x"];
 ny = DefineNumber[24, Name "Parameters/quads along y"];

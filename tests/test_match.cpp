@@ -850,14 +850,29 @@ TEST(Match, PlateAgainstStiffenerInsertsExactlyTheMissingChords) {
 
 // The plate graded (plate-graded-21x24.geo: along x by 1.08 per quad, along y finer at both
 // ends) against the same uniform stiffener. Its chords lie farther from the partners their order
-// gives them than the relaxed pairing allows (up to 9.5 of the stiffener's edges), which left
-// some unpaired: 4 of the plate's chords were extracted and 4 more inserted. On two mapped faces
-// the family is aligned again with the fewest unpaired, so again exactly the 8 + 6 missing
-// chords are inserted (or, with only the stiffener changing, its 8 + 6 extra ones extracted),
-// and the snap by many edges is smoothed from plain Laplacian sweeps too (without them, 0.572).
+// gives them than the relaxed pairing allows (2 gamma), which left some unpaired: 4 of the
+// plate's chords were extracted and 4 more inserted. On two mapped faces the family is aligned
+// again with the fewest unpaired and the closest pairs, so every plate chord is paired to one
+// within 4 of the stiffener's edges, 3.2 (an alignment whose cost was never found paired them up
+// to 9.5 edges apart), exactly the 8 + 6 missing chords are inserted (or, with only the stiffener
+// changing, its 8 + 6 extra ones extracted), and the snap of 2 edges and more is smoothed from
+// the second starts too (without them, 0.904).
 TEST(Match, AGradedPlateStillGetsExactlyTheMissingChords) {
     const HexMesh plate = io::read(resources / "plate-graded-21x24.msh");
     const HexMesh stiffener = io::read(resources / "stiffener-29x30.msh");
+    const InterfaceChords chords = interface_chords(plate, stiffener);
+    auto centre = [](const std::vector<Vec3>& line) {
+        Vec3 c{};
+        for (const Vec3& p : line)
+            c = c + (1.0 / static_cast<double>(line.size())) * p;
+        return c;
+    };
+    ASSERT_EQ(chords.a.size(), 21u + 24u);
+    for (const InterfaceChord& c : chords.a) {
+        ASSERT_GE(c.partner, 0);
+        const auto& partner = chords.b[static_cast<std::size_t>(c.partner)].polyline;
+        EXPECT_LE(norm(centre(c.polyline) - centre(partner)), 4 * 24.0 / 30.0);
+    }
     for (Modify which : {Modify::a, Modify::b}) {
         const MatchResult r = match_interface(plate, stiffener, modify(which));
         const MatchReport& rep = r.report;

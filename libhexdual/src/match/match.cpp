@@ -401,43 +401,47 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
         // family's smaller side is paired), any match allowed, and of those alignments the one
         // whose matches lie closest in sum is taken.
         std::vector<double> cost((m + 1) * (n + 1), inf);
-        std::vector<std::size_t> skips(fewest_skips ? (m + 1) * (n + 1) : 0, 0);
         std::vector<char> how((m + 1) * (n + 1), 0);         // 1 match, 2 skip a, 3 skip b
         std::vector<double> matched((m + 1) * (n + 1), inf); // the gap of the match into (i, j)
         auto at = [&](std::size_t i, std::size_t j) { return i * (n + 1) + j; };
         cost[at(0, 0)] = 0;
         if (fewest_skips) {
-            // (Only cells from which |m - n| skips are still enough can be on such a path: the
-            // smaller side's chords are all matched, so i - j stays between 0 and m - n, or
-            // j - i between 0 and n - m.)
-            auto before = [&](std::size_t i, std::size_t j, std::size_t ki, std::size_t kj) {
-                return std::pair{skips[at(ki, kj)] + (ki != i - 1 || kj != j - 1 ? 1 : 0),
-                                 cost[at(ki, kj)]};
-            };
+            // Every chord of the smaller side is paired, so only the larger side's chords are
+            // left alone, |m - n| of them, and the walk keeps to a band: j - i between 0 and
+            // n - m (or i - j between 0 and m - n). Every such alignment leaves as many alone,
+            // so leaving one costs nothing here, and of them the one whose pairs lie closest in
+            // sum is taken: a pair's gap need only be found exactly where it could win.
+            const bool a_smaller = m <= n;
+            const std::size_t width = a_smaller ? n - m : m - n;
             for (std::size_t i = 0; i <= m; ++i)
                 for (std::size_t j = 0; j <= n; ++j) {
-                    if ((i == 0 && j == 0) ||
-                        (m <= n ? j < i || j - i > n - m : i < j || i - j > m - n))
+                    const std::size_t off = a_smaller ? j - i : i - j; // (wraps when negative)
+                    if ((i == 0 && j == 0) || (a_smaller ? j < i : i < j) || off > width)
                         continue;
-                    std::pair<std::size_t, double> best{0, inf};
+                    // Leaving the larger side's chord alone: from (i, j - 1), or (i - 1, j).
+                    const double alone = off == 0    ? inf
+                                         : a_smaller ? cost[at(i, j - 1)]
+                                                     : cost[at(i - 1, j)];
+                    double cur = inf;
                     char h = 0;
                     if (i > 0 && j > 0 && cost[at(i - 1, j - 1)] < inf) {
-                        const double g = gap(la[i - 1].index, lb[j - 1].index, inf);
-                        matched[at(i, j)] = g;
-                        best = before(i, j, i - 1, j - 1);
-                        best.second += g;
-                        h = 1;
+                        const double c = cost[at(i - 1, j - 1)];
+                        // (The margin keeps every gap that could tie with leaving one exact.)
+                        const double stop = alone < inf ? alone - c + 1e-9 * gamma : inf;
+                        if (stop > 0) {
+                            const double g = gap(la[i - 1].index, lb[j - 1].index, stop);
+                            matched[at(i, j)] = g;
+                            if (g < stop) {
+                                cur = c + g;
+                                h = 1;
+                            }
+                        }
                     }
-                    if (i > 0 && cost[at(i - 1, j)] < inf && before(i, j, i - 1, j) < best) {
-                        best = before(i, j, i - 1, j);
-                        h = 2;
+                    if (alone < cur) {
+                        cur = alone;
+                        h = a_smaller ? 3 : 2;
                     }
-                    if (j > 0 && cost[at(i, j - 1)] < inf && before(i, j, i, j - 1) < best) {
-                        best = before(i, j, i, j - 1);
-                        h = 3;
-                    }
-                    skips[at(i, j)] = best.first;
-                    cost[at(i, j)] = best.second;
+                    cost[at(i, j)] = cur;
                     how[at(i, j)] = h;
                 }
         } else {
@@ -2622,10 +2626,10 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
             // retries), below the input's minimum. (That is known once the second thread is
             // joined, which is otherwise left to run on while smoothing.) After a snap by more
             // than two edges, also below the input's minimum: such a snap (a graded side's
-            // chords paired across its grading, 9.5 edges on a plate graded 1.08 against a
-            // uniform one) shears the layers under the interface further than the guarded
-            // passes, moving one node at a time, can undo (0.572 there; 0.985 after the plain
-            // sweeps of the second start). On the benchmark the snap is 1.2 edges at most.
+            // chords paired across its grading, 2.06 edges on a plate graded 1.08 against a
+            // uniform one) shears the layers under the interface more than the guarded passes,
+            // moving one node at a time, undo (0.904 there; 0.999 after the second starts). On
+            // the benchmark the snap is 1.2 edges at most.
             auto input_min = [&] {
                 outside();
                 return rep.before.min_scaled_jacobian;
