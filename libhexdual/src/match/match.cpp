@@ -1031,6 +1031,14 @@ std::string located(const EditableMesh& m, const Refusal& r) {
            "; these ids are of the region matching cut out, not of the input)";
 }
 
+// Whether an operation since interface I was built has taken chord c's first edge away (a dice
+// split it, an extraction collapsed it): c's sheet went with that operation's, and c waits for
+// the next round, whose interface is built anew.
+bool first_edge_gone(const EditableMesh& m, const IChord& c) {
+    const auto e = c.edges.front();
+    return m.hexes_of_edge(e[0], e[1]).empty();
+}
+
 // Dice the sheet of chord ci of `side` into k, if the sheet stays within the region.
 Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const MatchOptions& o) {
     Attempt at;
@@ -2053,11 +2061,8 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                 if (!o.repeat_fruitless_dice && t->changed_through() && !fruitless.empty() &&
                     near_one_of(fruitless, t->name, it.chords[d.chord], rep.gamma))
                     continue;
-                if (diced) {
-                    const auto e = it.chords[d.chord].edges.front();
-                    if (t->mesh->hexes_of_edge(e[0], e[1]).empty())
-                        continue;
-                }
+                if (diced && first_edge_gone(*t->mesh, it.chords[d.chord]))
+                    continue;
                 const Index before = t->mesh->num_live_hexes();
                 Attempt at = dice_chord(*t, it, d.chord, d.copies, o);
                 if (!at.done) {
@@ -2419,10 +2424,8 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                     progressed = true;
                 };
                 if (batch) {
-                    if (sname != batch || t.order.empty() || t.order.front() != 'x')
-                        continue;
-                    const auto e = c.edges.front();
-                    if (x.mesh->hexes_of_edge(e[0], e[1]).empty())
+                    if (sname != batch || t.order.empty() || t.order.front() != 'x' ||
+                        first_edge_gone(*x.mesh, c))
                         continue;
                     const Index before = x.mesh->num_live_hexes();
                     const std::size_t logged = result.operations.size();
