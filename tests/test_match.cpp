@@ -609,7 +609,7 @@ TEST(Match, ChordsCrossingDifferentlyAreGivenUpInTurn) {
 // paired, but one of B's crosses the others differently from its partner, and giving up the
 // chords that cross differently and taking them again (16 times) does not make them agree;
 // after 32 operations the progress rule stops the run. The chord reported says so, not that "at
-// least 0" chords were left unpaired. (Paved against paved is matched on 1 of 6 pairs: see the
+// least 0" chords were left unpaired. (Paved against paved is matched on 2 of 6 pairs: see the
 // README.)
 TEST(Match, AChordPairedButCrossingDifferentlyIsReportedSo) {
     const HexMesh a = io::read(resources / "paved-coarse-a.msh");
@@ -634,6 +634,35 @@ TEST(Match, AChordPairedButCrossingDifferentlyIsReportedSo) {
         EXPECT_EQ(rep.unmatched[0].reason.find("at least 0"), std::string::npos);
         EXPECT_GT(rep.crossing_give_ups, 1);
     }
+}
+
+// Two paved faces: the coarse one (A: 119 quads, 20 chords) and the finest
+// (resources/paved-fine-b.geo: 381 quads, 36 chords, swept up as block B), only B changing,
+// through its eight layers. B gives up its unpaired chords and takes A's, and each chord it
+// takes is asked to cross B's paired chords as its partner crosses theirs, in the same order.
+// (The nearest edge string alone crossed chords paired elsewhere, or missed one: the run went
+// round and ended with 25 chords unpaired.) B ends with A's face, swept through its 8 layers.
+TEST(Match, APavedFaceTakesTheChordsOfAnotherCrossingAsTheirPartnersDo) {
+    const HexMesh a = io::read(resources / "paved-coarse-a.msh");
+    const HexMesh b = io::read(resources / "paved-fine-b.msh");
+    MatchOptions o = one_attempt(modify(Modify::b));
+    o.depth = 8;
+    const MatchResult r = match_interface(a, b, o);
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming);
+    EXPECT_EQ(rep.chords_a, 20);
+    EXPECT_EQ(rep.chords_b, 36);
+    EXPECT_GT(rep.irregular_a, 0);
+    EXPECT_GT(rep.irregular_b, 0);
+    EXPECT_EQ(rep.chords_b + rep.inserted_b - rep.extracted_b, 20); // B ends with A's chords
+    EXPECT_EQ(rep.inserted_a + rep.extracted_a, 0);
+    EXPECT_EQ(rep.quads_after, 119);
+    EXPECT_EQ(rep.after.elements_a, a.num_hexes());
+    EXPECT_EQ(rep.after.elements_b, 119 * 8);
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'A'), hex_positions(a, nullptr, 'A'));
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335); // the paper's Table 1
+    expect_conforming(r.mesh, 4.0, 10, 10);
+    EXPECT_NEAR(volume(r.mesh), volume(a) + volume(b), 1e-9 * volume(r.mesh));
 }
 
 // The coarse paved face swept 20 layers deep (resources/paved-deep-a.geo) against the 10 x 10

@@ -546,6 +546,71 @@ Pairing pair_chords(const EditableMesh& ma, const InterfaceMesh& a, const Editab
     return out;
 }
 
+// A chord, named by its first edge (the same chord from round to round while its quads stay).
+std::uint64_t chord_key(const IChord& c) {
+    return edge_key(c.edges.front()[0], c.edges.front()[1]);
+}
+
+// The chords that chord ci of I crosses, in walk order (their chord_key()s); nullopt if it
+// crosses itself.
+std::optional<std::vector<std::uint64_t>> crossed_by(const InterfaceMesh& I, int ci) {
+    std::vector<std::array<int, 2>> through(I.quads.size(), {-1, -1});
+    for (int c = 0; c < static_cast<int>(I.chords.size()); ++c)
+        for (int q : I.chords[static_cast<std::size_t>(c)].quads) {
+            auto& t = through[static_cast<std::size_t>(q)];
+            (t[0] < 0 ? t[0] : t[1]) = c;
+        }
+    std::vector<std::uint64_t> out;
+    for (int q : I.chords[static_cast<std::size_t>(ci)].quads) {
+        const auto& t = through[static_cast<std::size_t>(q)];
+        const int other = t[0] == ci ? t[1] : t[0];
+        if (other == ci)
+            return std::nullopt;
+        if (other >= 0)
+            out.push_back(chord_key(I.chords[static_cast<std::size_t>(other)]));
+    }
+    return out;
+}
+
+// What a chord inserted into a side must cross there for the two quad meshes to agree: the
+// chords of `order`, in order, and no other chord of `held` (the side's paired chords).
+struct Crossings {
+    std::vector<std::uint64_t> order; // chord_key()s
+    std::unordered_set<std::uint64_t> held;
+};
+
+// Crossings for chord ci of ix (side xname), inserted into the other side iy: the partners of
+// the paired chords it crosses, in order (an unpaired one has no place there yet: its own
+// insertion, later, is asked to cross this one). Nullopt if it crosses itself.
+std::optional<Crossings> crossings_for(const InterfaceMesh& ix, int ci, char xname,
+                                       const InterfaceMesh& iy, const Pairing& P) {
+    const auto crossed = crossed_by(ix, ci);
+    if (!crossed)
+        return std::nullopt;
+    std::unordered_map<std::uint64_t, int> partner; // chord_key() in ix -> chord of iy
+    Crossings out;
+    for (const auto& [i, j] : P.pairs) {
+        const int mine = xname == 'A' ? i : j, theirs = xname == 'A' ? j : i;
+        partner[chord_key(ix.chords[static_cast<std::size_t>(mine)])] = theirs;
+        out.held.insert(chord_key(iy.chords[static_cast<std::size_t>(theirs)]));
+    }
+    for (const std::uint64_t k : *crossed)
+        if (const auto it = partner.find(k); it != partner.end())
+            out.order.push_back(chord_key(iy.chords[static_cast<std::size_t>(it->second)]));
+    return out;
+}
+
+// Does chord c of I cross what `want` asks (its copies, by a dice, cross the same)?
+bool crosses_as(const InterfaceMesh& I, int c, const Crossings& want) {
+    auto x = crossed_by(I, c);
+    if (!x)
+        return false;
+    if (*x == want.order)
+        return true;
+    std::reverse(x->begin(), x->end());
+    return *x == want.order;
+}
+
 // Chords paired one to one can still cross differently: two chords of one side that cross twice
 // where their partners cross once, or a chord that crosses itself. The quad meshes then differ
 // although every chord is paired (each crossing is a quad). The chords of `side` ('A' or 'B')
@@ -651,11 +716,102 @@ EditResult carry(const MatchOptions& o, F&& op) {
     return op(op_options(o));
 }
 
+// edge_string() with crossings asked for: a shortest path over (node, crossings made so far),
+// taking the edges of the chords of `want.order` in turn and no other edge of a held chord,
+// from any boundary node near P's start to any near its end (the nearest to P's end may be
+// one node off the string that crosses as asked). Empty if there is none.
+std::vector<Index> crossing_string(const EditableMesh& m, const InterfaceMesh& I,
+                                   const PolylineDistance& dp, double delta,
+                                   const std::unordered_map<Index, std::vector<Index>>& adj,
+                                   const Crossings& want, Vec3 from, Vec3 to) {
+    std::unordered_map<std::uint64_t, std::uint64_t> chord_of; // edge -> its chord's key
+    for (const IChord& c : I.chords)
+        for (const auto& e : c.edges)
+            chord_of[edge_key(e[0], e[1])] = chord_key(c);
+    const auto& order = want.order;
+    const std::uint64_t layers = order.size() + 1;
+    using State = std::uint64_t; // node * layers + crossings made
+    constexpr State goal = std::numeric_limits<State>::max();
+    const double reach = 2 * I.mean_edge;
+    std::unordered_map<State, double> dist;
+    std::unordered_map<State, State> prev;
+    std::unordered_set<State> starts;
+    using Item = std::pair<double, State>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    auto relax = [&](State from_state, State s, double d) {
+        auto [it, fresh] = dist.try_emplace(s, d);
+        if (fresh || d < it->second) {
+            it->second = d;
+            prev[s] = from_state;
+            queue.push({d, s});
+        }
+    };
+    for (const auto& [v, loop] : I.boundary_node) {
+        if (m.entity(v).dim == Dim::vertex)
+            continue;
+        if (const double d = norm(m.point(v) - from); d <= reach) {
+            const State s = static_cast<State>(v) * layers;
+            dist[s] = d;
+            starts.insert(s);
+            queue.push({d, s});
+        }
+    }
+    while (!queue.empty()) {
+        const auto [d, s] = queue.top();
+        queue.pop();
+        if (d > dist[s])
+            continue;
+        if (s == goal)
+            break;
+        const Index v = static_cast<Index>(s / layers);
+        const std::size_t made = s % layers;
+        if (I.is_boundary_node(v) && !starts.count(s)) {
+            const double d_end = norm(m.point(v) - to);
+            if (made == order.size() && d_end <= reach)
+                relax(s, goal, d + d_end);
+            continue;
+        }
+        const auto it = adj.find(v);
+        if (it == adj.end())
+            continue;
+        for (Index w : it->second) {
+            std::size_t next = made;
+            if (const auto c = chord_of.find(edge_key(v, w)); c != chord_of.end()) {
+                if (made < order.size() && c->second == order[made])
+                    next = made + 1;
+                else if (want.held.count(c->second))
+                    continue;
+            }
+            const Vec3 mid = 0.5 * (m.point(v) + m.point(w));
+            const double off = dp.distance(mid) / delta;
+            relax(s, static_cast<State>(w) * layers + next,
+                  d + norm(m.point(v) - m.point(w)) * (1 + off * off));
+        }
+    }
+    if (!prev.count(goal))
+        return {};
+    std::vector<Index> nodes;
+    for (State s = prev.at(goal);; s = prev.at(s)) {
+        nodes.push_back(static_cast<Index>(s / layers));
+        if (starts.count(s))
+            break;
+    }
+    std::reverse(nodes.begin(), nodes.end());
+    std::vector<Index> sorted = nodes; // (a string through a node twice splits nothing)
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+        return {};
+    return nodes;
+}
+
 // The edge string E on the interface of `side` that approximates polyline P (3.a.v.A):
 // a shortest path over interior edges between the boundary nodes nearest P's ends, each edge
-// costing length x (1 + (d / delta)^2), d its midpoint's distance to P.
+// costing length x (1 + (d / delta)^2), d its midpoint's distance to P. With `crossings`, only
+// a string whose chord would cross as they ask (else none): the chord a pillow makes along E
+// crosses the chord through each edge of E, in E's order.
 std::vector<Index> edge_string(const EditableMesh& m, const InterfaceMesh& I,
-                               const std::vector<Vec3>& P, double delta) {
+                               const std::vector<Vec3>& P, double delta,
+                               const Crossings* crossings = nullptr) {
     const PolylineDistance dp(P);
     auto nearest_boundary = [&](Vec3 p, Index avoid) {
         Index best = -1;
@@ -683,6 +839,8 @@ std::vector<Index> edge_string(const EditableMesh& m, const InterfaceMesh& I,
         adj[a].push_back(b);
         adj[b].push_back(a);
     }
+    if (crossings)
+        return crossing_string(m, I, dp, delta, adj, *crossings, P.front(), P.back());
     std::unordered_map<Index, double> dist;
     std::unordered_map<Index, Index> prev;
     using Item = std::pair<double, Index>;
@@ -1074,15 +1232,21 @@ Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const Matc
 }
 
 // Insert the chord with polyline P (of the other side) into `side` (3.a.v).
+// `crossings`: what the new chord must cross (crossings_for()), or null. When no edge string
+// crosses so, the nearest one is taken.
 Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions& o, double delta,
-                     double gamma) {
+                     double gamma, const Crossings* crossings = nullptr) {
     Attempt at;
     EditableMesh& m = *side.mesh;
     const InterfaceMesh I = build_interface(m, side.surface);
     std::vector<Vec3> P;
     for (const Vec3& p : P0)
         P.push_back(m.geometry().project_to_surface(side.surface, p));
-    const auto E = edge_string(m, I, P, delta);
+    auto E = crossings ? edge_string(m, I, P, delta, crossings) : std::vector<Index>{};
+    if (E.size() < 2) {
+        crossings = nullptr;
+        E = edge_string(m, I, P, delta);
+    }
     if (E.size() < 2) {
         at.refusal = "no edge string on the surface approximates it";
         return at;
@@ -1093,6 +1257,8 @@ Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions
     int best = -1;
     double best_gap = gamma;
     for (int c = 0; c < static_cast<int>(I.chords.size()); ++c) {
+        if (crossings && !crosses_as(I, c, *crossings))
+            continue;
         const PolylineDistance dc(I.chords[c].polyline);
         const double g = chord_gap(I.chords[c].polyline, dc, EP, de, best_gap);
         if (g < best_gap) {
@@ -1867,6 +2033,13 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
     rep.irregular_a = irregular_nodes(ia);
     rep.irregular_b = irregular_nodes(ib);
     const bool structured = rep.irregular_a == 0 && rep.irregular_b == 0; // mapped on both
+    // Paved on both: a chord inserted from one into the other is asked to cross the chords its
+    // partner crosses, in the same order (crossings_for()). Between two paved faces the nearest
+    // edge string often crosses a paired chord its partner does not, or misses one (paved chords
+    // run close and turn), and the quad meshes then differ with every chord paired; taken again
+    // from its partner, such a chord crosses as wrongly. (On a paved face against a mapped one
+    // the nearest string does well, and its results are kept.)
+    const bool paved_both = rep.irregular_a > 0 && rep.irregular_b > 0;
     lap("checks");
 
     const int max_ops =
@@ -2048,6 +2221,14 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
             const InterfaceMesh& it = t == &a ? ia : ib;
             const auto plans = dice_plans(P, t->name, 1.5 * it.mean_edge);
             std::vector<DicePlan> global;
+            // The one chord left on the other side, between paved faces: a dice copies the
+            // chord it dices, with its crossings, so only a chord crossing as that one must is
+            // diced for it.
+            std::optional<Crossings> wanted;
+            if (const auto& un_other = t == &a ? P.un_b : P.un_a;
+                paved_both && (t == &a ? P.un_a : P.un_b).empty() && un_other.size() == 1)
+                wanted =
+                    crossings_for(t == &a ? ib : ia, un_other.front(), t == &a ? 'B' : 'A', it, P);
             // On two mapped faces every planned dice is done in this round: the plans' sheets
             // are distinct (each unpaired chord is given to one pair), and a dice's copies pair
             // with the run it was planned for. (A plate of 100 x 100 quads against 140 x 140 took
@@ -2057,6 +2238,8 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
             // next pairing shows.
             bool diced = false;
             for (const DicePlan& d : plans) {
+                if (wanted && !crosses_as(it, d.chord, *wanted))
+                    continue;
                 // (The copies of a fruitless dice lie within gamma of the chord it copied.)
                 if (!o.repeat_fruitless_dice && t->changed_through() && !fruitless.empty() &&
                     near_one_of(fruitless, t->name, it.chords[d.chord], rep.gamma))
@@ -2442,7 +2625,11 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                 for (char op : order) {
                     const Index before = (op == 'i' ? y : x).mesh->num_live_hexes();
                     const std::size_t logged = result.operations.size();
-                    Attempt at = op == 'i' ? insert_chord(y, c.polyline, o, rep.delta, rep.gamma)
+                    std::optional<Crossings> cross;
+                    if (op == 'i' && paved_both)
+                        cross = crossings_for(ix, t.chord, sname, sname == 'A' ? ib : ia, P);
+                    Attempt at = op == 'i' ? insert_chord(y, c.polyline, o, rep.delta, rep.gamma,
+                                                          cross ? &*cross : nullptr)
                                            : extract_chord(x, ix, c, o, rep, result.operations);
                     if (!at.done) {
                         why += std::string(why.empty() ? "" : "; ") +
