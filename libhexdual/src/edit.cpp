@@ -100,9 +100,11 @@ constexpr std::array<unsigned, 6> face_masks = [] {
 } // namespace
 
 int EditableMesh::local_face(Index h, const Quad& q) const {
+    // Diagonal corners first: callers try the hexes at one node of q, and of those only the
+    // one or two that have q also have the node opposite (most of the others share an edge).
     unsigned mask = 0;
-    for (Index v : q) {
-        const int c = local_corner(h, v);
+    for (const int k : {0, 2, 1, 3}) {
+        const int c = local_corner(h, q[static_cast<std::size_t>(k)]);
         if (c < 0)
             return -1;
         mask |= 1u << c;

@@ -1290,10 +1290,8 @@ Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions
                     local = local && !side.is_cut(v);
             if (!local)
                 continue;
-            if (auto refusal = ops::check_pillow(m, shrink)) {
-                at.refusal = "pillow: " + located(m, *refusal);
-                continue;
-            }
+            // (The pillow refuses what check_pillow() would, with the same reason, before it
+            // changes anything: planned once, not twice.)
             const Index before = m.num_live_hexes();
             auto r = carry(o, [&](const OpOptions& x) { return ops::pillow(m, shrink, x); });
             if (!r) {
