@@ -433,26 +433,48 @@ std::vector<MatchOperation> paved_at_depth_2_operations() {
     }
 }
 
-// A finer paved face (resources/paved-fine-a.geo, 36 chords) against a 10 x 10 mapped one: with
-// only A changing, the attempt at depth 4 matches, but with a hex of scaled Jacobian 0.03, below
-// MatchOptions::acceptable_quality (0.3). That does not end the retries: at depth 8 A is changed
-// through and matched with a minimum of 0.98, and that result, the best, is returned.
+// A finer paved face (resources/paved-fine-a.geo, 36 chords) against a 10 x 10 mapped one, the
+// changes kept within 4 layers (max_depth 4): with only A changing, the attempt at depth 4
+// matches, but with a hex of scaled Jacobian 0.03, below MatchOptions::acceptable_quality (0.3).
+// That does not end the retries: the looser pairings are tried at depth 4 too (they match, at
+// 0.01), and the best match, the first, is returned. With the depth free, the attempts within 2
+// and 4 layers stop at once instead (A would give up more chords there than the region has
+// layers, as on a mapped face; the next attempt goes deeper): at depth 8 A is changed through
+// and matched with a minimum of at least 0.9.
 TEST(Match, AMatchWithAPoorHexDoesNotEndTheRetries) {
     const HexMesh paved = io::read(resources / "paved-fine-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
-    const MatchResult r = match_interface(paved, mapped);
+    MatchOptions o;
+    o.max_depth = 4;
+    const MatchResult r = match_interface(paved, mapped, o);
     const MatchReport& rep = r.report;
     ASSERT_TRUE(rep.conforming);
-    ASSERT_EQ(rep.attempts.size(), 4u);
+    ASSERT_EQ(rep.attempts.size(), 6u);
     EXPECT_FALSE(rep.attempts[1].matched);
     ASSERT_TRUE(rep.attempts[2].matched);
     EXPECT_EQ(rep.attempts[2].depth, 4);
     EXPECT_LT(rep.attempts[2].min_scaled_jacobian, 0.3);
-    ASSERT_TRUE(rep.attempts[3].matched);
-    EXPECT_EQ(rep.depth, 8);
-    EXPECT_EQ(rep.after.min_scaled_jacobian, rep.attempts[3].min_scaled_jacobian);
-    EXPECT_GE(rep.after.min_scaled_jacobian, 0.9);
+    for (std::size_t k = 3; k < rep.attempts.size(); ++k) {
+        EXPECT_EQ(rep.attempts[k].depth, 4) << "attempt " << k;
+        EXPECT_GT(rep.attempts[k].gamma, 0) << "attempt " << k; // looser
+        EXPECT_LE(rep.attempts[k].min_scaled_jacobian, rep.attempts[2].min_scaled_jacobian);
+    }
+    EXPECT_EQ(rep.attempt_reported, 2u);
+    EXPECT_EQ(rep.after.min_scaled_jacobian, rep.attempts[2].min_scaled_jacobian);
     expect_paved_took_the_mapped_face(r, paved, mapped, 10);
+
+    const MatchResult free = match_interface(paved, mapped);
+    const auto& tries = free.report.attempts;
+    ASSERT_TRUE(free.report.conforming);
+    ASSERT_EQ(tries.size(), 4u);
+    for (std::size_t k : {1u, 2u}) {
+        EXPECT_FALSE(tries[k].matched) << "attempt " << k;
+        EXPECT_EQ(tries[k].operations, 0) << "attempt " << k;
+    }
+    EXPECT_TRUE(tries[3].whole);
+    EXPECT_EQ(free.report.depth, 8);
+    EXPECT_GE(free.report.after.min_scaled_jacobian, 0.9);
+    expect_paved_took_the_mapped_face(free, paved, mapped, 10);
 }
 
 // A coarser paved face (resources/paved-coarse-a.geo, 119 quads) against the 15 x 15 mapped
@@ -694,8 +716,10 @@ TEST(Match, AThickPavedBlockIsChangedThroughWhenItsChordsCannotGoLocally) {
 }
 
 // The 0.85 paved face against the 10 x 10 mapped one, without the looser pairings: only A
-// changing, A is left with 2 chords unpaired at depth 2 and at depth 4, and with 48 at depth 8.
-// The failure reported is the first that came closest (A only, depth 2), not the last.
+// changing, A would give up 22 chords at depth 2 and at depth 4, more than the region has layers
+// (5 and 7): both attempts stop at once, with those chords unpaired; at depth 8 A is changed
+// through and 48 are left. The failure reported is the first that came closest (A only, depth
+// 2), not the last.
 TEST(Match, AFailedRunReportsTheAttemptThatCameClosest) {
     const HexMesh paved = io::read(resources / "paved-mid-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
@@ -714,12 +738,17 @@ TEST(Match, AFailedRunReportsTheAttemptThatCameClosest) {
         EXPECT_EQ(rep.attempt_reported, 1u);
         EXPECT_EQ(rep.modify, Modify::a);
         EXPECT_EQ(rep.depth, 2);
-        EXPECT_EQ(rep.unmatched.size(), 2u);
-        EXPECT_EQ(rep.attempts[1].unpaired, 2);
-        EXPECT_EQ(rep.attempts[2].unpaired, 2);
-        EXPECT_GT(rep.attempts[3].unpaired, 2);
-        for (const UnmatchedChord& u : rep.unmatched)
-            EXPECT_EQ(u.side, 'A');
+        EXPECT_EQ(rep.attempts[1].unpaired, 22);
+        EXPECT_EQ(rep.attempts[2].unpaired, 22);
+        EXPECT_EQ(rep.attempts[1].operations, 0);
+        EXPECT_GT(rep.attempts[3].unpaired, 22);
+        EXPECT_TRUE(rep.attempts[3].whole);
+        ASSERT_EQ(rep.unmatched.size(), 22u);
+        for (const UnmatchedChord& u : rep.unmatched) {
+            if (u.side == 'A') {
+                EXPECT_EQ(u.reason.rfind("giving up ", 0), 0u) << u.reason;
+            }
+        }
     }
 }
 

@@ -123,15 +123,16 @@ check(out is not None and out.GetNumberOfCells() == want["after"]["elements"],
       "5.1 paved, the defaults: the CLI's %d hexes" % want["after"]["elements"])
 
 # AcceptableQuality is the CLI's --acceptable-quality: at 0, the finer paved face against the
-# 10 x 10 mapped one ends at the first attempt that matches (depth 4, a hex near 0.03), as the CLI
-# does with --acceptable-quality 0.
+# 10 x 10 mapped one, the changes kept within 4 layers (MaxDepth, --max-depth), ends at the first
+# attempt that matches (depth 4, a hex near 0.03), as the CLI does with --acceptable-quality 0.
 a, b = as_vtu("paved-fine-a.msh"), as_vtu("mapped-10-b.msh")
 cli_report = os.path.join(common.WORK, "paved-fine-q0-cli.json")
 hexmatch("match", a, b, "-o", os.path.join(common.WORK, "paved-fine-q0-cli.vtu"),
-         "--acceptable-quality", "0", "--report", cli_report, "-q")
+         "--acceptable-quality", "0", "--max-depth", "4", "--report", cli_report, "-q")
 want = json.load(open(cli_report))
 f = MatchInterface(InputA=reader(a), InputB=reader(b))
 f.AcceptableQuality = 0
+f.MaxDepth = 4
 out = fetch(f)
 report = json.loads(field_string(out, "MatchReport") or "{}") if out else {}
 check(report.get("conforming") is True and report.get("depth") == want["depth"] == 4

@@ -53,7 +53,10 @@ struct MatchOptions {
     //   2. then with the depth doubled, up to `max_depth` (0: no limit), until the side that
     //      changes is changed through (its region is the whole of it: deeper changes nothing);
     //      a paved face, whose chords cannot all be extracted locally, matches so however
-    //      many layers its block has;
+    //      many layers its block has. An attempt with a deeper one after it, in which the side
+    //      that changes (the other fixed) would give up more chords than its region has layers
+    //      (each local extraction takes a layer sheet, Figure 17), stops at once; on two mapped
+    //      faces it always does;
     //   3. then, as deep, with two, three and then four times the derived gamma (looser
     //      pairings), if `relax_gamma_on_failure` and gamma was not given;
     //   4. last, if `stop_fruitless_dice_on_failure`, the side that changes is changed through

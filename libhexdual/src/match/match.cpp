@@ -2004,10 +2004,11 @@ struct Outside {
 
 // Steps 2 to 6 on the regions cut out of a and b, into `result` (whose report has the steps
 // before). `outside()` waits for the second thread, raises its refusals, and gives its work.
-// `loosened`: o.gamma is a looser pairing than asked for (run_attempts).
+// `loosened`: o.gamma is a looser pairing than asked for (run_attempts). `deeper_follows`:
+// should this attempt fail without changing a side through, run_attempts() tries deeper.
 void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool loosened,
-                   const Clock::time_point t_start, const std::function<Outside&()>& outside,
-                   MatchResult& result) {
+                   bool deeper_follows, const Clock::time_point t_start,
+                   const std::function<Outside&()>& outside, MatchResult& result) {
     MatchReport& rep = result.report;
     auto t_step = Clock::now();
     auto lap = [&](const std::string& step) {
@@ -2142,12 +2143,16 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
             // it. More of them than the region has layers make it a stack of thin layers with
             // sheared transitions (the stiffener giving up 14 chords at depth 2: 5,220 hexes
             // to 12,684, at 0.017; 140 x 140 giving up 80: 78 s, and no match). Such an attempt
-            // stops at once; the next, deeper, takes the sheets out whole.
+            // stops at once; the next, deeper, takes the sheets out whole. A paved side fares
+            // no better so (bench/paved.sh: two such attempts matched, at 0.02 and 0.03; a
+            // paved face of 1,838 quads against 30 x 30 pillowed layer sheets of 7,000 hexes
+            // for over 17 minutes), so it stops too when a deeper attempt follows (one attempt
+            // asked for, within the region, is made as asked).
             for (Side* t : {&a, &b}) {
                 const Side& other = t == &a ? b : a;
                 const auto& un = t == &a ? P.un_a : P.un_b;
-                if (structured && t->modifiable && !other.modifiable && !t->changed_through() &&
-                    static_cast<int>(un.size()) > region_layers(*t, o)) {
+                if ((structured || deeper_follows) && t->modifiable && !other.modifiable &&
+                    !t->changed_through() && static_cast<int>(un.size()) > region_layers(*t, o)) {
                     thinned_locally = t->name;
                     stalled = true;
                 }
@@ -2869,7 +2874,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
 }
 
 MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& o,
-                      bool one_model, bool loosened, bool& whole) {
+                      bool one_model, bool loosened, bool deeper_follows, bool& whole) {
     const auto t_start = Clock::now();
     MatchResult result;
     MatchReport& rep = result.report;
@@ -2934,7 +2939,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     lap("regions");
     // An invalid hex outside the regions is found late, but it is still what is reported.
     try {
-        match_regions(a, b, o, one_model, loosened, t_start, join, result);
+        match_regions(a, b, o, one_model, loosened, deeper_follows, t_start, join, result);
     } catch (const MatchError& e) {
         if (!outside && pending.valid())
             join();
@@ -3045,7 +3050,8 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
         };
         try {
             const bool loosened = gamma_factor > 1 && o.gamma != asked.gamma;
-            MatchResult r = run_match(a_in, b_in, o, one_model, loosened, at.whole);
+            const bool deeper_follows = asked.max_depth <= 0 || o.depth < asked.max_depth;
+            MatchResult r = run_match(a_in, b_in, o, one_model, loosened, deeper_follows, at.whole);
             at.matched = true;
             at.operations = static_cast<Index>(r.operations.size());
             at.min_scaled_jacobian = r.report.after.min_scaled_jacobian;
