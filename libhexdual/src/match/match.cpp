@@ -551,15 +551,22 @@ std::uint64_t chord_key(const IChord& c) {
     return edge_key(c.edges.front()[0], c.edges.front()[1]);
 }
 
-// The chords that chord ci of I crosses, in walk order (their chord_key()s); nullopt if it
-// crosses itself.
-std::optional<std::vector<std::uint64_t>> crossed_by(const InterfaceMesh& I, int ci) {
-    std::vector<std::array<int, 2>> through(I.quads.size(), {-1, -1});
+// Per quad of I, the two chords through it (the same chord twice where it crosses itself).
+using ChordsThrough = std::vector<std::array<int, 2>>;
+ChordsThrough chords_through(const InterfaceMesh& I) {
+    ChordsThrough through(I.quads.size(), {-1, -1});
     for (int c = 0; c < static_cast<int>(I.chords.size()); ++c)
         for (int q : I.chords[static_cast<std::size_t>(c)].quads) {
             auto& t = through[static_cast<std::size_t>(q)];
             (t[0] < 0 ? t[0] : t[1]) = c;
         }
+    return through;
+}
+
+// The chords that chord ci of I crosses, in walk order (their chord_key()s); nullopt if it
+// crosses itself. `through`: chords_through(I).
+std::optional<std::vector<std::uint64_t>> crossed_by(const InterfaceMesh& I,
+                                                     const ChordsThrough& through, int ci) {
     std::vector<std::uint64_t> out;
     for (int q : I.chords[static_cast<std::size_t>(ci)].quads) {
         const auto& t = through[static_cast<std::size_t>(q)];
@@ -584,7 +591,7 @@ struct Crossings {
 // insertion, later, is asked to cross this one). Nullopt if it crosses itself.
 std::optional<Crossings> crossings_for(const InterfaceMesh& ix, int ci, char xname,
                                        const InterfaceMesh& iy, const Pairing& P) {
-    const auto crossed = crossed_by(ix, ci);
+    const auto crossed = crossed_by(ix, chords_through(ix), ci);
     if (!crossed)
         return std::nullopt;
     std::unordered_map<std::uint64_t, int> partner; // chord_key() in ix -> chord of iy
@@ -601,8 +608,9 @@ std::optional<Crossings> crossings_for(const InterfaceMesh& ix, int ci, char xna
 }
 
 // Does chord c of I cross what `want` asks (its copies, by a dice, cross the same)?
-bool crosses_as(const InterfaceMesh& I, int c, const Crossings& want) {
-    auto x = crossed_by(I, c);
+bool crosses_as(const InterfaceMesh& I, const ChordsThrough& through, int c,
+                const Crossings& want) {
+    auto x = crossed_by(I, through, c);
     if (!x)
         return false;
     if (*x == want.order)
@@ -618,14 +626,8 @@ bool crosses_as(const InterfaceMesh& I, int c, const Crossings& want) {
 std::vector<int> crossing_mismatches(const InterfaceMesh& ia, const InterfaceMesh& ib,
                                      const Pairing& P, char side) {
     auto crossings = [](const InterfaceMesh& I) {
-        std::vector<std::array<int, 2>> through(I.quads.size(), {-1, -1});
-        for (int c = 0; c < static_cast<int>(I.chords.size()); ++c)
-            for (int q : I.chords[static_cast<std::size_t>(c)].quads) {
-                auto& t = through[static_cast<std::size_t>(q)];
-                (t[0] < 0 ? t[0] : t[1]) = c;
-            }
         std::map<std::pair<int, int>, int> n;
-        for (const auto& t : through)
+        for (const auto& t : chords_through(I))
             if (t[0] >= 0 && t[1] >= 0)
                 ++n[{std::min(t[0], t[1]), std::max(t[0], t[1])}];
         return n;
@@ -1256,8 +1258,9 @@ Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions
     // B: dice when an existing chord lies within gamma of E and its sheet stays in the region.
     int best = -1;
     double best_gap = gamma;
+    const ChordsThrough through = crossings ? chords_through(I) : ChordsThrough{};
     for (int c = 0; c < static_cast<int>(I.chords.size()); ++c) {
-        if (crossings && !crosses_as(I, c, *crossings))
+        if (crossings && !crosses_as(I, through, c, *crossings))
             continue;
         const PolylineDistance dc(I.chords[c].polyline);
         const double g = chord_gap(I.chords[c].polyline, dc, EP, de, best_gap);
@@ -2232,6 +2235,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                 paved_both && (t == &a ? P.un_a : P.un_b).empty() && un_other.size() == 1)
                 wanted =
                     crossings_for(t == &a ? ib : ia, un_other.front(), t == &a ? 'B' : 'A', it, P);
+            const ChordsThrough through_it = wanted ? chords_through(it) : ChordsThrough{};
             // On two mapped faces every planned dice is done in this round: the plans' sheets
             // are distinct (each unpaired chord is given to one pair), and a dice's copies pair
             // with the run it was planned for. (A plate of 100 x 100 quads against 140 x 140 took
@@ -2241,7 +2245,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
             // next pairing shows.
             bool diced = false;
             for (const DicePlan& d : plans) {
-                if (wanted && !crosses_as(it, d.chord, *wanted))
+                if (wanted && !crosses_as(it, through_it, d.chord, *wanted))
                     continue;
                 // (The copies of a fruitless dice lie within gamma of the chord it copied.)
                 if (!o.repeat_fruitless_dice && t->changed_through() && !fruitless.empty() &&
