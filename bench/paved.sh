@@ -36,23 +36,17 @@ for s in "${sizes[@]}"; do
     rm -f "$rep"
     "$hexmatch" match "$work/paved-$s.msh" "$work/mapped-$n.msh" -o "$work/out.vtu" \
       --report "$rep" -q "$@" >/dev/null 2>&1 || true
-    python3 - "$rep" "$s" "$n" "$work/paved-$s.msh" <<'PY'
+    python3 - "$rep" "$s" "$n" "$work/paved-$s.msh" "$here/bench" <<'PY'
 import json, sys
+sys.dont_write_bytecode = True
+sys.path.insert(0, sys.argv[-1])
+import attempts as bench
 rep, s, n = sys.argv[1], sys.argv[2], sys.argv[3]
 r = json.load(open(rep))
 # The interface quads before matching: A is swept in 8 layers, so its face has a layer's hexes.
 quads_a = r["before"]["elements_a"] // 8
 quads_b = int(n) * int(n)
-if r["conforming"]:
-    outcome = "matched, min SJ %.3f" % r["after"]["min_scaled_jacobian"]
-else:
-    outcome = "not matched: %d chord(s)" % len(r["unmatched"])
-tries = "; ".join("%s d%d%s%s %s" % (t["modify"], t["depth"],
-                                   " g%.2f" % t["gamma"] if t["gamma"] > 0 else "",
-                                   "" if t.get("repeat_fruitless_dice", True) else " nfd",
-                                   ("%.2f" % t["min_scaled_jacobian"]) if t["matched"]
-                                   else "%d left" % t["unpaired"])
-                  for t in r.get("attempts", []))
+outcome, tries = bench.outcome(r), bench.attempts(r)
 print("%-7s %-7s %6d/%-6d  %-28s %7.1f  %s" % (s, n + "x" + n, quads_a, quads_b, outcome,
                                               r["seconds"], tries))
 PY

@@ -687,6 +687,37 @@ TEST(Match, APavedFaceTakesTheChordsOfAnotherCrossingAsTheirPartnersDo) {
     EXPECT_NEAR(volume(r.mesh), volume(a) + volume(b), 1e-9 * volume(r.mesh));
 }
 
+// Two paved faces with the defaults: the 0.85 face (A: 170 quads, 24 chords, 32 irregular
+// interface nodes) against the finest (B: 381 quads, 36 chords, 22 irregular nodes). After both
+// sides fail at depth 2, the finer, B, changes alone, as between two mapped faces: it gives up
+// its unpaired chords and takes A's, changed through at depth 8. It used to be the side with
+// more irregular nodes, A here, and no attempt with A alone matched (39 chords left).
+TEST(Match, BetweenTwoPavedFacesTheFinerTakesTheCoarsersChords) {
+    const HexMesh a = io::read(resources / "paved-mid-a.msh");
+    const HexMesh b = io::read(resources / "paved-fine-b.msh");
+    const MatchResult r = match_interface(a, b, MatchOptions{});
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming);
+    EXPECT_EQ(rep.chords_a, 24);
+    EXPECT_EQ(rep.chords_b, 36);
+    EXPECT_GT(rep.irregular_a, rep.irregular_b); // A would have changed, by that
+    EXPECT_GT(rep.irregular_b, 0);
+    ASSERT_GE(rep.attempts.size(), 2u);
+    EXPECT_EQ(rep.attempts[0].modify, Modify::both);
+    EXPECT_FALSE(rep.attempts[0].matched);
+    for (std::size_t k = 1; k < rep.attempts.size(); ++k)
+        EXPECT_EQ(rep.attempts[k].modify, Modify::b) << "attempt " << k;
+    EXPECT_TRUE(rep.attempts.back().matched);
+    EXPECT_TRUE(rep.attempts.back().whole);
+    EXPECT_EQ(rep.chords_b + rep.inserted_b - rep.extracted_b, 24); // B ends with A's chords
+    EXPECT_EQ(rep.quads_after, 170);
+    EXPECT_EQ(rep.after.elements_b, 170 * 8);
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'A'), hex_positions(a, nullptr, 'A'));
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335); // the paper's Table 1
+    expect_conforming(r.mesh, 4.0, 10, 10);
+    EXPECT_NEAR(volume(r.mesh), volume(a) + volume(b), 1e-9 * volume(r.mesh));
+}
+
 // The coarse paved face swept 20 layers deep (resources/paved-deep-a.geo) against the 10 x 10
 // mapped block, with the defaults. Within 2, 4, 8 and 16 layers some of A's chords cannot be
 // extracted (they run along a side); doubled once more, the depth takes in all 20 layers, A is

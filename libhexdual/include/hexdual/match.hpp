@@ -46,10 +46,10 @@ struct MatchOptions {
     int depth = 2;                // layers the changes reach (input requirement 2), at first
     // When the interface cannot be matched as asked (chords are left unpaired), matching tries
     // again, each time from the inputs (nothing of a failed attempt is kept):
-    //   1. if both sides were free and `one_side_on_failure`, with only one side changing: the
-    //      less structured (more irregular interface nodes: a paved face against a mapped one
-    //      takes the mapped structure), or between two alike the finer (more chords: it gives
-    //      up those it has in excess and takes the other's);
+    //   1. if both sides were free and `one_side_on_failure`, with only one side changing: a
+    //      paved face (with irregular interface nodes) against a mapped one (none) takes the
+    //      mapped structure; between two alike (both mapped, or both paved) the finer (more
+    //      chords: it gives up those it has in excess and takes the other's);
     //   2. then with the depth doubled, up to `max_depth` (0: no limit), until the side that
     //      changes is changed through (its region is the whole of it: deeper changes nothing);
     //      a paved face, whose chords cannot all be extracted locally, matches so however

@@ -2982,10 +2982,10 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
     // The next attempt's options, if there is one after an attempt that ended so.
     auto advance = [&](const MatchReport& rep, bool whole) {
         if (o.modify == Modify::both && asked.one_side_on_failure && !one_side_tried) {
-            // The less structured side takes the other's structure (a paved face that of a
-            // mapped one); between two alike, the finer gives up its extra chords.
+            // A paved side takes a mapped one's structure; between two alike (both mapped, or
+            // both paved), the finer gives up its extra chords and takes the other's.
             one_side_tried = true;
-            const bool a_changes = rep.irregular_a != rep.irregular_b
+            const bool a_changes = (rep.irregular_a > 0) != (rep.irregular_b > 0)
                                        ? rep.irregular_a > rep.irregular_b
                                        : rep.chords_a >= rep.chords_b;
             o.modify = a_changes ? Modify::a : Modify::b;

@@ -56,10 +56,11 @@
                          default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>When the interface cannot be matched as asked, try again from the inputs:
-        with Both, with only one side changing (the less structured, or the finer); then with the
-        depth doubled, up to Max Depth, until the side that changes is changed through; then
-        with two, three and four times the derived Gamma; last, changed through, without
-        repeating a dice whose copies paired with nothing. The report lists every attempt.
+        with Both, with only one side changing (a paved one against a mapped one, or, between
+        two alike, the finer); then with the depth doubled, up to Max Depth, until the side that
+        changes is changed through; then with two, three and four times the derived Gamma; last,
+        changed through, without repeating a dice whose copies paired with nothing. The report
+        lists every attempt.
         Off: one attempt (the CLI's --no-retry).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaxDepth" command="SetMaxDepth" number_of_elements="1"
