@@ -119,7 +119,8 @@ TEST(CliMatch, CannotMatchExitsThreeAndWritesNothing) {
 // With both sides free, a failed attempt is followed by one with only the finer side (B, the
 // stiffener's 29 x 30 face: neither face has irregular nodes) changing, then by a deeper one
 // until B is changed through (depth 4: its region is all of it), then by ones with two, three
-// and four times the derived gamma. The message lists them, and advises only what was not tried.
+// and four times the derived gamma. The message lists them, and advises only what was not tried:
+// A alone.
 // Every attempt leaves 12 chords unpaired but the second: B alone would give up all 14 of its
 // extra chords within its region of 5 layers, a layer sheet each, so it stops at once. The first
 // is the one reported.
@@ -138,7 +139,10 @@ TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
                          "attempt 1's"),
               std::string::npos)
         << r.out;
-    EXPECT_NE(r.out.find("Try a --gamma larger than"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("Try --modify a (the retries changed only B), or a --gamma larger than "
+                         "2.29 for chords that are almost paired."),
+              std::string::npos)
+        << r.out;
     EXPECT_EQ(r.out.find("--modify both"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("--depth"), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(dir / "out.vtu"));

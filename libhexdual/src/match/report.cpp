@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 namespace hexdual {
@@ -177,18 +178,38 @@ std::string failure_text(const MatchError& e, const std::string& sides,
         for (const MatchAttempt& a : r.attempts)
             tried_both = tried_both || a.modify == Modify::both;
         const bool through = !r.attempts.empty() && r.attempts.back().whole;
-        os << " Try " << (tried_both ? "" : "--modify both, ");
+        std::vector<std::string> tries;
+        if (!tried_both)
+            tries.emplace_back("--modify both");
+        // With both sides free, the retries change one side alone: the other is worth a try
+        // (between two paved faces, or two mapped ones, either may take the other's chords).
+        std::optional<Modify> alone;
+        bool both_alone = false;
+        for (const MatchAttempt& a : r.attempts)
+            if (a.modify != Modify::both) {
+                both_alone = both_alone || (alone && *alone != a.modify);
+                alone = a.modify;
+            }
+        if (tried_both && alone && !both_alone)
+            tries.push_back(std::string("--modify ") + (*alone == Modify::a ? "b" : "a") +
+                            " (the retries changed only " + (*alone == Modify::a ? "A" : "B") +
+                            ")");
         if (!through)
-            os << (r.attempts.size() > 1 ? "a larger --max-depth, " : "a larger --depth, ");
+            tries.emplace_back(r.attempts.size() > 1 ? "a larger --max-depth" : "a larger --depth");
         double gamma = 0; // the loosest pairing tried, if one was relaxed
         for (const MatchAttempt& a : r.attempts)
             gamma = std::max(gamma, a.gamma);
-        os << (tried_both && through ? "" : "or ");
+        std::ostringstream g;
         if (gamma > 0)
-            os << "a --gamma larger than " << std::setprecision(3) << gamma;
+            g << "a --gamma larger than " << std::setprecision(3) << gamma;
         else
-            os << "a larger --gamma";
-        os << " for chords that are almost paired.";
+            g << "a larger --gamma";
+        g << " for chords that are almost paired";
+        tries.push_back(g.str());
+        os << " Try ";
+        for (std::size_t k = 0; k < tries.size(); ++k)
+            os << (k == 0 ? "" : k + 1 == tries.size() ? ", or " : ", ") << tries[k];
+        os << ".";
     }
     os << "\n";
     return os.str();

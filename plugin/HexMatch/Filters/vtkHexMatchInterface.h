@@ -26,8 +26,9 @@ public:
     // 0: no limit, until the side that changes is changed through.
     vtkSetClampMacro(MaxDepth, int, 0, 1000);
     vtkGetMacro(MaxDepth, int);
-    // Try again when the interface cannot be matched as asked: with Both, with only the finer side
-    // changing; then deeper, up to MaxDepth (off: the CLI's --no-retry).
+    // Try again when the interface cannot be matched as asked: with Both, with only one side
+    // changing (a paved one against a mapped one, else the finer); then deeper, up to MaxDepth
+    // (off: the CLI's --no-retry).
     vtkSetMacro(Retry, vtkTypeBool);
     vtkGetMacro(Retry, vtkTypeBool);
     vtkBooleanMacro(Retry, vtkTypeBool);
