@@ -160,6 +160,25 @@ TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
     EXPECT_EQ(j["depth"], 2);
 }
 
+// The paved 0.85 face against the mapped 10 x 10 one, no deeper than 4 layers: the retries
+// change A alone (the paved side takes the mapped structure), and fail. B alone would have to
+// take A's paved structure, so that is not advised; a larger depth is.
+TEST(CliMatch, TheAdviceDoesNotAskAMappedFaceToTakeAPavedOne) {
+    Dir dir;
+    const auto r = run("match " + (resources / "paved-mid-a.msh").string() + " " +
+                       (resources / "mapped-10-b.msh").string() + " -o " + (dir / "out.vtu") +
+                       " --max-depth 4 --report " + (dir / "r.json"));
+    EXPECT_EQ(r.code, 3) << r.out;
+    const auto j = json_file(dir / "r.json");
+    ASSERT_GE(j["attempts"].size(), 2u);
+    for (std::size_t k = 1; k < j["attempts"].size(); ++k)
+        EXPECT_EQ(j["attempts"][k]["modify"], "a") << k;
+    EXPECT_NE(r.out.find("Try a larger --max-depth, or a --gamma larger than"), std::string::npos)
+        << r.out;
+    EXPECT_EQ(r.out.find("--modify b"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir / "out.vtu"));
+}
+
 // --no-retry: the one attempt asked for. B is not changed through at depth 2, so a larger depth
 // is worth a try.
 TEST(CliMatch, NoRetryMakesOneAttempt) {

@@ -181,8 +181,10 @@ std::string failure_text(const MatchError& e, const std::string& sides,
         std::vector<std::string> tries;
         if (!tried_both)
             tries.emplace_back("--modify both");
-        // With both sides free, the retries change one side alone: the other is worth a try
-        // (between two paved faces, or two mapped ones, either may take the other's chords).
+        // With both sides free, the retries change one side alone: between two paved faces, or
+        // two mapped ones, the other is worth a try (either may take the other's chords; a
+        // mapped face is not asked to take a paved one's).
+        const bool alike = (r.irregular_a > 0) == (r.irregular_b > 0);
         std::optional<Modify> alone;
         bool both_alone = false;
         for (const MatchAttempt& a : r.attempts)
@@ -190,7 +192,7 @@ std::string failure_text(const MatchError& e, const std::string& sides,
                 both_alone = both_alone || (alone && *alone != a.modify);
                 alone = a.modify;
             }
-        if (tried_both && alone && !both_alone)
+        if (tried_both && alike && alone && !both_alone)
             tries.push_back(std::string("--modify ") + (*alone == Modify::a ? "b" : "a") +
                             " (the retries changed only " + (*alone == Modify::a ? "A" : "B") +
                             ")");
