@@ -217,6 +217,21 @@ void expect_paved_took_the_mapped_face(const MatchResult& r, const HexMesh& pave
     EXPECT_NEAR(volume(r.mesh), volume(paved) + volume(mapped), 1e-9 * volume(r.mesh));
 }
 
+// B, swept through 8 layers from a paved face, took A's paved face (`chords` chords, `quads`
+// quads) through all of them; A is as it was. The result is conforming, keeps the volume and
+// the paper's Table 1 minimum.
+void expect_b_took_the_paved_face(const MatchResult& r, const HexMesh& a, const HexMesh& b,
+                                  Index chords, Index quads) {
+    const MatchReport& rep = r.report;
+    EXPECT_EQ(rep.chords_b + rep.inserted_b - rep.extracted_b, chords);
+    EXPECT_EQ(rep.quads_after, quads);
+    EXPECT_EQ(rep.after.elements_b, quads * 8);
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'A'), hex_positions(a, nullptr, 'A'));
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335); // the paper's Table 1
+    expect_conforming(r.mesh, 4.0, 10, 10);
+    EXPECT_NEAR(volume(r.mesh), volume(a) + volume(b), 1e-9 * volume(r.mesh));
+}
+
 // The paved sweep (A) against the mapped 15 x 15 block (B), only A changing. Paving left A with
 // chords that cut the square's corners and cross each other in ways B's never do. With the
 // changes allowed through A's eight layers (depth 6) and the pairing relaxed to gamma = 1.0
@@ -676,15 +691,9 @@ TEST(Match, APavedFaceTakesTheChordsOfAnotherCrossingAsTheirPartnersDo) {
     EXPECT_EQ(rep.chords_b, 36);
     EXPECT_GT(rep.irregular_a, 0);
     EXPECT_GT(rep.irregular_b, 0);
-    EXPECT_EQ(rep.chords_b + rep.inserted_b - rep.extracted_b, 20); // B ends with A's chords
     EXPECT_EQ(rep.inserted_a + rep.extracted_a, 0);
-    EXPECT_EQ(rep.quads_after, 119);
     EXPECT_EQ(rep.after.elements_a, a.num_hexes());
-    EXPECT_EQ(rep.after.elements_b, 119 * 8);
-    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'A'), hex_positions(a, nullptr, 'A'));
-    EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335); // the paper's Table 1
-    expect_conforming(r.mesh, 4.0, 10, 10);
-    EXPECT_NEAR(volume(r.mesh), volume(a) + volume(b), 1e-9 * volume(r.mesh));
+    expect_b_took_the_paved_face(r, a, b, 20, 119);
 }
 
 // Two paved faces with the defaults: the 0.85 face (A: 170 quads, 24 chords, 32 irregular
@@ -709,13 +718,7 @@ TEST(Match, BetweenTwoPavedFacesTheFinerTakesTheCoarsersChords) {
         EXPECT_EQ(rep.attempts[k].modify, Modify::b) << "attempt " << k;
     EXPECT_TRUE(rep.attempts.back().matched);
     EXPECT_TRUE(rep.attempts.back().whole);
-    EXPECT_EQ(rep.chords_b + rep.inserted_b - rep.extracted_b, 24); // B ends with A's chords
-    EXPECT_EQ(rep.quads_after, 170);
-    EXPECT_EQ(rep.after.elements_b, 170 * 8);
-    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'A'), hex_positions(a, nullptr, 'A'));
-    EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335); // the paper's Table 1
-    expect_conforming(r.mesh, 4.0, 10, 10);
-    EXPECT_NEAR(volume(r.mesh), volume(a) + volume(b), 1e-9 * volume(r.mesh));
+    expect_b_took_the_paved_face(r, a, b, 24, 170);
 }
 
 // The coarse paved face swept 20 layers deep (resources/paved-deep-a.geo) against the 10 x 10
