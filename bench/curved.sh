@@ -7,12 +7,8 @@
 # scaled Jacobian, or the chords left unpaired), the number of attempts and the time.
 #   bench/curved.sh [BUILD_DIR] [-- extra hexmatch match options]
 # CURVED_SIZES (space-separated) gives other element sizes than the default ones.
-set -euo pipefail
-build=${1:-build}
-shift || true
-[ "${1:-}" = "--" ] && shift
-here=$(cd "$(dirname "$0")/.." && pwd)
-hexmatch="$build/libhexdual/tools/hexmatch/hexmatch"
+# shellcheck source=bench/args.sh
+. "$(dirname "$0")/args.sh"
 work=${CURVED_WORK:-/tmp/hexmatch-curved}
 mkdir -p "$work"
 read -r -a sizes <<<"${CURVED_SIZES:-0.25 0.3 0.35 0.4 0.5 0.6}"

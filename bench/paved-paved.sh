@@ -9,12 +9,8 @@
 #   bench/paved-paved.sh [BUILD_DIR] [-- extra hexmatch match options]
 # PAVED_PAIRS (space-separated A:B sizes) gives other pairs than the table's, e.g.
 #   PAVED_PAIRS="0.75:0.65 0.9:0.8" bench/paved-paved.sh
-set -euo pipefail
-build=${1:-build}
-shift || true
-[ "${1:-}" = "--" ] && shift
-here=$(cd "$(dirname "$0")/.." && pwd)
-hexmatch="$build/libhexdual/tools/hexmatch/hexmatch"
+# shellcheck source=bench/args.sh
+. "$(dirname "$0")/args.sh"
 work=${PAVED_WORK:-/tmp/hexmatch-paved}
 mkdir -p "$work"
 read -r -a pairs <<<"${PAVED_PAIRS:-0.7:1.0 0.7:0.85 0.7:0.6 1.0:0.85 1.0:0.6 0.85:0.6}"

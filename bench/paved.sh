@@ -8,12 +8,8 @@
 #   bench/paved.sh [BUILD_DIR] [-- extra hexmatch match options]
 # PAVED_SIZES and PAVED_QUADS (space-separated) give other densities than the table's, e.g.
 #   PAVED_SIZES="1.2 0.9 0.75 0.5" PAVED_QUADS="8 18 25" bench/paved.sh
-set -euo pipefail
-build=${1:-build}
-shift || true
-[ "${1:-}" = "--" ] && shift
-here=$(cd "$(dirname "$0")/.." && pwd)
-hexmatch="$build/libhexdual/tools/hexmatch/hexmatch"
+# shellcheck source=bench/args.sh
+. "$(dirname "$0")/args.sh"
 work=${PAVED_WORK:-/tmp/hexmatch-paved}
 mkdir -p "$work"
 read -r -a sizes <<<"${PAVED_SIZES:-1.0 0.85 0.7 0.6}"
