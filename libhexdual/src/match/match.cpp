@@ -2985,9 +2985,8 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
             // A paved side takes a mapped one's structure; between two alike (both mapped, or
             // both paved), the finer gives up its extra chords and takes the other's.
             one_side_tried = true;
-            const bool a_changes = (rep.irregular_a > 0) != (rep.irregular_b > 0)
-                                       ? rep.irregular_a > rep.irregular_b
-                                       : rep.chords_a >= rep.chords_b;
+            const bool paved_a = rep.irregular_a > 0, paved_b = rep.irregular_b > 0;
+            const bool a_changes = paved_a != paved_b ? paved_a : rep.chords_a >= rep.chords_b;
             o.modify = a_changes ? Modify::a : Modify::b;
             return true;
         }
