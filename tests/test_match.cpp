@@ -434,6 +434,38 @@ TEST(Match, AFruitlessDiceIsNotRepeatedWhenAsked) {
     expect_paved_took_the_mapped_face(r, paved, mapped, 12);
 }
 
+// The finest paved face (resources/paved-finest-a.geo, 1,838 quads, 80 chords) against a 30 x 30
+// mapped one (60 chords), only A changing, changed through (depth 8), without repeating fruitless
+// dices. Where a chord of A cannot go (its extraction would leave a hex inverted), the chord next
+// to it goes instead (AChordThatCannotGoGivesWayToItsNeighbour); when that neighbour is a copy of
+// the dice of the round before, the dice is fruitless too, though its copies paired for a round.
+// Before that was counted, this attempt ended with 26 chords left (and the one before it, four
+// times as loose, with 19, after a dice and such an extraction had followed each other 29 times);
+// with the defaults the pair is now matched on this, its 9th attempt.
+TEST(Match, ADiceWhoseCopyIsTakenOutAgainNextIsFruitless) {
+    const HexMesh paved = io::read(resources / "paved-finest-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-30-b.msh");
+    MatchOptions o = one_attempt(modify(Modify::a));
+    o.depth = 8;
+    o.repeat_fruitless_dice = false;
+    const MatchResult r = match_interface(paved, mapped, o);
+    ASSERT_TRUE(r.report.conforming);
+    EXPECT_EQ(r.report.chords_a, 80);
+    EXPECT_EQ(r.report.chords_b, 60);
+    // A dice, and its copy taken out again next: at least once, and not again and again.
+    int taken_back = 0;
+    for (std::size_t k = 0; k + 1 < r.operations.size(); ++k)
+        taken_back += r.operations[k].kind == "dice" && r.operations[k + 1].kind == "extract" &&
+                      r.operations[k + 1].detail.find("next to a chord that could not go") !=
+                          std::string::npos &&
+                      r.operations[k + 1].hexes_before == r.operations[k].hexes_after;
+    EXPECT_GE(taken_back, 1);
+    EXPECT_LE(taken_back, 3);
+    EXPECT_GE(r.report.fruitless_dice, 1);
+    EXPECT_GE(r.report.after.min_scaled_jacobian, 0.5335);
+    expect_paved_took_the_mapped_face(r, paved, mapped, 30);
+}
+
 // The operations of one attempt on the paved pair at the default depth, only A changing, with
 // gamma = 1 (it ends unmatched: one chord of A cannot be extracted locally).
 std::vector<MatchOperation> paved_at_depth_2_operations() {

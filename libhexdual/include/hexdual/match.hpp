@@ -76,7 +76,8 @@ struct MatchOptions {
     bool stop_fruitless_dice_on_failure = true;
     double acceptable_quality = 0.3;
     // A dice after which no fewer chords are unpaired (its copies pair with nothing: the chord
-    // it copied winds across the other side's straight ones, as on a paved face) may be
+    // it copied winds across the other side's straight ones, as on a paved face), or whose copy
+    // the next round extracts again (in place of a chord beside it that cannot go), may be
     // repeated, on a copy or near it; false: not on a side changed through (the retries' last
     // step sets it so).
     bool repeat_fruitless_dice = true;
@@ -173,7 +174,8 @@ struct MatchReport {
     // a strip pillow two, an edge-string pillow one).
     Index inserted_a = 0, inserted_b = 0, extracted_a = 0, extracted_b = 0;
     Index nodes_moved_a = 0, nodes_moved_b = 0; // interface nodes snapped
-    // Dices after which no fewer chords were unpaired (MatchOptions::repeat_fruitless_dice).
+    // Dices after which no fewer chords were unpaired, or whose copy was extracted again next
+    // (MatchOptions::repeat_fruitless_dice).
     Index fruitless_dice = 0;
     // Every chord paired, but some crossing differently from their partners: chords given up
     // (extracted and taken again from their partners), and of those, how many were taken in

@@ -2110,8 +2110,13 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
         std::vector<Vec3> polyline;
         std::size_t unpaired_before = 0;
     };
-    std::optional<Diced> last_dice;
+    // The first dice of this round, and of the round before.
+    std::optional<Diced> last_dice, previous_dice;
     std::vector<Marked> fruitless;
+    auto count_fruitless = [&](const Diced& d) {
+        ++rep.fruitless_dice;
+        fruitless.push_back({d.side, d.polyline, PolylineDistance(d.polyline), "fruitless dice"});
+    };
     Index last_chords_a = 0, last_chords_b = 0;
     double pairing_seconds = 0, op_seconds = 0;
     for (bool first = true;; first = false) {
@@ -2161,11 +2166,9 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                 }
             }
         }
-        if (last_dice && P.un_a.size() + P.un_b.size() >= last_dice->unpaired_before) {
-            ++rep.fruitless_dice;
-            fruitless.push_back({last_dice->side, last_dice->polyline,
-                                 PolylineDistance(last_dice->polyline), "fruitless dice"});
-        }
+        if (last_dice && P.un_a.size() + P.un_b.size() >= last_dice->unpaired_before)
+            count_fruitless(*last_dice);
+        previous_dice = std::move(last_dice);
         last_dice.reset();
         if (const std::size_t un = P.un_a.size() + P.un_b.size(); un < fewest) {
             fewest = un;
@@ -2678,9 +2681,22 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                             const std::size_t logged = result.operations.size();
                             Attempt at =
                                 extract_chord(x, ix, ix.chords[nc], o, rep, result.operations);
-                            if (at.done)
-                                record(x, at, before, logged,
-                                       at.detail + ", next to a chord that could not go");
+                            if (!at.done)
+                                continue;
+                            record(x, at, before, logged,
+                                   at.detail + ", next to a chord that could not go");
+                            // A copy of the last round's dice, taken out again: the dice that
+                            // made it was fruitless too, although its copies paired for a
+                            // round. (Else the two follow each other until the operations run
+                            // out: the paved face of 1,838 quads against 30 x 30 did so 30
+                            // times, ending with 19 chords left.)
+                            if (previous_dice && previous_dice->side == sname) {
+                                const PolylineDistance dn(ix.chords[nc].polyline);
+                                if (chord_gap(previous_dice->polyline,
+                                              PolylineDistance(previous_dice->polyline),
+                                              ix.chords[nc].polyline, dn, rep.gamma) < rep.gamma)
+                                    count_fruitless(*previous_dice);
+                            }
                         }
                         break;
                     }

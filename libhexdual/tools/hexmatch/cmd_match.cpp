@@ -213,7 +213,7 @@ Action add_match(CLI::App& app) {
         "(looser pairings); last, when the side is changed through, as the attempt before and "
         "then with the gamma asked for, "
         "each without repeating a dice whose copies paired with nothing (a paved face's "
-        "winding chord diced again and again). "
+        "winding chord diced again and again) or were extracted again next. "
         "So it does, too, after a result whose minimum scaled Jacobian is below "
         "--acceptable-quality, or, with a looser pairing than asked for, below the input's own "
         "minimum; the best result is kept. The report lists every attempt; when "

@@ -59,7 +59,8 @@
         with Both, with only one side changing (a paved one against a mapped one, or, between
         two alike, the finer); then with the depth doubled, up to Max Depth, until the side that
         changes is changed through; then with two, three and four times the derived Gamma; last,
-        changed through, without repeating a dice whose copies paired with nothing. The report
+        changed through, without repeating a dice whose copies paired with nothing or were
+        extracted again next. The report
         lists every attempt.
         Off: one attempt (the CLI's --no-retry).</Documentation>
       </IntVectorProperty>
