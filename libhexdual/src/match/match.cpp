@@ -2166,8 +2166,10 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                 }
             }
         }
-        if (last_dice && P.un_a.size() + P.un_b.size() >= last_dice->unpaired_before)
+        if (last_dice && P.un_a.size() + P.un_b.size() >= last_dice->unpaired_before) {
             count_fruitless(*last_dice);
+            last_dice.reset(); // (counted once)
+        }
         previous_dice = std::move(last_dice);
         last_dice.reset();
         if (const std::size_t un = P.un_a.size() + P.un_b.size(); un < fewest) {
@@ -2687,15 +2689,17 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                                    at.detail + ", next to a chord that could not go");
                             // A copy of the last round's dice, taken out again: the dice that
                             // made it was fruitless too, although its copies paired for a
-                            // round. (Else the two follow each other until the operations run
-                            // out: the paved face of 1,838 quads against 30 x 30 did so 30
-                            // times, ending with 19 chords left.)
+                            // round. (Else the two follow each other until the attempt stops:
+                            // the paved face of 1,838 quads against 30 x 30 did so 29 times,
+                            // ending with 19 chords left.)
                             if (previous_dice && previous_dice->side == sname) {
                                 const PolylineDistance dn(ix.chords[nc].polyline);
                                 if (chord_gap(previous_dice->polyline,
                                               PolylineDistance(previous_dice->polyline),
-                                              ix.chords[nc].polyline, dn, rep.gamma) < rep.gamma)
+                                              ix.chords[nc].polyline, dn, rep.gamma) < rep.gamma) {
                                     count_fruitless(*previous_dice);
+                                    previous_dice.reset();
+                                }
                             }
                         }
                         break;
