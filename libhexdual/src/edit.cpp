@@ -146,16 +146,13 @@ std::vector<Index> EditableMesh::hexes_of_edge(Index a, Index b) const {
 
 std::vector<Index> EditableMesh::hexes_of_face(const Quad& q) const {
     std::vector<Index> out;
-    for (Index h : node_hexes_[q[0]])
-        if (local_face(h, q) >= 0)
-            out.push_back(h);
+    for_hexes_of_face(q, [&](Index h, int) { out.push_back(h); });
     return out;
 }
 
 int EditableMesh::face_hex_count(const Quad& q) const {
     int n = 0;
-    for (Index h : node_hexes_[q[0]])
-        n += local_face(h, q) >= 0 ? 1 : 0;
+    for_hexes_of_face(q, [&](Index, int) { ++n; });
     return n;
 }
 

@@ -18,6 +18,7 @@
 #include "hexdual/geometry.hpp"
 #include "hexdual/mesh.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -166,6 +167,17 @@ public:
     }
     int local_edge(Index h, Index a, Index b) const; // -1 if a-b is not an edge of h
     int local_face(Index h, const Quad& q) const;    // -1 if q is not a face of h
+    // Calls f(h, local face) for each live hex with face q. A hex with q holds q's diagonal
+    // corners q[0] and q[2]: the hexes at q[0] are first looked up in the short list at q[2],
+    // which is cheaper than reading each one's corners (the hexes at a node lie anywhere).
+    template <class F>
+    void for_hexes_of_face(const Quad& q, F&& f) const {
+        const auto at2 = hexes_of_node(q[2]);
+        for (Index h : hexes_of_node(q[0]))
+            if (std::find(at2.begin(), at2.end(), h) != at2.end())
+                if (const int k = local_face(h, q); k >= 0)
+                    f(h, k);
+    }
     std::vector<Index> hexes_of_edge(Index a, Index b) const;
     // The nodes joined to v by an edge, ascending, each once (into `out`, which is cleared).
     void edge_neighbours(Index v, std::vector<Index>& out) const;

@@ -32,19 +32,20 @@ plan(const EditableMesh& mesh, const std::vector<Index>& shrink, std::unordered_
             // The hex on the other side of the face, if exactly one: hexes_of_face() without
             // its list (this runs for six faces of every hex of the set).
             Index o = -1;
-            int count = 0;
-            for (Index x : mesh.hexes_of_node(q[0]))
-                if (mesh.local_face(x, q) >= 0) {
-                    ++count;
-                    if (x != h)
-                        o = x;
+            int count = 0, of = -1;
+            mesh.for_hexes_of_face(q, [&](Index x, int k) {
+                ++count;
+                if (x != h) {
+                    o = x;
+                    of = k;
                 }
+            });
             if (count != 2 || set.count(o))
                 continue;
             detail::SidedQuad sq;
             sq.h0 = o;
             sq.h1 = h;
-            sq.nodes = mesh.face_nodes(o, mesh.local_face(o, q));
+            sq.nodes = mesh.face_nodes(o, of);
             in.quads.push_back(sq);
         }
     if (in.quads.empty())
