@@ -452,15 +452,8 @@ std::vector<SurfaceQuad> EditableMesh::surface_quads() const {
             bool on_boundary = true;
             for (int k = 0; k < 4 && on_boundary; ++k)
                 on_boundary = entity_[q[k]].dim != Dim::volume;
-            if (!on_boundary)
-                continue;
-            // Another live hex with this face (a face's hexes all hold its first node)?
-            for (Index o : node_hexes_[q[0]])
-                if (o != h && local_face(o, q) >= 0) {
-                    on_boundary = false;
-                    break;
-                }
-            if (!on_boundary)
+            // (h itself is one of the face's hexes: another one makes it interior.)
+            if (!on_boundary || face_hex_count(q) > 1)
                 continue;
             if (const std::int32_t s = quad_surface(q); s >= 0)
                 out.push_back({q, s});

@@ -2168,7 +2168,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
         }
         if (last_dice && P.un_a.size() + P.un_b.size() >= last_dice->unpaired_before) {
             count_fruitless(*last_dice);
-            last_dice.reset(); // (counted once)
+            last_dice.reset(); // (not counted again when its copy is extracted next)
         }
         previous_dice = std::move(last_dice);
         last_dice.reset();
