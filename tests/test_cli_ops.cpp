@@ -81,6 +81,27 @@ TEST(CliOps, PillowReadsHexIdsFromAFile) {
     EXPECT_GT(j["after"]["min_scaled_jacobian"].get<double>(), 0.2);
 }
 
+TEST(CliOps, PillowAlongTheBoundaryPutsAHexOnEveryFaceOfTheSetThere) {
+    Dir d;
+    const auto in = grid_file(d, 4, 4, 4);
+    {
+        std::ofstream all(d / "all.txt");
+        for (Index h = 0; h < 64; ++h)
+            all << h << "\n";
+    }
+    const auto j = json_of("pillow " + in + " -o " + d / "out.vtu" + " --hexes " + d / "all.txt" +
+                           " --boundary all");
+    EXPECT_EQ(j["after"]["hexes"], 64 + 6 * 16);
+    EXPECT_EQ(j["after"]["sheets"], 12 + 1);
+    EXPECT_GT(j["after"]["min_scaled_jacobian"].get<double>(), 0.2);
+    const Result bad = run("pillow " + in + " -o " + d / "bad.vtu" + " --hexes " + d / "all.txt" +
+                           " --boundary 1,nosuch");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.out.find("no boundary surface 'nosuch'; its surfaces are 1"), std::string::npos)
+        << bad.out;
+    EXPECT_FALSE(fs::exists(d / "bad.vtu"));
+}
+
 TEST(CliOps, DiceMakesKCopies) {
     Dir d;
     const auto in = grid_file(d);

@@ -4,6 +4,9 @@
 
 #include "ops_support.hpp"
 
+#include <cmath>
+#include <numeric>
+
 using namespace hexdual;
 using namespace hexdual::testing;
 
@@ -113,4 +116,96 @@ TEST(Pillow, TheWholeMeshHasNothingToPillowAgainst) {
     EXPECT_TRUE(ops::check_pillow(m, {}));
     EXPECT_TRUE(ops::check_pillow(m, {7}));
     EXPECT_FALSE(ops::check_pillow(m, {0}));
+}
+
+// Boundary pillowing: the shrink set's faces on chosen surfaces are pillowed too.
+namespace {
+// The id of the surface that the face of hex (i, j, k) towards +y lies on, on an n x n x n grid.
+std::int32_t surface_towards_y(const EditableMesh& m, Index n, Index i, Index k) {
+    const Index j = n; // the nodes on y = n
+    return m.quad_surface({grid_node(n, n, i, j, k), grid_node(n, n, i + 1, j, k),
+                           grid_node(n, n, i + 1, j, k + 1), grid_node(n, n, i, j, k + 1)});
+}
+// How many of the hexes `hs` have a face with all four nodes on the plane y = y0.
+int hexes_with_a_face_on_y(const EditableMesh& m, const std::vector<Index>& hs, double y0) {
+    int n = 0;
+    for (Index h : hs) {
+        bool any = false;
+        for (int f = 0; f < 6; ++f) {
+            bool all = true;
+            for (Index v : m.face_nodes(h, f))
+                all = all && std::abs(m.point(v).y - y0) < 1e-9;
+            any = any || all;
+        }
+        n += any;
+    }
+    return n;
+}
+} // namespace
+
+TEST(PillowBoundary, TheWholeMeshAlongEverySurfaceGetsAClosedSheetUnderTheBoundary) {
+    // Every hex of a 4 x 4 x 4 grid, pillowed along all six sides (Mitchell and Tautges'
+    // boundary pillow): one new hex per boundary quad, a copy of every boundary node inside, and
+    // no hex of the grid touches the boundary any more.
+    const Index n = 4;
+    EditableMesh m(make_grid(n, n, n));
+    const auto before = snapshot(m);
+    std::vector<Index> all(static_cast<std::size_t>(n * n * n));
+    std::iota(all.begin(), all.end(), 0);
+    const auto r = ops::pillow_boundary(m, all, m.classification().surface_ids);
+    ASSERT_TRUE(r) << r.refusal->reason;
+    const auto after = snapshot(m);
+    EXPECT_VALID(after);
+    EXPECT_EQ(after.hexes, before.hexes + 6 * n * n);
+    EXPECT_EQ(after.nodes, before.nodes + 6 * (n + 1) * (n + 1) - 12 * (n + 1) + 8);
+    EXPECT_EQ(after.sheets, before.sheets + 1);
+    EXPECT_TRUE(sheet_after(after, r.sheet_edge).closed);
+    EXPECT_NEAR(after.volume, before.volume, 1e-9);
+    for (Index h : all)
+        for (int f = 0; f < 6; ++f)
+            EXPECT_EQ(m.face_hex_count(m.face_nodes(h, f)), 2) << "hex " << h << " face " << f;
+    EXPECT_EQ(nodes_off_their_entity(m, {4, 4, 4}), 0);
+    EXPECT_GT(r.quality.min_after, 0.2);
+}
+
+TEST(PillowBoundary, ASlabAlongOneSideGetsASheetThatTurnsAlongItAndStaysInside) {
+    // The middle two z-layers of a 4 x 4 x 4 grid, pillowed along the side y = 4: the sheet runs
+    // over the slab's top (16 quads), down along the side (4 x 2) and back under its bottom (16),
+    // ending on the sides x = 0, x = 4 and y = 0. The slab's hexes no longer touch y = 4; the
+    // new hexes take their place there.
+    const Index n = 4;
+    EditableMesh m(make_grid(n, n, n));
+    const auto before = snapshot(m);
+    const std::vector<Index> slab = block(n, n, 0, n, 0, n, 1, 3);
+    const std::int32_t side = surface_towards_y(m, n, 0, 1);
+    ASSERT_EQ(hexes_with_a_face_on_y(m, slab, 4.0), 2 * n);
+    const auto r = ops::pillow_boundary(m, slab, {side});
+    ASSERT_TRUE(r) << r.refusal->reason;
+    const auto after = snapshot(m);
+    EXPECT_VALID(after);
+    EXPECT_EQ(after.hexes, before.hexes + 2 * n * n + 2 * n);
+    // Copies of the nodes of the slab's top and bottom faces, and of the row between them on y = 4.
+    EXPECT_EQ(after.nodes, before.nodes + 2 * (n + 1) * (n + 1) + (n + 1));
+    EXPECT_EQ(after.sheets, before.sheets + 1);
+    const Sheet s = sheet_after(after, r.sheet_edge);
+    EXPECT_EQ(static_cast<Index>(s.hexes.size()), 2 * n * n + 2 * n);
+    EXPECT_FALSE(s.closed);
+    EXPECT_NEAR(after.volume, before.volume, 1e-9);
+    EXPECT_EQ(hexes_with_a_face_on_y(m, slab, 4.0), 0);
+    EXPECT_EQ(hexes_with_a_face_on_y(m, r.created_hexes, 4.0), 2 * n);
+    EXPECT_EQ(nodes_off_their_entity(m, {4, 4, 4}), 0);
+    EXPECT_GT(r.quality.min_after, 0.2);
+}
+
+TEST(PillowBoundary, NoSurfaceIsAnOrdinaryPillowAndAnUnknownOneIsRefused) {
+    const Index n = 4;
+    EditableMesh plain(make_grid(n, n, n)), along(make_grid(n, n, n));
+    const std::vector<Index> slab = block(n, n, 0, n, 0, n, 1, 3);
+    ASSERT_TRUE(ops::pillow(plain, slab));
+    ASSERT_TRUE(ops::pillow_boundary(along, slab, {}));
+    EXPECT_EQ(hex_set(snapshot(plain).mesh), hex_set(snapshot(along).mesh));
+    const auto bad = ops::check_pillow_boundary(along, slab, {99});
+    ASSERT_TRUE(bad);
+    EXPECT_NE(bad->reason.find("surface 99 is not a boundary surface"), std::string::npos)
+        << bad->reason;
 }

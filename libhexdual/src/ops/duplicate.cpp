@@ -84,6 +84,7 @@ struct NodeSectors {
     std::vector<Index> instance; // per sector: node id (new ones numbered past the mesh)
     Index middle = -1;           // the copy between two layers of a doubled patch
     int nme_set = -1;
+    int outside = -1; // boundary pillowing: the sector of the outside of the mesh, if at the node
 };
 
 // The nodes of the set, ascending, each with its sectors: a sorted table (looked up by binary
@@ -253,9 +254,20 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
     std::vector<int> root_sector, sector_of;
     std::vector<std::size_t> sector_size;
     Dsu sector_dsu(0);
+    // Boundary pillowing: the outside of the mesh counts as one more cell at a node on one of
+    // the surfaces pillowed, next to the hexes through their faces on those surfaces; a face of
+    // the set among those separates it from its hex like any other face of the set.
+    const bool with_outside = !in.outside_surfaces.empty();
+    auto on_outside_surface = [&](const Quad& q) {
+        const std::int32_t s = mesh.quad_surface(q);
+        return std::find(in.outside_surfaces.begin(), in.outside_surfaces.end(), s) !=
+               in.outside_surfaces.end();
+    };
     for (auto& [v, ns] : nodes) {
         const auto& hs = mesh.hexes_of_node(v);
-        sector_dsu.p.resize(hs.size());
+        const int outside = static_cast<int>(hs.size()); // (its element in the union-find)
+        bool outside_here = false;
+        sector_dsu.p.resize(hs.size() + 1);
         std::iota(sector_dsu.p.begin(), sector_dsu.p.end(), 0);
         // The faces at v of the hexes at v (three each), sorted so that a face two hexes share
         // comes as two neighbours: a few dozen entries, cheaper sorted than hashed.
@@ -282,29 +294,44 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
             std::size_t e = k + 1;
             while (e < at_node.size() && at_node[e].key == at_node[k].key)
                 ++e;
-            if (e == k + 1)
-                ns.boundary.emplace_back(hs[at_node[k].hex], at_node[k].q);
-            else if (e == k + 2 && quad_index(at_node[k].key) < 0)
+            if (e == k + 1) {
+                // (A boundary face of the set is not one the copies stay on: they leave it.)
+                const bool in_set = with_outside && quad_index(at_node[k].key) >= 0;
+                if (with_outside && on_outside_surface(at_node[k].q)) {
+                    outside_here = true;
+                    if (!in_set)
+                        sector_dsu.unite(at_node[k].hex, outside);
+                }
+                if (!in_set)
+                    ns.boundary.emplace_back(hs[at_node[k].hex], at_node[k].q);
+            } else if (e == k + 2 && quad_index(at_node[k].key) < 0) {
                 sector_dsu.unite(at_node[k].hex, at_node[k + 1].hex);
+            }
             k = e;
         }
-        // Sectors numbered as their roots come; each list allocated once, at its size.
-        root_sector.assign(hs.size(), -1);
-        sector_of.resize(hs.size());
+        // Sectors numbered as their roots come (the outside's last); each list allocated once,
+        // at its size. (A sector may be the outside alone: its list is empty.)
+        const int cells = outside + (outside_here ? 1 : 0);
+        root_sector.assign(static_cast<std::size_t>(cells), -1);
+        sector_of.resize(static_cast<std::size_t>(cells));
         sector_size.clear();
-        for (int i = 0; i < static_cast<int>(hs.size()); ++i) {
+        for (int i = 0; i < cells; ++i) {
             int& sector = root_sector[static_cast<std::size_t>(sector_dsu.find(i))];
             if (sector < 0) {
                 sector = static_cast<int>(sector_size.size());
                 sector_size.push_back(0);
             }
             sector_of[static_cast<std::size_t>(i)] = sector;
-            ++sector_size[static_cast<std::size_t>(sector)];
+            sector_size[static_cast<std::size_t>(sector)] += i < outside ? 1 : 0;
         }
         ns.sectors.resize(sector_size.size());
         for (std::size_t k = 0; k < sector_size.size(); ++k)
             ns.sectors[k].reserve(sector_size[k]);
-        ns.of.reserve(hs.size());
+        ns.of.reserve(hs.size() + 1);
+        if (outside_here) {
+            ns.outside = sector_of[static_cast<std::size_t>(outside)];
+            ns.of.set(outside_cell, ns.outside);
+        }
         for (int i = 0; i < static_cast<int>(hs.size()); ++i) {
             const int sector = sector_of[static_cast<std::size_t>(i)];
             ns.sectors[static_cast<std::size_t>(sector)].push_back(hs[i]);
@@ -655,7 +682,14 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
             for (int j = 0; j < n; ++j)
                 if (j != i && group[j] == i)
                     shared.insert(shared.end(), ns.sectors[j].begin(), ns.sectors[j].end());
-            ents[i] = mesh.entity_for_surfaces(ev, sector_surfaces(ns));
+            // (Boundary pillowing: the outside's sector keeps the node where it is; a copy
+            // next to no boundary face but those of the set leaves the boundary.)
+            if (i == ns.outside)
+                ents[i] = ev;
+            else if (with_outside && ev.dim != Dim::volume && sector_surfaces(ns).empty())
+                ents[i] = Entity{};
+            else
+                ents[i] = mesh.entity_for_surfaces(ev, sector_surfaces(ns));
             Vec3 p = pv;
             const bool stays = i == keeper && !keeper_moves;
             if (!stays)

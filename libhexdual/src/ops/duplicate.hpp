@@ -9,6 +9,9 @@
 
 namespace hexdual::ops::detail {
 
+// h0 of a face on the mesh boundary (boundary pillowing): the outside of the mesh.
+inline constexpr Index outside_cell = -1;
+
 struct SidedQuad {
     Quad nodes; // outward from h0, i.e. pointing into h1
     Index h0 = -1, h1 = -1;
@@ -17,6 +20,10 @@ struct SidedQuad {
 struct DuplicateInput {
     std::vector<SidedQuad> quads;
     const std::unordered_set<Index>* shrink = nullptr; // pillowing: the side that gets copies
+    // Boundary pillowing: the surfaces whose faces of the shrink set are in `quads` too (with
+    // h0 = outside_cell). At a node on them the outside is one more cell, so that the nodes
+    // of those faces keep their place on the boundary and their copies go into the set.
+    std::vector<std::int32_t> outside_surfaces;
     InflateOptions options;
     std::string what; // "pillowing the shrink set", "inflating the quad set"
 };

@@ -4,16 +4,34 @@
 #include "planned.hpp"
 
 #include <algorithm>
+#include <string>
 #include <tuple>
 
 namespace hexdual::ops {
 
 namespace {
 
-std::variant<detail::DuplicatePlan, Refusal>
-plan(const EditableMesh& mesh, const std::vector<Index>& shrink, std::unordered_set<Index>& set) {
+std::variant<detail::DuplicatePlan, Refusal> plan(const EditableMesh& mesh,
+                                                  const std::vector<Index>& shrink,
+                                                  std::unordered_set<Index>& set,
+                                                  const std::vector<std::int32_t>& boundary = {}) {
     if (shrink.empty())
         return Refusal{"the shrink set is empty; give the ids of the hexes to pillow", {}};
+    const auto& ids = mesh.classification().surface_ids;
+    for (const std::int32_t s : boundary)
+        if (!std::binary_search(ids.begin(), ids.end(), s)) {
+            std::string list;
+            for (const std::int32_t t : ids)
+                list += (list.empty() ? "" : ", ") + std::to_string(t);
+            return Refusal{"surface " + std::to_string(s) +
+                               " is not a boundary surface of the mesh (its surfaces: " + list +
+                               "); name one of those to pillow along",
+                           {}};
+        }
+    auto pillowed = [&](const Quad& q) {
+        return !boundary.empty() &&
+               std::find(boundary.begin(), boundary.end(), mesh.quad_surface(q)) != boundary.end();
+    };
     for (Index h : shrink) {
         if (h < 0 || h >= mesh.num_hex_slots() || !mesh.alive(h))
             return Refusal{"hex " + std::to_string(h) +
@@ -26,6 +44,7 @@ plan(const EditableMesh& mesh, const std::vector<Index>& shrink, std::unordered_
     detail::DuplicateInput in;
     in.shrink = &set;
     in.what = "pillowing the shrink set";
+    in.outside_surfaces = boundary;
     for (Index h : set)
         for (int f = 0; f < 6; ++f) {
             const Quad q = mesh.face_nodes(h, f);
@@ -40,6 +59,16 @@ plan(const EditableMesh& mesh, const std::vector<Index>& shrink, std::unordered_
                     of = k;
                 }
             });
+            if (count == 1 && pillowed(q)) {
+                // A face on a surface pillowed along: a new hex between it and the set, its
+                // nodes staying on the surface (the quad turned to point into the set).
+                detail::SidedQuad sq;
+                sq.h0 = detail::outside_cell;
+                sq.h1 = h;
+                sq.nodes = {q[0], q[3], q[2], q[1]};
+                in.quads.push_back(sq);
+                continue;
+            }
             if (count != 2 || set.count(o))
                 continue;
             detail::SidedQuad sq;
@@ -64,6 +93,24 @@ plan(const EditableMesh& mesh, const std::vector<Index>& shrink, std::unordered_
 std::optional<Refusal> check_pillow(const EditableMesh& mesh, const std::vector<Index>& shrink) {
     std::unordered_set<Index> set;
     return detail::refusal_of(plan(mesh, shrink, set));
+}
+
+std::optional<Refusal> check_pillow_boundary(const EditableMesh& mesh,
+                                             const std::vector<Index>& shrink,
+                                             const std::vector<std::int32_t>& surfaces) {
+    std::unordered_set<Index> set;
+    return detail::refusal_of(plan(mesh, shrink, set, surfaces));
+}
+
+EditResult pillow_boundary(EditableMesh& mesh, const std::vector<Index>& shrink,
+                           const std::vector<std::int32_t>& surfaces, const OpOptions& options) {
+    std::unordered_set<Index> set;
+    return detail::carry_out(
+        mesh, plan(mesh, shrink, set, surfaces),
+        [](EditableMesh& m, const detail::DuplicatePlan& p) {
+            return detail::apply_duplicate(m, p);
+        },
+        options, "pillowing the shrink set along the boundary");
 }
 
 EditResult pillow(EditableMesh& mesh, const std::vector<Index>& shrink, const OpOptions& options) {
