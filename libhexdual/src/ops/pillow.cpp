@@ -14,7 +14,7 @@ namespace {
 std::variant<detail::DuplicatePlan, Refusal> plan(const EditableMesh& mesh,
                                                   const std::vector<Index>& shrink,
                                                   std::unordered_set<Index>& set,
-                                                  const std::vector<std::int32_t>& boundary = {}) {
+                                                  const std::vector<std::int32_t>& boundary) {
     if (shrink.empty())
         return Refusal{"the shrink set is empty; give the ids of the hexes to pillow", {}};
     const auto& ids = mesh.classification().surface_ids;
@@ -90,16 +90,15 @@ std::variant<detail::DuplicatePlan, Refusal> plan(const EditableMesh& mesh,
 
 } // namespace
 
-std::optional<Refusal> check_pillow(const EditableMesh& mesh, const std::vector<Index>& shrink) {
-    std::unordered_set<Index> set;
-    return detail::refusal_of(plan(mesh, shrink, set));
-}
-
 std::optional<Refusal> check_pillow_boundary(const EditableMesh& mesh,
                                              const std::vector<Index>& shrink,
                                              const std::vector<std::int32_t>& surfaces) {
     std::unordered_set<Index> set;
     return detail::refusal_of(plan(mesh, shrink, set, surfaces));
+}
+
+std::optional<Refusal> check_pillow(const EditableMesh& mesh, const std::vector<Index>& shrink) {
+    return check_pillow_boundary(mesh, shrink, {});
 }
 
 EditResult pillow_boundary(EditableMesh& mesh, const std::vector<Index>& shrink,
@@ -110,17 +109,13 @@ EditResult pillow_boundary(EditableMesh& mesh, const std::vector<Index>& shrink,
         [](EditableMesh& m, const detail::DuplicatePlan& p) {
             return detail::apply_duplicate(m, p);
         },
-        options, "pillowing the shrink set along the boundary");
+        options,
+        surfaces.empty() ? "pillowing the shrink set"
+                         : "pillowing the shrink set along the boundary");
 }
 
 EditResult pillow(EditableMesh& mesh, const std::vector<Index>& shrink, const OpOptions& options) {
-    std::unordered_set<Index> set;
-    return detail::carry_out(
-        mesh, plan(mesh, shrink, set),
-        [](EditableMesh& m, const detail::DuplicatePlan& p) {
-            return detail::apply_duplicate(m, p);
-        },
-        options, "pillowing the shrink set");
+    return pillow_boundary(mesh, shrink, {}, options);
 }
 
 } // namespace hexdual::ops
