@@ -322,12 +322,14 @@ TEST(Match, ALocalExtractionThatFlattensAHexAgainstASideSaysWhere) {
     }
 }
 
-// The fine paved face against the 10 x 10 mapped one, only A changing, at depth 2: one of the
-// two chords left could not be made local, because the column collapse would make a doublet.
-// The operator names the two hexes by their ids in the region matching cut out, which the user
-// cannot look up; the reason also says where the first lies, inside A's block.
+// The paved face of Section 5.1 (resources/paved-a.geo) against the 10 x 10 mapped one, only A
+// changing, at depth 2: one of the chords left could not be made local, because the column
+// collapse would make a doublet. The operator names the two hexes by their ids in the region
+// matching cut out, which the user cannot look up; the reason also says where the first lies,
+// inside A's block. (The fine paved face used here before now matches at depth 2: its chords
+// along a side go through a layer sheet along that side.)
 TEST(Match, ARefusalNamingRegionHexesSaysWhereTheyLie) {
-    const HexMesh paved = io::read(resources / "paved-fine-a.msh");
+    const HexMesh paved = io::read(resources / "paved-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
     try {
         match_interface(paved, mapped, one_attempt(modify(Modify::a)));
@@ -353,6 +355,46 @@ TEST(Match, ARefusalNamingRegionHexesSaysWhereTheyLie) {
         }
         EXPECT_EQ(doublets, 1);
     }
+}
+
+// The fine paved face (resources/paved-fine-a.geo, 36 chords, 8 layers 0.5 thick) against the
+// 10 x 10 mapped one, only A changing, one attempt at depth 2. Several of A's chords run along a
+// side of the block in its boundary row; with the plain layer sheet below the changed layers,
+// the column collapse and extraction of Figure 17 leave a hex of their sheet, under the layer
+// sheet, with two faces on that side. A layer sheet pillowed under the first layer and along
+// the sides such a chord runs along (not those it ends on) keeps the sheet's hexes off the side:
+// the pair matches within the region, A's layers below it are as they were, and B is unchanged.
+// (Every chord of A goes through a layer sheet of its own, thin ones: the minimum is poor, and
+// with the retries free a deeper attempt does better; see AMatchWithAPoorHexDoesNotEndTheRetries.)
+TEST(Match, AChordAlongASideGoesLocallyThroughALayerSheetAlongThatSide) {
+    const HexMesh paved = io::read(resources / "paved-fine-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
+    const MatchResult r = match_interface(paved, mapped, one_attempt(modify(Modify::a)));
+    ASSERT_TRUE(r.report.conforming);
+    ASSERT_EQ(r.report.attempts.size(), 1u);
+    EXPECT_FALSE(r.report.attempts[0].whole);
+    EXPECT_EQ(r.report.depth, 2);
+    EXPECT_EQ(r.report.chords_a, 36);
+    int along = 0;
+    for (const MatchOperation& op : r.operations)
+        along += op.kind == "pillow" && op.detail.find("layer sheet under the first layer and "
+                                                       "along ") != std::string::npos;
+    EXPECT_GE(along, 1);
+    EXPECT_GT(r.report.after.min_scaled_jacobian, 0);
+    expect_paved_took_the_mapped_face(r, paved, mapped, 10);
+    // The region is the first depth + 3 = 5 layers (z >= 1.5): every hex of A below it is kept.
+    std::vector<std::array<double, 24>> below;
+    for (const auto& p : hex_positions(paved, nullptr, 'A')) {
+        bool low = true;
+        for (int k = 0; k < 8; ++k)
+            low = low && p[3 * k + 2] <= 1.5 + 1e-9;
+        if (low)
+            below.push_back(p);
+    }
+    ASSERT_EQ(below.size(), 3u * paved.num_hexes() / 8);
+    const auto out = hex_positions(r.mesh, &r.origin, 'A');
+    for (const auto& p : below)
+        EXPECT_TRUE(std::binary_search(out.begin(), out.end(), p));
 }
 
 // A paved face of element size 0.85 (resources/paved-mid-a.geo) against the 10 x 10 mapped one:
@@ -481,9 +523,9 @@ std::vector<MatchOperation> paved_at_depth_2_operations() {
 
 // A finer paved face (resources/paved-fine-a.geo, 36 chords) against a 10 x 10 mapped one, the
 // changes kept within 4 layers (max_depth 4): with only A changing, the attempt at depth 4
-// matches, but with a hex of scaled Jacobian 0.03, below MatchOptions::acceptable_quality (0.3).
-// That does not end the retries: the looser pairings are tried at depth 4 too (they match, at
-// 0.01), and the best match, the first, is returned. With the depth free, the attempts within 2
+// matches, but with a hex of scaled Jacobian about 0.01, below MatchOptions::acceptable_quality
+// (0.3). That does not end the retries: the looser pairings are tried at depth 4 too (they match,
+// as poorly), and the best match is returned. With the depth free, the attempts within 2
 // and 4 layers stop at once instead (A would give up more chords there than the region has
 // layers, as on a mapped face; the next attempt goes deeper): at depth 8 A is changed through
 // and matched with a minimum of at least 0.9.
@@ -500,13 +542,18 @@ TEST(Match, AMatchWithAPoorHexDoesNotEndTheRetries) {
     ASSERT_TRUE(rep.attempts[2].matched);
     EXPECT_EQ(rep.attempts[2].depth, 4);
     EXPECT_LT(rep.attempts[2].min_scaled_jacobian, 0.3);
+    // The result is the best of the attempts that matched, all poor.
+    std::size_t best = 2;
     for (std::size_t k = 3; k < rep.attempts.size(); ++k) {
         EXPECT_EQ(rep.attempts[k].depth, 4) << "attempt " << k;
         EXPECT_GT(rep.attempts[k].gamma, 0) << "attempt " << k; // looser
-        EXPECT_LE(rep.attempts[k].min_scaled_jacobian, rep.attempts[2].min_scaled_jacobian);
+        EXPECT_LT(rep.attempts[k].min_scaled_jacobian, 0.3) << "attempt " << k;
+        if (rep.attempts[k].matched &&
+            rep.attempts[k].min_scaled_jacobian > rep.attempts[best].min_scaled_jacobian)
+            best = k;
     }
-    EXPECT_EQ(rep.attempt_reported, 2u);
-    EXPECT_EQ(rep.after.min_scaled_jacobian, rep.attempts[2].min_scaled_jacobian);
+    EXPECT_EQ(rep.attempt_reported, best);
+    EXPECT_EQ(rep.after.min_scaled_jacobian, rep.attempts[best].min_scaled_jacobian);
     expect_paved_took_the_mapped_face(r, paved, mapped, 10);
 
     const MatchResult free = match_interface(paved, mapped);
@@ -753,10 +800,13 @@ TEST(Match, BetweenTwoPavedFacesTheFinerTakesTheCoarsersChords) {
 }
 
 // The coarse paved face swept 20 layers deep (resources/paved-deep-a.geo) against the 10 x 10
-// mapped block, with the defaults. Within 2, 4, 8 and 16 layers some of A's chords cannot be
-// extracted (they run along a side); doubled once more, the depth takes in all 20 layers, A is
-// changed through, its sheets go whole, and it takes B's structure, as the 8-layer block does at
-// depth 8. With the depth doubled only up to 8, as it used to be by default, it is not matched.
+// mapped block, with the defaults. Within 2 and 4 layers one of A's chords cannot be extracted;
+// within 8 and 16 every chord goes locally (those along a side through a layer sheet along it),
+// but the many thin layer sheets leave a minimum below MatchOptions::acceptable_quality (0.3),
+// so the retries go on. Doubled once more, the depth takes in all 20 layers, A is changed
+// through, its sheets go whole, it takes B's structure, as the 8-layer block does at depth 8,
+// and that result, the best, is returned. With the depth doubled only up to 8, the local match
+// at depth 8 is the best there is, and it is returned, poor as it is, not changed through.
 TEST(Match, AThickPavedBlockIsChangedThroughWhenItsChordsCannotGoLocally) {
     const HexMesh paved = io::read(resources / "paved-deep-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
@@ -768,16 +818,25 @@ TEST(Match, AThickPavedBlockIsChangedThroughWhenItsChordsCannotGoLocally) {
     EXPECT_TRUE(tries.back().matched);
     EXPECT_TRUE(tries.back().whole);
     EXPECT_GE(tries.back().depth, 20);
+    EXPECT_EQ(r.report.attempt_reported, tries.size() - 1);
     for (std::size_t k = 0; k + 1 < tries.size(); ++k) {
-        EXPECT_FALSE(tries[k].matched) << "attempt " << k;
         EXPECT_FALSE(tries[k].whole) << "attempt " << k;
+        if (tries[k].matched)
+            EXPECT_LT(tries[k].min_scaled_jacobian, 0.3) << "attempt " << k;
+        else
+            EXPECT_LT(tries[k].depth, 8) << "attempt " << k;
     }
     EXPECT_GE(r.report.after.min_scaled_jacobian, 0.5335); // the paper's Table 1
     expect_paved_took_the_mapped_face(r, paved, mapped, 10);
 
     MatchOptions eight;
     eight.max_depth = 8;
-    EXPECT_THROW(match_interface(paved, mapped, eight), MatchError);
+    const MatchResult local = match_interface(paved, mapped, eight);
+    ASSERT_TRUE(local.report.conforming);
+    EXPECT_EQ(local.report.depth, 8);
+    EXPECT_FALSE(local.report.attempts[local.report.attempt_reported].whole);
+    EXPECT_GT(local.report.after.min_scaled_jacobian, 0);
+    expect_paved_took_the_mapped_face(local, paved, mapped, 10);
 }
 
 // The 0.85 paved face against the 10 x 10 mapped one, without the looser pairings: only A

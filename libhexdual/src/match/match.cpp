@@ -1368,6 +1368,91 @@ Attempt add_layer(Side& side, const MatchOptions& o) {
     return at;
 }
 
+// The side surfaces (boundary surfaces other than the interface) that chord c runs along: those
+// of the boundary edges of its quads that it does not cross. Empty when there is none, or when
+// it also ends on one of them (a layer sheet along that side would join the chord's sheet above
+// it to the part below, through the side).
+std::vector<std::int32_t> sides_along(const Side& side, const InterfaceMesh& I, const IChord& c) {
+    const EditableMesh& m = *side.mesh;
+    auto surface_of = [&](Index u, Index w) {
+        for (const std::int32_t s : m.classification().surface_ids)
+            if (s != side.surface && s != side.cut_surface && on_surface(m, u, s) &&
+                on_surface(m, w, s))
+                return s;
+        return std::int32_t{-1};
+    };
+    std::unordered_set<std::uint64_t> crossed;
+    for (const auto& x : c.edges)
+        crossed.insert(edge_key(x[0], x[1]));
+    std::vector<std::int32_t> along, ends;
+    for (const auto& x : {c.edges.front(), c.edges.back()})
+        if (const std::int32_t s = surface_of(x[0], x[1]); s >= 0)
+            ends.push_back(s);
+    for (int qi : c.quads) {
+        const Quad& q = I.quads[static_cast<std::size_t>(qi)];
+        for (int k = 0; k < 4; ++k) {
+            const Index u = q[k], w = q[(k + 1) % 4];
+            if (crossed.count(edge_key(u, w)) || !I.is_boundary_edge(u, w))
+                continue;
+            if (const std::int32_t s = surface_of(u, w); s >= 0)
+                along.push_back(s);
+        }
+    }
+    std::sort(along.begin(), along.end());
+    along.erase(std::unique(along.begin(), along.end()), along.end());
+    for (const std::int32_t s : ends)
+        if (std::binary_search(along.begin(), along.end(), s))
+            return {};
+    return along;
+}
+
+// A layer sheet for a chord whose sheet S runs along sides of the block (`sides`, from
+// sides_along()): the changed layers below the first (every hex above the original ones of layer
+// depth + 1 that does not touch the interface) are pillowed with those sides, so the new sheet
+// runs under the first layer, down along the sides and under the changed layers. Where S runs
+// along a side, its hexes below the first layer then no longer touch it, and the collapse where
+// S crosses the sheet's top leaves no hex flat against the side (as one of the plain layer
+// sheet below the changed layers does, in the hexes of S under it). The sheet ends on the sides
+// the chord ends on, so S crosses its top and its bottom in two separate columns.
+Attempt add_side_layer(Side& side, const MatchOptions& o, const std::vector<std::int32_t>& sides) {
+    Attempt at;
+    EditableMesh& m = *side.mesh;
+    std::vector<Index> slab;
+    const Index original = static_cast<Index>(side.hex_layer.size());
+    for (Index h = 0; h < m.num_hex_slots(); ++h) {
+        if (!m.alive(h) || (h < original && side.hex_layer[h] > o.depth))
+            continue;
+        bool top = false;
+        for (Index v : m.hex(h)) {
+            if (side.is_cut(v)) {
+                at.refusal = "the region is too thin for a local layer sheet; raise --depth";
+                return at;
+            }
+            top = top || on_surface(m, v, side.surface);
+        }
+        if (!top)
+            slab.push_back(h);
+    }
+    if (slab.empty()) {
+        at.refusal = "the region has no layer below the first; raise --depth";
+        return at;
+    }
+    auto r = carry(o, [&](const OpOptions& x) { return ops::pillow_boundary(m, slab, sides, x); });
+    if (!r) {
+        at.refusal = "no layer sheet along the sides could be pillowed below the interface (" +
+                     r.refusal->reason + ")";
+        return at;
+    }
+    std::string names;
+    for (const std::int32_t s : sides)
+        names += (names.empty() ? "" : ", ") + surface_label(s, side.tags.names);
+    at.done = true;
+    at.kind = "pillow";
+    at.detail = "layer sheet under the first layer and along " + names +
+                ", for a local extraction (" + std::to_string(slab.size()) + " hexes inside it)";
+    return at;
+}
+
 // Of the hexes `around` (some inverted or degenerate), what the lowest-numbered bad one is, for a
 // refusal: "a hex at (x, y, z) with two faces on surface 3 ..." when two of its faces lie on one
 // boundary surface (flat against one side of the block: no node move can shape it), else "an
@@ -1630,28 +1715,39 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
     Attempt first = through_layer();
     if (first.done)
         return first;
+    // Through a layer sheet `make_layer` pillows in, taken back (with the layer) unless the
+    // extraction through it is done.
+    auto through_new_layer = [&](auto&& make_layer) {
+        const Index newer_than = m.num_hex_slots() - 1;
+        const Index before = m.num_live_hexes();
+        const std::size_t logged = log.size();
+        m.begin_edit();
+        Attempt layer = make_layer();
+        if (layer.done && down_to_layer(h, f, a, b, newer_than)) {
+            const Index after_layer = m.num_live_hexes();
+            Attempt again = through_layer();
+            if (again.done) {
+                m.commit();
+                ++rep.operations[layer.kind];
+                log.insert(log.begin() + static_cast<std::ptrdiff_t>(logged),
+                           {layer.kind, side.name, layer.detail, before, after_layer});
+                return again;
+            }
+        }
+        m.rollback();
+        return Attempt{};
+    };
+    // A chord whose sheet runs along a side: a layer sheet along that side (add_side_layer()).
+    if (const auto sides = sides_along(side, I, c); !sides.empty())
+        if (Attempt x = through_new_layer([&] { return add_side_layer(side, o, sides); }); x.done)
+            return x;
     // Figure 17, again: "if such a local sheet does not exist in the mesh, one can be inserted
     // by pillowing a few layers of hexahedra away from the interface surfaces". The layer sheet
     // found is part of the mesh's own structure and may meet the chord's sheet where the
     // collapse makes a doublet (a paved layer under a chord through a valence-3 node); a fresh
     // pillowed layer is tried instead, and taken back if it does not help either.
-    const Index newer_than = m.num_hex_slots() - 1;
-    const Index before = m.num_live_hexes();
-    const std::size_t logged = log.size();
-    m.begin_edit();
-    Attempt layer = add_layer(side, o);
-    if (layer.done && down_to_layer(h, f, a, b, newer_than)) {
-        const Index after_layer = m.num_live_hexes();
-        Attempt again = through_layer();
-        if (again.done) {
-            m.commit();
-            ++rep.operations[layer.kind];
-            log.insert(log.begin() + static_cast<std::ptrdiff_t>(logged),
-                       {layer.kind, side.name, layer.detail, before, after_layer});
-            return again;
-        }
-    }
-    m.rollback();
+    if (Attempt x = through_new_layer([&] { return add_layer(side, o); }); x.done)
+        return x;
     return first;
 }
 
