@@ -1334,40 +1334,6 @@ Index other_hex(const EditableMesh& m, Index h, const Quad& q) {
     return -1;
 }
 
-// A fresh layer sheet L on the floor of the part that matching changes: a pillow of every hex
-// above the original hexes of layer depth + 1 (the first `depth` layers and whatever the
-// operations have put there). It touches no interface quad, so it changes no chord; it is the
-// local sheet that Figure 17 redirects a global sheet into. Both its halves are local, which
-// an older, partly used layer sheet no longer guarantees: one half of it joins the lower part
-// of the sheet it helped to extract.
-Attempt add_layer(Side& side, const MatchOptions& o) {
-    Attempt at;
-    EditableMesh& m = *side.mesh;
-    std::vector<Index> slab;
-    const Index original = static_cast<Index>(side.hex_layer.size());
-    for (Index h = 0; h < m.num_hex_slots(); ++h)
-        if (m.alive(h) && (h >= original || side.hex_layer[h] <= o.depth))
-            slab.push_back(h);
-    for (Index h : slab)
-        for (Index v : m.hex(h))
-            if (side.is_cut(v)) {
-                at.refusal = "the region is too thin for a local layer sheet; raise --depth";
-                return at;
-            }
-    auto r = carry(o, [&](const OpOptions& x) { return ops::pillow(m, slab, x); });
-    if (!r) {
-        at.refusal = "no local layer sheet could be pillowed below the interface (" +
-                     r.refusal->reason + ")";
-        return at;
-    }
-    at.done = true;
-    at.kind = "pillow";
-    at.detail = "layer sheet below the first " + std::to_string(o.depth) +
-                " layers, for a local extraction (" + std::to_string(slab.size()) +
-                " hexes above it)";
-    return at;
-}
-
 // The side surfaces (boundary surfaces other than the interface) that chord c runs along: those
 // of the boundary edges of its quads that it does not cross. Empty when there is none, or when
 // it also ends on one of them (a layer sheet along that side would join the chord's sheet above
@@ -1406,15 +1372,21 @@ std::vector<std::int32_t> sides_along(const Side& side, const InterfaceMesh& I, 
     return along;
 }
 
-// A layer sheet for a chord whose sheet S runs along sides of the block (`sides`, from
-// sides_along()): the changed layers below the first (every hex above the original ones of layer
-// depth + 1 that does not touch the interface) are pillowed with those sides, so the new sheet
-// runs under the first layer, down along the sides and under the changed layers. Where S runs
-// along a side, its hexes below the first layer then no longer touch it, and the collapse where
-// S crosses the sheet's top leaves no hex flat against the side (as one of the plain layer
-// sheet below the changed layers does, in the hexes of S under it). The sheet ends on the sides
-// the chord ends on, so S crosses its top and its bottom in two separate columns.
-Attempt add_side_layer(Side& side, const MatchOptions& o, const std::vector<std::int32_t>& sides) {
+// A fresh layer sheet L on the floor of the part that matching changes: a pillow of every hex
+// above the original hexes of layer depth + 1 (the first `depth` layers and whatever the
+// operations have put there). It touches no interface quad, so it changes no chord; it is the
+// local sheet that Figure 17 redirects a global sheet into. Both its halves are local, which
+// an older, partly used layer sheet no longer guarantees: one half of it joins the lower part
+// of the sheet it helped to extract.
+//
+// `along` (sides_along() of a chord whose sheet S runs along sides of the block): instead, the
+// changed layers below the first (those hexes but the ones that touch the interface) are
+// pillowed with those sides, so L runs under the first layer, down along the sides and under
+// the changed layers. Where S runs along a side, its hexes below the first layer then no longer
+// touch it, and the collapse where S crosses L's top leaves no hex flat against the side (as the
+// plain L, below the changed layers, does in the hexes of S under it). L ends on the sides the
+// chord ends on, so S crosses its top and its bottom in two separate columns.
+Attempt add_layer(Side& side, const MatchOptions& o, const std::vector<std::int32_t>& along = {}) {
     Attempt at;
     EditableMesh& m = *side.mesh;
     std::vector<Index> slab;
@@ -1428,7 +1400,7 @@ Attempt add_side_layer(Side& side, const MatchOptions& o, const std::vector<std:
                 at.refusal = "the region is too thin for a local layer sheet; raise --depth";
                 return at;
             }
-            top = top || on_surface(m, v, side.surface);
+            top = top || (!along.empty() && on_surface(m, v, side.surface));
         }
         if (!top)
             slab.push_back(h);
@@ -1437,17 +1409,24 @@ Attempt add_side_layer(Side& side, const MatchOptions& o, const std::vector<std:
         at.refusal = "the region has no layer below the first; raise --depth";
         return at;
     }
-    auto r = carry(o, [&](const OpOptions& x) { return ops::pillow_boundary(m, slab, sides, x); });
+    auto r = carry(o, [&](const OpOptions& x) { return ops::pillow_boundary(m, slab, along, x); });
     if (!r) {
-        at.refusal = "no layer sheet along the sides could be pillowed below the interface (" +
-                     r.refusal->reason + ")";
+        at.refusal = std::string("no ") +
+                     (along.empty() ? "local layer sheet" : "layer sheet along the sides") +
+                     " could be pillowed below the interface (" + r.refusal->reason + ")";
+        return at;
+    }
+    at.done = true;
+    at.kind = "pillow";
+    if (along.empty()) {
+        at.detail = "layer sheet below the first " + std::to_string(o.depth) +
+                    " layers, for a local extraction (" + std::to_string(slab.size()) +
+                    " hexes above it)";
         return at;
     }
     std::string names;
-    for (const std::int32_t s : sides)
+    for (const std::int32_t s : along)
         names += (names.empty() ? "" : ", ") + surface_label(s, side.tags.names);
-    at.done = true;
-    at.kind = "pillow";
     at.detail = "layer sheet under the first layer and along " + names +
                 ", for a local extraction (" + std::to_string(slab.size()) + " hexes inside it)";
     return at;
@@ -1737,9 +1716,9 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         m.rollback();
         return Attempt{};
     };
-    // A chord whose sheet runs along a side: a layer sheet along that side (add_side_layer()).
+    // A chord whose sheet runs along a side: a layer sheet along that side (add_layer()).
     if (const auto sides = sides_along(side, I, c); !sides.empty())
-        if (Attempt x = through_new_layer([&] { return add_side_layer(side, o, sides); }); x.done)
+        if (Attempt x = through_new_layer([&] { return add_layer(side, o, sides); }); x.done)
             return x;
     // Figure 17, again: "if such a local sheet does not exist in the mesh, one can be inserted
     // by pillowing a few layers of hexahedra away from the interface surfaces". The layer sheet
