@@ -95,6 +95,9 @@ TEST(CliMatch, CannotMatchExitsThreeAndWritesNothing) {
     const auto j = json_file(dir / "r.json");
     EXPECT_FALSE(j["conforming"].get<bool>());
     EXPECT_FALSE(j["unmatched"].empty());
+    // Two mapped faces: no chord is taken in as its partner crosses, so none is in the way.
+    for (const auto& u : j["unmatched"])
+        EXPECT_TRUE(u["in_the_way"].is_array() && u["in_the_way"].empty()) << u;
     // The plate is thin: at depth 2 its region is all of it, so no deeper attempt follows and a
     // larger depth is not advised; the next attempts pair more loosely (two, three and four
     // times the derived gamma, 0.572). Each stops after 2 operations with 12 chords unpaired, so

@@ -4,6 +4,7 @@
 // corner Jacobians, trilinear volumes by Gauss quadrature, duplicate nodes by a hash grid.
 #include "hexdual/io.hpp"
 #include "hexdual/match.hpp"
+#include "hexdual/match_report.hpp"
 #include "hexdual/quality.hpp"
 
 #include <gtest/gtest.h>
@@ -724,8 +725,11 @@ TEST(Match, ChordsCrossingDifferentlyAreGivenUpInTurn) {
 // paired, but one of B's crosses the others differently from its partner, and giving up the
 // chords that cross differently and taking them again (16 times) does not make them agree;
 // after 32 operations the progress rule stops the run. The chord reported says so, not that "at
-// least 0" chords were left unpaired. (Paved against paved is matched on 2 of 6 pairs: see the
-// README.)
+// least 0" chords were left unpaired, and names the chord in its way: B's chord in the boundary
+// column along x = 0, from the bottom to the top. The partner of the chord left ends in A's
+// top-left corner quad and crosses the partner of that chord, which in A leaves the boundary
+// column half way up; in B it stays in it up to the top, and no edge string crosses it in the
+// partner's order. (Paved against paved is matched on 3 of 6 pairs: see the README.)
 TEST(Match, AChordPairedButCrossingDifferentlyIsReportedSo) {
     const HexMesh a = io::read(resources / "paved-coarse-a.msh");
     const HexMesh b = io::read(resources / "paved-mid-b.msh");
@@ -748,6 +752,30 @@ TEST(Match, AChordPairedButCrossingDifferentlyIsReportedSo) {
             << rep.unmatched[0].reason;
         EXPECT_EQ(rep.unmatched[0].reason.find("at least 0"), std::string::npos);
         EXPECT_GT(rep.crossing_give_ups, 1);
+        const auto& in_the_way = rep.unmatched[0].in_the_way;
+        ASSERT_EQ(in_the_way.size(), 1u) << rep.unmatched[0].reason;
+        const ChordInTheWay& w = in_the_way[0];
+        EXPECT_GE(w.chord, 0); // still there at the end
+        EXPECT_FALSE(w.crossed);
+        ASSERT_GE(w.polyline.size(), 2u);
+        EXPECT_NEAR(std::min(w.polyline.front().y, w.polyline.back().y), 0, 1e-9);
+        EXPECT_NEAR(std::max(w.polyline.front().y, w.polyline.back().y), 10, 1e-9);
+        for (const Vec3& p : w.polyline)
+            EXPECT_LT(p.x, 0.85) << "off the boundary column at y = " << p.y;
+        EXPECT_NE(
+            rep.unmatched[0].reason.find("In its way when it was last taken in again: chord " +
+                                         std::to_string(w.chord) + " of B, from "),
+            std::string::npos)
+            << rep.unmatched[0].reason;
+        // The chord left runs from the right side to the top.
+        const auto& u = rep.unmatched[0].polyline;
+        EXPECT_NEAR(std::max(u.front().x, u.back().x), 10, 1e-9);
+        EXPECT_NEAR(std::max(u.front().y, u.back().y), 10, 1e-9);
+        const std::string json = report_json(rep, e.operations(), {}, 0, -1);
+        EXPECT_NE(json.find("\"in_the_way\":[{\"chord\":" + std::to_string(w.chord) +
+                            ",\"crossed\":false"),
+                  std::string::npos)
+            << json.substr(json.find("\"unmatched\""), 400);
     }
 }
 

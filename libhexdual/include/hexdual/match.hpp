@@ -139,11 +139,26 @@ struct MatchAttempt {
     double seconds = 0;
 };
 
+// A chord that keeps an unmatched one from being taken in again as its partner crosses (between
+// two paved faces, where each chord taken in is asked to cross the partners of the chords its
+// partner crosses, in the same order, and no other paired chord).
+struct ChordInTheWay {
+    Index chord = -1; // index among the side's interface chords at the end, or -1 if gone
+    std::vector<Vec3> polyline;
+    // true: every edge string between the partner's ends crosses it, where the partner crosses
+    // nothing paired with it; false: the partner crosses its partner, but no string reaches it
+    // in that order.
+    bool crossed = true;
+};
+
 struct UnmatchedChord {
     char side = 'A';
     Index chord = -1; // index among the side's interface chords at the time
     std::vector<Vec3> polyline;
     std::string reason;
+    // For a chord paired but crossing differently from its partner: the chords of its side in
+    // the way when it was last taken in again (the fewest such; empty if none was found).
+    std::vector<ChordInTheWay> in_the_way;
 };
 
 struct MatchReport {

@@ -718,14 +718,25 @@ EditResult carry(const MatchOptions& o, F&& op) {
     return op(op_options(o));
 }
 
+// A chord in the way of a string asked to cross as another chord does (its chord_key()): the
+// string would cross it out of turn, or would pass over the crossing with it asked for.
+struct WayChord {
+    std::uint64_t key;
+    bool crossed;
+};
+
 // edge_string() with crossings asked for: a shortest path over (node, crossings made so far),
 // taking the edges of the chords of `want.order` in turn and no other edge of a held chord,
 // from any boundary node near P's start to any near its end (the nearest to P's end may be
-// one node off the string that crosses as asked). Empty if there is none.
+// one node off the string that crosses as asked). Empty if there is none. Then, with
+// `in_the_way`, the chords in the way are found: those of the string that breaks these rules
+// the fewest times (crossing a held chord out of turn, passing over a crossing asked for), and
+// is the shortest of those.
 std::vector<Index> crossing_string(const EditableMesh& m, const InterfaceMesh& I,
                                    const PolylineDistance& dp, double delta,
                                    const std::unordered_map<Index, std::vector<Index>>& adj,
-                                   const Crossings& want, Vec3 from, Vec3 to) {
+                                   const Crossings& want, Vec3 from, Vec3 to,
+                                   std::vector<WayChord>* in_the_way = nullptr) {
     std::unordered_map<std::uint64_t, std::uint64_t> chord_of; // edge -> its chord's key
     for (const IChord& c : I.chords)
         for (const auto& e : c.edges)
@@ -735,85 +746,128 @@ std::vector<Index> crossing_string(const EditableMesh& m, const InterfaceMesh& I
     using State = std::uint64_t; // node * layers + crossings made
     constexpr State goal = std::numeric_limits<State>::max();
     const double reach = 2 * I.mean_edge;
-    std::unordered_map<State, double> dist;
+    using Cost = std::pair<int, double>; // rules broken, then length
     std::unordered_map<State, State> prev;
     std::unordered_set<State> starts;
-    using Item = std::pair<double, State>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-    auto relax = [&](State from_state, State s, double d) {
-        auto [it, fresh] = dist.try_emplace(s, d);
-        if (fresh || d < it->second) {
-            it->second = d;
-            prev[s] = from_state;
-            queue.push({d, s});
-        }
-    };
-    for (const auto& [v, loop] : I.boundary_node) {
-        if (m.entity(v).dim == Dim::vertex)
-            continue;
-        if (const double d = norm(m.point(v) - from); d <= reach) {
-            const State s = static_cast<State>(v) * layers;
-            dist[s] = d;
-            starts.insert(s);
-            queue.push({d, s});
-        }
-    }
-    while (!queue.empty()) {
-        const auto [d, s] = queue.top();
-        queue.pop();
-        if (d > dist[s])
-            continue;
-        if (s == goal)
-            break;
-        const Index v = static_cast<Index>(s / layers);
-        const std::size_t made = s % layers;
-        if (I.is_boundary_node(v) && !starts.count(s)) {
-            const double d_end = norm(m.point(v) - to);
-            if (made == order.size() && d_end <= reach)
-                relax(s, goal, d + d_end);
-            continue;
-        }
-        const auto it = adj.find(v);
-        if (it == adj.end())
-            continue;
-        for (Index w : it->second) {
-            std::size_t next = made;
-            if (const auto c = chord_of.find(edge_key(v, w)); c != chord_of.end()) {
-                if (made < order.size() && c->second == order[made])
-                    next = made + 1;
-                else if (want.held.count(c->second))
-                    continue;
+    // The search; with `lax`, breaking a rule costs one more in the first place of Cost.
+    auto search = [&](bool lax) {
+        prev.clear();
+        starts.clear();
+        std::unordered_map<State, Cost> dist;
+        using Item = std::pair<Cost, State>;
+        std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+        auto relax = [&](State from_state, State s, Cost d) {
+            auto [it, fresh] = dist.try_emplace(s, d);
+            if (fresh || d < it->second) {
+                it->second = d;
+                prev[s] = from_state;
+                queue.push({d, s});
             }
-            const Vec3 mid = 0.5 * (m.point(v) + m.point(w));
-            const double off = dp.distance(mid) / delta;
-            relax(s, static_cast<State>(w) * layers + next,
-                  d + norm(m.point(v) - m.point(w)) * (1 + off * off));
+        };
+        for (const auto& [v, loop] : I.boundary_node) {
+            if (m.entity(v).dim == Dim::vertex)
+                continue;
+            if (const double d = norm(m.point(v) - from); d <= reach) {
+                const State s = static_cast<State>(v) * layers;
+                dist[s] = {0, d};
+                starts.insert(s);
+                queue.push({{0, d}, s});
+            }
         }
+        while (!queue.empty()) {
+            const auto [d, s] = queue.top();
+            queue.pop();
+            if (d > dist[s])
+                continue;
+            if (s == goal)
+                break;
+            const Index v = static_cast<Index>(s / layers);
+            const std::size_t made = s % layers;
+            if (I.is_boundary_node(v) && !starts.count(s)) {
+                const double d_end = norm(m.point(v) - to);
+                if (made == order.size() && d_end <= reach)
+                    relax(s, goal, {d.first, d.second + d_end});
+                continue;
+            }
+            if (lax && made < order.size())
+                relax(s, s + 1, {d.first + 1, d.second}); // order[made] passed over
+            const auto it = adj.find(v);
+            if (it == adj.end())
+                continue;
+            for (Index w : it->second) {
+                std::size_t next = made;
+                int broken = 0;
+                if (const auto c = chord_of.find(edge_key(v, w)); c != chord_of.end()) {
+                    if (made < order.size() && c->second == order[made])
+                        next = made + 1;
+                    else if (want.held.count(c->second)) {
+                        if (!lax)
+                            continue;
+                        broken = 1;
+                    }
+                }
+                const Vec3 mid = 0.5 * (m.point(v) + m.point(w));
+                const double off = dp.distance(mid) / delta;
+                relax(
+                    s, static_cast<State>(w) * layers + next,
+                    {d.first + broken, d.second + norm(m.point(v) - m.point(w)) * (1 + off * off)});
+            }
+        }
+        std::vector<State> path; // start to end, without the goal
+        if (!prev.count(goal))
+            return path;
+        for (State s = prev.at(goal);; s = prev.at(s)) {
+            path.push_back(s);
+            if (starts.count(s))
+                break;
+        }
+        std::reverse(path.begin(), path.end());
+        return path;
+    };
+    if (const auto path = search(false); !path.empty()) {
+        std::vector<Index> nodes;
+        for (const State s : path)
+            nodes.push_back(static_cast<Index>(s / layers));
+        std::vector<Index> sorted = nodes; // (a string through a node twice splits nothing)
+        std::sort(sorted.begin(), sorted.end());
+        if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+            return {};
+        return nodes;
     }
-    if (!prev.count(goal))
+    if (!in_the_way)
         return {};
-    std::vector<Index> nodes;
-    for (State s = prev.at(goal);; s = prev.at(s)) {
-        nodes.push_back(static_cast<Index>(s / layers));
-        if (starts.count(s))
-            break;
+    const auto path = search(true);
+    auto add = [&](std::uint64_t key, bool crossed) {
+        for (const WayChord& w : *in_the_way)
+            if (w.key == key)
+                return;
+        in_the_way->push_back({key, crossed});
+    };
+    for (std::size_t k = 1; k < path.size(); ++k) {
+        const Index u = static_cast<Index>(path[k - 1] / layers);
+        const Index v = static_cast<Index>(path[k] / layers);
+        const std::size_t made = path[k - 1] % layers;
+        if (u == v) {
+            add(order[made], false);
+            continue;
+        }
+        const auto c = chord_of.find(edge_key(u, v));
+        if (c != chord_of.end() && path[k] % layers == made && want.held.count(c->second))
+            add(c->second, true);
     }
-    std::reverse(nodes.begin(), nodes.end());
-    std::vector<Index> sorted = nodes; // (a string through a node twice splits nothing)
-    std::sort(sorted.begin(), sorted.end());
-    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-        return {};
-    return nodes;
+    return {};
 }
 
 // The edge string E on the interface of `side` that approximates polyline P (3.a.v.A):
 // a shortest path over interior edges between the boundary nodes nearest P's ends, each edge
 // costing length x (1 + (d / delta)^2), d its midpoint's distance to P. With `crossings`, only
-// a string whose chord would cross as they ask (else none): the chord a pillow makes along E
-// crosses the chord through each edge of E, in E's order.
+// a string whose chord would cross as they ask (else none, and the chords in the way into
+// `in_the_way`, if given): the chord a pillow makes along E crosses the chord through each edge
+// of E, in E's order.
 std::vector<Index> edge_string(const EditableMesh& m, const InterfaceMesh& I,
                                const std::vector<Vec3>& P, double delta,
-                               const Crossings* crossings = nullptr) {
+                               const Crossings* crossings = nullptr,
+                               std::vector<WayChord>* in_the_way = nullptr) {
     const PolylineDistance dp(P);
     auto nearest_boundary = [&](Vec3 p, Index avoid) {
         Index best = -1;
@@ -842,7 +896,7 @@ std::vector<Index> edge_string(const EditableMesh& m, const InterfaceMesh& I,
         adj[b].push_back(a);
     }
     if (crossings)
-        return crossing_string(m, I, dp, delta, adj, *crossings, P.front(), P.back());
+        return crossing_string(m, I, dp, delta, adj, *crossings, P.front(), P.back(), in_the_way);
     std::unordered_map<Index, double> dist;
     std::unordered_map<Index, Index> prev;
     using Item = std::pair<double, Index>;
@@ -1235,17 +1289,26 @@ Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const Matc
 
 // Insert the chord with polyline P (of the other side) into `side` (3.a.v).
 // `crossings`: what the new chord must cross (crossings_for()), or null. When no edge string
-// crosses so, the nearest one is taken.
+// crosses so, the nearest one is taken, and the side's chords in the way go into `in_the_way`
+// (ChordInTheWay::chord: their index before the insertion).
 Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions& o, double delta,
-                     double gamma, const Crossings* crossings = nullptr) {
+                     double gamma, const Crossings* crossings = nullptr,
+                     std::vector<ChordInTheWay>* in_the_way = nullptr) {
     Attempt at;
     EditableMesh& m = *side.mesh;
     const InterfaceMesh I = build_interface(m, side.surface);
     std::vector<Vec3> P;
     for (const Vec3& p : P0)
         P.push_back(m.geometry().project_to_surface(side.surface, p));
-    auto E = crossings ? edge_string(m, I, P, delta, crossings) : std::vector<Index>{};
+    std::vector<WayChord> way;
+    auto E = crossings ? edge_string(m, I, P, delta, crossings, in_the_way ? &way : nullptr)
+                       : std::vector<Index>{};
     if (E.size() < 2) {
+        for (const WayChord& w : way)
+            for (int c = 0; c < static_cast<int>(I.chords.size()); ++c)
+                if (chord_key(I.chords[static_cast<std::size_t>(c)]) == w.key)
+                    in_the_way->push_back(
+                        {c, I.chords[static_cast<std::size_t>(c)].polyline, w.crossed});
         crossings = nullptr;
         E = edge_string(m, I, P, delta);
     }
@@ -2150,6 +2213,15 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                            double tol) { return times_near(marked, side, c, tol, 1) > 0; };
     std::vector<Marked> stuck;    // every operation on them was refused
     std::vector<Marked> given_up; // given up for their crossings, once per time
+    // Between paved faces: the chords in the way of a chord taken in as its partner crosses,
+    // when it was last taken in (by the partner's polyline, on the side it went into).
+    struct Blocked {
+        char side;
+        std::vector<Vec3> partner;
+        PolylineDistance distance;
+        std::vector<ChordInTheWay> way;
+    };
+    std::vector<Blocked> blocked;
     auto is_stuck = [&](char side, const IChord& c) {
         return near_one_of(stuck, side, c, rep.delta);
     };
@@ -2715,9 +2787,20 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                     std::optional<Crossings> cross;
                     if (op == 'i' && paved_both)
                         cross = crossings_for(ix, t.chord, sname, sname == 'A' ? ib : ia, P);
+                    std::vector<ChordInTheWay> way;
                     Attempt at = op == 'i' ? insert_chord(y, c.polyline, o, rep.delta, rep.gamma,
-                                                          cross ? &*cross : nullptr)
+                                                          cross ? &*cross : nullptr, &way)
                                            : extract_chord(x, ix, c, o, rep, result.operations);
+                    if (cross) {
+                        const PolylineDistance dc(c.polyline);
+                        std::erase_if(blocked, [&](const Blocked& k) {
+                            return k.side == y.name && chord_gap(k.partner, k.distance, c.polyline,
+                                                                 dc, rep.delta) < rep.delta;
+                        });
+                        if (!way.empty())
+                            blocked.push_back(
+                                {y.name, c.polyline, PolylineDistance(c.polyline), std::move(way)});
+                    }
                     if (!at.done) {
                         why += std::string(why.empty() ? "" : "; ") +
                                (op == 'i' ? "insertion into " : "extraction from ") +
@@ -2806,11 +2889,53 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
         }
         op_seconds += std::chrono::duration<double>(Clock::now() - to).count();
         if (!progressed) {
+            // What kept a chord paired but crossing differently from crossing as its partner
+            // does, when it was last taken in again: said in its reason, and listed.
+            auto in_the_way = [&](UnmatchedChord& u) {
+                const InterfaceMesh& iu = u.side == 'A' ? ia : ib;
+                const InterfaceMesh& ip = u.side == 'A' ? ib : ia;
+                int partner = -1;
+                for (const auto& [i, j] : P.pairs)
+                    if ((u.side == 'A' ? i : j) == u.chord)
+                        partner = u.side == 'A' ? j : i;
+                if (partner < 0)
+                    return;
+                const auto& pp = ip.chords[static_cast<std::size_t>(partner)].polyline;
+                const PolylineDistance dp(pp);
+                for (const Blocked& k : blocked) {
+                    if (k.side != u.side ||
+                        !(chord_gap(k.partner, k.distance, pp, dp, rep.delta) < rep.delta))
+                        continue;
+                    std::string said;
+                    for (ChordInTheWay w : k.way) {
+                        const PolylineDistance dw(w.polyline);
+                        w.chord = -1; // (its index now)
+                        for (int c = 0; c < static_cast<int>(iu.chords.size()); ++c)
+                            if (chord_gap(iu.chords[static_cast<std::size_t>(c)].polyline, dw,
+                                          w.polyline, dw, rep.delta) < rep.delta)
+                                w.chord = c;
+                        said += std::string(said.empty() ? "" : "; ") +
+                                (w.chord >= 0
+                                     ? "chord " + std::to_string(w.chord) + " of " + u.side
+                                     : std::string("a chord of ") + u.side + " since changed") +
+                                ", from " + fmt(w.polyline.front()) + " to " +
+                                fmt(w.polyline.back()) +
+                                (w.crossed ? ": every edge string between the partner's ends "
+                                             "crosses it, and the partner crosses nothing "
+                                             "paired with it"
+                                           : ": the partner crosses its partner, but no edge "
+                                             "string crosses it in the same order");
+                        u.in_the_way.push_back(std::move(w));
+                    }
+                    u.reason += ". In its way when it was last taken in again: " + said;
+                    break;
+                }
+            };
             std::string list;
             for (int i : P.un_a)
-                rep.unmatched.push_back({'A', i, ia.chords[i].polyline, ""});
+                rep.unmatched.push_back({'A', i, ia.chords[i].polyline, "", {}});
             for (int j : P.un_b)
-                rep.unmatched.push_back({'B', j, ib.chords[j].polyline, ""});
+                rep.unmatched.push_back({'B', j, ib.chords[j].polyline, "", {}});
             for (auto& u : rep.unmatched) {
                 const IChord& c = (u.side == 'A' ? ia : ib).chords[u.chord];
                 for (const Marked& s : stuck)
@@ -2829,6 +2954,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                                "taking it again from its partner has not made them agree";
                     if (stalled && fewest == 0)
                         u.reason += " (every chord was paired " + since + " operations ago)";
+                    in_the_way(u);
                 } else if (ops_done >= max_ops) {
                     u.reason = "operation limit reached";
                 } else if (thinned_locally == u.side) {
@@ -2866,8 +2992,11 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
     auto map = identical(*a.mesh, ia, *b.mesh, ib);
     if (!map) {
         for (std::size_t i = 0; i < ia.chords.size(); ++i)
-            rep.unmatched.push_back({'A', static_cast<Index>(i), ia.chords[i].polyline,
-                                     "every chord is paired but the quad meshes differ"});
+            rep.unmatched.push_back({'A',
+                                     static_cast<Index>(i),
+                                     ia.chords[i].polyline,
+                                     "every chord is paired but the quad meshes differ",
+                                     {}});
         throw MatchError("the interface cannot be matched: every chord is paired, but the two "
                          "interface quad meshes are not identical (A has " +
                              std::to_string(ia.quads.size()) + " quads, B " +

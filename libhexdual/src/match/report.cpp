@@ -99,10 +99,18 @@ std::string report_json(const MatchReport& r, const std::vector<MatchOperation>&
         nlohmann::json pts = nlohmann::json::array();
         for (const Vec3& p : u.polyline)
             pts.push_back({p.x, p.y, p.z});
+        nlohmann::json way = nlohmann::json::array();
+        for (const ChordInTheWay& w : u.in_the_way) {
+            nlohmann::json wp = nlohmann::json::array();
+            for (const Vec3& p : w.polyline)
+                wp.push_back({p.x, p.y, p.z});
+            way.push_back({{"chord", w.chord}, {"crossed", w.crossed}, {"polyline", wp}});
+        }
         un.push_back({{"side", std::string(1, u.side)},
                       {"chord", u.chord},
                       {"reason", u.reason},
-                      {"polyline", pts}});
+                      {"polyline", pts},
+                      {"in_the_way", way}});
     }
     j["seconds"] = total;
     nlohmann::json steps = nlohmann::json::object();
