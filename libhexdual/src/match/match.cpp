@@ -2910,10 +2910,12 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                     for (ChordInTheWay w : k.way) {
                         const PolylineDistance dw(w.polyline);
                         w.chord = -1; // (its index now)
-                        for (int c = 0; c < static_cast<int>(iu.chords.size()); ++c)
-                            if (chord_gap(iu.chords[static_cast<std::size_t>(c)].polyline, dw,
-                                          w.polyline, dw, rep.delta) < rep.delta)
+                        for (int c = 0; c < static_cast<int>(iu.chords.size()); ++c) {
+                            const auto& pc = iu.chords[static_cast<std::size_t>(c)].polyline;
+                            if (chord_gap(pc, PolylineDistance(pc), w.polyline, dw, rep.delta) <
+                                rep.delta)
                                 w.chord = c;
+                        }
                         said += std::string(said.empty() ? "" : "; ") +
                                 (w.chord >= 0
                                      ? "chord " + std::to_string(w.chord) + " of " + u.side
