@@ -779,6 +779,48 @@ TEST(Match, AChordPairedButCrossingDifferentlyIsReportedSo) {
     }
 }
 
+// Section 5.1's paved face (A: resources/paved-a.geo, 0.7) against the 0.85 face swept up (B),
+// only A changing, through its 8 layers, four times the derived gamma. One chord of A is left
+// paired but crossing differently (from the right side to the left, near the bottom). When it
+// was last taken in again, every edge string between its partner's ends crossed a paired chord
+// of A that the partner does not cross, from the right side to the top; that chord has been
+// given up and taken again since, so it is named by its position only.
+TEST(Match, AChordInTheWayThatHasSinceChangedIsNamedByItsPosition) {
+    const HexMesh a = io::read(resources / "paved-a.msh");
+    const HexMesh b = io::read(resources / "paved-mid-b.msh");
+    MatchOptions o = one_attempt(modify(Modify::a));
+    o.depth = 8;
+    o.gamma = 4 * interface_chords(a, b, o).gamma;
+    try {
+        match_interface(a, b, o);
+        ADD_FAILURE() << "matched";
+    } catch (const MatchError& e) {
+        const MatchReport& rep = e.report();
+        ASSERT_EQ(rep.unmatched.size(), 1u);
+        const UnmatchedChord& u = rep.unmatched[0];
+        EXPECT_EQ(u.side, 'A');
+        EXPECT_EQ(u.reason.rfind("paired, but it crosses the other chords differently", 0), 0u)
+            << u.reason;
+        ASSERT_EQ(u.in_the_way.size(), 1u) << u.reason;
+        const ChordInTheWay& w = u.in_the_way[0];
+        EXPECT_TRUE(w.crossed);
+        EXPECT_EQ(w.chord, -1);
+        ASSERT_GE(w.polyline.size(), 2u);
+        EXPECT_NEAR(std::max(w.polyline.front().x, w.polyline.back().x), 10, 1e-9);
+        EXPECT_NEAR(std::max(w.polyline.front().y, w.polyline.back().y), 10, 1e-9);
+        EXPECT_NE(u.reason.find("In its way when it was last taken in again: a chord of A since "
+                                "changed, from "),
+                  std::string::npos)
+            << u.reason;
+        EXPECT_NE(u.reason.find("every edge string between the partner's ends crosses it"),
+                  std::string::npos)
+            << u.reason;
+        // The chord left runs from the right side to the left, near the bottom.
+        for (const Vec3& p : {u.polyline.front(), u.polyline.back()})
+            EXPECT_LT(p.y, 1.0);
+    }
+}
+
 // Two paved faces: the coarse one (A: 119 quads, 20 chords) and the finest
 // (resources/paved-fine-b.geo: 381 quads, 36 chords, swept up as block B), only B changing,
 // through its eight layers. B gives up its unpaired chords and takes A's, and each chord it
