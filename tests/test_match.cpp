@@ -721,7 +721,8 @@ TEST(Match, ChordsCrossingDifferentlyAreGivenUpInTurn) {
 }
 
 // Two paved faces (resources/paved-mid-b.geo: the 0.85 one, swept up as block B) against each
-// other: only B changing, changed through, twice the derived gamma. Every chord comes to be
+// other: only B changing, changed through, twice the derived gamma, by the rounds alone (not
+// taking A's face whole first). Every chord comes to be
 // paired, but one of B's crosses the others differently from its partner, and giving up the
 // chords that cross differently and taking them again (16 times) does not make them agree;
 // after 32 operations the progress rule stops the run. The chord reported says so, not that "at
@@ -729,12 +730,13 @@ TEST(Match, ChordsCrossingDifferentlyAreGivenUpInTurn) {
 // column along x = 0, from the bottom to the top. The partner of the chord left ends in A's
 // top-left corner quad and crosses the partner of that chord, which in A leaves the boundary
 // column half way up; in B it stays in it up to the top, and no edge string crosses it in the
-// partner's order. (Paved against paved is matched on 3 of 6 pairs: see the README.)
+// partner's order.
 TEST(Match, AChordPairedButCrossingDifferentlyIsReportedSo) {
     const HexMesh a = io::read(resources / "paved-coarse-a.msh");
     const HexMesh b = io::read(resources / "paved-mid-b.msh");
     MatchOptions o = one_attempt(modify(Modify::b));
     o.depth = 8;
+    o.take_the_other_face = false; // (taking A's face whole, B matches: see below)
     o.gamma = 2 * interface_chords(a, b, o).gamma;
     try {
         match_interface(a, b, o);
@@ -780,7 +782,8 @@ TEST(Match, AChordPairedButCrossingDifferentlyIsReportedSo) {
 }
 
 // Section 5.1's paved face (A: resources/paved-a.geo, 0.7) against the 0.85 face swept up (B),
-// only A changing, through its 8 layers, four times the derived gamma. One chord of A is left
+// only A changing, through its 8 layers, four times the derived gamma, by the rounds alone. One
+// chord of A is left
 // paired but crossing differently (from the right side to the left, near the bottom). When it
 // was last taken in again, every edge string between its partner's ends crossed a paired chord
 // of A that the partner does not cross, from the right side to the top; that chord has been
@@ -790,6 +793,7 @@ TEST(Match, AChordInTheWayThatHasSinceChangedIsNamedByItsPosition) {
     const HexMesh b = io::read(resources / "paved-mid-b.msh");
     MatchOptions o = one_attempt(modify(Modify::a));
     o.depth = 8;
+    o.take_the_other_face = false; // (taking B's face whole, A matches)
     o.gamma = 4 * interface_chords(a, b, o).gamma;
     try {
         match_interface(a, b, o);
@@ -832,6 +836,7 @@ TEST(Match, APavedFaceTakesTheChordsOfAnotherCrossingAsTheirPartnersDo) {
     const HexMesh b = io::read(resources / "paved-fine-b.msh");
     MatchOptions o = one_attempt(modify(Modify::b));
     o.depth = 8;
+    o.take_the_other_face = false; // (the rounds alone; taking A's face whole is tested below)
     const MatchResult r = match_interface(a, b, o);
     const MatchReport& rep = r.report;
     ASSERT_TRUE(rep.conforming);
@@ -844,10 +849,46 @@ TEST(Match, APavedFaceTakesTheChordsOfAnotherCrossingAsTheirPartnersDo) {
     expect_b_took_the_paved_face(r, a, b, 20, 119);
 }
 
+// The pair of Match.AChordPairedButCrossingDifferentlyIsReportedSo (A: the 1.0 face, 119 quads,
+// 20 chords; B: the 0.85 face swept up, 24 chords), only B changing, through its 8 layers, the
+// tolerances as derived. B first takes A's face whole, in one edit: a ring along its boundary
+// (a boundary pillow: one closed chord), A's 20 chords, each asked to cross the copies taken
+// before it as it crosses their partners, then its own 24 chords out, and the ring last. The
+// next round pairs every chord; B ends with A's face, swept through its 8 layers. (By the rounds
+// alone the run ends with one chord crossing differently, even at twice the gamma.)
+TEST(Match, BetweenTwoPavedFacesTheSideThatChangesTakesTheOtherFaceWhole) {
+    const HexMesh a = io::read(resources / "paved-coarse-a.msh");
+    const HexMesh b = io::read(resources / "paved-mid-b.msh");
+    MatchOptions o = one_attempt(modify(Modify::b));
+    o.depth = 8;
+    const MatchResult r = match_interface(a, b, o);
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming);
+    EXPECT_TRUE(rep.took_every_chord);
+    EXPECT_EQ(rep.chords_a, 20);
+    EXPECT_EQ(rep.chords_b, 24);
+    EXPECT_EQ(rep.inserted_b, 20 + 1);  // A's chords and the ring
+    EXPECT_EQ(rep.extracted_b, 24 + 1); // its own and the ring
+    EXPECT_EQ(rep.inserted_a + rep.extracted_a, 0);
+    ASSERT_FALSE(r.operations.empty());
+    EXPECT_EQ(r.operations.front().kind, "pillow");
+    EXPECT_NE(r.operations.front().detail.find("a ring along the interface's boundary"),
+              std::string::npos)
+        << r.operations.front().detail;
+    const auto last = std::find_if(r.operations.rbegin(), r.operations.rend(),
+                                   [](const MatchOperation& op) { return op.kind == "extract"; });
+    ASSERT_NE(last, r.operations.rend());
+    EXPECT_NE(last->detail.find("the ring, last"), std::string::npos) << last->detail;
+    for (const MatchOperation& op : r.operations)
+        EXPECT_EQ(op.side, 'B');
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.7);
+    expect_b_took_the_paved_face(r, a, b, 20, 119);
+}
+
 // Two paved faces with the defaults: the 0.85 face (A: 170 quads, 24 chords, 32 irregular
 // interface nodes) against the finest (B: 381 quads, 36 chords, 22 irregular nodes). After both
 // sides fail at depth 2, the finer, B, changes alone, as between two mapped faces: it gives up
-// its unpaired chords and takes A's, changed through at depth 8. It used to be the side with
+// its chords and takes A's face whole, changed through at depth 8. It used to be the side with
 // more irregular nodes, A here, and no attempt with A alone matched (39 chords left).
 TEST(Match, BetweenTwoPavedFacesTheFinerTakesTheCoarsersChords) {
     const HexMesh a = io::read(resources / "paved-mid-a.msh");
@@ -866,6 +907,7 @@ TEST(Match, BetweenTwoPavedFacesTheFinerTakesTheCoarsersChords) {
         EXPECT_EQ(rep.attempts[k].modify, Modify::b) << "attempt " << k;
     EXPECT_TRUE(rep.attempts.back().matched);
     EXPECT_TRUE(rep.attempts.back().whole);
+    EXPECT_TRUE(rep.took_every_chord);
     expect_b_took_the_paved_face(r, a, b, 24, 170);
 }
 

@@ -81,6 +81,12 @@ struct MatchOptions {
     // repeated, on a copy or near it; false: not on a side changed through (the retries' last
     // step sets it so).
     bool repeat_fruitless_dice = true;
+    // Between two paved faces, a side that changes alone and through first takes the other face
+    // whole, in one edit: a ring along its boundary, the other face's chords, each crossing the
+    // chords taken before it as its partner does, then its own chords out, the ring last. Taken
+    // back unless every step is done; false: only the rounds of pairing, insertion and
+    // extraction.
+    bool take_the_other_face = true;
     // Tolerances as lengths; 0 derives them from h, the smaller mean edge length of the two
     // interface surfaces.
     double delta = 0; // chord equality, Definition 1: 0.2 h
@@ -196,6 +202,9 @@ struct MatchReport {
     // (extracted and taken again from their partners), and of those, how many were taken in
     // place of a more mismatched one that had been given up more often before.
     Index crossing_give_ups = 0, crossing_give_ups_in_turn = 0;
+    // Between two paved faces, the side that changed alone, through, took the other face whole
+    // first (a ring along its boundary, the other face's chords, then its own chords out).
+    bool took_every_chord = false;
     std::map<std::string, int> operations; // pillow, dice, extract, column_collapse, inflate
     std::vector<std::pair<std::string, double>> seconds; // per step, in order
     double seconds_total = 0;

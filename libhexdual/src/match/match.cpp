@@ -727,8 +727,9 @@ struct WayChord {
 
 // edge_string() with crossings asked for: a shortest path over (node, crossings made so far),
 // taking the edges of the chords of `want.order` in turn and no other edge of a held chord,
-// from any boundary node near P's start to any near its end (the nearest to P's end may be
-// one node off the string that crosses as asked). Empty if there is none. Then, with
+// from any boundary node near P's start to any near its end, on the sides they lie on (the
+// nearest to P's end may be one node off the string that crosses as asked). Empty if there is
+// none. Then, with
 // `in_the_way`, the chords in the way are found: those of the string that breaks these rules
 // the fewest times (crossing a held chord out of turn, passing over a crossing asked for), and
 // is the shortest of those.
@@ -746,6 +747,27 @@ std::vector<Index> crossing_string(const EditableMesh& m, const InterfaceMesh& I
     using State = std::uint64_t; // node * layers + crossings made
     constexpr State goal = std::numeric_limits<State>::max();
     const double reach = 2 * I.mean_edge;
+    // The side each end of P lies on: of the sides of the boundary nodes within reach, the one
+    // nearest it. The string starts and ends on those: near a corner the nearest node may lie
+    // across it, on the next side, and the chord would end out of order along the boundary.
+    auto side_of = [&](Vec3 p) {
+        std::set<std::int32_t> near;
+        for (const auto& [v, loop] : I.boundary_node)
+            if (norm(m.point(v) - p) <= reach)
+                for (const std::int32_t s : m.classification().surface_ids)
+                    if (s != I.surface && on_surface(m, v, s))
+                        near.insert(s);
+        std::int32_t side = -1;
+        double nearest = inf;
+        for (const std::int32_t s : near)
+            if (const double d = norm(m.geometry().project_to_surface(s, p) - p); d < nearest) {
+                nearest = d;
+                side = s;
+            }
+        return side;
+    };
+    const std::int32_t side_from = side_of(from), side_to = side_of(to);
+    auto on_side = [&](Index v, std::int32_t side) { return side < 0 || on_surface(m, v, side); };
     using Cost = std::pair<int, double>; // rules broken, then length
     std::unordered_map<State, State> prev;
     std::unordered_set<State> starts;
@@ -765,7 +787,7 @@ std::vector<Index> crossing_string(const EditableMesh& m, const InterfaceMesh& I
             }
         };
         for (const auto& [v, loop] : I.boundary_node) {
-            if (m.entity(v).dim == Dim::vertex)
+            if (m.entity(v).dim == Dim::vertex || !on_side(v, side_from))
                 continue;
             if (const double d = norm(m.point(v) - from); d <= reach) {
                 const State s = static_cast<State>(v) * layers;
@@ -785,7 +807,7 @@ std::vector<Index> crossing_string(const EditableMesh& m, const InterfaceMesh& I
             const std::size_t made = s % layers;
             if (I.is_boundary_node(v) && !starts.count(s)) {
                 const double d_end = norm(m.point(v) - to);
-                if (made == order.size() && d_end <= reach)
+                if (made == order.size() && d_end <= reach && on_side(v, side_to))
                     relax(s, goal, {d.first, d.second + d_end});
                 continue;
             }
@@ -1793,6 +1815,209 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
     return first;
 }
 
+// Between two paved faces, the side that changes (t), changed through, takes the other's face
+// whole (the paper's rationale for Assertion 1: "any sheet not matching the goal topology can be
+// extracted, and any missing sheet can be inserted"), in three steps, as one edit:
+//   1. a boundary pillow of all of t along the sides around the interface: a ring chord along
+//      its boundary loop, so that no chord of t runs in the boundary row, where a string
+//      cannot pass between it and the side and its extraction would flatten a hex against the
+//      side;
+//   2. every chord of the other face `other` taken in, in order, each asked to cross the
+//      copies taken in before it as the chord crosses their partners, in the same order
+//      (crossings_for() asks the same of the partners of paired chords; here t's own chords
+//      are free to cross);
+//   3. every chord of t that is no copy extracted, the ring last.
+// The copies are followed through the edits by their rungs (most of a chord's edges survive
+// another chord's insertion or extraction). Taken back unless every step is done as asked
+// (a chord taken in by the nearest string instead, or one that cannot go); then the ordinary
+// rounds go on from t as it was. Returns whether it was done.
+bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o, MatchReport& rep,
+                      std::vector<MatchOperation>& log) {
+    EditableMesh& m = *t.mesh;
+    const std::size_t logged = log.size();
+    const auto counted = rep.operations;
+    Index& inserted = t.name == 'A' ? rep.inserted_a : rep.inserted_b;
+    Index& extracted = t.name == 'A' ? rep.extracted_a : rep.extracted_b;
+    const Index inserted_before = inserted, extracted_before = extracted;
+    auto record = [&](const Attempt& at, Index before, const std::string& why) {
+        ++rep.operations[at.kind];
+        log.push_back({at.kind, t.name, at.detail + why, before, m.num_live_hexes()});
+    };
+    m.begin_edit();
+    auto give_up = [&] {
+        m.rollback();
+        log.resize(logged);
+        rep.operations = counted;
+        inserted = inserted_before;
+        extracted = extracted_before;
+        return false;
+    };
+    // 1. The ring.
+    InterfaceMesh it = build_interface(m, t.surface);
+    std::set<std::int32_t> sides;
+    for (const auto& [key, qs] : it.edge_quads) {
+        if (qs[1] >= 0)
+            continue;
+        const Index u = static_cast<Index>(key >> 32), w = static_cast<Index>(key & 0xffffffffu);
+        for (const std::int32_t s : m.classification().surface_ids)
+            if (s != t.surface && s != t.cut_surface && on_surface(m, u, s) && on_surface(m, w, s))
+                sides.insert(s);
+    }
+    std::vector<Index> all;
+    for (Index h = 0; h < m.num_hex_slots(); ++h)
+        if (m.alive(h))
+            all.push_back(h);
+    {
+        const Index before = m.num_live_hexes();
+        const std::vector<std::int32_t> along(sides.begin(), sides.end());
+        auto r =
+            carry(o, [&](const OpOptions& x) { return ops::pillow_boundary(m, all, along, x); });
+        if (!r)
+            return give_up();
+        Attempt at;
+        at.kind = "pillow";
+        at.detail = "a ring along the interface's boundary (boundary pillow of the side's " +
+                    std::to_string(all.size()) + " hexes)";
+        record(at, before, ", before taking the other face's chords");
+        ++inserted;
+    }
+    // The copies: per chord of `other`, the rungs of its copy in t.
+    std::map<int, std::vector<std::uint64_t>> copy_of;
+    auto rungs = [](const IChord& c) {
+        std::vector<std::uint64_t> r;
+        for (const auto& e : c.edges)
+            r.push_back(edge_key(e[0], e[1]));
+        return r;
+    };
+    // Where each copy is in `now`: the chord with most of its rungs, two points each, and of
+    // their nodes, one each (an extraction next to a copy merges the nodes on that side of its
+    // rungs into others, and the edges change, but the nodes on the other side stay); its rungs
+    // brought up to date. Nullopt if a copy is lost, or two are found in one chord.
+    auto locate = [&](const InterfaceMesh& now) {
+        std::unordered_map<std::uint64_t, int> chord_at;
+        std::unordered_multimap<Index, int> chords_at_node;
+        for (int k = 0; k < static_cast<int>(now.chords.size()); ++k)
+            for (const auto& e : now.chords[static_cast<std::size_t>(k)].edges) {
+                chord_at[edge_key(e[0], e[1])] = k;
+                chords_at_node.emplace(e[0], k);
+                chords_at_node.emplace(e[1], k);
+            }
+        std::map<int, int> at;
+        std::set<int> found;
+        for (auto& [oc, r] : copy_of) {
+            std::map<int, int> votes;
+            for (const std::uint64_t e : r) {
+                if (const auto x = chord_at.find(e); x != chord_at.end())
+                    votes[x->second] += 2;
+                for (const Index v : {Index(e >> 32), Index(e & 0xffffffffu)}) {
+                    const auto [from, to] = chords_at_node.equal_range(v);
+                    for (auto x = from; x != to; ++x)
+                        ++votes[x->second];
+                }
+            }
+            int best = -1, most = 0;
+            for (const auto& [k, v] : votes)
+                if (v > most) {
+                    most = v;
+                    best = k;
+                }
+            if (best < 0 || !found.insert(best).second)
+                return std::optional<std::map<int, int>>{};
+            at[oc] = best;
+            r = rungs(now.chords[static_cast<std::size_t>(best)]);
+        }
+        return std::optional{at};
+    };
+    // `it` rebuilt, and which of its chords are copies (nullopt: a copy is lost).
+    auto copies_now = [&] {
+        it = build_interface(m, t.surface);
+        const auto at = locate(it);
+        if (!at)
+            return std::optional<std::vector<char>>{};
+        std::vector<char> copy(it.chords.size(), 0);
+        for (const auto& [x, k] : *at)
+            copy[static_cast<std::size_t>(k)] = 1;
+        return std::optional{copy};
+    };
+    // 2. The other face's chords.
+    const ChordsThrough through = chords_through(other);
+    std::unordered_map<std::uint64_t, int> index_of; // chord_key() in `other` -> its chord
+    for (int c = 0; c < static_cast<int>(other.chords.size()); ++c)
+        index_of[chord_key(other.chords[static_cast<std::size_t>(c)])] = c;
+    for (int c = 0; c < static_cast<int>(other.chords.size()); ++c) {
+        it = build_interface(m, t.surface);
+        const auto now = locate(it);
+        if (!now)
+            return give_up();
+        Crossings want;
+        std::map<int, std::uint64_t> key_now;
+        for (const auto& [oc, k] : *now) {
+            key_now[oc] = chord_key(it.chords[static_cast<std::size_t>(k)]);
+            want.held.insert(key_now[oc]);
+        }
+        const auto crossed = crossed_by(other, through, c);
+        if (!crossed) // (crosses itself: no string can ask that)
+            return give_up();
+        for (const std::uint64_t k : *crossed)
+            if (const auto kn = key_now.find(index_of.at(k)); kn != key_now.end())
+                want.order.push_back(kn->second);
+        const IChord& oc = other.chords[static_cast<std::size_t>(c)];
+        std::vector<ChordInTheWay> way;
+        const Index before = m.num_live_hexes();
+        const Attempt at = insert_chord(t, oc.polyline, o, rep.delta, rep.gamma, &want, &way);
+        if (!at.done || !way.empty())
+            return give_up();
+        record(at, before, ", taking the other face's chords");
+        ++inserted;
+        // The copy: of the chords that are no copy yet, the nearest to the chord taken.
+        const auto taken = copies_now();
+        if (!taken)
+            return give_up();
+        const PolylineDistance dc(oc.polyline);
+        double nearest = inf;
+        int copy = -1;
+        for (int k = 0; k < static_cast<int>(it.chords.size()); ++k) {
+            if ((*taken)[static_cast<std::size_t>(k)])
+                continue;
+            const auto& pk = it.chords[static_cast<std::size_t>(k)].polyline;
+            if (const double g = chord_gap(pk, PolylineDistance(pk), oc.polyline, dc, nearest);
+                g < nearest) {
+                nearest = g;
+                copy = k;
+            }
+        }
+        if (copy < 0)
+            return give_up();
+        copy_of[c] = rungs(it.chords[static_cast<std::size_t>(copy)]);
+    }
+    // 3. Its own chords go, the ring last.
+    for (bool ring = false;;) {
+        const auto is_copy = copies_now();
+        if (!is_copy)
+            return give_up();
+        int own = -1;
+        for (int k = 0; k < static_cast<int>(it.chords.size()) && own < 0; ++k)
+            if (!(*is_copy)[static_cast<std::size_t>(k)] &&
+                it.chords[static_cast<std::size_t>(k)].closed == ring)
+                own = k;
+        if (own < 0) {
+            if (ring)
+                break;
+            ring = true;
+            continue;
+        }
+        const IChord& ck = it.chords[static_cast<std::size_t>(own)];
+        const Index before = m.num_live_hexes();
+        const Attempt at = extract_chord(t, it, ck, o, rep, log);
+        if (!at.done)
+            return give_up();
+        record(at, before, ck.closed ? ", the ring, last" : ", one of the side's own chords");
+        ++extracted;
+    }
+    m.commit();
+    return true;
+}
+
 // ---- checks 4.1 --------------------------------------------------------------------------
 
 // Interface nodes off the boundary loops with other than four quads: none on a mapped face, many
@@ -2311,6 +2536,20 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                     thinned_locally = t->name;
                     stalled = true;
                 }
+            }
+            // Between two paved faces, a side that changes alone, through, first takes the other
+            // face whole; if that is done as asked, the next round pairs every chord.
+            Side& t = o.modify == Modify::a ? a : b;
+            const std::size_t logged = result.operations.size();
+            if (o.take_the_other_face && paved_both && o.modify != Modify::both &&
+                t.changed_through() && (!P.un_a.empty() || !P.un_b.empty()) &&
+                take_every_chord(t, &t == &a ? ib : ia, o, rep, result.operations)) {
+                ops_done += static_cast<int>(result.operations.size() - logged);
+                rep.took_every_chord = true;
+                InterfaceMesh& now = &t == &a ? ia : ib;
+                now = build_interface(*t.mesh, t.surface);
+                (&t == &a ? last_chords_a : last_chords_b) = static_cast<Index>(now.chords.size());
+                continue;
             }
         }
         if (last_dice && P.un_a.size() + P.un_b.size() >= last_dice->unpaired_before) {

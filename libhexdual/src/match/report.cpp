@@ -69,7 +69,8 @@ std::string report_json(const MatchReport& r, const std::vector<MatchOperation>&
                       {"nodes_moved_a", r.nodes_moved_a},
                       {"nodes_moved_b", r.nodes_moved_b},
                       {"chords_given_up_for_crossings", r.crossing_give_ups},
-                      {"chords_given_up_in_turn", r.crossing_give_ups_in_turn}};
+                      {"chords_given_up_in_turn", r.crossing_give_ups_in_turn},
+                      {"took_every_chord", r.took_every_chord}};
     j["tolerances"] = {{"delta", r.delta}, {"gamma", r.gamma}, {"beta", r.beta}};
     j["modify"] = modify_name(r.modify);
     j["depth"] = r.depth;
