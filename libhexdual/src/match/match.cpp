@@ -1891,8 +1891,9 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
     };
     // Where each copy is in `now`: the chord with most of its rungs, two points each, and of
     // their nodes, one each (an extraction next to a copy merges the nodes on that side of its
-    // rungs into others, and the edges change, but the nodes on the other side stay); its rungs
-    // brought up to date. Nullopt if a copy is lost, or two are found in one chord.
+    // rungs into others, and the edges change, but the nodes on the other side stay), each
+    // chord to one copy, the most voted first; the copies' rungs brought up to date. Nullopt if
+    // a copy is lost.
     auto locate = [&](const InterfaceMesh& now) {
         std::unordered_map<std::uint64_t, int> chord_at;
         std::unordered_multimap<Index, int> chords_at_node;
@@ -1902,30 +1903,33 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
                 chords_at_node.emplace(e[0], k);
                 chords_at_node.emplace(e[1], k);
             }
-        std::map<int, int> at;
-        std::set<int> found;
-        for (auto& [oc, r] : copy_of) {
-            std::map<int, int> votes;
+        std::vector<std::tuple<int, int, int>> votes; // (votes, copy, chord)
+        for (const auto& [oc, r] : copy_of) {
+            std::map<int, int> of;
             for (const std::uint64_t e : r) {
                 if (const auto x = chord_at.find(e); x != chord_at.end())
-                    votes[x->second] += 2;
+                    of[x->second] += 2;
                 for (const Index v : {Index(e >> 32), Index(e & 0xffffffffu)}) {
                     const auto [from, to] = chords_at_node.equal_range(v);
                     for (auto x = from; x != to; ++x)
-                        ++votes[x->second];
+                        ++of[x->second];
                 }
             }
-            int best = -1, most = 0;
-            for (const auto& [k, v] : votes)
-                if (v > most) {
-                    most = v;
-                    best = k;
-                }
-            if (best < 0 || !found.insert(best).second)
-                return std::optional<std::map<int, int>>{};
-            at[oc] = best;
-            r = rungs(now.chords[static_cast<std::size_t>(best)]);
+            for (const auto& [k, n] : of)
+                votes.emplace_back(n, oc, k);
         }
+        std::sort(votes.begin(), votes.end(), [](const auto& x, const auto& y) {
+            return std::get<0>(x) != std::get<0>(y) ? std::get<0>(x) > std::get<0>(y) : x < y;
+        });
+        std::map<int, int> at;
+        std::set<int> used;
+        for (const auto& [n, oc, k] : votes)
+            if (!at.count(oc) && used.insert(k).second)
+                at[oc] = k;
+        if (at.size() != copy_of.size())
+            return std::optional<std::map<int, int>>{};
+        for (auto& [oc, r] : copy_of)
+            r = rungs(now.chords[static_cast<std::size_t>(at.at(oc))]);
         return std::optional{at};
     };
     // `it` rebuilt, and which of its chords are copies (nullopt: a copy is lost).
