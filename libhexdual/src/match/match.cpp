@@ -2018,6 +2018,14 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
         record(at, before, ck.closed ? ", the ring, last" : ", one of the side's own chords");
         ++extracted;
     }
+    // Every boundary face still on one surface of the block: none cuts across a curve (a
+    // pillow beside a corner can leave a hex with one face on both sides there).
+    for (Index h = 0; h < m.num_hex_slots(); ++h)
+        if (m.alive(h))
+            for (int f = 0; f < 6; ++f)
+                if (const Quad q = m.face_nodes(h, f);
+                    other_hex(m, h, q) < 0 && m.quad_surface(q) < 0)
+                    return give_up();
     m.commit();
     return true;
 }
