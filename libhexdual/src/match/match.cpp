@@ -1827,10 +1827,11 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
 //      (crossings_for() asks the same of the partners of paired chords; here t's own chords
 //      are free to cross);
 //   3. every chord of t that is no copy extracted, the ring last.
-// The copies are followed through the edits by their rungs (most of a chord's edges survive
-// another chord's insertion or extraction). Taken back unless every step is done as asked
-// (a chord taken in by the nearest string instead, or one that cannot go); then the ordinary
-// rounds go on from t as it was. Returns whether it was done.
+// The copies are followed through the edits by their rungs and the rungs' nodes (most of them
+// survive another chord's insertion or extraction). Taken back unless every step is done as
+// asked (a chord taken in by the nearest string instead, or one that cannot go) and no
+// boundary face ends up across a curve; then the ordinary rounds go on from t as it was.
+// Returns whether it was done.
 bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o, MatchReport& rep,
                       std::vector<MatchOperation>& log) {
     EditableMesh& m = *t.mesh;
