@@ -1933,25 +1933,25 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
             r = rungs(now.chords[static_cast<std::size_t>(at.at(oc))]);
         return std::optional{at};
     };
-    // `it` rebuilt, and which of its chords are copies (nullopt: a copy is lost).
+    // `it` rebuilt after an edit, and where each copy is in it (nullopt: a copy is lost).
     auto copies_now = [&] {
         it = build_interface(m, t.surface);
-        const auto at = locate(it);
-        if (!at)
-            return std::optional<std::vector<char>>{};
+        return locate(it);
+    };
+    // Which of `it`'s chords are copies.
+    auto flags = [&](const std::map<int, int>& at) {
         std::vector<char> copy(it.chords.size(), 0);
-        for (const auto& [x, k] : *at)
+        for (const auto& [x, k] : at)
             copy[static_cast<std::size_t>(k)] = 1;
-        return std::optional{copy};
+        return copy;
     };
     // 2. The other face's chords.
     const ChordsThrough through = chords_through(other);
     std::unordered_map<std::uint64_t, int> index_of; // chord_key() in `other` -> its chord
     for (int c = 0; c < static_cast<int>(other.chords.size()); ++c)
         index_of[chord_key(other.chords[static_cast<std::size_t>(c)])] = c;
+    auto now = copies_now();
     for (int c = 0; c < static_cast<int>(other.chords.size()); ++c) {
-        it = build_interface(m, t.surface);
-        const auto now = locate(it);
         if (!now)
             return give_up();
         Crossings want;
@@ -1975,14 +1975,15 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
         record(at, before, ", taking the other face's chords");
         ++inserted;
         // The copy: of the chords that are no copy yet, the nearest to the chord taken.
-        const auto taken = copies_now();
-        if (!taken)
+        now = copies_now();
+        if (!now)
             return give_up();
+        const auto taken = flags(*now);
         const PolylineDistance dc(oc.polyline);
         double nearest = inf;
         int copy = -1;
         for (int k = 0; k < static_cast<int>(it.chords.size()); ++k) {
-            if ((*taken)[static_cast<std::size_t>(k)])
+            if (taken[static_cast<std::size_t>(k)])
                 continue;
             const auto& pk = it.chords[static_cast<std::size_t>(k)].polyline;
             if (const double g = chord_gap(pk, PolylineDistance(pk), oc.polyline, dc, nearest);
@@ -1994,15 +1995,16 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
         if (copy < 0)
             return give_up();
         copy_of[c] = rungs(it.chords[static_cast<std::size_t>(copy)]);
+        (*now)[c] = copy;
     }
-    // 3. Its own chords go, the ring last.
+    // 3. Its own chords go, the ring last (`now` is where the copies are in `it`).
     for (bool ring = false;;) {
-        const auto is_copy = copies_now();
-        if (!is_copy)
+        if (!now)
             return give_up();
+        const auto is_copy = flags(*now);
         int own = -1;
         for (int k = 0; k < static_cast<int>(it.chords.size()) && own < 0; ++k)
-            if (!(*is_copy)[static_cast<std::size_t>(k)] &&
+            if (!is_copy[static_cast<std::size_t>(k)] &&
                 it.chords[static_cast<std::size_t>(k)].closed == ring)
                 own = k;
         if (own < 0) {
@@ -2018,6 +2020,7 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
             return give_up();
         record(at, before, ck.closed ? ", the ring, last" : ", one of the side's own chords");
         ++extracted;
+        now = copies_now();
     }
     // Every boundary face still on one surface of the block: none cuts across a curve (a
     // pillow beside a corner can leave a hex with one face on both sides there).
