@@ -209,3 +209,54 @@ TEST(PillowBoundary, NoSurfaceIsAnOrdinaryPillowAndAnUnknownOneIsRefused) {
     EXPECT_NE(bad->reason.find("surface 99 is not a boundary surface"), std::string::npos)
         << bad->reason;
 }
+
+TEST(Pillow, WherePillowAndRingMeetAtACurveTheNodesThereStayOnTheCurve) {
+    // A 4 x 4 x 2 grid, boundary-pillowed along its four sides: a ring of hexes under them, and
+    // at each vertical curve two ring hexes that meet in a face through the curve, one against
+    // each side. The shrink set is the row y < 1 with the ring hexes on y = 0, so the pillow
+    // runs between the two ring hexes at the curves x = 0 and x = 4 (y = 0). The nodes on those
+    // curves stay where they are, in the hexes against x = 0 (x = 4); through the pillow's new
+    // hexes they are also against y = 0, so they stay on the curve and the corners stay
+    // vertices: every node lies on its entity, and every boundary face on one surface.
+    const Index n = 4, nz = 2;
+    EditableMesh m(make_grid(n, n, nz));
+    auto surface_of = [&](Index i0, Index j0, Index i1, Index j1) {
+        return m.quad_surface({grid_node(n, n, i0, j0, 0), grid_node(n, n, i1, j1, 0),
+                               grid_node(n, n, i1, j1, 1), grid_node(n, n, i0, j0, 1)});
+    };
+    const std::vector<std::int32_t> sides = {surface_of(0, 0, 0, 1), surface_of(n, 0, n, 1),
+                                             surface_of(0, 0, 1, 0), surface_of(0, n, 1, n)};
+    std::vector<Index> all(static_cast<std::size_t>(n * n * nz));
+    std::iota(all.begin(), all.end(), 0);
+    const auto ring = ops::pillow_boundary(m, all, sides);
+    ASSERT_TRUE(ring) << ring.refusal->reason;
+    ASSERT_EQ(nodes_off_their_entity(m, {4, 4, 2}), 0);
+    std::vector<Index> row = block(n, n, 0, n, 0, 1, 0, nz);
+    for (Index h : ring.created_hexes)
+        if (hexes_with_a_face_on_y(m, {h}, 0.0) == 1)
+            row.push_back(h);
+    ASSERT_EQ(static_cast<Index>(row.size()), 2 * n * nz);
+    const auto before = snapshot(m);
+    const auto r = ops::pillow(m, row);
+    ASSERT_TRUE(r) << r.refusal->reason;
+    const auto after = snapshot(m);
+    EXPECT_VALID(after);
+    // A new hex per quad of the set: the row's faces towards +y (n per layer), and at each end
+    // the face between the row's end hex and the ring hex against x = 0 (x = 4), and the face
+    // between the two ring hexes there (one each per layer).
+    EXPECT_EQ(after.hexes, before.hexes + n * nz + 4 * nz);
+    // A copy of each node of the set: (n + 1) x (nz + 1) on the faces towards +y, and 2 x (nz + 1)
+    // more at each end.
+    EXPECT_EQ(after.nodes, before.nodes + (n + 1 + 4) * (nz + 1));
+    EXPECT_EQ(after.sheets, before.sheets + 1);
+    EXPECT_NEAR(after.volume, before.volume, 1e-9);
+    EXPECT_EQ(nodes_off_their_entity(m, {4, 4, 2}), 0);
+    int off_a_surface = 0;
+    for (Index h = 0; h < m.num_hex_slots(); ++h)
+        if (m.alive(h))
+            for (int f = 0; f < 6; ++f)
+                if (const Quad q = m.face_nodes(h, f);
+                    m.face_hex_count(q) == 1 && m.quad_surface(q) < 0)
+                    ++off_a_surface;
+    EXPECT_EQ(off_a_surface, 0);
+}

@@ -148,6 +148,9 @@ public:
     std::span<const int> quads(std::size_t e) const {
         return {quads_.data() + start_[e], start_[e + 1] - start_[e]};
     }
+    bool contains(std::uint64_t key) const {
+        return std::binary_search(keys_.begin(), keys_.end(), key);
+    }
     std::span<const int> at(std::uint64_t key) const {
         const auto it = std::lower_bound(keys_.begin(), keys_.end(), key);
         if (it == keys_.end() || *it != key)
@@ -626,6 +629,25 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
         surfaces.erase(std::unique(surfaces.begin(), surfaces.end()), surfaces.end());
         return surfaces;
     };
+    // Pillowing: the node that stays (the outside's) is also the node of the pillow's hexes at
+    // it, and those have a boundary face through each edge of the set at it that lies on the
+    // boundary, on the surface of the shrink set's boundary face there (the copies go onto
+    // it). So a node where the pillow meets a curve or a corner between two surfaces, one on
+    // each side of the set, stays on that curve or corner. (`shared` is the outside's hexes.)
+    auto keeper_surfaces = [&](const NodeSectors& ns, Index v) -> const std::vector<std::int32_t>& {
+        sector_surfaces(ns);
+        for (const auto& [h, q] : ns.boundary) {
+            if (std::find(shared.begin(), shared.end(), h) != shared.end())
+                continue;
+            const int k = static_cast<int>(std::find(q.begin(), q.end(), v) - q.begin());
+            if (k < 4 && (edge_quads.contains(edge_key(v, q[(k + 1) % 4])) ||
+                          edge_quads.contains(edge_key(v, q[(k + 3) % 4]))))
+                surfaces.push_back(mesh.quad_surface(q));
+        }
+        std::sort(surfaces.begin(), surfaces.end());
+        surfaces.erase(std::unique(surfaces.begin(), surfaces.end()), surfaces.end());
+        return surfaces;
+    };
     const double shift = pillowing ? 0.5 : 0.4;
     for (auto& [v, ns] : nodes) {
         const Vec3 pv = mesh.point(v);
@@ -688,6 +710,8 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
                 ents[i] = ev;
             else if (with_outside && ev.dim != Dim::volume && sector_surfaces(ns).empty())
                 ents[i] = Entity{};
+            else if (pillowing && i == keeper)
+                ents[i] = mesh.entity_for_surfaces(ev, keeper_surfaces(ns, v));
             else
                 ents[i] = mesh.entity_for_surfaces(ev, sector_surfaces(ns));
             Vec3 p = pv;
