@@ -885,6 +885,33 @@ TEST(Match, BetweenTwoPavedFacesTheSideThatChangesTakesTheOtherFaceWhole) {
     expect_b_took_the_paved_face(r, a, b, 20, 119);
 }
 
+// A mapped side that may change, changed through, against a paved one that may not: it takes
+// the paved face whole, as between two paved faces. The coarse paved face (A: 119 quads, 20
+// chords) against the 10 x 10 mapped block (B: 20 chords), only B changing, at depth 8: B is
+// ringed, takes A's 20 chords, and gives up its own 20 and the ring. It used to be taken back:
+// a string for a chord ending near a corner could end on the corner itself (the ring's rung
+// there leads straight to it), and the ring could not be extracted after that.
+TEST(Match, AMappedSideTakesAPavedFaceWhole) {
+    const HexMesh a = io::read(resources / "paved-coarse-a.msh");
+    const HexMesh b = io::read(resources / "mapped-10-b.msh");
+    MatchOptions o = one_attempt(modify(Modify::b));
+    o.depth = 8;
+    const MatchResult r = match_interface(a, b, o);
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming);
+    EXPECT_TRUE(rep.took_every_chord);
+    EXPECT_GT(rep.irregular_a, 0);
+    EXPECT_EQ(rep.irregular_b, 0);
+    EXPECT_EQ(rep.chords_a, 20);
+    EXPECT_EQ(rep.chords_b, 20);
+    EXPECT_EQ(rep.inserted_b, 20 + 1);
+    EXPECT_EQ(rep.extracted_b, 20 + 1);
+    for (const MatchOperation& op : r.operations)
+        EXPECT_EQ(op.side, 'B');
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.7);
+    expect_b_took_the_paved_face(r, a, b, 20, 119);
+}
+
 // Two paved faces with the defaults: the 0.85 face (A: 170 quads, 24 chords, 32 irregular
 // interface nodes) against the finest (B: 381 quads, 36 chords, 22 irregular nodes). After both
 // sides fail at depth 2, the finer, B, changes alone, as between two mapped faces: it gives up

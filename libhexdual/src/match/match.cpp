@@ -807,7 +807,8 @@ std::vector<Index> crossing_string(const EditableMesh& m, const InterfaceMesh& I
             const std::size_t made = s % layers;
             if (I.is_boundary_node(v) && !starts.count(s)) {
                 const double d_end = norm(m.point(v) - to);
-                if (made == order.size() && d_end <= reach && on_side(v, side_to))
+                if (made == order.size() && d_end <= reach && on_side(v, side_to) &&
+                    m.entity(v).dim != Dim::vertex)
                     relax(s, goal, {d.first, d.second + d_end});
                 continue;
             }
@@ -1815,9 +1816,10 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
     return first;
 }
 
-// Between two paved faces, the side that changes (t), changed through, takes the other's face
-// whole (the paper's rationale for Assertion 1: "any sheet not matching the goal topology can be
-// extracted, and any missing sheet can be inserted"), in three steps, as one edit:
+// Against a paved face, the side that changes (t), changed through, paved or mapped, takes the
+// other's face whole (the paper's rationale for Assertion 1: "any sheet not matching the goal
+// topology can be extracted, and any missing sheet can be inserted"), in three steps, as one
+// edit:
 //   1. a boundary pillow of all of t along the sides around the interface: a ring chord along
 //      its boundary loop, so that no chord of t runs in the boundary row, where a string
 //      cannot pass between it and the side and its extraction would flatten a hex against the
@@ -1826,7 +1828,9 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
 //      copies taken in before it as the chord crosses their partners, in the same order
 //      (crossings_for() asks the same of the partners of paired chords; here t's own chords
 //      are free to cross);
-//   3. every chord of t that is no copy extracted, the ring last.
+//   3. every chord of t that is no copy extracted, the ring last; one that is refused is
+//      passed over and tried again after the next one is done (an extraction beside it can
+//      give it room).
 // The copies are followed through the edits by their rungs and the rungs' nodes (most of them
 // survive another chord's insertion or extraction). Taken back unless every step is done as
 // asked (a chord taken in by the nearest string instead, or one that cannot go) and no
@@ -1998,26 +2002,35 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
         (*now)[c] = copy;
     }
     // 3. Its own chords go, the ring last (`now` is where the copies are in `it`).
+    int passed = 0;
     for (bool ring = false;;) {
         if (!now)
             return give_up();
         const auto is_copy = flags(*now);
-        int own = -1;
-        for (int k = 0; k < static_cast<int>(it.chords.size()) && own < 0; ++k)
+        int own = -1, left = 0;
+        for (int k = 0; k < static_cast<int>(it.chords.size()); ++k)
             if (!is_copy[static_cast<std::size_t>(k)] &&
-                it.chords[static_cast<std::size_t>(k)].closed == ring)
+                it.chords[static_cast<std::size_t>(k)].closed == ring && left++ == passed)
                 own = k;
-        if (own < 0) {
+        if (left == 0) {
             if (ring)
                 break;
             ring = true;
             continue;
         }
+        if (own < 0)
+            return give_up();
         const IChord& ck = it.chords[static_cast<std::size_t>(own)];
         const Index before = m.num_live_hexes();
+        const std::size_t logged_before = log.size();
         const Attempt at = extract_chord(t, it, ck, o, rep, log);
-        if (!at.done)
-            return give_up();
+        if (!at.done) { // (a refusal changes nothing: the next one is tried)
+            if (log.size() != logged_before || m.num_live_hexes() != before)
+                return give_up();
+            ++passed;
+            continue;
+        }
+        passed = 0;
         record(at, before, ck.closed ? ", the ring, last" : ", one of the side's own chords");
         ++extracted;
         now = copies_now();
@@ -2553,11 +2566,14 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                     stalled = true;
                 }
             }
-            // Between two paved faces, a side that changes alone, through, first takes the other
-            // face whole; if that is done as asked, the next round pairs every chord.
+            // Against a paved face, a side that changes alone, through, first takes that face
+            // whole; if that is done as asked, the next round pairs every chord. (A paved side
+            // against a mapped one is not asked to: the rounds take the mapped structure well,
+            // bench/paved.sh.)
             Side& t = o.modify == Modify::a ? a : b;
             const std::size_t logged = result.operations.size();
-            if (o.take_the_other_face && paved_both && o.modify != Modify::both &&
+            const bool other_paved = (&t == &a ? rep.irregular_b : rep.irregular_a) > 0;
+            if (o.take_the_other_face && other_paved && o.modify != Modify::both &&
                 t.changed_through() && (!P.un_a.empty() || !P.un_b.empty()) &&
                 take_every_chord(t, &t == &a ? ib : ia, o, rep, result.operations)) {
                 ops_done += static_cast<int>(result.operations.size() - logged);
