@@ -165,7 +165,8 @@ TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
 
 // The paved 0.85 face against the mapped 10 x 10 one, no deeper than 4 layers: the retries
 // change A alone (the paved side takes the mapped structure), and fail. B alone would have to
-// take A's paved structure, so that is not advised; a larger depth is.
+// take A's paved structure, which it does only changed through (as A was not), so that is not
+// advised; a larger depth is.
 TEST(CliMatch, TheAdviceDoesNotAskAMappedFaceToTakeAPavedOne) {
     Dir dir;
     const auto r = run("match " + (resources / "paved-mid-a.msh").string() + " " +
@@ -179,6 +180,31 @@ TEST(CliMatch, TheAdviceDoesNotAskAMappedFaceToTakeAPavedOne) {
     EXPECT_NE(r.out.find("Try a larger --max-depth, or a --gamma larger than"), std::string::npos)
         << r.out;
     EXPECT_EQ(r.out.find("--modify b"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir / "out.vtu"));
+}
+
+// Section 5.1's pair with only the mapped side (B) changing, through (depth 8): B tries to take
+// A's paved face whole and cannot, because one of its own chords, along the side x = 0, would
+// leave a doublet when extracted. The message and the report say so, and where; the rounds go
+// on from B as it was.
+TEST(CliMatch, WhenTakingThePavedFaceWholeIsTakenBackTheMessageSaysWhy) {
+    Dir dir;
+    const auto r = run("match " + (resources / "paved-a.msh").string() + " " +
+                       (resources / "mapped-b.msh").string() + " -o " + (dir / "out.vtu") +
+                       " --modify b --depth 8 --no-retry --report " + (dir / "r.json"));
+    EXPECT_EQ(r.code, 3) << r.out;
+    const std::string said = "Taking the other face whole (B changed through) was tried and taken "
+                             "back: an own chord, from (0.";
+    const auto at = r.out.find(said);
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const std::string rest = r.out.substr(at + said.size(), r.out.find('\n', at) - at);
+    EXPECT_NE(rest.find(", 0, 4) to (0."), std::string::npos) << rest; // from y = 0 to y = 10
+    EXPECT_NE(rest.find(", 10, 4), cannot be extracted: extract: "), std::string::npos) << rest;
+    EXPECT_NE(rest.find("a doublet"), std::string::npos) << rest;
+    const auto j = json_file(dir / "r.json");
+    EXPECT_FALSE(j["interface"]["took_every_chord"].get<bool>());
+    const std::string why = j["interface"]["took_every_chord_refusal"];
+    EXPECT_NE(r.out.find(why), std::string::npos) << why;
     EXPECT_FALSE(fs::exists(dir / "out.vtu"));
 }
 

@@ -900,6 +900,7 @@ TEST(Match, AMappedSideTakesAPavedFaceWhole) {
     const MatchReport& rep = r.report;
     ASSERT_TRUE(rep.conforming);
     EXPECT_TRUE(rep.took_every_chord);
+    EXPECT_EQ(rep.took_every_chord_refusal, "");
     EXPECT_GT(rep.irregular_a, 0);
     EXPECT_EQ(rep.irregular_b, 0);
     EXPECT_EQ(rep.chords_a, 20);

@@ -202,9 +202,11 @@ struct MatchReport {
     // (extracted and taken again from their partners), and of those, how many were taken in
     // place of a more mismatched one that had been given up more often before.
     Index crossing_give_ups = 0, crossing_give_ups_in_turn = 0;
-    // Between two paved faces, the side that changed alone, through, took the other face whole
-    // first (a ring along its boundary, the other face's chords, then its own chords out).
+    // Against a paved face, the side that changed alone, through, took that face whole first
+    // (a ring along its boundary, the other face's chords, then its own chords out); if that
+    // was tried and taken back, why (the step, and the operator's refusal).
     bool took_every_chord = false;
+    std::string took_every_chord_refusal;
     std::map<std::string, int> operations; // pillow, dice, extract, column_collapse, inflate
     std::vector<std::pair<std::string, double>> seconds; // per step, in order
     double seconds_total = 0;

@@ -1849,8 +1849,9 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
         log.push_back({at.kind, t.name, at.detail + why, before, m.num_live_hexes()});
     };
     m.begin_edit();
-    auto give_up = [&] {
+    auto give_up = [&](const std::string& why) {
         m.rollback();
+        rep.took_every_chord_refusal = why;
         log.resize(logged);
         rep.operations = counted;
         inserted = inserted_before;
@@ -1878,7 +1879,7 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
         auto r =
             carry(o, [&](const OpOptions& x) { return ops::pillow_boundary(m, all, along, x); });
         if (!r)
-            return give_up();
+            return give_up("the ring (boundary pillow): " + r.refusal->reason);
         Attempt at;
         at.kind = "pillow";
         at.detail = "a ring along the interface's boundary (boundary pillow of the side's " +
@@ -1957,7 +1958,8 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
     auto now = copies_now();
     for (int c = 0; c < static_cast<int>(other.chords.size()); ++c) {
         if (!now)
-            return give_up();
+            return give_up("a copy of a chord taken before chord " + std::to_string(c) +
+                           " was lost");
         Crossings want;
         std::map<int, std::uint64_t> key_now;
         for (const auto& [oc, k] : *now) {
@@ -1966,7 +1968,7 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
         }
         const auto crossed = crossed_by(other, through, c);
         if (!crossed) // (crosses itself: no string can ask that)
-            return give_up();
+            return give_up("chord " + std::to_string(c) + " of the other face crosses itself");
         for (const std::uint64_t k : *crossed)
             if (const auto kn = key_now.find(index_of.at(k)); kn != key_now.end())
                 want.order.push_back(kn->second);
@@ -1975,13 +1977,16 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
         const Index before = m.num_live_hexes();
         const Attempt at = insert_chord(t, oc.polyline, o, rep.delta, rep.gamma, &want, &way);
         if (!at.done || !way.empty())
-            return give_up();
+            return give_up("taking chord " + std::to_string(c) + " of the other face, from " +
+                           fmt(oc.polyline.front()) + " to " + fmt(oc.polyline.back()) + ": " +
+                           (at.done ? std::string("no string crosses as asked") : at.refusal));
         record(at, before, ", taking the other face's chords");
         ++inserted;
         // The copy: of the chords that are no copy yet, the nearest to the chord taken.
         now = copies_now();
         if (!now)
-            return give_up();
+            return give_up("taking chord " + std::to_string(c) +
+                           " of the other face lost a copy taken before");
         const auto taken = flags(*now);
         const PolylineDistance dc(oc.polyline);
         double nearest = inf;
@@ -1997,15 +2002,17 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
             }
         }
         if (copy < 0)
-            return give_up();
+            return give_up("no copy of chord " + std::to_string(c) + " of the other face");
         copy_of[c] = rungs(it.chords[static_cast<std::size_t>(copy)]);
         (*now)[c] = copy;
     }
     // 3. Its own chords go, the ring last (`now` is where the copies are in `it`).
     int passed = 0;
+    std::vector<Vec3> refused; // the first passed over since the last done, and why
+    std::string refusal;
     for (bool ring = false;;) {
         if (!now)
-            return give_up();
+            return give_up("extracting an own chord lost a copy");
         const auto is_copy = flags(*now);
         int own = -1, left = 0;
         for (int k = 0; k < static_cast<int>(it.chords.size()); ++k)
@@ -2019,14 +2026,20 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
             continue;
         }
         if (own < 0)
-            return give_up();
+            return give_up(std::string(ring ? "the ring" : "an own chord") + ", from " +
+                           fmt(refused.front()) + " to " + fmt(refused.back()) +
+                           ", cannot be extracted: " + refusal);
         const IChord& ck = it.chords[static_cast<std::size_t>(own)];
         const Index before = m.num_live_hexes();
         const std::size_t logged_before = log.size();
         const Attempt at = extract_chord(t, it, ck, o, rep, log);
         if (!at.done) { // (a refusal changes nothing: the next one is tried)
             if (log.size() != logged_before || m.num_live_hexes() != before)
-                return give_up();
+                return give_up("a refused extraction changed the mesh");
+            if (passed == 0) {
+                refused = ck.polyline;
+                refusal = at.refusal;
+            }
             ++passed;
             continue;
         }
@@ -2042,7 +2055,10 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
             for (int f = 0; f < 6; ++f)
                 if (const Quad q = m.face_nodes(h, f);
                     other_hex(m, h, q) < 0 && m.quad_surface(q) < 0)
-                    return give_up();
+                    return give_up("a boundary face at " +
+                                   fmt(0.25 * (m.point(q[0]) + m.point(q[1]) + m.point(q[2]) +
+                                               m.point(q[3]))) +
+                                   " ends up across a curve");
     m.commit();
     return true;
 }

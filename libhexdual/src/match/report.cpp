@@ -70,7 +70,8 @@ std::string report_json(const MatchReport& r, const std::vector<MatchOperation>&
                       {"nodes_moved_b", r.nodes_moved_b},
                       {"chords_given_up_for_crossings", r.crossing_give_ups},
                       {"chords_given_up_in_turn", r.crossing_give_ups_in_turn},
-                      {"took_every_chord", r.took_every_chord}};
+                      {"took_every_chord", r.took_every_chord},
+                      {"took_every_chord_refusal", r.took_every_chord_refusal}};
     j["tolerances"] = {{"delta", r.delta}, {"gamma", r.gamma}, {"beta", r.beta}};
     j["modify"] = modify_name(r.modify);
     j["depth"] = r.depth;
@@ -180,6 +181,9 @@ std::string failure_text(const MatchError& e, const std::string& sides,
                << "'s, which left the fewest unpaired.";
         os << "\n";
     }
+    if (!r.took_every_chord_refusal.empty())
+        os << "  Taking the other face whole (" << (r.modify == Modify::a ? "A" : "B")
+           << " changed through) was tried and taken back: " << r.took_every_chord_refusal << "\n";
     os << nothing_written;
     if (!r.unmatched.empty()) {
         // What was not tried already.
@@ -191,8 +195,9 @@ std::string failure_text(const MatchError& e, const std::string& sides,
         if (!tried_both)
             tries.emplace_back("--modify both");
         // With both sides free, the retries change one side alone: between two paved faces, or
-        // two mapped ones, the other is worth a try (either may take the other's chords; a
-        // mapped face is not asked to take a paved one's).
+        // two mapped ones, the other is worth a try (either may take the other's chords); a
+        // mapped face takes a paved one's only changed through, so it is advised when the
+        // retries went through.
         const bool alike = (r.irregular_a > 0) == (r.irregular_b > 0);
         std::optional<Modify> alone;
         bool both_alone = false;
@@ -201,7 +206,7 @@ std::string failure_text(const MatchError& e, const std::string& sides,
                 both_alone = both_alone || (alone && *alone != a.modify);
                 alone = a.modify;
             }
-        if (tried_both && alike && alone && !both_alone)
+        if (tried_both && (alike || through) && alone && !both_alone)
             tries.push_back(std::string("--modify ") + (*alone == Modify::a ? "b" : "a") +
                             " (the retries changed only " + (*alone == Modify::a ? "A" : "B") +
                             ")");
