@@ -183,28 +183,32 @@ TEST(CliMatch, TheAdviceDoesNotAskAMappedFaceToTakeAPavedOne) {
     EXPECT_FALSE(fs::exists(dir / "out.vtu"));
 }
 
-// Section 5.1's pair with only the mapped side (B) changing, through (depth 8): B tries to take
-// A's paved face whole and cannot, because one of its own chords, along the side x = 0, would
-// leave a doublet when extracted. The message and the report say so, and where; the rounds go
-// on from B as it was.
+// Section 5.1's paved face (A) against the 10 x 10 mapped block, only B changing, through
+// (depth 8): B tries to take A's face whole and cannot. One of A's chords, from the top near the
+// right-hand corner to the bottom, cannot be taken in as it crosses the copies taken before it:
+// B's coarse quads there leave no edge string that does. The message and the report say so,
+// and which chord; the rounds go on from B as it was.
 TEST(CliMatch, WhenTakingThePavedFaceWholeIsTakenBackTheMessageSaysWhy) {
     Dir dir;
     const auto r = run("match " + (resources / "paved-a.msh").string() + " " +
-                       (resources / "mapped-b.msh").string() + " -o " + (dir / "out.vtu") +
+                       (resources / "mapped-10-b.msh").string() + " -o " + (dir / "out.vtu") +
                        " --modify b --depth 8 --no-retry --report " + (dir / "r.json"));
     EXPECT_EQ(r.code, 3) << r.out;
     const std::string said = "Taking the other face whole (B changed through) was tried and taken "
-                             "back: an own chord, from (0.";
+                             "back: taking chord ";
     const auto at = r.out.find(said);
     ASSERT_NE(at, std::string::npos) << r.out;
-    const std::string rest = r.out.substr(at + said.size(), r.out.find('\n', at) - at);
-    EXPECT_NE(rest.find(", 0, 4) to (0."), std::string::npos) << rest; // from y = 0 to y = 10
-    EXPECT_NE(rest.find(", 10, 4), cannot be extracted: extract: "), std::string::npos) << rest;
-    EXPECT_NE(rest.find("a doublet"), std::string::npos) << rest;
+    const std::string line = r.out.substr(at, r.out.find('\n', at) - at);
+    EXPECT_NE(line.find(" of the other face, from (9."), std::string::npos) << line;
+    EXPECT_NE(line.find(", 10, 4) to (9."), std::string::npos) << line;
+    EXPECT_NE(line.find(", 0, 4): no edge string crosses the copies taken before as it crosses "
+                        "their partners"),
+              std::string::npos)
+        << line;
     const auto j = json_file(dir / "r.json");
     EXPECT_FALSE(j["interface"]["took_every_chord"].get<bool>());
     const std::string why = j["interface"]["took_every_chord_refusal"];
-    EXPECT_NE(r.out.find(why), std::string::npos) << why;
+    EXPECT_NE(line.find(why), std::string::npos) << why;
     EXPECT_FALSE(fs::exists(dir / "out.vtu"));
 }
 

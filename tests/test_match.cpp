@@ -913,6 +913,30 @@ TEST(Match, AMappedSideTakesAPavedFaceWhole) {
     expect_b_took_the_paved_face(r, a, b, 20, 119);
 }
 
+// Section 5.1's pair the other way round: the paved side (A) may not change, and the mapped one
+// (B, 15 x 15), changed through at depth 8, takes A's paved face whole: 32 copies and the ring
+// in, its own 30 chords and the ring out. Two things kept it from that: the pillows of a few
+// copies were refused at full depth for an inverted hex and went one layer short (a sheet
+// turning under the chord, where the own chords' extractions then made doublets); now such a
+// pillow goes through or not at all, smoothed twice as long before it is refused.
+TEST(Match, Section51WithThePavedSideKeptTheMappedSideTakesItsFace) {
+    const HexMesh paved = io::read(resources / "paved-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-b.msh");
+    MatchOptions o = one_attempt(modify(Modify::b));
+    o.depth = 8;
+    const MatchResult r = match_interface(paved, mapped, o);
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming) << rep.took_every_chord_refusal;
+    EXPECT_TRUE(rep.took_every_chord);
+    EXPECT_EQ(rep.chords_a, 32);
+    EXPECT_EQ(rep.chords_b, 30);
+    EXPECT_EQ(rep.inserted_b, 32 + 1);
+    EXPECT_EQ(rep.extracted_b, 30 + 1);
+    EXPECT_EQ(rep.operations.at("column_collapse"), 0);
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.7);
+    expect_b_took_the_paved_face(r, paved, mapped, 32, 303);
+}
+
 // Two paved faces with the defaults: the 0.85 face (A: 170 quads, 24 chords, 32 irregular
 // interface nodes) against the finest (B: 381 quads, 36 chords, 22 irregular nodes). After both
 // sides fail at depth 2, the finer, B, changes alone, as between two mapped faces: it gives up

@@ -680,6 +680,7 @@ std::vector<int> crossing_mismatches(const InterfaceMesh& ia, const InterfaceMes
 struct Attempt {
     bool done = false;
     std::string kind, detail, refusal;
+    bool as_asked = true; // insert_chord(): false if no string crossed as asked (the nearest did)
 };
 
 bool touches_cut(const Side& s, Index h) {
@@ -706,16 +707,22 @@ OpOptions op_options(const MatchOptions& o) {
 
 // Each operation first without smoothing (the final smoothing of step 6 covers the changed
 // layers anyway, and smoothing is most of an operation's cost), then, if that would leave an
-// inverted hex, again with its region smoothed. (An operation whose preconditions fail is not
-// tried twice: the operator checks them itself, so no separate check_*() call is needed first.)
+// inverted hex, again with its region smoothed, and with `longer`, once more smoothed for that
+// many rounds. (An operation whose preconditions fail is not tried twice: the operator checks
+// them itself, so no separate check_*() call is needed first.)
 template <class F>
-EditResult carry(const MatchOptions& o, F&& op) {
+EditResult carry(const MatchOptions& o, F&& op, int longer = 0) {
     OpOptions fast;
     fast.smooth = false;
     EditResult r = op(fast);
     if (r || !o.smooth || !r.refusal->inverted)
         return r;
-    return op(op_options(o));
+    OpOptions smoothed = op_options(o);
+    r = op(smoothed);
+    if (r || longer <= smoothed.smooth_iterations || !r.refusal->inverted)
+        return r;
+    smoothed.smooth_iterations = longer;
+    return op(smoothed);
 }
 
 // A chord in the way of a string asked to cross as another chord does (its chord_key()): the
@@ -1314,9 +1321,13 @@ Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const Matc
 // `crossings`: what the new chord must cross (crossings_for()), or null. When no edge string
 // crosses so, the nearest one is taken, and the side's chords in the way go into `in_the_way`
 // (ChordInTheWay::chord: their index before the insertion).
+// `whole` (a side changed through, taking the other face whole): a pillow goes through all
+// `o.depth` layers or not at all (a shallower one leaves a sheet that turns under the chord,
+// and the extractions of the side's own chords, which go through, meet it there in doublets),
+// and one refused for an inverted hex is tried once more, smoothed twice as long.
 Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions& o, double delta,
                      double gamma, const Crossings* crossings = nullptr,
-                     std::vector<ChordInTheWay>* in_the_way = nullptr) {
+                     std::vector<ChordInTheWay>* in_the_way = nullptr, bool whole = false) {
     Attempt at;
     EditableMesh& m = *side.mesh;
     const InterfaceMesh I = build_interface(m, side.surface);
@@ -1332,6 +1343,7 @@ Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions
                 if (chord_key(I.chords[static_cast<std::size_t>(c)]) == w.key)
                     in_the_way->push_back(
                         {c, I.chords[static_cast<std::size_t>(c)].polyline, w.crossed});
+        at.as_asked = crossings == nullptr;
         crossings = nullptr;
         E = edge_string(m, I, P, delta);
     }
@@ -1370,7 +1382,8 @@ Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions
     }
     std::sort(parts.begin(), parts.end(),
               [](const auto& x, const auto& y) { return x.size() < y.size(); });
-    for (int d = o.depth; d >= 1; --d)
+    const int longer = whole ? 2 * op_options(o).smooth_iterations : 0;
+    for (int d = o.depth; d >= (whole ? o.depth : 1); --d)
         for (std::size_t p = 0; p < parts.size(); ++p) {
             const auto shrink = behind(m, I, parts[p], d);
             bool local = true;
@@ -1382,7 +1395,8 @@ Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions
             // (The pillow refuses what check_pillow() would, with the same reason, before it
             // changes anything: planned once, not twice.)
             const Index before = m.num_live_hexes();
-            auto r = carry(o, [&](const OpOptions& x) { return ops::pillow(m, shrink, x); });
+            auto r = carry(
+                o, [&](const OpOptions& x) { return ops::pillow(m, shrink, x); }, longer);
             if (!r) {
                 at.refusal = "pillow: " + located(m, *r.refusal);
                 continue;
@@ -1975,11 +1989,21 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
         const IChord& oc = other.chords[static_cast<std::size_t>(c)];
         std::vector<ChordInTheWay> way;
         const Index before = m.num_live_hexes();
-        const Attempt at = insert_chord(t, oc.polyline, o, rep.delta, rep.gamma, &want, &way);
-        if (!at.done || !way.empty())
+        const Attempt at = insert_chord(t, oc.polyline, o, rep.delta, rep.gamma, &want, &way, true);
+        if (!at.done || !at.as_asked) {
+            std::string why = at.refusal;
+            if (at.done) {
+                why = "no edge string crosses the copies taken before as it crosses their "
+                      "partners";
+                for (std::size_t k = 0; k < way.size() && k < 2; ++k)
+                    why += std::string(k == 0 ? "; in the way: " : ", and ") + "the chord from " +
+                           fmt(way[k].polyline.front()) + " to " + fmt(way[k].polyline.back()) +
+                           (way[k].crossed ? " (crossed out of turn)" : " (not reached in turn)");
+            }
             return give_up("taking chord " + std::to_string(c) + " of the other face, from " +
                            fmt(oc.polyline.front()) + " to " + fmt(oc.polyline.back()) + ": " +
-                           (at.done ? std::string("no string crosses as asked") : at.refusal));
+                           why);
+        }
         record(at, before, ", taking the other face's chords");
         ++inserted;
         // The copy: of the chords that are no copy yet, the nearest to the chord taken.
