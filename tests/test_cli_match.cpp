@@ -183,28 +183,26 @@ TEST(CliMatch, TheAdviceDoesNotAskAMappedFaceToTakeAPavedOne) {
     EXPECT_FALSE(fs::exists(dir / "out.vtu"));
 }
 
-// Section 5.1's paved face (A) against the 10 x 10 mapped block, only B changing, through
-// (depth 8): B tries to take A's face whole and cannot. One of A's chords, from the top near the
-// right-hand corner to the bottom, cannot be taken in as it crosses the copies taken before it:
-// B's coarse quads there leave no edge string that does. The message and the report say so,
-// and which chord; the rounds go on from B as it was.
+// Section 5.1's paved face (A) against the 20 x 20 mapped block, only B changing, through
+// (depth 8): B tries to take A's face whole and cannot. The last of A's chords, the diagonal
+// from the top near the left-hand corner to the right-hand side near the bottom, cannot be
+// pillowed in through B's 8 layers without inverting a hex, even smoothed twice as long. The
+// message and the report say so, which chord and where the hex is; the rounds go on from B as it
+// was.
 TEST(CliMatch, WhenTakingThePavedFaceWholeIsTakenBackTheMessageSaysWhy) {
     Dir dir;
     const auto r = run("match " + (resources / "paved-a.msh").string() + " " +
-                       (resources / "mapped-10-b.msh").string() + " -o " + (dir / "out.vtu") +
+                       (resources / "mapped-20-b.msh").string() + " -o " + (dir / "out.vtu") +
                        " --modify b --depth 8 --no-retry --report " + (dir / "r.json"));
     EXPECT_EQ(r.code, 3) << r.out;
     const std::string said = "Taking the other face whole (B changed through) was tried and taken "
-                             "back: taking chord ";
+                             "back: taking chord 31 of the other face, from (0.9375, 10, 4) to "
+                             "(10, 0.3125, 4): pillow: pillowing the shrink set would leave hex ";
     const auto at = r.out.find(said);
     ASSERT_NE(at, std::string::npos) << r.out;
     const std::string line = r.out.substr(at, r.out.find('\n', at) - at);
-    EXPECT_NE(line.find(" of the other face, from (9."), std::string::npos) << line;
-    EXPECT_NE(line.find(", 10, 4) to (9."), std::string::npos) << line;
-    EXPECT_NE(line.find(", 0, 4): no edge string crosses the copies taken before as it crosses "
-                        "their partners"),
-              std::string::npos)
-        << line;
+    EXPECT_NE(line.find(" inverted or degenerate even after smoothing"), std::string::npos) << line;
+    EXPECT_NE(line.find(" lies at ("), std::string::npos) << line;
     const auto j = json_file(dir / "r.json");
     EXPECT_FALSE(j["interface"]["took_every_chord"].get<bool>());
     const std::string why = j["interface"]["took_every_chord_refusal"];

@@ -915,10 +915,10 @@ TEST(Match, AMappedSideTakesAPavedFaceWhole) {
 
 // Section 5.1's pair the other way round: the paved side (A) may not change, and the mapped one
 // (B, 15 x 15), changed through at depth 8, takes A's paved face whole: 32 copies and the ring
-// in, its own 30 chords and the ring out. Two things kept it from that: the pillows of a few
-// copies were refused at full depth for an inverted hex and went one layer short (a sheet
-// turning under the chord, where the own chords' extractions then made doublets); now such a
-// pillow goes through or not at all, smoothed twice as long before it is refused.
+// in, its own 30 chords and the ring out. The pillows of a few copies used to be refused at full
+// depth for an inverted hex and to go one layer short (a sheet turning under the chord, where
+// the own chords' extractions then made doublets); now such a pillow goes through or not at
+// all, smoothed twice as long before it is refused.
 TEST(Match, Section51WithThePavedSideKeptTheMappedSideTakesItsFace) {
     const HexMesh paved = io::read(resources / "paved-a.msh");
     const HexMesh mapped = io::read(resources / "mapped-b.msh");
@@ -933,6 +933,26 @@ TEST(Match, Section51WithThePavedSideKeptTheMappedSideTakesItsFace) {
     EXPECT_EQ(rep.inserted_b, 32 + 1);
     EXPECT_EQ(rep.extracted_b, 30 + 1);
     EXPECT_EQ(rep.operations.at("column_collapse"), 0);
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.7);
+    expect_b_took_the_paved_face(r, paved, mapped, 32, 303);
+}
+
+// The same paved face against the coarser 10 x 10 block, B changing: B's quads are wider than
+// A's, and the chord a pillow makes lies beside one of B's own. The copy is the chord of the
+// pillow's new sheet; taken for the nearest chord instead, B's own chord at x = 9.5 was held as
+// a copy, and a later chord of A could not cross it in turn.
+TEST(Match, TheCopyTakenInIsTheNewSheetsChordNotTheNearest) {
+    const HexMesh paved = io::read(resources / "paved-a.msh");
+    const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
+    MatchOptions o = one_attempt(modify(Modify::b));
+    o.depth = 8;
+    const MatchResult r = match_interface(paved, mapped, o);
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming) << rep.took_every_chord_refusal;
+    EXPECT_TRUE(rep.took_every_chord);
+    EXPECT_EQ(rep.chords_b, 20);
+    EXPECT_EQ(rep.inserted_b, 32 + 1);
+    EXPECT_EQ(rep.extracted_b, 20 + 1);
     EXPECT_GE(rep.after.min_scaled_jacobian, 0.7);
     expect_b_took_the_paved_face(r, paved, mapped, 32, 303);
 }

@@ -681,6 +681,7 @@ struct Attempt {
     bool done = false;
     std::string kind, detail, refusal;
     bool as_asked = true; // insert_chord(): false if no string crossed as asked (the nearest did)
+    std::array<Index, 2> sheet_edge{-1, -1}; // an edge of the new sheet (pillow, dice)
 };
 
 bool touches_cut(const Side& s, Index h) {
@@ -1312,6 +1313,7 @@ Attempt dice_chord(Side& side, const InterfaceMesh& I, int ci, int k, const Matc
     }
     at.done = true;
     at.kind = "dice";
+    at.sheet_edge = r.sheet_edge;
     at.detail = "sheet of " + std::to_string(sheet.hexes.size()) + " hexes into " +
                 std::to_string(k) + " (+" + std::to_string(m.num_live_hexes() - before) + ")";
     return at;
@@ -1403,6 +1405,7 @@ Attempt insert_chord(Side& side, const std::vector<Vec3>& P0, const MatchOptions
             }
             at.done = true;
             at.kind = "pillow";
+            at.sheet_edge = r.sheet_edge;
             at.detail = "shrink set of " + std::to_string(shrink.size()) + " hexes, depth " +
                         std::to_string(d) + " (+" + std::to_string(m.num_live_hexes() - before) +
                         ")";
@@ -2006,17 +2009,30 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
         }
         record(at, before, ", taking the other face's chords");
         ++inserted;
-        // The copy: of the chords that are no copy yet, the nearest to the chord taken.
+        // The copy: of the chords that are no copy yet and are the new sheet's (most of their
+        // rungs are its edges), the nearest to the chord taken. (The nearest alone may be a
+        // chord of t beside the string, whose rungs the pillow changed too: an end of each is
+        // a new node.)
         now = copies_now();
         if (!now)
             return give_up("taking chord " + std::to_string(c) +
                            " of the other face lost a copy taken before");
         const auto taken = flags(*now);
+        std::unordered_set<std::uint64_t> new_sheet;
+        if (at.sheet_edge[0] >= 0)
+            for (const auto& e : m.sheet(at.sheet_edge[0], at.sheet_edge[1]).edges)
+                new_sheet.insert(edge_key(e[0], e[1]));
         const PolylineDistance dc(oc.polyline);
         double nearest = inf;
         int copy = -1;
         for (int k = 0; k < static_cast<int>(it.chords.size()); ++k) {
             if (taken[static_cast<std::size_t>(k)])
+                continue;
+            std::size_t in_it = 0;
+            for (const auto& e : it.chords[static_cast<std::size_t>(k)].edges)
+                in_it += new_sheet.count(edge_key(e[0], e[1]));
+            if (!new_sheet.empty() &&
+                2 * in_it <= it.chords[static_cast<std::size_t>(k)].edges.size())
                 continue;
             const auto& pk = it.chords[static_cast<std::size_t>(k)].polyline;
             if (const double g = chord_gap(pk, PolylineDistance(pk), oc.polyline, dc, nearest);
