@@ -81,10 +81,10 @@ struct MatchOptions {
     // repeated, on a copy or near it; false: not on a side changed through (the retries' last
     // step sets it so).
     bool repeat_fruitless_dice = true;
-    // Between two paved faces, a side that changes alone and through first takes the other face
-    // whole, in one edit: a ring along its boundary, the other face's chords, each crossing the
-    // chords taken before it as its partner does, then its own chords out, the ring last. Taken
-    // back unless every step is done; false: only the rounds of pairing, insertion and
+    // Against a paved face, a side that changes alone and through (paved or mapped) first takes
+    // the other face whole, in one edit: a ring along its boundary, the other face's chords, each
+    // crossing the chords taken before it as its partner does, then its own chords out, the ring
+    // last. Taken back unless every step is done; false: only the rounds of pairing, insertion and
     // extraction.
     bool take_the_other_face = true;
     // Tolerances as lengths; 0 derives them from h, the smaller mean edge length of the two
