@@ -183,31 +183,37 @@ TEST(CliMatch, TheAdviceDoesNotAskAMappedFaceToTakeAPavedOne) {
     EXPECT_FALSE(fs::exists(dir / "out.vtu"));
 }
 
-// Section 5.1's paved face (A) against the 20 x 20 mapped block, only B changing, through
-// (depth 8): B tries to take A's face whole and cannot. The last of A's chords, the diagonal
-// from the top near the left-hand corner to the right-hand side near the bottom, cannot be
-// pillowed in through B's 8 layers without inverting a hex, even smoothed twice as long. The
-// message and the report say so, which chord and where the hex is; the rounds go on from B as it
-// was.
+// Section 5.1's pair, only the mapped side (B) changing, through (depth 8), without smoothing:
+// B tries to take A's paved face whole, the chords crossed most first and then in A's order, and
+// both times a pillow is refused for an inverted hex. The message and the report say which
+// chords, where, and what to do (smooth); done so, the same run matches.
 TEST(CliMatch, WhenTakingThePavedFaceWholeIsTakenBackTheMessageSaysWhy) {
     Dir dir;
-    const auto r = run("match " + (resources / "paved-a.msh").string() + " " +
-                       (resources / "mapped-20-b.msh").string() + " -o " + (dir / "out.vtu") +
-                       " --modify b --depth 8 --no-retry --report " + (dir / "r.json"));
+    const std::string args = "match " + (resources / "paved-a.msh").string() + " " +
+                             (resources / "mapped-b.msh").string() + " -o " + (dir / "out.vtu") +
+                             " --modify b --depth 8 --no-retry";
+    const auto r = run(args + " --no-smooth --report " + (dir / "r.json"));
     EXPECT_EQ(r.code, 3) << r.out;
     const std::string said = "Taking the other face whole (B changed through) was tried and taken "
-                             "back: taking chord 31 of the other face, from (0.9375, 10, 4) to "
-                             "(10, 0.3125, 4): pillow: pillowing the shrink set would leave hex ";
+                             "back: most crossed chords first: taking chord 31 of the other face, "
+                             "from (0.9375, 10, 4) to (10, 0.3125, 4): pillow: pillowing the "
+                             "shrink set would leave hex ";
     const auto at = r.out.find(said);
     ASSERT_NE(at, std::string::npos) << r.out;
     const std::string line = r.out.substr(at, r.out.find('\n', at) - at);
-    EXPECT_NE(line.find(" inverted or degenerate even after smoothing"), std::string::npos) << line;
-    EXPECT_NE(line.find(" lies at ("), std::string::npos) << line;
+    EXPECT_NE(line.find("(smoothing was off; try again without --no-smooth)"), std::string::npos)
+        << line;
+    EXPECT_NE(line.find("; in the other face's order: taking chord "), std::string::npos) << line;
     const auto j = json_file(dir / "r.json");
     EXPECT_FALSE(j["interface"]["took_every_chord"].get<bool>());
     const std::string why = j["interface"]["took_every_chord_refusal"];
     EXPECT_NE(line.find(why), std::string::npos) << why;
     EXPECT_FALSE(fs::exists(dir / "out.vtu"));
+    const auto smoothed = run(args + " --report " + (dir / "r2.json"));
+    EXPECT_EQ(smoothed.code, 0) << smoothed.out;
+    const auto j2 = json_file(dir / "r2.json");
+    EXPECT_TRUE(j2["interface"]["took_every_chord"].get<bool>());
+    EXPECT_EQ(j2["interface"]["took_every_chord_refusal"], "");
 }
 
 // --no-retry: the one attempt asked for. B is not changed through at depth 2, so a larger depth

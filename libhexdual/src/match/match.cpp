@@ -22,6 +22,7 @@
 #include <functional>
 #include <future>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <queue>
 #include <set>
@@ -1852,9 +1853,11 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
 // survive another chord's insertion or extraction). Taken back unless every step is done as
 // asked (a chord taken in by the nearest string instead, or one that cannot go) and no
 // boundary face ends up across a curve; then the ordinary rounds go on from t as it was.
-// Returns whether it was done.
+// `most_crossed_first`: the other face's chords are taken in by how many chords each crosses,
+// most first (while t has the most room for its pillow; those after it need only cross it),
+// else in the face's order. Returns whether it was done.
 bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o, MatchReport& rep,
-                      std::vector<MatchOperation>& log) {
+                      std::vector<MatchOperation>& log, bool most_crossed_first) {
     EditableMesh& m = *t.mesh;
     const std::size_t logged = log.size();
     const auto counted = rep.operations;
@@ -1973,7 +1976,18 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
     for (int c = 0; c < static_cast<int>(other.chords.size()); ++c)
         index_of[chord_key(other.chords[static_cast<std::size_t>(c)])] = c;
     auto now = copies_now();
-    for (int c = 0; c < static_cast<int>(other.chords.size()); ++c) {
+    std::vector<int> order(other.chords.size());
+    std::iota(order.begin(), order.end(), 0);
+    if (most_crossed_first) {
+        std::vector<std::size_t> n(order.size(), 0);
+        for (const int c : order)
+            if (const auto x = crossed_by(other, through, c))
+                n[static_cast<std::size_t>(c)] = x->size();
+        std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+            return n[static_cast<std::size_t>(x)] > n[static_cast<std::size_t>(y)];
+        });
+    }
+    for (const int c : order) {
         if (!now)
             return give_up("a copy of a chord taken before chord " + std::to_string(c) +
                            " was lost");
@@ -2066,8 +2080,9 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
             continue;
         }
         if (own < 0)
-            return give_up(std::string(ring ? "the ring" : "an own chord") + ", from " +
-                           fmt(refused.front()) + " to " + fmt(refused.back()) +
+            return give_up((ring ? "the ring, through " + fmt(refused.front())
+                                 : "an own chord, from " + fmt(refused.front()) + " to " +
+                                       fmt(refused.back())) +
                            ", cannot be extracted: " + refusal);
         const IChord& ck = it.chords[static_cast<std::size_t>(own)];
         const Index before = m.num_live_hexes();
@@ -2629,9 +2644,23 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
             Side& t = o.modify == Modify::a ? a : b;
             const std::size_t logged = result.operations.size();
             const bool other_paved = (&t == &a ? rep.irregular_b : rep.irregular_a) > 0;
+            // The chords that cross most go first; if that is taken back, the face's order.
+            auto take = [&] {
+                const InterfaceMesh& other = &t == &a ? ib : ia;
+                if (take_every_chord(t, other, o, rep, result.operations, true))
+                    return true;
+                const std::string crossed_first = rep.took_every_chord_refusal;
+                if (take_every_chord(t, other, o, rep, result.operations, false)) {
+                    rep.took_every_chord_refusal.clear();
+                    return true;
+                }
+                rep.took_every_chord_refusal =
+                    "most crossed chords first: " + crossed_first +
+                    "; in the other face's order: " + rep.took_every_chord_refusal;
+                return false;
+            };
             if (o.take_the_other_face && other_paved && o.modify != Modify::both &&
-                t.changed_through() && (!P.un_a.empty() || !P.un_b.empty()) &&
-                take_every_chord(t, &t == &a ? ib : ia, o, rep, result.operations)) {
+                t.changed_through() && (!P.un_a.empty() || !P.un_b.empty()) && take()) {
                 ops_done += static_cast<int>(result.operations.size() - logged);
                 rep.took_every_chord = true;
                 InterfaceMesh& now = &t == &a ? ia : ib;

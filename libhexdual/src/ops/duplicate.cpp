@@ -642,7 +642,8 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
             const int k = static_cast<int>(std::find(q.begin(), q.end(), v) - q.begin());
             if (k < 4 && (edge_quads.contains(edge_key(v, q[(k + 1) % 4])) ||
                           edge_quads.contains(edge_key(v, q[(k + 3) % 4]))))
-                surfaces.push_back(mesh.quad_surface(q));
+                if (const std::int32_t s = mesh.quad_surface(q); s >= 0)
+                    surfaces.push_back(s);
         }
         std::sort(surfaces.begin(), surfaces.end());
         surfaces.erase(std::unique(surfaces.begin(), surfaces.end()), surfaces.end());
