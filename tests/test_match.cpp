@@ -885,76 +885,56 @@ TEST(Match, BetweenTwoPavedFacesTheSideThatChangesTakesTheOtherFaceWhole) {
     expect_b_took_the_paved_face(r, a, b, 20, 119);
 }
 
-// A mapped side that may change, changed through, against a paved one that may not: it takes
-// the paved face whole, as between two paved faces. The coarse paved face (A: 119 quads, 20
-// chords) against the 10 x 10 mapped block (B: 20 chords), only B changing, at depth 8: B is
-// ringed, takes A's 20 chords, and gives up its own 20 and the ring. It used to be taken back:
-// a string for a chord ending near a corner could end on the corner itself (the ring's rung
-// there leads straight to it), and the ring could not be extracted after that.
-TEST(Match, AMappedSideTakesAPavedFaceWhole) {
-    const HexMesh a = io::read(resources / "paved-coarse-a.msh");
-    const HexMesh b = io::read(resources / "mapped-10-b.msh");
+// Only B, mapped, changing, at depth 8 (through its 8 layers), against A's paved face: B takes
+// A's face whole (a ring and a copy of each of A's chords in, its own chords and the ring out),
+// and A is left exactly as it was.
+void expect_mapped_b_takes_paved_a_whole(const std::string& paved, const std::string& mapped,
+                                         Index chords_a, Index chords_b, Index quads) {
+    const HexMesh a = io::read(resources / paved);
+    const HexMesh b = io::read(resources / mapped);
     MatchOptions o = one_attempt(modify(Modify::b));
     o.depth = 8;
     const MatchResult r = match_interface(a, b, o);
     const MatchReport& rep = r.report;
-    ASSERT_TRUE(rep.conforming);
+    ASSERT_TRUE(rep.conforming) << rep.took_every_chord_refusal;
     EXPECT_TRUE(rep.took_every_chord);
     EXPECT_EQ(rep.took_every_chord_refusal, "");
     EXPECT_GT(rep.irregular_a, 0);
     EXPECT_EQ(rep.irregular_b, 0);
-    EXPECT_EQ(rep.chords_a, 20);
-    EXPECT_EQ(rep.chords_b, 20);
-    EXPECT_EQ(rep.inserted_b, 20 + 1);
-    EXPECT_EQ(rep.extracted_b, 20 + 1);
+    EXPECT_EQ(rep.chords_a, chords_a);
+    EXPECT_EQ(rep.chords_b, chords_b);
+    EXPECT_EQ(rep.inserted_b, chords_a + 1);
+    EXPECT_EQ(rep.extracted_b, chords_b + 1);
+    EXPECT_EQ(rep.operations.at("column_collapse"), 0);
     for (const MatchOperation& op : r.operations)
         EXPECT_EQ(op.side, 'B');
     EXPECT_GE(rep.after.min_scaled_jacobian, 0.7);
-    expect_b_took_the_paved_face(r, a, b, 20, 119);
+    expect_b_took_the_paved_face(r, a, b, chords_a, quads);
 }
 
-// Section 5.1's pair the other way round: the paved side (A) may not change, and the mapped one
-// (B, 15 x 15), changed through at depth 8, takes A's paved face whole: 32 copies and the ring
-// in, its own 30 chords and the ring out. The pillows of a few copies used to be refused at full
-// depth for an inverted hex and to go one layer short (a sheet turning under the chord, where
-// the own chords' extractions then made doublets); now such a pillow goes through or not at
-// all, smoothed twice as long before it is refused.
+// The coarse paved face (A: 119 quads, 20 chords) against the 10 x 10 mapped block (B: 20
+// chords). It used to be taken back: a string for a chord ending near a corner could end on the
+// corner itself (the ring's rung there leads straight to it), and the ring could not be
+// extracted after that.
+TEST(Match, AMappedSideTakesAPavedFaceWhole) {
+    expect_mapped_b_takes_paved_a_whole("paved-coarse-a.msh", "mapped-10-b.msh", 20, 20, 119);
+}
+
+// Section 5.1's pair the other way round: the paved side (A: 303 quads, 32 chords) is kept, and
+// the mapped one (B, 15 x 15: 30 chords) takes its face. The pillows of a few copies used to be
+// refused at full depth for an inverted hex and to go one layer short (a sheet turning under
+// the chord, where the own chords' extractions then made doublets); now such a pillow goes
+// through or not at all, smoothed twice as long before it is refused.
 TEST(Match, Section51WithThePavedSideKeptTheMappedSideTakesItsFace) {
-    const HexMesh paved = io::read(resources / "paved-a.msh");
-    const HexMesh mapped = io::read(resources / "mapped-b.msh");
-    MatchOptions o = one_attempt(modify(Modify::b));
-    o.depth = 8;
-    const MatchResult r = match_interface(paved, mapped, o);
-    const MatchReport& rep = r.report;
-    ASSERT_TRUE(rep.conforming) << rep.took_every_chord_refusal;
-    EXPECT_TRUE(rep.took_every_chord);
-    EXPECT_EQ(rep.chords_a, 32);
-    EXPECT_EQ(rep.chords_b, 30);
-    EXPECT_EQ(rep.inserted_b, 32 + 1);
-    EXPECT_EQ(rep.extracted_b, 30 + 1);
-    EXPECT_EQ(rep.operations.at("column_collapse"), 0);
-    EXPECT_GE(rep.after.min_scaled_jacobian, 0.7);
-    expect_b_took_the_paved_face(r, paved, mapped, 32, 303);
+    expect_mapped_b_takes_paved_a_whole("paved-a.msh", "mapped-b.msh", 32, 30, 303);
 }
 
-// The same paved face against the coarser 10 x 10 block, B changing: B's quads are wider than
-// A's, and the chord a pillow makes lies beside one of B's own. The copy is the chord of the
-// pillow's new sheet; taken for the nearest chord instead, B's own chord at x = 9.5 was held as
-// a copy, and a later chord of A could not cross it in turn.
+// The same paved face against the coarser 10 x 10 block: B's quads are wider than A's, and the
+// chord a pillow makes lies beside one of B's own. The copy is the chord of the pillow's new
+// sheet; taken for the nearest chord instead, B's own chord at x = 9.5 was held as a copy, and a
+// later chord of A could not cross it in turn.
 TEST(Match, TheCopyTakenInIsTheNewSheetsChordNotTheNearest) {
-    const HexMesh paved = io::read(resources / "paved-a.msh");
-    const HexMesh mapped = io::read(resources / "mapped-10-b.msh");
-    MatchOptions o = one_attempt(modify(Modify::b));
-    o.depth = 8;
-    const MatchResult r = match_interface(paved, mapped, o);
-    const MatchReport& rep = r.report;
-    ASSERT_TRUE(rep.conforming) << rep.took_every_chord_refusal;
-    EXPECT_TRUE(rep.took_every_chord);
-    EXPECT_EQ(rep.chords_b, 20);
-    EXPECT_EQ(rep.inserted_b, 32 + 1);
-    EXPECT_EQ(rep.extracted_b, 20 + 1);
-    EXPECT_GE(rep.after.min_scaled_jacobian, 0.7);
-    expect_b_took_the_paved_face(r, paved, mapped, 32, 303);
+    expect_mapped_b_takes_paved_a_whole("paved-a.msh", "mapped-10-b.msh", 32, 20, 303);
 }
 
 // Two paved faces with the defaults: the 0.85 face (A: 170 quads, 24 chords, 32 irregular
