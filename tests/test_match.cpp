@@ -284,6 +284,9 @@ TEST(Match, PavedAgainstMappedWithTheDefaultsMatchesAfterTryingLessDeeplyFirst) 
     EXPECT_EQ(rep.modify, Modify::a);
     EXPECT_EQ(rep.depth, 8);
     EXPECT_GE(rep.after.min_scaled_jacobian, 0.5335);
+    // Changed through, A's columns are carried down with the snap as it is: A's hexes end as
+    // good as B's (0.999; 0.955 when the snap was carried down harmonically).
+    EXPECT_GE(rep.after.min_a, 0.99);
     // Only the attempt that matched is in the result: B as it was, A with its structure.
     EXPECT_EQ(static_cast<Index>(r.operations.size()), rep.attempts.back().operations);
     expect_paved_took_the_mapped_face(r, paved, mapped, 15);
@@ -909,6 +912,8 @@ void expect_mapped_b_takes_paved_a_whole(const std::string& paved, const std::st
     for (const MatchOperation& op : r.operations)
         EXPECT_EQ(op.side, 'B');
     EXPECT_GE(rep.after.min_scaled_jacobian, 0.7);
+    // B's columns are carried down with the snap as it is: B ends as good as A's own hexes.
+    EXPECT_GE(rep.after.min_b, rep.before.min_a - 1e-3);
     expect_b_took_the_paved_face(r, a, b, chords_a, quads);
 }
 

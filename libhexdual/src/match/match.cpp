@@ -2347,6 +2347,73 @@ std::vector<Index> near_interface(const Side& s, const InterfaceMesh& I, int lay
     return out;
 }
 
+// A side changed through that took the other side's structure (its chords, or its whole face)
+// has that structure swept through its layers: under each interface quad a column of hexes to
+// the far side. The snap moves its interface nodes onto the other side's; carried harmonically
+// (SmoothOptions::carry), a displacement that changes from node to node (a paved face's nodes,
+// an edge apart) fades within a layer or two, and the columns stay where the operations left
+// them, sheared (a mapped side that took a paved face: 0.438 on 1.2 x 18; the columns carried,
+// 0.728, the paved block's own minimum). Here each interface node's displacement `moved` is
+// carried down its column as it is, each node put back onto its entity. Kept only if no hex of
+// the columns ends up worse than the worst of them before; returns whether it was kept.
+bool carry_down_columns(EditableMesh& m, const InterfaceMesh& I,
+                        const std::unordered_map<Index, Vec3>& moved) {
+    std::unordered_map<Index, Vec3> by; // node under the interface -> its displacement
+    std::vector<Index> hexes;
+    for (std::size_t qi = 0; qi < I.quads.size(); ++qi) {
+        Index h = I.hexes[qi];
+        int f = m.local_face(h, I.quads[qi]);
+        Quad top = I.quads[qi];
+        std::array<Vec3, 4> d{};
+        for (int k = 0; k < 4; ++k)
+            if (const auto x = moved.find(top[k]); x != moved.end())
+                d[static_cast<std::size_t>(k)] = x->second;
+        while (h >= 0 && f >= 0) {
+            hexes.push_back(h);
+            Quad below;
+            for (int k = 0; k < 4; ++k) {
+                below[static_cast<std::size_t>(k)] = across(m, h, f, top[k]);
+                if (below[static_cast<std::size_t>(k)] < 0)
+                    return false;
+                by.emplace(below[static_cast<std::size_t>(k)], d[static_cast<std::size_t>(k)]);
+            }
+            const Quad back = m.face_nodes(h, hex::opposite_face(f));
+            Index next = -1;
+            for (Index o : m.hexes_of_face(back))
+                if (o != h)
+                    next = o;
+            if (next < 0)
+                break;
+            f = m.local_face(next, back);
+            h = next;
+            top = below;
+        }
+    }
+    std::sort(hexes.begin(), hexes.end());
+    hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
+    auto worst = [&] {
+        double q = 2;
+        for (Index h : hexes)
+            q = std::min(q, sj_or_minus_one(m.corners(h)));
+        return q;
+    };
+    const double before = worst();
+    std::vector<std::pair<Index, Vec3>> was;
+    for (const auto& [v, d] : by) {
+        if (d == Vec3{})
+            continue;
+        was.emplace_back(v, m.point(v));
+        const Entity e = m.entity(v);
+        const Vec3 p = m.point(v) + d;
+        m.move_node(v, e.dim == Dim::volume ? p : m.project(e, p));
+    }
+    if (worst() >= before)
+        return true;
+    for (const auto& [v, p] : was)
+        m.move_node(v, p);
+    return false;
+}
+
 } // namespace
 
 HexMesh block_mesh(const HexMesh& model, std::int32_t block, std::vector<Index>* node_map) {
@@ -3397,8 +3464,12 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
             SmoothOptions so;
             // The snap moves the interface nodes by up to an edge length where chords were
             // paired loosely (a paved interface against a mapped one) while the layers below
-            // stay: the hexes under the interface are sheared. The move is carried down first.
+            // stay: the hexes under the interface are sheared. The move is carried down first:
+            // on a side changed through, down the columns as it is (carry_down_columns()), else
+            // (or if that leaves a worse hex) harmonically, by the smoothing.
             so.carry = s == &a ? &moved_a : &moved_b;
+            if (s->changed_through() && carry_down_columns(*s->mesh, s == &a ? ia : ib, *so.carry))
+                so.carry = nullptr;
             so.iterations = o.smooth_iterations;
             // A poor result is smoothed again, from other starts: below acceptable_quality, or,
             // with a looser pairing (whose match must keep the input's own minimum to end the
@@ -3414,7 +3485,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                 return rep.before.min_scaled_jacobian;
             };
             double farthest = 0;
-            for (const auto& [v, d] : *so.carry)
+            for (const auto& [v, d] : s == &a ? moved_a : moved_b)
                 farthest = std::max(farthest, norm(d));
             const bool far_snap = farthest > 2 * std::min(ia.mean_edge, ib.mean_edge);
             so.retry_below = loosened   ? input_min()
