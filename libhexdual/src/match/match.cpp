@@ -2360,6 +2360,10 @@ bool carry_down_columns(EditableMesh& m, const InterfaceMesh& I,
                         const std::unordered_map<Index, Vec3>& moved) {
     std::unordered_map<Index, Vec3> by; // node under the interface -> its displacement
     std::vector<Index> hexes;
+    // (A column may end on the interface again: its nodes there stay where the snap put them.)
+    std::unordered_set<Index> on_interface;
+    for (const Quad& q : I.quads)
+        on_interface.insert(q.begin(), q.end());
     for (std::size_t qi = 0; qi < I.quads.size(); ++qi) {
         Index h = I.hexes[qi];
         int f = m.local_face(h, I.quads[qi]);
@@ -2375,7 +2379,8 @@ bool carry_down_columns(EditableMesh& m, const InterfaceMesh& I,
                 below[static_cast<std::size_t>(k)] = across(m, h, f, top[k]);
                 if (below[static_cast<std::size_t>(k)] < 0)
                     return false;
-                by.emplace(below[static_cast<std::size_t>(k)], d[static_cast<std::size_t>(k)]);
+                if (!on_interface.count(below[static_cast<std::size_t>(k)]))
+                    by.emplace(below[static_cast<std::size_t>(k)], d[static_cast<std::size_t>(k)]);
             }
             const Quad back = m.face_nodes(h, hex::opposite_face(f));
             Index next = -1;
