@@ -1003,6 +1003,19 @@ std::vector<std::vector<int>> split_by(const InterfaceMesh& I, const std::vector
     return parts;
 }
 
+// One step down a column of hexes: from hex h, entered through its face f, to the hex across
+// the opposite face, and the face it is entered through. False at the boundary (h and f kept).
+bool next_in_column(const EditableMesh& m, Index& h, int& f) {
+    const Quad back = m.face_nodes(h, hex::opposite_face(f));
+    for (Index o : m.hexes_of_face(back))
+        if (o != h) {
+            f = m.local_face(o, back);
+            h = o;
+            return true;
+        }
+    return false;
+}
+
 // The hexes `depth` layers behind a set of interface quads: the first `depth` hexes of the
 // column through each quad.
 std::vector<Index> behind(const EditableMesh& m, const InterfaceMesh& I,
@@ -1013,15 +1026,8 @@ std::vector<Index> behind(const EditableMesh& m, const InterfaceMesh& I,
         int f = m.local_face(h, I.quads[qi]);
         for (int d = 0; d < depth && h >= 0 && f >= 0; ++d) {
             set.insert(h);
-            const Quad back = m.face_nodes(h, hex::opposite_face(f));
-            Index next = -1;
-            for (Index o : m.hexes_of_face(back))
-                if (o != h)
-                    next = o;
-            if (next < 0)
+            if (!next_in_column(m, h, f))
                 break;
-            f = m.local_face(next, back);
-            h = next;
         }
     }
     std::vector<Index> out(set.begin(), set.end());
@@ -2382,15 +2388,8 @@ bool carry_down_columns(EditableMesh& m, const InterfaceMesh& I,
                 if (!on_interface.count(below[static_cast<std::size_t>(k)]))
                     by.emplace(below[static_cast<std::size_t>(k)], d[static_cast<std::size_t>(k)]);
             }
-            const Quad back = m.face_nodes(h, hex::opposite_face(f));
-            Index next = -1;
-            for (Index o : m.hexes_of_face(back))
-                if (o != h)
-                    next = o;
-            if (next < 0)
+            if (!next_in_column(m, h, f))
                 break;
-            f = m.local_face(next, back);
-            h = next;
             top = below;
         }
     }
