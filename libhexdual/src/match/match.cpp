@@ -2361,7 +2361,7 @@ std::vector<Index> near_interface(const Side& s, const InterfaceMesh& I, int lay
 // them, sheared (a mapped side that took a paved face: 0.438 on 1.2 x 18; the columns carried,
 // 0.728, the paved block's own minimum). Here each interface node's displacement `moved` is
 // carried down its column as it is, each node put back onto its entity. Kept only if no hex of
-// the columns ends up worse than the worst of them before; returns whether it was kept.
+// the columns (or beside them) ends up worse than the worst before; returns whether it was kept.
 bool carry_down_columns(EditableMesh& m, const InterfaceMesh& I,
                         const std::unordered_map<Index, Vec3>& moved) {
     std::unordered_map<Index, Vec3> by; // node under the interface -> its displacement
@@ -2393,6 +2393,10 @@ bool carry_down_columns(EditableMesh& m, const InterfaceMesh& I,
             top = below;
         }
     }
+    // (Checked: the columns' hexes and any other hex at a node that moves, such as one beside
+    // a part of the face that is not the interface.)
+    for (const auto& [v, d] : by)
+        hexes.insert(hexes.end(), m.hexes_of_node(v).begin(), m.hexes_of_node(v).end());
     std::sort(hexes.begin(), hexes.end());
     hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
     auto worst = [&] {
