@@ -738,10 +738,9 @@ struct WayChord {
 // taking the edges of the chords of `want.order` in turn and no other edge of a held chord,
 // from any boundary node near P's start to any near its end, on the sides they lie on (the
 // nearest to P's end may be one node off the string that crosses as asked). Empty if there is
-// none. Then, with
-// `in_the_way`, the chords in the way are found: those of the string that breaks these rules
-// the fewest times (crossing a held chord out of turn, passing over a crossing asked for), and
-// is the shortest of those.
+// none. Then, with `in_the_way`, the chords in the way are found: those of the string that
+// breaks these rules the fewest times (crossing a held chord out of turn, passing over a
+// crossing asked for), and is the shortest of those.
 std::vector<Index> crossing_string(const EditableMesh& m, const InterfaceMesh& I,
                                    const PolylineDistance& dp, double delta,
                                    const std::unordered_map<Index, std::vector<Index>>& adj,
@@ -1982,16 +1981,19 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
     for (int c = 0; c < static_cast<int>(other.chords.size()); ++c)
         index_of[chord_key(other.chords[static_cast<std::size_t>(c)])] = c;
     auto now = copies_now();
+    // What each of them crosses, in order along it (nullopt: it crosses itself).
+    std::vector<std::optional<std::vector<std::uint64_t>>> crossed(other.chords.size());
+    for (int c = 0; c < static_cast<int>(other.chords.size()); ++c)
+        crossed[static_cast<std::size_t>(c)] = crossed_by(other, through, c);
     std::vector<int> order(other.chords.size());
     std::iota(order.begin(), order.end(), 0);
     if (most_crossed_first) {
-        std::vector<std::size_t> n(order.size(), 0);
-        for (const int c : order)
-            if (const auto x = crossed_by(other, through, c))
-                n[static_cast<std::size_t>(c)] = x->size();
-        std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
-            return n[static_cast<std::size_t>(x)] > n[static_cast<std::size_t>(y)];
-        });
+        auto count = [&](int c) {
+            const auto& x = crossed[static_cast<std::size_t>(c)];
+            return x ? x->size() : std::size_t{0};
+        };
+        std::stable_sort(order.begin(), order.end(),
+                         [&](int x, int y) { return count(x) > count(y); });
     }
     for (const int c : order) {
         if (!now)
@@ -2003,10 +2005,10 @@ bool take_every_chord(Side& t, const InterfaceMesh& other, const MatchOptions& o
             key_now[oc] = chord_key(it.chords[static_cast<std::size_t>(k)]);
             want.held.insert(key_now[oc]);
         }
-        const auto crossed = crossed_by(other, through, c);
-        if (!crossed) // (crosses itself: no string can ask that)
+        const auto& crosses = crossed[static_cast<std::size_t>(c)];
+        if (!crosses) // (crosses itself: no string can ask that)
             return give_up("chord " + std::to_string(c) + " of the other face crosses itself");
-        for (const std::uint64_t k : *crossed)
+        for (const std::uint64_t k : *crosses)
             if (const auto kn = key_now.find(index_of.at(k)); kn != key_now.end())
                 want.order.push_back(kn->second);
         const IChord& oc = other.chords[static_cast<std::size_t>(c)];
