@@ -271,3 +271,61 @@ TEST(Write, LeavesOnlyTheTargetFileBehind) {
         files.insert(e.path().filename().string());
     EXPECT_EQ(files, (std::set<std::string>{"a.vtu", "a.vtk", "a.msh", "a.exo"}));
 }
+
+namespace {
+
+std::string bytes_of(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+} // namespace
+
+// What `hexmatch match` does with the side that may not change: its .vtu blocks are compressed
+// while the match runs, and the merged mesh, which begins with that side as it was, takes them.
+TEST(WriteAhead, AMeshThatBeginsAsTheOneMadeAheadTakesItsBlocksAndTheFileIsTheSame) {
+    TempDir dir;
+    constexpr std::size_t mb = std::size_t{1} << 20;
+    // 70 x 70 x 55 hexes: more than one full 1 MiB block in every array but the types (1 byte
+    // per cell), and more than 262,144 hexes, so the block ids and offsets have one too.
+    const HexMesh fixed = make_grid(70, 70, 55);
+    const std::size_t nh = fixed.hexes.size(), np = fixed.points.size();
+    const io::WriteAhead ahead(fixed);
+    const std::size_t per_array[] = {nh * 4 / mb, np * sizeof(Vec3) / mb, nh * sizeof(Hex) / mb,
+                                     nh * 4 / mb, nh / mb};
+    std::size_t made = 0;
+    for (std::size_t n : per_array)
+        made += n;
+    ASSERT_EQ(ahead.blocks(), made);
+    ASSERT_EQ(made, 1 + 6 + 8 + 1 + 0);
+
+    // The mesh itself: every block is taken, and the file is byte for byte a plain write's.
+    io::write(fixed, dir / "plain.vtu");
+    io::write(fixed, dir / "ahead.vtu", {4.1, &ahead});
+    EXPECT_EQ(ahead.blocks_taken(), made);
+    EXPECT_TRUE(bytes_of(dir / "ahead.vtu") == bytes_of(dir / "plain.vtu")); // (not printed)
+
+    // A merged mesh: the same, then more hexes of another block; one node of the first part
+    // moved (which a side that may not change never has: the block holding it is made again).
+    HexMesh merged = fixed;
+    const Index base = static_cast<Index>(np);
+    const HexMesh more = make_grid(3, 3, 3);
+    for (const Vec3& p : more.points)
+        merged.points.push_back(p + Vec3{100, 0, 0});
+    for (const Hex& h : more.hexes) {
+        Hex g = h;
+        for (Index& v : g)
+            v += base;
+        merged.add_hex(g, 9);
+    }
+    merged.points[np / 2].x += 1e-9;
+    io::write(merged, dir / "merged-plain.vtu");
+    io::write(merged, dir / "merged-ahead.vtu", {4.1, &ahead});
+    EXPECT_EQ(ahead.blocks_taken(), made + made - 1);
+    EXPECT_TRUE(bytes_of(dir / "merged-ahead.vtu") == bytes_of(dir / "merged-plain.vtu"));
+    const HexMesh back = io::read(dir / "merged-ahead.vtu");
+    EXPECT_EQ(back.points.size(), merged.points.size());
+    EXPECT_EQ(back.points[np / 2], merged.points[np / 2]);
+    EXPECT_EQ(back.hexes, merged.hexes);
+    EXPECT_EQ(back.block, merged.block);
+}

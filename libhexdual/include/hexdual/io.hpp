@@ -8,6 +8,7 @@
 #include "hexdual/mesh.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,34 @@ struct ReadOptions {
     Mirrored mirrored = Mirrored::refuse;
 };
 
+// The compressed .vtu blocks of a mesh, made ahead of writing another mesh that begins as this
+// one does: the merged mesh of a match, in which the side that may not change comes first, its
+// nodes and hexes as they were. Compressing is most of what writing a large .vtu costs; made on
+// another thread while the match runs, the write then compresses only the rest. write() takes a
+// block made ahead only where the mesh it writes has the very bytes it was made from (compared
+// byte for byte), so the file is the same as without it. It refers to `mesh`'s arrays: the mesh
+// must outlive it, unchanged.
+class WriteAhead {
+public:
+    explicit WriteAhead(const HexMesh& mesh);
+    ~WriteAhead();
+    WriteAhead(const WriteAhead&) = delete;
+    WriteAhead& operator=(const WriteAhead&) = delete;
+
+    std::size_t blocks() const;       // blocks made
+    std::size_t blocks_taken() const; // by the writes so far
+
+    struct Impl;
+    const Impl& impl() const { return *impl_; }
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
 struct WriteOptions {
     double msh_version = 4.1; // 2.2 or 4.1
+    // .vtu only: blocks compressed ahead (other formats ignore it).
+    const WriteAhead* ahead = nullptr;
 };
 
 // InputError unless `file` could be written: a known extension, an existing folder in which a

@@ -11,11 +11,13 @@
 namespace hexdual::io::detail {
 
 HexMesh read_vtk(const std::filesystem::path& file, Format format, ReadReport& report);
-void write_vtk(const HexMesh& mesh, const std::filesystem::path& file, Format format);
+void write_vtk(const HexMesh& mesh, const std::filesystem::path& file, Format format,
+               const WriteAhead* ahead = nullptr);
 
 // .vtu, every layout VTK writes, parsed by hexdual itself (vtu_native.cpp).
 HexMesh read_vtu_native(const std::filesystem::path& file, ReadReport& report);
-void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file);
+void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file,
+                      const WriteAhead* ahead = nullptr);
 
 // Legacy .vtk, parsed by hexdual itself (legacy_vtk.cpp).
 HexMesh read_legacy_vtk(const std::filesystem::path& file, ReadReport& report);

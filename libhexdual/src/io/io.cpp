@@ -100,7 +100,7 @@ void write(const HexMesh& mesh, const fs::path& file, const WriteOptions& option
     switch (format) {
     case Format::vtu:
     case Format::vtk:
-        detail::write_vtk(mesh, out.temp(), format);
+        detail::write_vtk(mesh, out.temp(), format, options.ahead);
         break;
     case Format::msh:
         detail::write_msh(mesh, out.temp(), options.msh_version);

@@ -204,9 +204,10 @@ HexMesh read_vtk(const std::filesystem::path& file, Format format, ReadReport& r
     return read_legacy_vtk(file, report);
 }
 
-void write_vtk(const HexMesh& mesh, const std::filesystem::path& file, Format format) {
+void write_vtk(const HexMesh& mesh, const std::filesystem::path& file, Format format,
+               const WriteAhead* ahead) {
     if (format == Format::vtu)
-        return write_vtu_native(mesh, file);
+        return write_vtu_native(mesh, file, ahead);
     silence_vtk();
     auto grid = to_grid(mesh);
     vtkNew<ErrorCollector> errors;

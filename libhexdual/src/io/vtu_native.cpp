@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cctype>
 #include <charconv>
 #include <cstring>
@@ -36,13 +37,100 @@ constexpr unsigned char vtk_quad = 9, vtk_hexahedron = 12, vtk_voxel = 11;
 
 // ---- writing -------------------------------------------------------------------------------
 
+// The arrays of a .vtu, in the order the writer appends them.
+enum ArrayId : std::size_t {
+    block_names_array,
+    surface_names_array,
+    entity_array,
+    points_array,
+    connectivity_array,
+    offsets_array,
+    types_array,
+    array_count
+};
+
+// LZ4 of one block (at most block_size bytes), appended to `out`; its compressed size.
+std::size_t pack_block(const char* src, std::size_t n, Bytes& out) {
+    const std::size_t at = out.size();
+    out.resize(at + static_cast<std::size_t>(LZ4_compressBound(static_cast<int>(n))));
+    const int c = LZ4_compress_default(src, out.data() + at, static_cast<int>(n),
+                                       static_cast<int>(out.size() - at));
+    if (c <= 0)
+        throw InputError("LZ4 compression failed");
+    out.resize(at + static_cast<std::size_t>(c));
+    return static_cast<std::size_t>(c);
+}
+
+} // namespace
+} // namespace hexdual::io::detail
+
+namespace hexdual::io {
+
+// Full blocks of the arrays of a mesh's .vtu, each compressed, with the bytes it was made from:
+// the mesh's own arrays (points, connectivity and block ids of its hexes), or copies of those
+// the writer computes (offsets and types of its hexes). Only the hexes' part of each array, the
+// part a merged mesh that begins with this one has in common with it.
+struct WriteAhead::Impl {
+    struct Block {
+        const char* source = nullptr; // block_size bytes
+        detail::Bytes packed;
+    };
+    std::array<std::vector<Block>, detail::array_count> arrays;
+    std::vector<std::int32_t> offsets;
+    std::vector<unsigned char> types;
+    mutable std::atomic<std::size_t> taken{0};
+};
+
+WriteAhead::WriteAhead(const HexMesh& mesh) : impl_(std::make_unique<Impl>()) {
+    using namespace detail;
+    Impl& im = *impl_;
+    const std::size_t nh = mesh.hexes.size();
+    im.offsets.resize(nh);
+    for (std::size_t c = 0; c < nh; ++c)
+        im.offsets[c] = static_cast<std::int32_t>(8 * (c + 1));
+    im.types.assign(nh, vtk_hexahedron);
+    auto add = [&](ArrayId id, const void* data, std::size_t bytes) {
+        const auto* src = static_cast<const char*>(data);
+        for (std::size_t b = 0; (b + 1) * block_size <= bytes; ++b) {
+            Impl::Block blk;
+            blk.source = src + b * block_size;
+            pack_block(blk.source, block_size, blk.packed);
+            im.arrays[id].push_back(std::move(blk));
+        }
+    };
+    add(entity_array, mesh.block.data(), nh * 4);
+    add(points_array, mesh.points.data(), mesh.points.size() * sizeof(Vec3));
+    add(connectivity_array, mesh.hexes.data(), nh * sizeof(Hex));
+    add(offsets_array, im.offsets.data(), nh * 4);
+    add(types_array, im.types.data(), nh);
+}
+
+WriteAhead::~WriteAhead() = default;
+
+std::size_t WriteAhead::blocks() const {
+    std::size_t n = 0;
+    for (const auto& a : impl_->arrays)
+        n += a.size();
+    return n;
+}
+
+std::size_t WriteAhead::blocks_taken() const {
+    return impl_->taken;
+}
+
+} // namespace hexdual::io
+
+namespace hexdual::io::detail {
+namespace {
+
 class AppendedWriter {
 public:
-    explicit AppendedWriter(std::size_t expected_bytes) {
+    AppendedWriter(std::size_t expected_bytes, const WriteAhead::Impl* ahead) : ahead_(ahead) {
         out_.reserve(expected_bytes + expected_bytes / 200 + 4096); // LZ4's worst case is +0.4%
     }
-    // Appends one array's bytes, LZ4-compressed in blocks; returns its offset.
-    std::size_t add(const void* data, std::size_t bytes) {
+    // Appends one array's bytes, LZ4-compressed in blocks; returns its offset. A block made
+    // ahead from the same bytes is taken as it is.
+    std::size_t add(ArrayId id, const void* data, std::size_t bytes) {
         const std::size_t offset = out_.size();
         const std::size_t nblocks = (bytes + block_size - 1) / block_size;
         const std::size_t header_at = out_.size();
@@ -52,17 +140,20 @@ public:
         header[2] = bytes % block_size;
         out_.resize(out_.size() + header.size() * 8);
         const auto* src = static_cast<const char*>(data);
+        const auto* made = ahead_ ? &ahead_->arrays[id] : nullptr;
         for (std::size_t b = 0; b < nblocks; ++b) {
             const std::size_t n = std::min(block_size, bytes - b * block_size);
-            const std::size_t at = out_.size();
-            out_.resize(at + static_cast<std::size_t>(LZ4_compressBound(static_cast<int>(n))));
-            const int c =
-                LZ4_compress_default(src + b * block_size, out_.data() + at, static_cast<int>(n),
-                                     static_cast<int>(out_.size() - at));
-            if (c <= 0)
-                throw InputError("LZ4 compression failed");
-            out_.resize(at + static_cast<std::size_t>(c));
-            header[3 + b] = static_cast<std::uint64_t>(c);
+            if (made && b < made->size() && n == block_size &&
+                std::memcmp((*made)[b].source, src + b * block_size, n) == 0) {
+                const Bytes& p = (*made)[b].packed;
+                const std::size_t at = out_.size();
+                out_.resize(at + p.size());
+                std::memcpy(out_.data() + at, p.data(), p.size());
+                header[3 + b] = p.size();
+                ++ahead_->taken;
+                continue;
+            }
+            header[3 + b] = pack_block(src + b * block_size, n, out_);
         }
         std::memcpy(out_.data() + header_at, header.data(), header.size() * 8);
         return offset;
@@ -70,6 +161,7 @@ public:
     const Bytes& bytes() const { return out_; }
 
 private:
+    const WriteAhead::Impl* ahead_;
     Bytes out_;
 };
 
@@ -503,30 +595,36 @@ std::size_t to_size(const std::string& s) {
 
 } // namespace
 
-void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file) {
+void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file,
+                      const WriteAhead* ahead) {
     static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(Hex) == 8 * sizeof(Index));
     const std::size_t nh = mesh.hexes.size(), nq = mesh.surface_quads.size(), nc = nh + nq;
-    AppendedWriter app(mesh.points.size() * sizeof(Vec3) + nh * 41 + nq * 25);
+    AppendedWriter app(mesh.points.size() * sizeof(Vec3) + nh * 41 + nq * 25,
+                       ahead ? &ahead->impl() : nullptr);
     const std::string block_names = joined_names(mesh.block_names);
     const std::string surface_names = joined_names(mesh.surface_names);
-    const std::size_t off_bnames = app.add(block_names.data(), block_names.size());
-    const std::size_t off_snames = app.add(surface_names.data(), surface_names.size());
+    const std::size_t off_bnames =
+        app.add(block_names_array, block_names.data(), block_names.size());
+    const std::size_t off_snames =
+        app.add(surface_names_array, surface_names.data(), surface_names.size());
     std::vector<std::int32_t> ints(nc);
     for (std::size_t c = 0; c < nh; ++c)
         ints[c] = mesh.block[c];
     for (std::size_t q = 0; q < nq; ++q)
         ints[nh + q] = mesh.surface_quads[q].surface;
-    const std::size_t off_entity = app.add(ints.data(), nc * 4);
-    const std::size_t off_points = app.add(mesh.points.data(), mesh.points.size() * sizeof(Vec3));
+    const std::size_t off_entity = app.add(entity_array, ints.data(), nc * 4);
+    const std::size_t off_points =
+        app.add(points_array, mesh.points.data(), mesh.points.size() * sizeof(Vec3));
     std::size_t off_conn;
     if (nq == 0) {
-        off_conn = app.add(mesh.hexes.data(), nh * sizeof(Hex)); // already the connectivity
+        off_conn = app.add(connectivity_array, mesh.hexes.data(),
+                           nh * sizeof(Hex)); // already the connectivity
     } else {
         std::vector<Index> conn(8 * nh + 4 * nq);
         std::memcpy(conn.data(), mesh.hexes.data(), nh * sizeof(Hex));
         for (std::size_t q = 0; q < nq; ++q)
             std::memcpy(conn.data() + 8 * nh + 4 * q, mesh.surface_quads[q].nodes.data(), 16);
-        off_conn = app.add(conn.data(), conn.size() * 4);
+        off_conn = app.add(connectivity_array, conn.data(), conn.size() * 4);
     }
     if (8 * nh + 4 * nq > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
         throw InputError("the mesh is too large for 32-bit .vtu offsets");
@@ -534,10 +632,10 @@ void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file) {
         ints[c] = static_cast<std::int32_t>(8 * (c + 1));
     for (std::size_t q = 0; q < nq; ++q)
         ints[nh + q] = static_cast<std::int32_t>(8 * nh + 4 * (q + 1));
-    const std::size_t off_offsets = app.add(ints.data(), nc * 4);
+    const std::size_t off_offsets = app.add(offsets_array, ints.data(), nc * 4);
     std::vector<unsigned char> types(nc, vtk_hexahedron);
     std::fill(types.begin() + static_cast<std::ptrdiff_t>(nh), types.end(), vtk_quad);
-    const std::size_t off_types = app.add(types.data(), nc);
+    const std::size_t off_types = app.add(types_array, types.data(), nc);
 
     auto array = [](const char* type, const char* name, std::size_t offset, int comps = 1) {
         std::string s = std::string("<DataArray type=\"") + type + "\" Name=\"" + name + "\"";

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -121,6 +122,8 @@ int run(const MatchArgs& args) {
     auto read = [&](const std::string& f) { return read_input(f, args.fix_orientation); };
     MatchResult result;
     std::string label;
+    HexMesh a, b; // (kept to the end: `ahead` refers to one of them)
+    std::future<std::unique_ptr<io::WriteAhead>> ahead;
     // Which files A and B are, for the library's messages (which say A and B).
     auto sides = [&]() -> std::string {
         if (blocks)
@@ -146,10 +149,19 @@ int run(const MatchArgs& args) {
                     std::to_string(args.block_b);
             match([&] { return match_blocks(model, args.block_a, args.block_b, o); });
         } else {
-            const HexMesh a = read(args.inputs[0]);
-            const HexMesh b = read(args.inputs[1]);
+            // Both at once, B on another thread. (If both fail, A's error is the one given: the
+            // future waits for B's read before A's exception leaves this block.)
+            auto read_b = std::async(std::launch::async, read, args.inputs[1]);
+            a = read(args.inputs[0]);
+            b = read_b.get();
             lap("read");
             label = args.inputs[0] + " + " + args.inputs[1];
+            // The side that may not change comes first in the output, as it was read: its
+            // blocks of a .vtu are compressed on another thread while the match runs.
+            if (o.modify != Modify::both && io::format_of(args.out) == io::Format::vtu)
+                ahead = std::async(std::launch::async, [fixed = o.modify == Modify::a ? &b : &a] {
+                    return std::make_unique<io::WriteAhead>(*fixed);
+                });
             match([&] { return match_interface(a, b, o); });
         }
     } catch (const MatchError& e) {
@@ -167,7 +179,8 @@ int run(const MatchArgs& args) {
     for (const auto& s : result.report.seconds)
         seconds.emplace_back("match/" + s.first, s.second);
     bar("writing " + args.out, 1);
-    io::write(result.mesh, args.out, {args.msh_version});
+    const auto made_ahead = ahead.valid() ? ahead.get() : nullptr;
+    io::write(result.mesh, args.out, {args.msh_version, made_ahead.get()});
     lap("write");
     bar.finish();
     const double total = std::chrono::duration<double>(Clock::now() - t0).count();
