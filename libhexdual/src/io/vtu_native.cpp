@@ -129,9 +129,9 @@ public:
         out_.reserve(expected_bytes + expected_bytes / 200 + 4096); // LZ4's worst case is +0.4%
     }
     // Appends one array's bytes, LZ4-compressed in blocks; returns its offset. A block made
-    // ahead from the same bytes is taken as it is.
+    // ahead from the same bytes is taken as it is (and written from where it is).
     std::size_t add(ArrayId id, const void* data, std::size_t bytes) {
-        const std::size_t offset = out_.size();
+        const std::size_t offset = size();
         const std::size_t nblocks = (bytes + block_size - 1) / block_size;
         const std::size_t header_at = out_.size();
         std::vector<std::uint64_t> header(3 + nblocks);
@@ -146,9 +146,8 @@ public:
             if (made && b < made->size() && n == block_size &&
                 std::memcmp((*made)[b].source, src + b * block_size, n) == 0) {
                 const Bytes& p = (*made)[b].packed;
-                const std::size_t at = out_.size();
-                out_.resize(at + p.size());
-                std::memcpy(out_.data() + at, p.data(), p.size());
+                taken_.push_back({out_.size(), &p});
+                taken_bytes_ += p.size();
                 header[3 + b] = p.size();
                 ++ahead_->taken;
                 continue;
@@ -158,11 +157,25 @@ public:
         std::memcpy(out_.data() + header_at, header.data(), header.size() * 8);
         return offset;
     }
-    const Bytes& bytes() const { return out_; }
+    // Bytes appended so far.
+    std::size_t size() const { return out_.size() + taken_bytes_; }
+    // Writes them: the compressed bytes, with each block taken from ahead where it goes.
+    void write_to(std::ostream& os) const {
+        std::size_t from = 0;
+        for (const auto& [at, p] : taken_) {
+            os.write(out_.data() + from, static_cast<std::streamsize>(at - from));
+            os.write(p->data(), static_cast<std::streamsize>(p->size()));
+            from = at;
+        }
+        os.write(out_.data() + from, static_cast<std::streamsize>(out_.size() - from));
+    }
 
 private:
     const WriteAhead::Impl* ahead_;
-    Bytes out_;
+    Bytes out_; // what is not taken from ahead
+    // Blocks taken from ahead: each goes before the byte of out_ at which it was taken.
+    std::vector<std::pair<std::size_t, const Bytes*>> taken_;
+    std::size_t taken_bytes_ = 0;
 };
 
 std::string joined_names(const std::map<std::int32_t, std::string>& names) {
@@ -661,7 +674,7 @@ void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file,
            "</Cells>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
     std::ofstream out(file, std::ios::binary);
     out.write(xml.data(), static_cast<std::streamsize>(xml.size()));
-    out.write(app.bytes().data(), static_cast<std::streamsize>(app.bytes().size()));
+    app.write_to(out);
     const std::string tail = "\n</AppendedData>\n</VTKFile>\n";
     out.write(tail.data(), static_cast<std::streamsize>(tail.size()));
     out.close();
