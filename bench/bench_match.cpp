@@ -8,6 +8,8 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <future>
+#include <memory>
 #include <sstream>
 
 using namespace hexdual;
@@ -59,10 +61,17 @@ void read_write(benchmark::State& state, const Files& f) {
 
 void match_files(benchmark::State& state, const Files& f) {
     for (auto _ : state) {
+        // As hexmatch match does: B read on a second thread while A is, and the .vtu blocks of
+        // A (which may not change, and comes first in the output as it was) compressed while
+        // the match runs.
+        auto read_b = std::async(std::launch::async, [&f] { return io::read(f.b); });
         const HexMesh a = io::read(f.a);
-        const HexMesh b = io::read(f.b);
+        const HexMesh b = read_b.get();
+        auto ahead =
+            std::async(std::launch::async, [&a] { return std::make_unique<io::WriteAhead>(a); });
         const MatchResult r = match_interface(a, b, options());
-        io::write(r.mesh, f.out);
+        const auto made = ahead.get();
+        io::write(r.mesh, f.out, {4.1, made.get()});
         state.counters["ops"] = r.report.operations.at("dice") + r.report.operations.at("pillow") +
                                 r.report.operations.at("extract");
         state.counters["matching_s"] = r.report.seconds_total;

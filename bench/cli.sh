@@ -5,7 +5,7 @@
 # block: the same reads, with the same checks, and writes of as many hexes). Runs are
 # interleaved, ROUNDS of each (default 12), and the medians printed: end to end (each process
 # from start to exit, as `time` shows it), and the steps inside `hexmatch match` as its
-# --report gives them, (read + match + write) / (read + write).
+# --report gives them.
 #   bench/cli.sh [BUILD_DIR] [ROUNDS]
 set -euo pipefail
 build=${1:-build}
@@ -41,11 +41,9 @@ m, c = med(match), med(convert)
 print("end to end (median of %d):  hexmatch match %.3f s,  hexmatch convert A + B %.3f s:  %.2fx"
       % (rounds, m, c, m / c))
 r, w, x = (med([s[k] for s in steps]) for k in ("read", "write", "match"))
-ratio = med([(s["read"] + s["match"] + s["write"]) / (s["read"] + s["write"]) for s in steps])
-ratios = [(s["read"] + s["match"] + s["write"]) / (s["read"] + s["write"]) for s in steps]
-print("inside hexmatch match:      read %.3f s, match %.3f s, write %.3f s:  %.2fx "
-      "(read + match + write) / (read + write); %.2f-%.2fx over the runs"
-      % (r, x, w, ratio, min(ratios), max(ratios)))
+# (Not a ratio to reading and writing: this write takes the blocks of the side that may not
+# change, compressed on another thread while the match ran.)
+print("inside hexmatch match:      read %.3f s, match %.3f s, write %.3f s (medians)" % (r, x, w))
 ends = [x / y for x, y in zip(match, convert)]
 print("end to end over the runs:   %.2f-%.2fx" % (min(ends), max(ends)))
 PY
