@@ -232,6 +232,37 @@ TEST(CliMatch, NoRetryMakesOneAttempt) {
     EXPECT_FALSE(j["attempts"][0]["changed_through"].get<bool>());
 }
 
+// The side that may not change comes first in the output, as it was read, and its .vtu blocks
+// are compressed while the match runs: the file is still exactly what a plain write makes
+// (`hexmatch convert` of it writes it again without any block made ahead).
+TEST(CliMatch, TheKeptSideCompressedAheadMakesTheFileAPlainWriteMakes) {
+    Dir dir;
+    // A: 40 x 40 x 30 (its points and hexes each more than one 1 MiB block), kept; B on it,
+    // 28 x 28 x 10, taking A's 12 + 12 more chords.
+    const HexMesh a = make_grid(40, 40, 30, {1.0 / 40, 1.0 / 40, 1.0 / 40}, {0, 0, -0.75});
+    HexMesh b = make_grid(28, 28, 10, {1.0 / 28, 1.0 / 28, 1.0 / 28});
+    for (auto& blk : b.block)
+        blk = 2;
+    ASSERT_GT(a.points.size() * sizeof(Vec3), std::size_t{1} << 20);
+    io::write(a, dir / "a.vtu");
+    io::write(b, dir / "b.vtu");
+    const auto r = run("match " + (dir / "a.vtu") + " " + (dir / "b.vtu") + " -o " +
+                       (dir / "joined.vtu") + " --modify b -q");
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto c = run("convert " + (dir / "joined.vtu") + " " + (dir / "again.vtu"));
+    ASSERT_EQ(c.code, 0) << c.out;
+    const std::string joined = contents(dir / "joined.vtu");
+    EXPECT_GT(joined.size(), std::size_t{1} << 20);
+    EXPECT_TRUE(joined == contents(dir / "again.vtu")); // (not printed: binary)
+    // And A is in it as it was: its nodes and hexes first, with their numbers.
+    const HexMesh out = io::read(dir / "joined.vtu");
+    ASSERT_GT(out.num_hexes(), a.num_hexes());
+    for (Index v = 0; v < a.num_points(); ++v)
+        ASSERT_EQ(out.points[v], a.points[v]) << "node " << v;
+    for (Index h = 0; h < a.num_hexes(); ++h)
+        ASSERT_EQ(out.hexes[h], a.hexes[h]) << "hex " << h;
+}
+
 // Bad usage exits 2; two meshes that do not touch cannot be matched: exit 3.
 TEST(CliMatch, BadInputExitsTwoAndMeshesApartThree) {
     Dir dir;
