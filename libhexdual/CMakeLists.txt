@@ -43,9 +43,11 @@ if(HEXDUAL_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Debug")
                          $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 
-# hexdual::io — .vtu/.vtk (VTK), .msh (Gmsh API), .exo/.e (Exodus II); VTK stays private.
+# hexdual::io — .vtu/.vtk (VTK), .msh (read by hexdual, written by the Gmsh API), .exo/.e
+# (Exodus II); VTK stays private.
 add_library(hexdual_io src/io/io.cpp src/io/vtk_io.cpp src/io/modules.cpp
-                       src/io/atomic_file.cpp src/io/vtu_native.cpp src/io/legacy_vtk.cpp)
+                       src/io/atomic_file.cpp src/io/vtu_native.cpp src/io/legacy_vtk.cpp
+                       src/io/msh_native.cpp)
 add_library(hexdual::io ALIAS hexdual_io)
 set_target_properties(hexdual_io PROPERTIES OUTPUT_NAME hexdual_io EXPORT_NAME io
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -104,7 +104,8 @@ TEST(Cli, HelpTeachesAndExitsZero) {
 
 // The Gmsh API and Exodus II bring some 130 shared libraries, which took most of hexmatch's
 // start-up: each is loaded (by the dynamic linker, which LD_DEBUG=files makes name every
-// library it opens) only when a file of its format is read or written.
+// library it opens) only when it is needed: Gmsh when a .msh is written (hexmatch reads .msh
+// itself), Exodus II when an .exo is read or written.
 TEST(Cli, GmshAndExodusAreLoadedOnlyWhenTheirFilesAreReadOrWritten) {
     Dir d;
     hexdual::io::write(make_grid(2, 2, 2), d / "grid.vtu");
@@ -121,14 +122,15 @@ TEST(Cli, GmshAndExodusAreLoadedOnlyWhenTheirFilesAreReadOrWritten) {
                       r.out.find("libnetcdf") != std::string::npos};
     };
     for (const std::string& args :
-         std::vector<std::string>{"--version", "info " + d / "grid.vtu",
-                                  "convert " + d / "grid.vtu" + " " + d / "copy.vtk"}) {
+         std::vector<std::string>{"--version", "info " + d / "grid.vtu", "info " + d / "grid.msh",
+                                  "convert " + d / "grid.vtu" + " " + d / "copy.vtk",
+                                  "convert " + d / "grid.msh" + " " + d / "copy.vtu"}) {
         const Loaded l = loads(args);
         EXPECT_FALSE(l.gmsh) << args;
         EXPECT_FALSE(l.exodus) << args;
     }
-    for (const std::string& args : std::vector<std::string>{
-             "info " + d / "grid.msh", "convert " + d / "grid.vtu" + " " + d / "copy.msh"}) {
+    for (const std::string& args :
+         std::vector<std::string>{"convert " + d / "grid.vtu" + " " + d / "copy.msh"}) {
         const Loaded l = loads(args);
         EXPECT_TRUE(l.gmsh) << args;
         EXPECT_FALSE(l.exodus) << args;

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <unistd.h>
 
@@ -186,6 +187,138 @@ TEST(ReadErrors, TruncatedFilesOfEveryFormatAreRefused) {
             EXPECT_FALSE(error_of(cut).empty()) << ext << " cut at " << frac;
         }
     }
+}
+
+// Gmsh is one state for the whole process (a ParaView session reads many files): after a file
+// it cannot read, the next .msh is read as if nothing had happened, and so is a write.
+TEST(ReadErrors, AnUnreadableMshDoesNotSpoilTheNextRead) {
+    TempDir dir;
+    const HexMesh m = sample_mesh();
+    io::write(m, dir / "good.msh");
+    ASSERT_EQ(io::read(dir / "good.msh").hexes, m.hexes);
+    for (const char* garbage :
+         {"this is not a mesh at all\n", "$MeshFormat\n4.1 0 8\n$Nodes\nx\n"}) {
+        write_text(dir / "bad.msh", garbage);
+        const std::string err = error_of(dir / "bad.msh");
+        EXPECT_NE(err.find("bad.msh: "), std::string::npos) << err;
+        const HexMesh again = io::read(dir / "good.msh");
+        EXPECT_EQ(again.hexes, m.hexes) << "after " << garbage;
+        EXPECT_EQ(again.block, m.block);
+        io::write(m, dir / "again.msh");
+        EXPECT_EQ(io::read(dir / "again.msh").hexes, m.hexes);
+    }
+}
+
+// .msh is read by hexmatch itself. One hex and one quad, in MSH 4.1 and in MSH 2.2, ASCII, with
+// parametric nodes listed out of order: the nodes come in the order of their tags, the hex in
+// its entity's physical volume (4, "steel"), the quad on its entity's physical surface (7,
+// "top"), exactly as reading through the Gmsh API made them.
+TEST(Msh, BothVersionsGiveNodesByTagAndBlocksAndSurfacesByPhysicalGroup) {
+    TempDir dir;
+    write_text(dir / "v41.msh", R"($MeshFormat
+4.1 0 8
+$EndMeshFormat
+$PhysicalNames
+2
+2 7 "top"
+3 4 "steel"
+$EndPhysicalNames
+$Entities
+0 0 1 1
+5 0 0 1 1 1 1 1 7 0
+9 0 0 0 1 1 1 1 4 0
+$EndEntities
+$Nodes
+2 8 1 8
+2 5 1 4
+8
+7
+6
+5
+0 1 1 0 1
+1 1 1 1 1
+1 0 1 1 0
+0 0 1 0 0
+3 9 0 4
+4
+3
+2
+1
+0 1 0
+1 1 0
+1 0 0
+0 0 0
+$EndNodes
+$Elements
+2 2 1 2
+2 5 3 1
+1 5 6 7 8
+3 9 5 1
+2 1 2 3 4 5 6 7 8
+$EndElements
+)");
+    write_text(dir / "v22.msh", R"($MeshFormat
+2.2 0 8
+$EndMeshFormat
+$PhysicalNames
+2
+2 7 "top"
+3 4 "steel"
+$EndPhysicalNames
+$ParametricNodes
+8
+8 0 1 1 2 5 0 1
+7 1 1 1 2 5 1 1
+6 1 0 1 2 5 1 0
+5 0 0 1 2 5 0 0
+4 0 1 0 3 9
+3 1 1 0 3 9
+2 1 0 0 3 9
+1 0 0 0 3 9
+$EndParametricNodes
+$Elements
+2
+1 3 2 7 5 5 6 7 8
+2 5 2 4 9 1 2 3 4 5 6 7 8
+$EndElements
+)");
+    for (const char* name : {"v41.msh", "v22.msh"}) {
+        const HexMesh m = io::read(dir / name);
+        ASSERT_EQ(m.num_points(), 8) << name;
+        EXPECT_EQ(m.points[0], (Vec3{0, 0, 0})) << name;
+        EXPECT_EQ(m.points[2], (Vec3{1, 1, 0})) << name;
+        EXPECT_EQ(m.points[7], (Vec3{0, 1, 1})) << name;
+        ASSERT_EQ(m.num_hexes(), 1) << name;
+        EXPECT_EQ(m.hexes[0], (Hex{0, 1, 2, 3, 4, 5, 6, 7})) << name;
+        EXPECT_EQ(m.block[0], 4) << name;
+        EXPECT_EQ(m.block_names, (std::map<std::int32_t, std::string>{{4, "steel"}})) << name;
+        ASSERT_EQ(m.surface_quads.size(), 1u) << name;
+        EXPECT_EQ(m.surface_quads[0].nodes, (std::array<Index, 4>{4, 5, 6, 7})) << name;
+        EXPECT_EQ(m.surface_quads[0].surface, 7) << name;
+        EXPECT_EQ(m.surface_names, (std::map<std::int32_t, std::string>{{7, "top"}})) << name;
+    }
+    // An element on a node the file does not define, and a section cut short, are refused.
+    write_text(dir / "undefined.msh", R"($MeshFormat
+2.2 0 8
+$EndMeshFormat
+$Nodes
+1
+1 0 0 0
+$EndNodes
+$Elements
+1
+1 5 2 1 1 1 2 3 4 5 6 7 8
+$EndElements
+)");
+    EXPECT_NE(error_of(dir / "undefined.msh").find("node tag 2, which the file does not define"),
+              std::string::npos)
+        << error_of(dir / "undefined.msh");
+    write_text(dir / "short.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3\n1 0 0 0\n"
+                                  "2 1 0 0\n$EndNodes\n");
+    EXPECT_NE(error_of(dir / "short.msh").find("short.msh: "), std::string::npos);
+    write_text(dir / "v40.msh", "$MeshFormat\n4 0 8\n$EndMeshFormat\n");
+    EXPECT_NE(error_of(dir / "v40.msh").find("2.2 and 4.1 are"), std::string::npos)
+        << error_of(dir / "v40.msh");
 }
 
 TEST(ReadErrors, LegacyCellsLargerThanDeclaredAreRefusedNotACrash) {

@@ -56,6 +56,12 @@ if [ ! -d "$seeds/vtu_vtk" ]; then
   cp "$here"/seeds/vtu_vtk/* "$seeds/vtu_vtk/"
 fi
 
+# .msh in the layouts hexdual does not write itself: MSH 2.2 binary, and ASCII with parametric
+# nodes in 2.2 and 4.1 (seeds kept in tests/fuzz/seeds/msh/).
+for f in "$here"/seeds/msh/*; do
+  [ -e "$seeds/msh/$(basename "$f")" ] || cp "$f" "$seeds/msh/"
+done
+
 status=0
 # fuzz_vtu and fuzz_vtu_vtk are the same .vtu reader, from hexdual's own layout and from the
 # layouts VTK writes (ASCII, base64, big-endian, other compressors) respectively.

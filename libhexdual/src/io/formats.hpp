@@ -22,13 +22,16 @@ void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file,
 // Legacy .vtk, parsed by hexdual itself (legacy_vtk.cpp).
 HexMesh read_legacy_vtk(const std::filesystem::path& file, ReadReport& report);
 
-// .msh goes through the Gmsh API, whose library brings some 90 others (OpenCASCADE, FLTK, MPI,
-// ...), and Exodus II through exodusII and netCDF, which bring HDF5 and more: loading them at
-// start-up took 0.15 s of every hexmatch command. So gmsh_io.cpp and exodus_io.cpp are modules
-// of their own, libhexdual_io_gmsh.so and libhexdual_io_exodus.so, next to libhexdual_io.so,
-// which these four load the first time a file of theirs is read or written (modules.cpp).
-// (Built into hexdual_io instead when the libraries are static: HEXDUAL_IO_MODULES_BUILTIN.)
-HexMesh read_msh(const std::filesystem::path& file, ReadReport& report);
+// .msh 2.2 and 4.1, parsed by hexdual itself (msh_native.cpp); written through Gmsh.
+HexMesh read_msh_native(const std::filesystem::path& file, ReadReport& report);
+
+// .msh is written through the Gmsh API, whose library brings some 90 others (OpenCASCADE, FLTK,
+// MPI, ...), and Exodus II goes through exodusII and netCDF, which bring HDF5 and more: loading
+// them at start-up took 0.15 s of every hexmatch command. So gmsh_io.cpp and exodus_io.cpp are
+// modules of their own, libhexdual_io_gmsh.so and libhexdual_io_exodus.so, next to
+// libhexdual_io.so, which these three load the first time a file of theirs is written (or, for
+// Exodus, read) (modules.cpp). (Built into hexdual_io instead when the libraries are static:
+// HEXDUAL_IO_MODULES_BUILTIN.)
 void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double version);
 
 HexMesh read_exodus(const std::filesystem::path& file, ReadReport& report);
@@ -37,7 +40,6 @@ void write_exodus(const HexMesh& mesh, const std::filesystem::path& file);
 // What the modules export, by the C names hexdual_io_gmsh_module and hexdual_io_exodus_module
 // (declared below, outside the namespace).
 struct MshModule {
-    HexMesh (*read)(const std::filesystem::path& file, ReadReport& report);
     void (*write)(const HexMesh& mesh, const std::filesystem::path& file, double version);
 };
 struct ExodusModule {

@@ -1,8 +1,7 @@
-// .msh (Gmsh 2.2 and 4.1) through the Gmsh API. A block is a physical volume (else a volume
-// entity), a surface a physical surface (else a surface entity) holding 4-node quads. Nodes and
-// hexes keep their file order: readers sort by tag, the writer numbers them 1..n.
-// This file is the module libhexdual_io_gmsh.so (see formats.hpp): read_gmsh and write_gmsh
-// are what it exports.
+// .msh (Gmsh 2.2 and 4.1) written through the Gmsh API: each block a physical volume, each
+// surface a physical surface holding 4-node quads; nodes and hexes numbered 1..n in mesh order.
+// (Reading is hexdual's own, msh_native.cpp.) This file is the module libhexdual_io_gmsh.so
+// (see formats.hpp): write_gmsh is what it exports.
 #include "formats.hpp"
 
 #include <gmsh.h>
@@ -27,14 +26,30 @@ std::mutex& gmsh_mutex() {
     return m;
 }
 
+bool& gmsh_running() {
+    static bool running = false;
+    return running;
+}
+
 void ensure_gmsh() {
-    static bool initialised = false;
-    if (initialised)
+    if (gmsh_running())
         return;
     gmsh::initialize(0, nullptr, false);
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::option::setNumber("General.Verbosity", 0);
-    initialised = true;
+    gmsh_running() = true;
+}
+
+// After a call that failed, Gmsh (4.8) is not to be trusted with the next: after a file it could
+// not open, it read every later one as an empty model for as long as the process ran. So it is
+// finalised, and the next use initialises it again.
+void restart_gmsh() {
+    try {
+        gmsh::clear();
+        gmsh::finalize();
+    } catch (...) {
+    }
+    gmsh_running() = false;
 }
 
 std::string last_gmsh_error(const std::string& fallback) {
@@ -44,180 +59,6 @@ std::string last_gmsh_error(const std::string& fallback) {
     } catch (...) {
     }
     return err.empty() ? fallback : err;
-}
-
-// The physical tag of an entity, or its own tag when it is in no physical group.
-int group_of(int dim, int tag, std::map<std::int32_t, std::string>& names) {
-    std::vector<int> groups;
-    gmsh::model::getPhysicalGroupsForEntity(dim, tag, groups);
-    if (groups.empty())
-        return tag;
-    std::string name;
-    gmsh::model::getPhysicalName(dim, groups.front(), name);
-    if (!name.empty())
-        names[groups.front()] = name;
-    return groups.front();
-}
-
-HexMesh read_model(ReadReport& report) {
-    HexMesh mesh;
-    std::vector<std::size_t> node_tags;
-    std::vector<double> coords, params;
-    gmsh::model::mesh::getNodes(node_tags, coords, params, -1, -1, false, false);
-    std::vector<std::size_t> order(node_tags.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return node_tags[a] < node_tags[b]; });
-    std::map<std::size_t, Index> index_of;
-    mesh.points.resize(node_tags.size());
-    for (std::size_t i = 0; i < order.size(); ++i) {
-        const std::size_t k = order[i];
-        index_of[node_tags[k]] = static_cast<Index>(i);
-        mesh.points[i] = {coords[3 * k], coords[3 * k + 1], coords[3 * k + 2]};
-    }
-    auto node = [&](std::size_t tag) {
-        const auto it = index_of.find(tag);
-        if (it == index_of.end())
-            throw InputError("an element refers to node tag " + std::to_string(tag) +
-                             ", which the file does not define");
-        return it->second;
-    };
-
-    struct TaggedHex {
-        std::size_t tag;
-        Hex nodes;
-        std::int32_t block;
-    };
-    std::vector<TaggedHex> hexes;
-    std::map<std::string, long long> unsupported;
-    gmsh::vectorpair volumes, surfaces;
-    gmsh::model::getEntities(volumes, 3);
-    for (const auto& [dim, tag] : volumes) {
-        const int block = group_of(dim, tag, mesh.block_names);
-        std::vector<int> types;
-        std::vector<std::vector<std::size_t>> etags, enodes;
-        gmsh::model::mesh::getElements(types, etags, enodes, dim, tag);
-        for (std::size_t t = 0; t < types.size(); ++t) {
-            if (types[t] != gmsh_hex8) {
-                std::string name;
-                int d, order_, nn, np;
-                std::vector<double> lc;
-                gmsh::model::mesh::getElementProperties(types[t], name, d, order_, nn, lc, np);
-                unsupported[name] += static_cast<long long>(etags[t].size());
-                continue;
-            }
-            for (std::size_t e = 0; e < etags[t].size(); ++e) {
-                TaggedHex h{etags[t][e], {}, block};
-                for (int k = 0; k < 8; ++k)
-                    h.nodes[k] = node(enodes[t][8 * e + k]);
-                hexes.push_back(h);
-            }
-        }
-    }
-    refuse_non_hex(unsupported);
-    std::sort(hexes.begin(), hexes.end(),
-              [](const TaggedHex& a, const TaggedHex& b) { return a.tag < b.tag; });
-    for (const auto& h : hexes)
-        mesh.add_hex(h.nodes, h.block);
-
-    gmsh::model::getEntities(surfaces, 2);
-    for (const auto& [dim, tag] : surfaces) {
-        const int surface = group_of(dim, tag, mesh.surface_names);
-        std::vector<int> types;
-        std::vector<std::vector<std::size_t>> etags, enodes;
-        gmsh::model::mesh::getElements(types, etags, enodes, dim, tag);
-        for (std::size_t t = 0; t < types.size(); ++t) {
-            if (types[t] != gmsh_quad4) {
-                report.warnings.push_back("skipped " + std::to_string(etags[t].size()) +
-                                          " non-quad elements on surface " +
-                                          std::to_string(surface));
-                continue;
-            }
-            for (std::size_t e = 0; e < etags[t].size(); ++e)
-                mesh.surface_quads.push_back(
-                    {{node(enodes[t][4 * e]), node(enodes[t][4 * e + 1]),
-                      node(enodes[t][4 * e + 2]), node(enodes[t][4 * e + 3])},
-                     surface});
-        }
-    }
-    return mesh;
-}
-
-// Gmsh sizes its arrays by the counts a section header declares before reading a single entry,
-// so a tiny file declaring two billion nodes makes it allocate 32 GB. The counts of $Nodes and
-// $Elements (ASCII in 2.2 and in ASCII 4.1; four size_t in binary 4.1) are checked against the
-// file size first: every entry takes at least one byte.
-void check_declared_counts(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), {});
-    const auto size = static_cast<unsigned long long>(text.size());
-    bool binary41 = false;
-    if (const auto f = text.find("$MeshFormat"); f != std::string::npos) {
-        std::istringstream line(text.substr(f + 11, 64));
-        double version = 0;
-        int type = 0;
-        line >> version >> type;
-        binary41 = version >= 4 && type == 1;
-    }
-    for (const char* section : {"$Nodes", "$Elements"}) {
-        const std::string tag = std::string(section) + "\n";
-        const auto at = text.find(tag);
-        if (at == std::string::npos)
-            continue;
-        const std::size_t from = at + tag.size();
-        std::vector<unsigned long long> counts; // 2.2: n; 4.1: blocks, n, min tag, max tag
-        if (binary41) {
-            for (int k = 0; k < 4 && from + 8 * (k + 1) <= text.size(); ++k) {
-                unsigned long long v = 0;
-                std::memcpy(&v, text.data() + from + 8 * k, 8);
-                counts.push_back(v);
-            }
-        } else {
-            std::istringstream line(text.substr(from, 128));
-            std::string first;
-            std::getline(line, first);
-            std::istringstream words(first);
-            long double v = 0;
-            while (words >> v && counts.size() < 4)
-                counts.push_back(v < 0         ? ~0ULL
-                                 : v > 1.8e19L ? ~0ULL
-                                               : static_cast<unsigned long long>(v));
-        }
-        const std::size_t n = counts.size() == 1 ? 0 : 1; // which one is the entry count
-        for (std::size_t k = 0; k < counts.size() && k < 2; ++k)
-            if (counts[k] > size)
-                throw InputError(std::string(section) + " declares " + std::to_string(counts[k]) +
-                                 (k == n ? " entries" : " entity blocks") + " in a file of " +
-                                 std::to_string(size) + " bytes (a corrupt or hostile header)");
-        if (counts.size() == 4 && counts[3] > 64 * size + 100000000ULL)
-            throw InputError(std::string(section) + " declares tags up to " +
-                             std::to_string(counts[3]) + " in a file of " + std::to_string(size) +
-                             " bytes (a corrupt or hostile header)");
-    }
-}
-
-HexMesh read_gmsh(const std::filesystem::path& file, ReadReport& report) {
-    check_declared_counts(file);
-    std::lock_guard lock(gmsh_mutex());
-    ensure_gmsh();
-    gmsh::clear();
-    try {
-        gmsh::open(file.string());
-    } catch (...) {
-        gmsh::clear();
-        throw InputError("not a readable Gmsh mesh (" + last_gmsh_error("parse error") + ")");
-    }
-    try {
-        HexMesh mesh = read_model(report);
-        gmsh::clear();
-        return mesh;
-    } catch (const InputError&) {
-        gmsh::clear();
-        throw;
-    } catch (...) {
-        gmsh::clear();
-        throw InputError("not a readable Gmsh mesh (" + last_gmsh_error("bad content") + ")");
-    }
 }
 
 void write_gmsh(const HexMesh& mesh, const std::filesystem::path& file, double version) {
@@ -297,9 +138,9 @@ void write_gmsh(const HexMesh& mesh, const std::filesystem::path& file, double v
         gmsh::option::setNumber("Mesh.SaveAll", 0);
         gmsh::write(file.string());
     } catch (...) {
-        gmsh::clear();
-        throw InputError("Gmsh could not write " + file.string() + " (" +
-                         last_gmsh_error("write error") + ")");
+        const std::string why = last_gmsh_error("write error");
+        restart_gmsh();
+        throw InputError("Gmsh could not write " + file.string() + " (" + why + ")");
     }
     gmsh::clear();
 }
@@ -310,7 +151,6 @@ void write_gmsh(const HexMesh& mesh, const std::filesystem::path& file, double v
 
 extern "C" __attribute__((visibility("default"))) const hexdual::io::detail::MshModule*
 hexdual_io_gmsh_module() {
-    static const hexdual::io::detail::MshModule module{&hexdual::io::detail::read_gmsh,
-                                                       &hexdual::io::detail::write_gmsh};
+    static const hexdual::io::detail::MshModule module{&hexdual::io::detail::write_gmsh};
     return &module;
 }

@@ -51,7 +51,7 @@ HexMesh read(const fs::path& file, ReadReport* report, const ReadOptions& option
             mesh = detail::read_vtk(file, format, rep);
             break;
         case Format::msh:
-            mesh = detail::read_msh(file, rep);
+            mesh = detail::read_msh_native(file, rep);
             break;
         case Format::exodus:
             mesh = detail::read_exodus(file, rep);

@@ -1,6 +1,6 @@
-// .msh and Exodus II through libhexdual_io_gmsh.so and libhexdual_io_exodus.so, each loaded on
-// first use (formats.hpp says why): from the folder libhexdual_io.so itself was loaded from,
-// where the build and the install put all three, or else by the dynamic linker's search
+// Writing .msh, and Exodus II, through libhexdual_io_gmsh.so and libhexdual_io_exodus.so, each
+// loaded on first use (formats.hpp says why): from the folder libhexdual_io.so itself was loaded
+// from, where the build and the install put all three, or else by the dynamic linker's search
 // (LD_LIBRARY_PATH, the runpath). Static libraries have both built in
 // (HEXDUAL_IO_MODULES_BUILTIN): the same tables, taken directly.
 #include "formats.hpp"
@@ -29,7 +29,7 @@ const ExodusModule& exodus_module() {
 const char anchor = 0;
 
 // The table module `file` exports as `entry` (a C function returning a pointer to it). Throws
-// InputError, naming what files need it (`what`) and what was tried, if it cannot be loaded.
+// InputError, saying what needs it (`what`) and what was tried, if it cannot be loaded.
 // (Never unloaded: Gmsh keeps global state until the process ends.)
 template <class Table>
 const Table& load(const char* file, const char* entry, const char* what) {
@@ -52,8 +52,8 @@ const Table& load(const char* file, const char* entry, const char* what) {
         }
     }
     if (!handle)
-        throw InputError(std::string(what) + " are read and written by " + file +
-                         ", which could not be loaded (" + tried +
+        throw InputError(std::string(what) + " by " + file + ", which could not be loaded (" +
+                         tried +
                          "). It is built and installed next to libhexdual_io.so; reinstall "
                          "hexmatch, or use another format (hexmatch convert)");
     using Entry = const Table* (*)();
@@ -66,23 +66,20 @@ const Table& load(const char* file, const char* entry, const char* what) {
 
 // Each loaded once (a thread-safe static); when loading fails, the next call tries again.
 const MshModule& msh_module() {
-    static const MshModule& m =
-        load<MshModule>("libhexdual_io_gmsh.so", "hexdual_io_gmsh_module", ".msh files");
+    static const MshModule& m = load<MshModule>("libhexdual_io_gmsh.so", "hexdual_io_gmsh_module",
+                                                ".msh files are written");
     return m;
 }
 
 const ExodusModule& exodus_module() {
-    static const ExodusModule& m = load<ExodusModule>(
-        "libhexdual_io_exodus.so", "hexdual_io_exodus_module", "Exodus II files");
+    static const ExodusModule& m =
+        load<ExodusModule>("libhexdual_io_exodus.so", "hexdual_io_exodus_module",
+                           "Exodus II files are read and written");
     return m;
 }
 #endif
 
 } // namespace
-
-HexMesh read_msh(const std::filesystem::path& file, ReadReport& report) {
-    return msh_module().read(file, report);
-}
 
 void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double version) {
     msh_module().write(mesh, file, version);
