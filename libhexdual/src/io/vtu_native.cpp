@@ -131,20 +131,40 @@ public:
     // Appends one array's bytes, LZ4-compressed in blocks; returns its offset. A block made
     // ahead from the same bytes is taken as it is (and written from where it is).
     std::size_t add(ArrayId id, const void* data, std::size_t bytes) {
+        return add(id, data, bytes, nullptr, 0);
+    }
+    // The same for the bytes of `data` followed by those of `more` (without joining them first
+    // but for the block where one ends and the other starts).
+    std::size_t add(ArrayId id, const void* data, std::size_t bytes, const void* more,
+                    std::size_t more_bytes) {
         const std::size_t offset = size();
-        const std::size_t nblocks = (bytes + block_size - 1) / block_size;
+        const std::size_t total = bytes + more_bytes;
+        const std::size_t nblocks = (total + block_size - 1) / block_size;
         const std::size_t header_at = out_.size();
         std::vector<std::uint64_t> header(3 + nblocks);
         header[0] = nblocks;
         header[1] = block_size;
-        header[2] = bytes % block_size;
+        header[2] = total % block_size;
         out_.resize(out_.size() + header.size() * 8);
         const auto* src = static_cast<const char*>(data);
+        const auto* src2 = static_cast<const char*>(more);
         const auto* made = ahead_ ? &ahead_->arrays[id] : nullptr;
+        std::vector<char> joint;
         for (std::size_t b = 0; b < nblocks; ++b) {
-            const std::size_t n = std::min(block_size, bytes - b * block_size);
+            const std::size_t at = b * block_size, n = std::min(block_size, total - at);
+            const char* block = nullptr;
+            if (at + n <= bytes) {
+                block = src + at;
+            } else if (at >= bytes) {
+                block = src2 + (at - bytes);
+            } else {
+                joint.resize(n);
+                std::memcpy(joint.data(), src + at, bytes - at);
+                std::memcpy(joint.data() + (bytes - at), src2, n - (bytes - at));
+                block = joint.data();
+            }
             if (made && b < made->size() && n == block_size &&
-                std::memcmp((*made)[b].source, src + b * block_size, n) == 0) {
+                std::memcmp((*made)[b].source, block, n) == 0) {
                 const Bytes& p = (*made)[b].packed;
                 taken_.push_back({out_.size(), &p});
                 taken_bytes_ += p.size();
@@ -152,7 +172,7 @@ public:
                 ++ahead_->taken;
                 continue;
             }
-            header[3 + b] = pack_block(src + b * block_size, n, out_);
+            header[3 + b] = pack_block(block, n, out_);
         }
         std::memcpy(out_.data() + header_at, header.data(), header.size() * 8);
         return offset;
@@ -633,11 +653,12 @@ void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file,
         off_conn = app.add(connectivity_array, mesh.hexes.data(),
                            nh * sizeof(Hex)); // already the connectivity
     } else {
-        std::vector<Index> conn(8 * nh + 4 * nq);
-        std::memcpy(conn.data(), mesh.hexes.data(), nh * sizeof(Hex));
+        // The hexes' connectivity as it is, then the quads'.
+        std::vector<Index> quads(4 * nq);
         for (std::size_t q = 0; q < nq; ++q)
-            std::memcpy(conn.data() + 8 * nh + 4 * q, mesh.surface_quads[q].nodes.data(), 16);
-        off_conn = app.add(connectivity_array, conn.data(), conn.size() * 4);
+            std::memcpy(quads.data() + 4 * q, mesh.surface_quads[q].nodes.data(), 16);
+        off_conn = app.add(connectivity_array, mesh.hexes.data(), nh * sizeof(Hex), quads.data(),
+                           quads.size() * 4);
     }
     if (8 * nh + 4 * nq > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
         throw InputError("the mesh is too large for 32-bit .vtu offsets");

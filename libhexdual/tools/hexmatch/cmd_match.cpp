@@ -179,6 +179,12 @@ int run(const MatchArgs& args) {
     for (const auto& s : result.report.seconds)
         seconds.emplace_back("match/" + s.first, s.second);
     bar("writing " + args.out, 1);
+    // The inputs are not needed any more, but for the side whose blocks were compressed ahead
+    // (the write compares their bytes): the others go before the write makes its buffers.
+    if (!ahead.valid())
+        a = b = HexMesh{};
+    else
+        (o.modify == Modify::a ? a : b) = HexMesh{};
     const auto made_ahead = ahead.valid() ? ahead.get() : nullptr;
     io::write(result.mesh, args.out, {args.msh_version, made_ahead.get()});
     lap("write");
