@@ -18,8 +18,9 @@ hexdual::HexMesh read_input(const std::string& file, bool fix_orientation) {
     hexdual::io::ReadOptions options;
     options.mirrored = fix_orientation ? hexdual::io::Mirrored::fix : hexdual::io::Mirrored::refuse;
     hexdual::HexMesh mesh = hexdual::io::read(file, &rep, options);
+    // (One write per note: hexmatch match reads its two inputs at once.)
     for (const auto& w : rep.warnings)
-        std::cerr << "hexmatch: note: " << file << ": " << w << "\n";
+        std::cerr << ("hexmatch: note: " + file + ": " + w + "\n");
     return mesh;
 }
 
