@@ -295,7 +295,7 @@ void read_entities(Reader& r, Model& m) {
             const std::size_t np =
                 r.count(m.binary ? r.binary<std::uint64_t>("an entity")
                                  : r.number<unsigned long long>("a physical tag count"),
-                        4, "an entity's physical tags");
+                        m.binary ? 4 : 2, "an entity's physical tags");
             auto& g = m.groups[{dim, tag}];
             for (std::size_t p = 0; p < np; ++p)
                 g.push_back(m.binary ? r.binary<int>("an entity")
@@ -304,7 +304,7 @@ void read_entities(Reader& r, Model& m) {
                 const std::size_t nb =
                     r.count(m.binary ? r.binary<std::uint64_t>("an entity")
                                      : r.number<unsigned long long>("a bounding entity count"),
-                            4, "an entity's bounding entities");
+                            m.binary ? 4 : 2, "an entity's bounding entities");
                 for (std::size_t b = 0; b < nb; ++b)
                     m.binary ? void(r.binary<int>("an entity"))
                              : void(r.number<int>("a bounding entity"));
