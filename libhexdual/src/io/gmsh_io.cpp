@@ -7,12 +7,9 @@
 #include <gmsh.h>
 
 #include <algorithm>
-#include <cstring>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <numeric>
-#include <sstream>
 
 namespace hexdual::io::detail {
 
