@@ -297,6 +297,12 @@ $EndElements
         EXPECT_EQ(m.surface_quads[0].surface, 7) << name;
         EXPECT_EQ(m.surface_names, (std::map<std::int32_t, std::string>{{7, "top"}})) << name;
     }
+    // Sections it does not read are passed over, even before $MeshFormat.
+    std::ifstream v41(dir / "v41.msh");
+    write_text(dir / "comments.msh", "$Comments\nmade by hand\n$EndComments\n" +
+                                         std::string(std::istreambuf_iterator<char>(v41), {}) +
+                                         "$NodeData\n1\n\"t\"\n$EndNodeData\n");
+    EXPECT_EQ(io::read(dir / "comments.msh").hexes, io::read(dir / "v41.msh").hexes);
     // An element on a node the file does not define, and a section cut short, are refused.
     write_text(dir / "undefined.msh", R"($MeshFormat
 2.2 0 8

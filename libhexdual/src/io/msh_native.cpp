@@ -527,12 +527,15 @@ HexMesh read_msh_native(const std::filesystem::path& file, ReadReport& report) {
     bool format = false, nodes = false, elements = false;
     while (!r.at_end()) {
         const std::string_view w = r.word();
-        if (!format && w != "$MeshFormat")
-            throw InputError("not a Gmsh mesh: it does not start with $MeshFormat");
         if (w.empty() || w[0] != '$')
-            throw InputError("expected a section ($Nodes, $Elements, ...), found '" + shown(w) +
-                             "'");
+            throw format ? InputError("expected a section ($Nodes, $Elements, ...), found '" +
+                                      shown(w) + "'")
+                         : InputError("not a Gmsh mesh: it does not start with $MeshFormat");
         const std::string_view name = w.substr(1);
+        // (Only sections it does not read, such as $Comments, may come before $MeshFormat.)
+        if (!format && (name == "PhysicalNames" || name == "Entities" || name == "Nodes" ||
+                        name == "ParametricNodes" || name == "Elements"))
+            throw InputError("$" + std::string(name) + " comes before $MeshFormat");
         r.to_next_line(); // (binary data starts on the next line)
         if (name == "MeshFormat") {
             if (format)
