@@ -180,6 +180,11 @@ public:
         pos_ += sizeof(T);
         return v;
     }
+    // A value in the file's encoding: binary, or an ASCII word.
+    template <class T>
+    T value(bool binary_file, const char* what) {
+        return binary_file ? binary<T>(what) : number<T>(what);
+    }
     // "$End<name>" next (after whitespace), or the section's counts and its data disagree.
     void end_of(std::string_view name) {
         const std::string_view w = word();
@@ -227,7 +232,7 @@ struct Model {
 
 // A size_t of MSH 4.1: 8 bytes in a binary file, a word in an ASCII one.
 unsigned long long size_41(Reader& r, const Model& m, const char* what) {
-    return m.binary ? r.binary<std::uint64_t>(what) : r.number<unsigned long long>(what);
+    return r.value<std::uint64_t>(m.binary, what);
 }
 
 // What opens a 4.1 $Nodes or $Elements: the number of entity blocks and of entries, checked
@@ -284,30 +289,23 @@ void read_names(Reader& r, Model& m) {
 void read_entities(Reader& r, Model& m) {
     std::array<std::size_t, 4> n{};
     for (std::size_t& k : n)
-        k = r.count(m.binary ? r.binary<std::uint64_t>("$Entities")
-                             : r.number<unsigned long long>("an entity count"),
-                    8, "$Entities");
+        k = r.count(r.value<std::uint64_t>(m.binary, "an entity count"), 8, "$Entities");
     for (int dim = 0; dim < 4; ++dim)
         for (std::size_t i = 0; i < n[dim]; ++i) {
-            const int tag = m.binary ? r.binary<int>("an entity") : r.number<int>("an entity tag");
+            const int tag = r.value<int>(m.binary, "an entity tag");
             for (int k = 0; k < (dim == 0 ? 3 : 6); ++k)
-                m.binary ? void(r.binary<double>("an entity")) : void(r.number<double>("a bound"));
-            const std::size_t np =
-                r.count(m.binary ? r.binary<std::uint64_t>("an entity")
-                                 : r.number<unsigned long long>("a physical tag count"),
-                        m.binary ? 4 : 2, "an entity's physical tags");
+                r.value<double>(m.binary, "a bound");
+            const std::size_t np = r.count(r.value<std::uint64_t>(m.binary, "a physical tag count"),
+                                           m.binary ? 4 : 2, "an entity's physical tags");
             auto& g = m.groups[{dim, tag}];
             for (std::size_t p = 0; p < np; ++p)
-                g.push_back(m.binary ? r.binary<int>("an entity")
-                                     : r.number<int>("a physical tag"));
+                g.push_back(r.value<int>(m.binary, "a physical tag"));
             if (dim > 0) {
                 const std::size_t nb =
-                    r.count(m.binary ? r.binary<std::uint64_t>("an entity")
-                                     : r.number<unsigned long long>("a bounding entity count"),
+                    r.count(r.value<std::uint64_t>(m.binary, "a bounding entity count"),
                             m.binary ? 4 : 2, "an entity's bounding entities");
                 for (std::size_t b = 0; b < nb; ++b)
-                    m.binary ? void(r.binary<int>("an entity"))
-                             : void(r.number<int>("a bounding entity"));
+                    r.value<int>(m.binary, "a bounding entity");
             }
             if (dim == 3)
                 m.volumes[tag] = 1;
@@ -328,26 +326,24 @@ void read_nodes(Reader& r, Model& m, bool parametric = false) {
         if (m.binary)
             r.to_next_line();
         for (std::size_t i = 0; i < n; ++i) {
+            unsigned long long tag = 0;
             if (m.binary) {
-                const int tag = r.binary<int>("a node");
-                const double x = r.binary<double>("a node"), y = r.binary<double>("a node"),
-                             z = r.binary<double>("a node");
-                if (tag <= 0)
-                    throw InputError("node tag " + std::to_string(tag) + " is not positive");
-                m.nodes.push_back({static_cast<unsigned long long>(tag), {x, y, z}});
+                const int t = r.binary<int>("a node tag");
+                if (t <= 0)
+                    throw InputError("node tag " + std::to_string(t) + " is not positive");
+                tag = static_cast<unsigned long long>(t);
             } else {
-                const auto tag = r.number<unsigned long long>("a node tag");
-                const double x = r.number<double>("a coordinate"),
-                             y = r.number<double>("a coordinate"),
-                             z = r.number<double>("a coordinate");
-                m.nodes.push_back({tag, {x, y, z}});
+                tag = r.number<unsigned long long>("a node tag");
             }
+            const double x = r.value<double>(m.binary, "a coordinate"),
+                         y = r.value<double>(m.binary, "a coordinate"),
+                         z = r.value<double>(m.binary, "a coordinate");
+            m.nodes.push_back({tag, {x, y, z}});
             if (parametric) {
-                const int dim = m.binary ? r.binary<int>("a node") : r.number<int>("a node's dim");
-                m.binary ? void(r.binary<int>("a node")) : void(r.number<int>("a node's entity"));
+                const int dim = r.value<int>(m.binary, "a node's dim");
+                r.value<int>(m.binary, "a node's entity");
                 for (int k = 0; k < (dim == 1 || dim == 2 ? dim : 0); ++k)
-                    m.binary ? void(r.binary<double>("a node"))
-                             : void(r.number<double>("a parametric coordinate"));
+                    r.value<double>(m.binary, "a parametric coordinate");
             }
         }
         r.end_of(section);
@@ -357,13 +353,9 @@ void read_nodes(Reader& r, Model& m, bool parametric = false) {
     const auto [blocks, total] = counts_41(r, m, "$Nodes");
     m.nodes.reserve(total);
     for (std::size_t b = 0; b < blocks; ++b) {
-        const int dim = m.binary ? r.binary<int>("a node block") : r.number<int>("a block's dim");
-        if (m.binary)
-            r.binary<int>("a node block");
-        else
-            r.number<int>("a block's entity");
-        const int with_uvw =
-            m.binary ? r.binary<int>("a node block") : r.number<int>("a block's parametric flag");
+        const int dim = r.value<int>(m.binary, "a block's dim");
+        r.value<int>(m.binary, "a block's entity");
+        const int with_uvw = r.value<int>(m.binary, "a block's parametric flag");
         const std::size_t n = r.count(size("a block's node count"), 8, "a $Nodes block");
         if (m.nodes.size() + n > total)
             throw InputError("$Nodes holds more nodes than the " + std::to_string(total) +
@@ -378,10 +370,9 @@ void read_nodes(Reader& r, Model& m, bool parametric = false) {
             Vec3& p = m.nodes[first + i].second;
             double* c[] = {&p.x, &p.y, &p.z};
             for (double* v : c)
-                *v = m.binary ? r.binary<double>("a node") : r.number<double>("a coordinate");
+                *v = r.value<double>(m.binary, "a coordinate");
             for (int e = 0; e < extra; ++e)
-                m.binary ? void(r.binary<double>("a node"))
-                         : void(r.number<double>("a coordinate"));
+                r.value<double>(m.binary, "a coordinate");
         }
     }
     if (m.nodes.size() != total)
@@ -475,12 +466,9 @@ void read_elements(Reader& r, Model& m) {
     const auto [blocks, total] = counts_41(r, m, "$Elements");
     std::size_t seen = 0;
     for (std::size_t b = 0; b < blocks; ++b) {
-        const int dim =
-            m.binary ? r.binary<int>("an element block") : r.number<int>("a block's dim");
-        const int entity =
-            m.binary ? r.binary<int>("an element block") : r.number<int>("a block's entity");
-        const int t =
-            m.binary ? r.binary<int>("an element block") : r.number<int>("a block's type");
+        const int dim = r.value<int>(m.binary, "a block's dim");
+        const int entity = r.value<int>(m.binary, "a block's entity");
+        const int t = r.value<int>(m.binary, "a block's type");
         const ElementType et = known_type(t);
         const std::size_t n =
             r.count(size("a block's element count"),
