@@ -24,6 +24,9 @@ add_library(hexdual_core
   src/match/match.cpp
   src/match/report.cpp)
 add_library(hexdual::core ALIAS hexdual_core)
+# quality.cpp measures hexes one at a time and two at a time, and the two must agree bit for bit:
+# no fused multiply-adds there, whatever the target (-march=native).
+set_source_files_properties(src/quality.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(hexdual_core PROPERTIES OUTPUT_NAME hexdual EXPORT_NAME core
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_include_directories(hexdual_core PUBLIC

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
 
 using namespace hexdual;
@@ -165,4 +167,61 @@ TEST(MovingCorner, IsHexJacobiansOfTheMovedHexBitForBit) {
     EXPECT_FALSE(onto.at(d[0]).scaled.has_value()); // corner 1 onto corner 0: degenerate
     d[6] = d[7]; // the frames at 6 and 7, both away from corner 0, degenerate
     EXPECT_EQ(MovingCorner(d, 0).away(), -1.0);
+}
+
+// The batch measures two hexes per instruction; each must come out exactly as scaled_jacobian()
+// gives it alone: the same bits, inverted and degenerate hexes included, in either lane, and for
+// the odd one at the end.
+TEST(ScaledJacobians, InBatchesAreScaledJacobianBitForBit) {
+    std::mt19937 rng(11);
+    Offset jitter(-0.6, 0.6);
+    HexMesh m;
+    for (int n = 0; n < 1001; ++n) { // (odd: the last hex is measured alone)
+        auto c = jittered_cube(rng, jitter);
+        if (n % 97 == 3)
+            c[6] = c[5]; // a zero-length edge: degenerate
+        if (n % 89 == 5)
+            c[3] = c[7] = c[0]; // two at once, the worst frame not the first degenerate one
+        Hex h;
+        for (int i = 0; i < 8; ++i) {
+            h[i] = m.num_points();
+            m.points.push_back(c[i]);
+        }
+        m.add_hex(h);
+    }
+    std::vector<Index> ids(static_cast<std::size_t>(m.num_hexes()));
+    for (std::size_t i = 0; i < ids.size(); ++i) // every other hex first, then the rest: the
+        ids[i] = static_cast<Index>(i < 501 ? 2 * i : 2 * (i - 501) + 1); // lanes get new pairs
+    std::vector<double> batch(ids.size());
+    scaled_jacobians(m, ids, batch);
+    int inverted = 0, degenerate = 0;
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        const auto q = scaled_jacobian(m.corners(ids[i]));
+        if (!q) {
+            EXPECT_TRUE(std::isnan(batch[i])) << "hex " << ids[i];
+            ++degenerate;
+            continue;
+        }
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(*q), std::bit_cast<std::uint64_t>(batch[i]))
+            << "hex " << ids[i] << ": " << *q << " alone, " << batch[i] << " in the batch";
+        inverted += *q <= 0;
+    }
+    EXPECT_EQ(degenerate, 11 + 12); // n % 97 == 3, n % 89 == 5
+    EXPECT_GT(inverted, 50);        // both signs are compared
+    // The whole mesh's statistics go through the batch too.
+    const auto all = scaled_jacobians(m);
+    const auto st = scaled_jacobian_stats(m);
+    double low = 2;
+    for (Index h = 0; h < m.num_hexes(); ++h)
+        if (const auto q = scaled_jacobian(m.corners(h))) {
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(*q), std::bit_cast<std::uint64_t>(all[h]));
+            low = std::min(low, *q);
+        } else {
+            EXPECT_TRUE(std::isnan(all[h]));
+        }
+    EXPECT_EQ(st.min, low);
+    EXPECT_EQ(st.degenerate.size(), 23u);
+    EXPECT_EQ(st.measured, 1001 - 23);
+    std::vector<double> too_small(3);
+    EXPECT_THROW(scaled_jacobians(m, ids, too_small), std::invalid_argument);
 }

@@ -4,6 +4,10 @@
 
 #include <cmath>
 #include <limits>
+#include <numeric>
+#include <span>
+#include <stdexcept>
+#include <string>
 
 namespace hexdual {
 
@@ -104,6 +108,96 @@ HexJacobians MovingCorner::at(Vec3 x) const {
     });
 }
 
+namespace {
+
+// Two hexes at once, one per lane of a 16-byte vector (SSE2, which every x86-64 has; other
+// targets split it): the operations of frame(), smaller() and jacobians_of() in their order, so
+// that each lane's result is the scalar one bit for bit. (IEEE operations give the same result
+// one lane at a time; quality.cpp is compiled without contraction into fused multiply-adds.)
+using D2 = double __attribute__((vector_size(16)));
+using M2 = long long __attribute__((vector_size(16))); // per lane: all ones (true) or zero
+
+inline D2 pick(M2 m, D2 a, D2 b) { // a where m is true, else b
+    return reinterpret_cast<D2>((m & reinterpret_cast<M2>(a)) | (~m & reinterpret_cast<M2>(b)));
+}
+
+struct P2 {
+    D2 x, y, z;
+};
+inline P2 operator-(const P2& a, const P2& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+inline P2 operator+(const P2& a, const P2& b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+
+struct Frame2 {
+    D2 det, lengths;
+    M2 degenerate;
+};
+
+inline Frame2 frame2(const P2& a, const P2& b, const P2& c) {
+    const D2 la = a.x * a.x + a.y * a.y + a.z * a.z;
+    const D2 lb = b.x * b.x + b.y * b.y + b.z * b.z;
+    const D2 lc = c.x * c.x + c.y * c.y + c.z * c.z;
+    // determinant(a, b, c) = dot(a, cross(b, c))
+    const D2 cx = b.y * c.z - b.z * c.y, cy = b.z * c.x - b.x * c.z, cz = b.x * c.y - b.y * c.x;
+    const D2 tiny = D2{} + degenerate_length_sq;
+    return {a.x * cx + a.y * cy + a.z * cz, la * lb * lc,
+            (la <= tiny) | (lb <= tiny) | (lc <= tiny)};
+}
+
+inline M2 smaller2(const Frame2& x, const Frame2& y) {
+    const D2 zero{};
+    const D2 sx = pick(x.det < zero, -x.det * x.det, x.det * x.det);
+    const D2 sy = pick(y.det < zero, -y.det * y.det, y.det * y.det);
+    return sx * y.lengths < sy * x.lengths;
+}
+
+// scaled_jacobian() of hexes h0 and h1 into out[0] and out[1], NaN for a degenerate one.
+void scaled_pair(const Vec3* points, const Hex& h0, const Hex& h1, double* out) {
+    std::array<P2, 8> p;
+    for (int i = 0; i < 8; ++i) {
+        const Vec3 &u = points[h0[i]], &v = points[h1[i]];
+        p[i] = {D2{u.x, v.x}, D2{u.y, v.y}, D2{u.z, v.z}};
+    }
+    std::array<P2, 3> axis{};
+    for (int e = 0; e < 12; ++e)
+        axis[hex::edge_class(e)] =
+            axis[hex::edge_class(e)] + (p[hex::edges[e][1]] - p[hex::edges[e][0]]);
+    Frame2 worst = frame2(axis[0], axis[1], axis[2]);
+    M2 degenerate = worst.degenerate;
+    for (int k = 0; k < 8; ++k) {
+        const auto& f = hex::corner_frames[k];
+        const Frame2 fr = frame2(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
+        degenerate |= fr.degenerate;
+        const M2 s = smaller2(fr, worst);
+        worst.det = pick(s, fr.det, worst.det);
+        worst.lengths = pick(s, fr.lengths, worst.lengths);
+    }
+    for (int l = 0; l < 2; ++l)
+        out[l] = degenerate[l] ? std::numeric_limits<double>::quiet_NaN()
+                               : worst.det[l] / std::sqrt(worst.lengths[l]);
+}
+
+} // namespace
+
+void scaled_jacobians(const HexMesh& mesh, std::span<const Index> hexes, std::span<double> out) {
+    if (out.size() < hexes.size())
+        throw std::invalid_argument("scaled_jacobians: room for " + std::to_string(out.size()) +
+                                    " values, for " + std::to_string(hexes.size()) + " hexes");
+    const std::size_t n = hexes.size();
+    const Vec3* points = mesh.points.data();
+    std::size_t i = 0;
+    for (; i + 2 <= n; i += 2)
+        scaled_pair(points, mesh.hexes[hexes[i]], mesh.hexes[hexes[i + 1]], out.data() + i);
+    if (i < n) { // the last one, in both lanes
+        double q[2];
+        scaled_pair(points, mesh.hexes[hexes[i]], mesh.hexes[hexes[i]], q);
+        out[i] = q[0];
+    }
+}
+
 std::optional<double> scaled_jacobian(const std::array<Vec3, 8>& p) {
     return hex_jacobians(p).scaled;
 }
@@ -131,23 +225,42 @@ double min_corner_jacobian(const std::array<Vec3, 8>& p) {
     return worst;
 }
 
+namespace {
+
+// f(h, q) for every hex h of the mesh, in order, q its scaled Jacobian (NaN if degenerate):
+// measured a batch at a time.
+template <class F>
+void each_scaled_jacobian(const HexMesh& mesh, F&& f) {
+    constexpr Index batch = 512;
+    std::array<Index, batch> ids;
+    std::array<double, batch> q;
+    for (Index first = 0; first < mesh.num_hexes(); first += batch) {
+        const Index n = std::min(batch, mesh.num_hexes() - first);
+        std::iota(ids.begin(), ids.begin() + n, first);
+        scaled_jacobians(mesh, std::span(ids.data(), static_cast<std::size_t>(n)), q);
+        for (Index k = 0; k < n; ++k)
+            f(first + k, q[static_cast<std::size_t>(k)]);
+    }
+}
+
+} // namespace
+
 QualityStats scaled_jacobian_stats(const HexMesh& mesh) {
     QualityStats st;
     double sum = 0;
     st.min = std::numeric_limits<double>::infinity();
-    for (Index h = 0; h < mesh.num_hexes(); ++h) {
-        const auto q = scaled_jacobian(mesh.corners(h));
-        if (!q) {
+    each_scaled_jacobian(mesh, [&](Index h, double q) {
+        if (std::isnan(q)) {
             st.degenerate.push_back(h);
-            continue;
+            return;
         }
-        sum += *q;
+        sum += q;
         ++st.measured;
-        if (*q < st.min) {
-            st.min = *q;
+        if (q < st.min) {
+            st.min = q;
             st.worst_hex = h;
         }
-    }
+    });
     if (st.measured == 0)
         st.min = 0;
     else
@@ -157,8 +270,7 @@ QualityStats scaled_jacobian_stats(const HexMesh& mesh) {
 
 std::vector<double> scaled_jacobians(const HexMesh& mesh) {
     std::vector<double> r(mesh.hexes.size());
-    for (Index h = 0; h < mesh.num_hexes(); ++h)
-        r[h] = scaled_jacobian(mesh.corners(h)).value_or(std::numeric_limits<double>::quiet_NaN());
+    each_scaled_jacobian(mesh, [&](Index h, double q) { r[static_cast<std::size_t>(h)] = q; });
     return r;
 }
 

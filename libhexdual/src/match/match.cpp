@@ -2299,11 +2299,25 @@ int region_layers(const Side& s, const MatchOptions& o) {
 SideQuality side_quality(const Side& s, bool region) {
     SideQuality sq;
     const HexMesh& in = *s.input;
+    // (In batches, four hexes at a time; a degenerate hex counts as -1.)
+    constexpr std::size_t batch = 256;
+    std::array<Index, batch> hs;
+    std::array<double, batch> qs;
+    std::size_t n = 0;
+    auto measure = [&] {
+        scaled_jacobians(in, std::span(hs.data(), n), qs);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double q = std::isnan(qs[i]) ? -1.0 : qs[i];
+            sq.min = std::min(sq.min, q);
+            if (!(q > 0))
+                sq.bad.push_back(hs[i]);
+        }
+        n = 0;
+    };
     auto visit = [&](Index h) {
-        const double q = sj_or_minus_one(in.corners(h));
-        sq.min = std::min(sq.min, q);
-        if (!(q > 0))
-            sq.bad.push_back(h);
+        hs[n++] = h;
+        if (n == batch)
+            measure();
     };
     if (region) {
         for (Index h : s.region)
@@ -2313,6 +2327,7 @@ SideQuality side_quality(const Side& s, bool region) {
             if (!s.in_region[h])
                 visit(h);
     }
+    measure();
     return sq;
 }
 
