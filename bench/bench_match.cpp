@@ -63,15 +63,17 @@ void match_files(benchmark::State& state, const Files& f) {
     for (auto _ : state) {
         // As hexmatch match does: B read on a second thread while A is, and the .vtu blocks of
         // A (which may not change, and comes first in the output as it was) compressed while
-        // the match runs.
+        // the match runs; A is not copied into the result, and the write joins the two.
         auto read_b = std::async(std::launch::async, [&f] { return io::read(f.b); });
         const HexMesh a = io::read(f.a);
         const HexMesh b = read_b.get();
         auto ahead =
             std::async(std::launch::async, [&a] { return std::make_unique<io::WriteAhead>(a); });
-        const MatchResult r = match_interface(a, b, options());
+        MatchOptions o = options();
+        o.copy_kept_side = false;
+        const MatchResult r = match_interface(a, b, o);
         const auto made = ahead.get();
-        io::write(r.mesh, f.out, {4.1, made.get()});
+        io::write(*r.left_out, r.mesh, f.out, {4.1, made.get()});
         state.counters["ops"] = r.report.operations.at("dice") + r.report.operations.at("pillow") +
                                 r.report.operations.at("extract");
         state.counters["matching_s"] = r.report.seconds_total;

@@ -468,3 +468,63 @@ TEST(WriteAhead, AMeshThatBeginsAsTheOneMadeAheadTakesItsBlocksAndTheFileIsTheSa
     EXPECT_EQ(back.hexes, merged.hexes);
     EXPECT_EQ(back.block, merged.block);
 }
+
+// A mesh written in two parts (io::write(first, rest): what a match that leaves its kept side out
+// writes) is the file of the joined mesh, byte for byte: in .vtu from both parts as they are
+// (taking the blocks made ahead from the first: they are its very bytes), in any other format
+// from a joined copy. An id of the rest beyond both parts' nodes is refused, by its value.
+TEST(WriteAhead, AMeshWrittenInTwoPartsIsTheFileOfTheJoinedMesh) {
+    TempDir dir;
+    const HexMesh first = make_grid(70, 70, 55); // (blocks of 1 MiB in most arrays, as above)
+    HexMesh rest; // 3 x 3 x 3 hexes beside it, one on its nodes, and both parts' quads tagged
+    const Index base = first.num_points();
+    const HexMesh more = make_grid(3, 3, 3);
+    for (const Vec3& p : more.points)
+        rest.points.push_back(p + Vec3{100, 0, 0});
+    for (const Hex& h : more.hexes) {
+        Hex g = h;
+        for (Index& v : g)
+            v += base;
+        rest.add_hex(g, 9);
+    }
+    rest.add_hex(first.hexes.front(), 9); // (a hex on the first part's nodes only)
+    rest.surface_quads = first.surface_quads;
+    for (const SurfaceQuad& q : more.surface_quads)
+        rest.surface_quads.push_back(
+            {{q.nodes[0] + base, q.nodes[1] + base, q.nodes[2] + base, q.nodes[3] + base},
+             q.surface + 10});
+    rest.block_names = {{1, "first"}, {9, "rest"}};
+    rest.surface_names = {{11, "rest x low"}};
+    HexMesh whole = rest;
+    whole.points.insert(whole.points.begin(), first.points.begin(), first.points.end());
+    whole.hexes.insert(whole.hexes.begin(), first.hexes.begin(), first.hexes.end());
+    whole.block.insert(whole.block.begin(), first.block.begin(), first.block.end());
+
+    const io::WriteAhead ahead(first);
+    io::write(whole, dir / "joined.vtu");
+    io::write(first, rest, dir / "parts.vtu");
+    EXPECT_TRUE(bytes_of(dir / "parts.vtu") == bytes_of(dir / "joined.vtu")); // (not printed)
+    io::write(first, rest, dir / "parts-ahead.vtu", {4.1, &ahead});
+    EXPECT_EQ(ahead.blocks_taken(), ahead.blocks());
+    EXPECT_TRUE(bytes_of(dir / "parts-ahead.vtu") == bytes_of(dir / "joined.vtu"));
+    io::write(whole, dir / "joined.vtk");
+    io::write(first, rest, dir / "parts.vtk");
+    EXPECT_TRUE(bytes_of(dir / "parts.vtk") == bytes_of(dir / "joined.vtk"));
+    const HexMesh back = io::read(dir / "parts.vtu");
+    EXPECT_EQ(back.points.size(), whole.points.size());
+    EXPECT_EQ(back.hexes, whole.hexes);
+    EXPECT_EQ(back.block, whole.block);
+    EXPECT_EQ(back.surface_quads.size(), whole.surface_quads.size());
+
+    rest.hexes.back()[3] = base + rest.num_points(); // one past the last node of both
+    try {
+        io::write(first, rest, dir / "bad.vtu");
+        FAIL() << "an id beyond the nodes was written";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("refers to node " +
+                                             std::to_string(base + rest.num_points())),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "bad.vtu"));
+}

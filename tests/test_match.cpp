@@ -1620,6 +1620,65 @@ TEST(Match, TheSideThatMayNotChangeComesFirstWithItsNumbers) {
     }
 }
 
+// Without copying the side that may not change (MatchOptions::copy_kept_side false), the result
+// is the same mesh: that input, then result.mesh, whose ids count on from the input's. joined()
+// makes exactly the mesh a copying match makes, and the counts and reports agree.
+TEST(Match, TheSideKeptCanBeLeftOutOfTheResultAndJoinedToItAfter) {
+    const HexMesh plate = block(21, 24, 2, 21, 24, 1, -2, 1);
+    const HexMesh stiffener = block(16, 18, 2, 21, 24, 1, 0, 2);
+    for (Modify which : {Modify::b, Modify::a}) {
+        const HexMesh& fixed = which == Modify::b ? plate : stiffener;
+        const MatchResult copied = match_interface(plate, stiffener, modify(which));
+        MatchOptions o = modify(which);
+        o.copy_kept_side = false;
+        const MatchResult r = match_interface(plate, stiffener, o);
+        ASSERT_TRUE(r.report.conforming);
+        EXPECT_EQ(copied.left_out, nullptr);
+        ASSERT_EQ(r.left_out, &fixed);
+        EXPECT_EQ(r.mesh.num_points(), copied.mesh.num_points() - fixed.num_points());
+        EXPECT_EQ(r.mesh.num_hexes(), copied.mesh.num_hexes() - fixed.num_hexes());
+        ASSERT_EQ(r.origin.size(), static_cast<std::size_t>(r.mesh.num_hexes()));
+        EXPECT_TRUE(std::equal(r.origin.begin(), r.origin.end(),
+                               copied.origin.begin() + fixed.num_hexes()));
+        EXPECT_TRUE(std::equal(r.modified.begin(), r.modified.end(),
+                               copied.modified.begin() + fixed.num_hexes()));
+        const HexMesh whole = joined(r);
+        EXPECT_TRUE(std::equal(whole.points.begin(), whole.points.end(), copied.mesh.points.begin(),
+                               copied.mesh.points.end()));
+        EXPECT_TRUE(std::equal(whole.hexes.begin(), whole.hexes.end(), copied.mesh.hexes.begin(),
+                               copied.mesh.hexes.end()));
+        EXPECT_TRUE(std::equal(whole.block.begin(), whole.block.end(), copied.mesh.block.begin(),
+                               copied.mesh.block.end()));
+        ASSERT_EQ(whole.surface_quads.size(), copied.mesh.surface_quads.size());
+        for (std::size_t q = 0; q < whole.surface_quads.size(); ++q) {
+            EXPECT_EQ(whole.surface_quads[q].nodes, copied.mesh.surface_quads[q].nodes) << q;
+            EXPECT_EQ(whole.surface_quads[q].surface, copied.mesh.surface_quads[q].surface) << q;
+        }
+        EXPECT_EQ(whole.block_names, copied.mesh.block_names);
+        EXPECT_EQ(whole.surface_names, copied.mesh.surface_names);
+        EXPECT_EQ(r.report.after.elements, copied.report.after.elements);
+        EXPECT_EQ(r.report.after.elements_a, copied.report.after.elements_a);
+        EXPECT_EQ(r.report.after.elements_b, copied.report.after.elements_b);
+        EXPECT_EQ(r.report.after.min_scaled_jacobian, copied.report.after.min_scaled_jacobian);
+        expect_conforming(whole, 0.0, 21, 24);
+    }
+    // Two blocks of one model are always copied: their meshes are match_blocks()'s own.
+    HexMesh model = plate;
+    const Index base = model.num_points();
+    model.points.insert(model.points.end(), stiffener.points.begin(), stiffener.points.end());
+    for (Hex x : stiffener.hexes) {
+        for (Index& v : x)
+            v += base;
+        model.add_hex(x, 2);
+    }
+    model.surface_quads.clear();
+    MatchOptions o = modify(Modify::b);
+    o.copy_kept_side = false;
+    const MatchResult blocks = match_blocks(model, 1, 2, o);
+    EXPECT_EQ(blocks.left_out, nullptr);
+    EXPECT_EQ(blocks.mesh.num_hexes(), blocks.report.after.elements);
+}
+
 // Two blocks of one model, and the interface found without naming it.
 TEST(Match, TwoBlocksOfOneModel) {
     HexMesh model = block(8, 8, 2, 4, 4, 0.5, -1, 7);

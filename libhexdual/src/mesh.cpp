@@ -7,11 +7,15 @@
 namespace hexdual {
 
 void check_indices(const HexMesh& mesh) {
-    const Index n = mesh.num_points();
-    for (Index p = 0; p < n; ++p) {
+    check_indices(mesh, 0);
+}
+
+void check_indices(const HexMesh& mesh, Index nodes_before) {
+    const Index n = nodes_before + mesh.num_points();
+    for (Index p = 0; p < mesh.num_points(); ++p) {
         const Vec3& v = mesh.points[p];
         if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-            throw InputError("node " + std::to_string(p) +
+            throw InputError("node " + std::to_string(nodes_before + p) +
                              " has a non-finite coordinate (NaN or Inf); fix the node's position");
     }
     for (Index h = 0; h < mesh.num_hexes(); ++h)

@@ -120,6 +120,12 @@ struct MatchOptions {
     int max_operations = 0;
     // Called with a step name and the fraction done (0..1), for progress display.
     std::function<void(const std::string&, double)> progress;
+    // With a side that may not change (modify a or b): false leaves that side out of
+    // MatchResult::mesh, which then holds only what follows it (MatchResult::left_out). For a
+    // caller that writes the result while it keeps the inputs (io::write(first, rest, ...)):
+    // the side kept is not copied (on the benchmark, a million hexes: 63 MB). match_blocks()
+    // always copies.
+    bool copy_kept_side = true;
 };
 
 // One operation performed, in order.
@@ -224,7 +230,17 @@ struct MatchResult {
     std::vector<char> origin;
     // 1 for a hex that matching created or changed (other nodes, or its nodes moved), else 0.
     std::vector<char> modified;
+    // Null, or (MatchOptions::copy_kept_side false) the input that may not change, whose nodes,
+    // hexes and blocks come first in the merged mesh but are not in `mesh`: then `mesh`, `origin`
+    // and `modified` hold what follows them, node ids counting on from the input's (a node of
+    // that input keeps its id); `mesh` has all the surface quads and names. joined() makes the
+    // whole mesh.
+    const HexMesh* left_out = nullptr;
 };
+
+// The merged mesh of `r` as one HexMesh: r.mesh itself, or, if it leaves a side out, that side's
+// nodes, hexes and blocks followed by r.mesh's.
+HexMesh joined(const MatchResult& r);
 
 // The interface cannot be matched: no output. `report.unmatched` lists the chords.
 class MatchError : public std::runtime_error {

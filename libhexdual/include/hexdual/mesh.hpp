@@ -90,6 +90,9 @@ public:
 // Throws InputError naming the first hex whose node index is out of range, the first non-finite
 // point, or a block array of the wrong size. Every other algorithm may assume this holds.
 void check_indices(const HexMesh& mesh);
+// The same for a mesh that follows `nodes_before` nodes of another (io::write(first, rest)): its
+// node ids go up to nodes_before + its own nodes; messages give the ids as they are.
+void check_indices(const HexMesh& mesh, Index nodes_before);
 
 // "3, 7, 12" for messages: the first `shown` ids, then " and N more".
 std::string id_list(const std::vector<Index>& ids, std::size_t shown = 10);

@@ -18,6 +18,9 @@ void write_vtk(const HexMesh& mesh, const std::filesystem::path& file, Format fo
 HexMesh read_vtu_native(const std::filesystem::path& file, ReadReport& report);
 void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file,
                       const WriteAhead* ahead = nullptr);
+// The mesh of first's nodes, hexes and blocks followed by mesh's (io::write(first, rest)).
+void write_vtu_native(const HexMesh* first, const HexMesh& mesh, const std::filesystem::path& file,
+                      const WriteAhead* ahead);
 
 // Legacy .vtk, parsed by hexdual itself (legacy_vtk.cpp).
 HexMesh read_legacy_vtk(const std::filesystem::path& file, ReadReport& report);

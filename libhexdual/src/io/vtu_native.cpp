@@ -128,17 +128,20 @@ public:
     AppendedWriter(std::size_t expected_bytes, const WriteAhead::Impl* ahead) : ahead_(ahead) {
         out_.reserve(expected_bytes + expected_bytes / 200 + 4096); // LZ4's worst case is +0.4%
     }
-    // Appends one array's bytes, LZ4-compressed in blocks; returns its offset. A block made
-    // ahead from the same bytes is taken as it is (and written from where it is).
-    std::size_t add(ArrayId id, const void* data, std::size_t bytes) {
-        return add(id, data, bytes, nullptr, 0);
-    }
-    // The same for the bytes of `data` followed by those of `more` (without joining them first
-    // but for the block where one ends and the other starts).
-    std::size_t add(ArrayId id, const void* data, std::size_t bytes, const void* more,
-                    std::size_t more_bytes) {
+    // One piece of an array's bytes.
+    struct Segment {
+        const void* data;
+        std::size_t bytes;
+    };
+    // Appends one array's bytes, LZ4-compressed in blocks, the segments one after the other
+    // (without joining them first but for the blocks where one ends and the next starts);
+    // returns its offset. A block made ahead from the same bytes is taken as it is (and written
+    // from where it is).
+    std::size_t add(ArrayId id, std::initializer_list<Segment> parts) {
         const std::size_t offset = size();
-        const std::size_t total = bytes + more_bytes;
+        std::size_t total = 0;
+        for (const Segment& s : parts)
+            total += s.bytes;
         const std::size_t nblocks = (total + block_size - 1) / block_size;
         const std::size_t header_at = out_.size();
         std::vector<std::uint64_t> header(3 + nblocks);
@@ -146,25 +149,31 @@ public:
         header[1] = block_size;
         header[2] = total % block_size;
         out_.resize(out_.size() + header.size() * 8);
-        const auto* src = static_cast<const char*>(data);
-        const auto* src2 = static_cast<const char*>(more);
         const auto* made = ahead_ ? &ahead_->arrays[id] : nullptr;
         std::vector<char> joint;
+        const Segment* seg = parts.begin();
+        std::size_t seg_at = 0; // where *seg starts in the array
         for (std::size_t b = 0; b < nblocks; ++b) {
             const std::size_t at = b * block_size, n = std::min(block_size, total - at);
+            while (at >= seg_at + seg->bytes) { // (an empty segment is passed over)
+                seg_at += seg->bytes;
+                ++seg;
+            }
             const char* block = nullptr;
-            if (at + n <= bytes) {
-                block = src + at;
-            } else if (at >= bytes) {
-                block = src2 + (at - bytes);
+            if (at + n <= seg_at + seg->bytes) {
+                block = static_cast<const char*>(seg->data) + (at - seg_at);
             } else {
                 joint.resize(n);
-                std::memcpy(joint.data(), src + at, bytes - at);
-                std::memcpy(joint.data() + (bytes - at), src2, n - (bytes - at));
+                std::size_t done = 0, from = at - seg_at;
+                for (const Segment* t = seg; done < n; ++t, from = 0) {
+                    const std::size_t k = std::min(t->bytes - from, n - done);
+                    std::memcpy(joint.data() + done, static_cast<const char*>(t->data) + from, k);
+                    done += k;
+                }
                 block = joint.data();
             }
             if (made && b < made->size() && n == block_size &&
-                std::memcmp((*made)[b].source, block, n) == 0) {
+                ((*made)[b].source == block || std::memcmp((*made)[b].source, block, n) == 0)) {
                 const Bytes& p = (*made)[b].packed;
                 taken_.push_back({out_.size(), &p});
                 taken_bytes_ += p.size();
@@ -630,46 +639,51 @@ std::size_t to_size(const std::string& s) {
 
 void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file,
                       const WriteAhead* ahead) {
+    write_vtu_native(nullptr, mesh, file, ahead);
+}
+
+void write_vtu_native(const HexMesh* first, const HexMesh& mesh, const std::filesystem::path& file,
+                      const WriteAhead* ahead) {
     static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(Hex) == 8 * sizeof(Index));
-    const std::size_t nh = mesh.hexes.size(), nq = mesh.surface_quads.size(), nc = nh + nq;
-    AppendedWriter app(mesh.points.size() * sizeof(Vec3) + nh * 41 + nq * 25,
-                       ahead ? &ahead->impl() : nullptr);
+    static const HexMesh none;
+    const HexMesh& f = first ? *first : none;
+    const std::size_t nh = f.hexes.size() + mesh.hexes.size(), nq = mesh.surface_quads.size(),
+                      nc = nh + nq, np = f.points.size() + mesh.points.size();
+    AppendedWriter app(np * sizeof(Vec3) + nh * 41 + nq * 25, ahead ? &ahead->impl() : nullptr);
     const std::string block_names = joined_names(mesh.block_names);
     const std::string surface_names = joined_names(mesh.surface_names);
     const std::size_t off_bnames =
-        app.add(block_names_array, block_names.data(), block_names.size());
+        app.add(block_names_array, {{block_names.data(), block_names.size()}});
     const std::size_t off_snames =
-        app.add(surface_names_array, surface_names.data(), surface_names.size());
+        app.add(surface_names_array, {{surface_names.data(), surface_names.size()}});
     std::vector<std::int32_t> ints(nc);
-    for (std::size_t c = 0; c < nh; ++c)
-        ints[c] = mesh.block[c];
+    std::copy(f.block.begin(), f.block.end(), ints.begin());
+    std::copy(mesh.block.begin(), mesh.block.end(),
+              ints.begin() + static_cast<std::ptrdiff_t>(f.block.size()));
     for (std::size_t q = 0; q < nq; ++q)
         ints[nh + q] = mesh.surface_quads[q].surface;
-    const std::size_t off_entity = app.add(entity_array, ints.data(), nc * 4);
+    const std::size_t off_entity = app.add(entity_array, {{ints.data(), nc * 4}});
     const std::size_t off_points =
-        app.add(points_array, mesh.points.data(), mesh.points.size() * sizeof(Vec3));
-    std::size_t off_conn;
-    if (nq == 0) {
-        off_conn = app.add(connectivity_array, mesh.hexes.data(),
-                           nh * sizeof(Hex)); // already the connectivity
-    } else {
-        // The hexes' connectivity as it is, then the quads'.
-        std::vector<Index> quads(4 * nq);
-        for (std::size_t q = 0; q < nq; ++q)
-            std::memcpy(quads.data() + 4 * q, mesh.surface_quads[q].nodes.data(), 16);
-        off_conn = app.add(connectivity_array, mesh.hexes.data(), nh * sizeof(Hex), quads.data(),
-                           quads.size() * 4);
-    }
+        app.add(points_array, {{f.points.data(), f.points.size() * sizeof(Vec3)},
+                               {mesh.points.data(), mesh.points.size() * sizeof(Vec3)}});
+    // The hexes' connectivity as it is, then the quads'.
+    std::vector<Index> quads(4 * nq);
+    for (std::size_t q = 0; q < nq; ++q)
+        std::memcpy(quads.data() + 4 * q, mesh.surface_quads[q].nodes.data(), 16);
+    const std::size_t off_conn =
+        app.add(connectivity_array, {{f.hexes.data(), f.hexes.size() * sizeof(Hex)},
+                                     {mesh.hexes.data(), mesh.hexes.size() * sizeof(Hex)},
+                                     {quads.data(), quads.size() * 4}});
     if (8 * nh + 4 * nq > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
         throw InputError("the mesh is too large for 32-bit .vtu offsets");
     for (std::size_t c = 0; c < nh; ++c)
         ints[c] = static_cast<std::int32_t>(8 * (c + 1));
     for (std::size_t q = 0; q < nq; ++q)
         ints[nh + q] = static_cast<std::int32_t>(8 * nh + 4 * (q + 1));
-    const std::size_t off_offsets = app.add(offsets_array, ints.data(), nc * 4);
+    const std::size_t off_offsets = app.add(offsets_array, {{ints.data(), nc * 4}});
     std::vector<unsigned char> types(nc, vtk_hexahedron);
     std::fill(types.begin() + static_cast<std::ptrdiff_t>(nh), types.end(), vtk_quad);
-    const std::size_t off_types = app.add(types_array, types.data(), nc);
+    const std::size_t off_types = app.add(types_array, {{types.data(), nc}});
 
     auto array = [](const char* type, const char* name, std::size_t offset, int comps = 1) {
         std::string s = std::string("<DataArray type=\"") + type + "\" Name=\"" + name + "\"";
@@ -686,8 +700,8 @@ void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file,
     xml += "<Array type=\"String\" Name=\"SurfaceNames\" NumberOfTuples=\"" +
            std::to_string(mesh.surface_names.size()) + "\" format=\"appended\" offset=\"" +
            std::to_string(off_snames) + "\"/>\n";
-    xml += "</FieldData>\n<Piece NumberOfPoints=\"" + std::to_string(mesh.points.size()) +
-           "\" NumberOfCells=\"" + std::to_string(nc) + "\">\n<PointData>\n</PointData>\n";
+    xml += "</FieldData>\n<Piece NumberOfPoints=\"" + std::to_string(np) + "\" NumberOfCells=\"" +
+           std::to_string(nc) + "\">\n<PointData>\n</PointData>\n";
     xml += "<CellData Scalars=\"CellEntityIds\">\n" + array("Int32", "CellEntityIds", off_entity) +
            "</CellData>\n<Points>\n" + array("Float64", "Points", off_points, 3) +
            "</Points>\n<Cells>\n" + array("Int32", "connectivity", off_conn) +

@@ -3540,10 +3540,13 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
     result.mesh = std::move(sp.mesh);
     result.origin = std::move(sp.origin);
     result.modified = std::move(sp.modified);
+    result.left_out = sp.left_out;
     lap("merge");
     for (const char from : result.origin)
         (from == 'A' ? rep.after.elements_a : rep.after.elements_b)++;
-    rep.after.elements = result.mesh.num_hexes();
+    if (sp.left_out)
+        (a.modifiable ? rep.after.elements_b : rep.after.elements_a) += sp.left_out->num_hexes();
+    rep.after.elements = rep.after.elements_a + rep.after.elements_b;
     // Hexes outside the regions were copied unchanged; the regions' hexes are the edited meshes'.
     const auto [region_a, region_b] = regions_after.get();
     rep.after.min_a = or_zero(std::min(out.a.min, region_a));
@@ -3586,14 +3589,14 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     for (const Side* s : {&a, &b})
         whole = whole && (!s->modifiable || s->changed_through());
     const Side* fixed = !a.modifiable ? &a : !b.modifiable ? &b : nullptr;
-    std::future<Outside> pending = std::async(std::launch::async, [&a, &b, fixed] {
+    std::future<Outside> pending = std::async(std::launch::async, [&a, &b, fixed, &o] {
         Outside r{side_quality(a, false), side_quality(b, false), {}};
         if (fixed && r.a.bad.empty() && r.b.bad.empty()) {
             // Room for the other side: its input, and the region several times over.
             const Side& other = fixed == &a ? b : a;
             const auto grown = 4 * static_cast<Index>(other.region.size()) + 1024;
             r.started = verbatim(*fixed, other.input->num_hexes() + grown,
-                                 other.input->num_points() + grown);
+                                 other.input->num_points() + grown, o.copy_kept_side);
         }
         return r;
     });
@@ -3820,6 +3823,26 @@ MatchResult match_interface(const HexMesh& a, const HexMesh& b, const MatchOptio
     return run_attempts(a, b, options, false);
 }
 
+HexMesh joined(const MatchResult& r) {
+    if (!r.left_out)
+        return r.mesh;
+    const HexMesh& first = *r.left_out;
+    HexMesh m;
+    m.points.reserve(first.points.size() + r.mesh.points.size());
+    m.points.assign(first.points.begin(), first.points.end());
+    m.points.insert(m.points.end(), r.mesh.points.begin(), r.mesh.points.end());
+    m.hexes.reserve(first.hexes.size() + r.mesh.hexes.size());
+    m.hexes.assign(first.hexes.begin(), first.hexes.end());
+    m.hexes.insert(m.hexes.end(), r.mesh.hexes.begin(), r.mesh.hexes.end());
+    m.block.reserve(m.hexes.size());
+    m.block.assign(first.block.begin(), first.block.end());
+    m.block.insert(m.block.end(), r.mesh.block.begin(), r.mesh.block.end());
+    m.surface_quads = r.mesh.surface_quads;
+    m.block_names = r.mesh.block_names;
+    m.surface_names = r.mesh.surface_names;
+    return m;
+}
+
 MatchResult match_blocks(const HexMesh& model, std::int32_t block_a, std::int32_t block_b,
                          const MatchOptions& options) {
     if (block_a == block_b)
@@ -3847,7 +3870,10 @@ MatchResult match_blocks(const HexMesh& model, std::int32_t block_a, std::int32_
         refuse_invalid_hexes(bad, "block " + std::to_string(blk) + " (" +
                                       (blk == block_a ? "A" : "B") + ")");
     }
-    MatchResult r = run_attempts(a, b, options, true);
+    // (The blocks' meshes are this function's: the result holds all of the model.)
+    MatchOptions whole = options;
+    whole.copy_kept_side = true;
+    MatchResult r = run_attempts(a, b, whole, true);
     // Other blocks come through unchanged.
     std::vector<Index> to(model.num_points(), -1);
     for (Index h = 0; h < model.num_hexes(); ++h) {

@@ -154,7 +154,8 @@ class Appender {
 public:
     Appender(Splice& out, const Side& side, std::int32_t block_shift, std::int32_t surface_shift)
         : out_(out), side_(side), block_shift_(block_shift), surface_shift_(surface_shift),
-          from_input_(side.input->num_points(), -1) {}
+          from_input_(side.input->num_points(), -1),
+          base_(out.left_out ? out.left_out->num_points() : 0) {}
 
     // Per node of the side's edited mesh: its id in the output if the other side already put
     // it there, else -1. Null: no node is shared.
@@ -208,7 +209,7 @@ public:
                 o[k] = edit_node(e);
                 // The same input node at the same place, or the hex was changed.
                 changed = changed || e >= side_.sub_nodes || side_.sub_to_input[e] != v ||
-                          !(out_.mesh.points[o[k]] == in.points[v]);
+                          !(point(o[k]) == in.points[v]);
             }
             emit(o, m.block(slot), changed);
             emitted[slot] = 1;
@@ -258,10 +259,14 @@ private:
     const Side& side_;
     std::int32_t block_shift_, surface_shift_;
     std::vector<Index> from_input_, from_edit_;
+    Index base_; // the nodes left out before the output's (Splice::left_out)
 
     Index add_point(Vec3 p) {
         out_.mesh.points.push_back(p);
-        return out_.mesh.num_points() - 1;
+        return base_ + out_.mesh.num_points() - 1;
+    }
+    Vec3 point(Index o) const {
+        return o < base_ ? out_.left_out->points[o] : out_.mesh.points[o - base_];
     }
     void emit(const Hex& h, std::int32_t block, bool modified) {
         out_.mesh.add_hex(h, block + block_shift_);
@@ -308,20 +313,29 @@ std::vector<std::int32_t> surface_ids(const Side& s) {
 
 } // namespace
 
-Splice verbatim(const Side& s, Index more_hexes, Index more_points) {
+Splice verbatim(const Side& s, Index more_hexes, Index more_points, bool copy) {
     const HexMesh& in = *s.input;
     Splice out;
-    const auto hexes = static_cast<std::size_t>(in.num_hexes() + more_hexes);
-    out.mesh.points.reserve(static_cast<std::size_t>(in.num_points() + more_points));
-    out.mesh.points.assign(in.points.begin(), in.points.end());
-    out.mesh.hexes.reserve(hexes);
-    out.mesh.hexes.assign(in.hexes.begin(), in.hexes.end());
-    out.mesh.block.reserve(hexes);
-    out.mesh.block.assign(in.block.begin(), in.block.end());
-    out.origin.reserve(hexes);
-    out.origin.assign(in.hexes.size(), s.name);
-    out.modified.reserve(hexes);
-    out.modified.assign(in.hexes.size(), 0);
+    if (copy) {
+        const auto hexes = static_cast<std::size_t>(in.num_hexes() + more_hexes);
+        out.mesh.points.reserve(static_cast<std::size_t>(in.num_points() + more_points));
+        out.mesh.points.assign(in.points.begin(), in.points.end());
+        out.mesh.hexes.reserve(hexes);
+        out.mesh.hexes.assign(in.hexes.begin(), in.hexes.end());
+        out.mesh.block.reserve(hexes);
+        out.mesh.block.assign(in.block.begin(), in.block.end());
+        out.origin.reserve(hexes);
+        out.origin.assign(in.hexes.size(), s.name);
+        out.modified.reserve(hexes);
+        out.modified.assign(in.hexes.size(), 0);
+    } else {
+        out.left_out = &in;
+        out.mesh.points.reserve(static_cast<std::size_t>(more_points));
+        for (auto* v : {&out.origin, &out.modified})
+            v->reserve(static_cast<std::size_t>(more_hexes));
+        out.mesh.hexes.reserve(static_cast<std::size_t>(more_hexes));
+        out.mesh.block.reserve(static_cast<std::size_t>(more_hexes));
+    }
     for (const SurfaceQuad& sq : s.tags.quads)
         if (sq.surface != s.surface)
             out.mesh.surface_quads.push_back(sq);
@@ -337,7 +351,7 @@ Splice splice(const Side& first, const Side& second,
               Splice started) {
     Splice out = std::move(started);
     std::vector<Index> first_to_out;
-    if (out.mesh.num_hexes() > 0 || out.mesh.num_points() > 0) {
+    if (out.left_out || out.mesh.num_hexes() > 0 || out.mesh.num_points() > 0) {
         // verbatim(): the first side's nodes kept their input numbers, which holds only for a
         // region that was never edited.
         if (first.mesh->num_nodes() != first.sub_nodes ||

@@ -59,13 +59,18 @@ struct Splice {
     HexMesh mesh;
     std::vector<char> origin;
     std::vector<char> modified; // 1 for a hex created or changed (nodes or their positions)
+    // Non-null: the nodes, hexes and blocks of this input (the side that may not change) come
+    // first in the merged mesh, but `mesh`, `origin` and `modified` leave them out and begin
+    // after them (node ids count on from the input's: its own nodes keep their ids).
+    const HexMesh* left_out = nullptr;
 };
 
 // The output part of a side that may not change: its input exactly, nodes and hexes keeping their
 // numbers (and unused nodes kept), less its interface surface's quads, which become interior.
 // Room is reserved for `more_hexes` and `more_points` to follow. It reads only the side's input
-// and tags, so it can be made on another thread while matching edits the other side.
-Splice verbatim(const Side& s, Index more_hexes, Index more_points);
+// and tags, so it can be made on another thread while matching edits the other side. With
+// `copy` false, the input's nodes, hexes and blocks are not copied (Splice::left_out).
+Splice verbatim(const Side& s, Index more_hexes, Index more_points, bool copy = true);
 
 // Puts both sides' edited regions back into their untouched parts and joins them, `first` first:
 // second's interface nodes become first's through `second_to_first` (EditableMesh ids). The

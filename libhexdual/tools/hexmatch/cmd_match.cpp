@@ -158,10 +158,13 @@ int run(const MatchArgs& args) {
             label = args.inputs[0] + " + " + args.inputs[1];
             // The side that may not change comes first in the output, as it was read: its
             // blocks of a .vtu are compressed on another thread while the match runs.
-            if (o.modify != Modify::both && io::format_of(args.out) == io::Format::vtu)
+            // Then it is not copied into the result either: the write joins it to the rest.
+            if (o.modify != Modify::both && io::format_of(args.out) == io::Format::vtu) {
                 ahead = std::async(std::launch::async, [fixed = o.modify == Modify::a ? &b : &a] {
                     return std::make_unique<io::WriteAhead>(*fixed);
                 });
+                o.copy_kept_side = false;
+            }
             match([&] { return match_interface(a, b, o); });
         }
     } catch (const MatchError& e) {
@@ -186,7 +189,10 @@ int run(const MatchArgs& args) {
     else
         (o.modify == Modify::a ? a : b) = HexMesh{};
     const auto made_ahead = ahead.valid() ? ahead.get() : nullptr;
-    io::write(result.mesh, args.out, {args.msh_version, made_ahead.get()});
+    if (result.left_out)
+        io::write(*result.left_out, result.mesh, args.out, {args.msh_version, made_ahead.get()});
+    else
+        io::write(result.mesh, args.out, {args.msh_version, made_ahead.get()});
     lap("write");
     bar.finish();
     const double total = std::chrono::duration<double>(Clock::now() - t0).count();
