@@ -418,6 +418,19 @@ std::string bytes_of(const fs::path& p) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// 3 x 3 x 3 hexes of block 9 at x = 100, appended to m, their node ids counting from `base`.
+void add_cube_beside(HexMesh& m, Index base) {
+    const HexMesh more = make_grid(3, 3, 3);
+    for (const Vec3& p : more.points)
+        m.points.push_back(p + Vec3{100, 0, 0});
+    for (const Hex& h : more.hexes) {
+        Hex g = h;
+        for (Index& v : g)
+            v += base;
+        m.add_hex(g, 9);
+    }
+}
+
 } // namespace
 
 // What `hexmatch match` does with the side that may not change: its .vtu blocks are compressed
@@ -447,16 +460,7 @@ TEST(WriteAhead, AMeshThatBeginsAsTheOneMadeAheadTakesItsBlocksAndTheFileIsTheSa
     // A merged mesh: the same, then more hexes of another block; one node of the first part
     // moved (which a side that may not change never has: the block holding it is made again).
     HexMesh merged = fixed;
-    const Index base = static_cast<Index>(np);
-    const HexMesh more = make_grid(3, 3, 3);
-    for (const Vec3& p : more.points)
-        merged.points.push_back(p + Vec3{100, 0, 0});
-    for (const Hex& h : more.hexes) {
-        Hex g = h;
-        for (Index& v : g)
-            v += base;
-        merged.add_hex(g, 9);
-    }
+    add_cube_beside(merged, static_cast<Index>(np));
     merged.points[np / 2].x += 1e-9;
     io::write(merged, dir / "merged-plain.vtu");
     io::write(merged, dir / "merged-ahead.vtu", {4.1, &ahead});
@@ -478,15 +482,8 @@ TEST(WriteAhead, AMeshWrittenInTwoPartsIsTheFileOfTheJoinedMesh) {
     const HexMesh first = make_grid(70, 70, 55); // (blocks of 1 MiB in most arrays, as above)
     HexMesh rest; // 3 x 3 x 3 hexes beside it, one on its nodes, and both parts' quads tagged
     const Index base = first.num_points();
+    add_cube_beside(rest, base);
     const HexMesh more = make_grid(3, 3, 3);
-    for (const Vec3& p : more.points)
-        rest.points.push_back(p + Vec3{100, 0, 0});
-    for (const Hex& h : more.hexes) {
-        Hex g = h;
-        for (Index& v : g)
-            v += base;
-        rest.add_hex(g, 9);
-    }
     rest.add_hex(first.hexes.front(), 9); // (a hex on the first part's nodes only)
     rest.surface_quads = first.surface_quads;
     for (const SurfaceQuad& q : more.surface_quads)
