@@ -167,7 +167,9 @@ public:
                 std::size_t done = 0, from = at - seg_at;
                 for (const Segment* t = seg; done < n; ++t, from = 0) {
                     const std::size_t k = std::min(t->bytes - from, n - done);
-                    std::memcpy(joint.data() + done, static_cast<const char*>(t->data) + from, k);
+                    if (k > 0) // (an empty segment may have no data at all)
+                        std::memcpy(joint.data() + done, static_cast<const char*>(t->data) + from,
+                                    k);
                     done += k;
                 }
                 block = joint.data();
@@ -656,13 +658,13 @@ void write_vtu_native(const HexMesh* first, const HexMesh& mesh, const std::file
         app.add(block_names_array, {{block_names.data(), block_names.size()}});
     const std::size_t off_snames =
         app.add(surface_names_array, {{surface_names.data(), surface_names.size()}});
-    std::vector<std::int32_t> ints(nc);
-    std::copy(f.block.begin(), f.block.end(), ints.begin());
-    std::copy(mesh.block.begin(), mesh.block.end(),
-              ints.begin() + static_cast<std::ptrdiff_t>(f.block.size()));
+    std::vector<std::int32_t> ints(nq);
     for (std::size_t q = 0; q < nq; ++q)
-        ints[nh + q] = mesh.surface_quads[q].surface;
-    const std::size_t off_entity = app.add(entity_array, {{ints.data(), nc * 4}});
+        ints[q] = mesh.surface_quads[q].surface;
+    const std::size_t off_entity =
+        app.add(entity_array, {{f.block.data(), f.block.size() * 4},
+                               {mesh.block.data(), mesh.block.size() * 4},
+                               {ints.data(), nq * 4}});
     const std::size_t off_points =
         app.add(points_array, {{f.points.data(), f.points.size() * sizeof(Vec3)},
                                {mesh.points.data(), mesh.points.size() * sizeof(Vec3)}});
@@ -676,14 +678,22 @@ void write_vtu_native(const HexMesh* first, const HexMesh& mesh, const std::file
                                      {quads.data(), quads.size() * 4}});
     if (8 * nh + 4 * nq > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
         throw InputError("the mesh is too large for 32-bit .vtu offsets");
-    for (std::size_t c = 0; c < nh; ++c)
-        ints[c] = static_cast<std::int32_t>(8 * (c + 1));
+    // The first hexes' offsets and types are those of any mesh (8, 16, ...; hexahedra): the ones
+    // made ahead serve as they are, and their blocks are taken without comparing them.
+    const WriteAhead::Impl* im = ahead ? &ahead->impl() : nullptr;
+    const std::size_t same = im ? std::min(nh, im->offsets.size()) : 0;
+    ints.resize(nc - same);
+    for (std::size_t c = same; c < nh; ++c)
+        ints[c - same] = static_cast<std::int32_t>(8 * (c + 1));
     for (std::size_t q = 0; q < nq; ++q)
-        ints[nh + q] = static_cast<std::int32_t>(8 * nh + 4 * (q + 1));
-    const std::size_t off_offsets = app.add(offsets_array, {{ints.data(), nc * 4}});
-    std::vector<unsigned char> types(nc, vtk_hexahedron);
-    std::fill(types.begin() + static_cast<std::ptrdiff_t>(nh), types.end(), vtk_quad);
-    const std::size_t off_types = app.add(types_array, {{types.data(), nc}});
+        ints[nh - same + q] = static_cast<std::int32_t>(8 * nh + 4 * (q + 1));
+    const std::size_t off_offsets =
+        app.add(offsets_array,
+                {{im ? im->offsets.data() : nullptr, same * 4}, {ints.data(), ints.size() * 4}});
+    std::vector<unsigned char> types(nc - same, vtk_hexahedron);
+    std::fill(types.begin() + static_cast<std::ptrdiff_t>(nh - same), types.end(), vtk_quad);
+    const std::size_t off_types = app.add(
+        types_array, {{im ? im->types.data() : nullptr, same}, {types.data(), types.size()}});
 
     auto array = [](const char* type, const char* name, std::size_t offset, int comps = 1) {
         std::string s = std::string("<DataArray type=\"") + type + "\" Name=\"" + name + "\"";
