@@ -226,3 +226,23 @@ TEST(Edit, TheHexesAtANodeKeepTheirOrderInPlaceAndPastEight) {
     const auto back = m.hexes_of_node(0);
     EXPECT_EQ(std::vector<Index>(back.begin(), back.end()), std::vector<Index>{0});
 }
+
+// The table of the original quads' surfaces (EditableMesh::quad_surface's first look-up): a quad
+// is found by its nodes in any order, the first surface given for it stays, a quad never added
+// is not found, and it keeps every quad when it grows past the room reserved.
+TEST(QuadSurfaces, FindsEachQuadByItsNodesInAnyOrderAndKeepsTheFirstSurface) {
+    detail::QuadSurfaces t;
+    EXPECT_EQ(t.find(QuadKey({0, 1, 2, 3})), nullptr); // (empty: no room yet)
+    t.reserve(10);
+    for (Index i = 0; i < 1000; ++i) // far past the room reserved
+        t.emplace(QuadKey({4 * i, 4 * i + 1, 4 * i + 2, 4 * i + 3}),
+                  static_cast<std::int32_t>(i % 7));
+    t.emplace(QuadKey({3, 2, 1, 0}), 99); // given again: the first stays
+    for (Index i = 0; i < 1000; ++i) {
+        const std::int32_t* s = t.find(QuadKey({4 * i + 3, 4 * i + 1, 4 * i, 4 * i + 2}));
+        ASSERT_NE(s, nullptr) << i;
+        EXPECT_EQ(*s, i % 7) << i;
+    }
+    EXPECT_EQ(t.find(QuadKey({0, 1, 2, 4})), nullptr);
+    EXPECT_EQ(t.find(QuadKey({4000, 4001, 4002, 4003})), nullptr);
+}

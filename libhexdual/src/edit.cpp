@@ -54,6 +54,10 @@ EditableMesh::EditableMesh(HexMesh mesh, const ClassifyOptions& options, bool pr
     cls_ = classify(mesh, topo, options);
     if (projection)
         geometry_ = std::make_unique<BoundaryGeometry>(mesh, topo, cls_);
+    std::size_t tagged = 0;
+    for (Index q = 0; q < topo.num_quads(); ++q)
+        tagged += cls_.quad_surface[q] >= 0;
+    original_quad_surface_.reserve(tagged);
     for (Index q = 0; q < topo.num_quads(); ++q)
         if (cls_.quad_surface[q] >= 0)
             original_quad_surface_.emplace(QuadKey(topo.quad_nodes(q)), cls_.quad_surface[q]);
@@ -184,9 +188,59 @@ bool EditableMesh::is_boundary_edge(Index a, Index b) const {
     return false;
 }
 
+void detail::QuadSurfaces::reserve(std::size_t n) {
+    std::size_t capacity = 16;
+    int bits = 4;
+    while (capacity < 2 * n) {
+        capacity *= 2;
+        ++bits;
+    }
+    if (capacity <= slots_.size())
+        return;
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(capacity, Slot{});
+    shift_ = 64 - bits;
+    size_ = 0;
+    for (const Slot& s : old)
+        if (s.n[0] >= 0) {
+            QuadKey k(s.n); // (already sorted: the network leaves it as it is)
+            emplace(k, s.surface);
+        }
+}
+
+void detail::QuadSurfaces::emplace(const QuadKey& k, std::int32_t surface) {
+    if (2 * (size_ + 1) > slots_.size())
+        reserve(2 * (size_ + 1));
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = home(k);; i = (i + 1) & mask) {
+        Slot& s = slots_[i];
+        if (s.n[0] < 0) {
+            s.n = k.n;
+            s.surface = surface;
+            ++size_;
+            return;
+        }
+        if (s.n == k.n)
+            return;
+    }
+}
+
+const std::int32_t* detail::QuadSurfaces::find(const QuadKey& k) const {
+    if (slots_.empty())
+        return nullptr;
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = home(k);; i = (i + 1) & mask) {
+        const Slot& s = slots_[i];
+        if (s.n[0] < 0)
+            return nullptr;
+        if (s.n == k.n)
+            return &s.surface;
+    }
+}
+
 std::int32_t EditableMesh::quad_surface(const Quad& q) const {
-    if (auto it = original_quad_surface_.find(QuadKey(q)); it != original_quad_surface_.end())
-        return it->second;
+    if (const std::int32_t* s = original_quad_surface_.find(QuadKey(q)))
+        return *s;
     // The smallest surface all four nodes lie on, or -1. (No lists: this runs for every new
     // face a scan of the interface meets.) The candidates are those of the node on fewest
     // surfaces: one for a node inside a surface, two on a curve.

@@ -55,6 +55,33 @@ struct QuadKeyHash {
         return static_cast<std::size_t>(h);
     }
 };
+namespace detail {
+// Quads' surfaces by their sorted nodes, in a flat table with open addressing: looked up for
+// every face a scan of the interface or a pillow plan meets (a hash map's node per quad and its
+// bucket division cost more), and never iterated.
+class QuadSurfaces {
+public:
+    // Room for n quads (the table stays at most half full).
+    void reserve(std::size_t n);
+    // Adds k's surface, unless k is in already (then the first stays, as with emplace()).
+    void emplace(const QuadKey& k, std::int32_t surface);
+    // k's surface, or null.
+    const std::int32_t* find(const QuadKey& k) const;
+
+private:
+    struct Slot {
+        std::array<Index, 4> n{-1, -1, -1, -1}; // n[0] < 0: empty (node ids are not negative)
+        std::int32_t surface = -1;
+    };
+    std::size_t home(const QuadKey& k) const {
+        return (QuadKeyHash{}(k)*0x9e3779b97f4a7c15ull) >> shift_;
+    }
+    std::vector<Slot> slots_;
+    std::size_t size_ = 0;
+    int shift_ = 64;
+};
+} // namespace detail
+
 // The faces of m's hexes that no other hex has, as 6 h + f (face f of hex h, hex::faces order),
 // ascending. Linear time: each face is compared only with those sharing its smallest node.
 std::vector<std::size_t> boundary_faces(const HexMesh& m);
@@ -249,7 +276,7 @@ private:
     std::vector<Entity> entity_;
     Classification cls_;
     std::unique_ptr<BoundaryGeometry> geometry_;
-    std::unordered_map<QuadKey, std::int32_t, QuadKeyHash> original_quad_surface_;
+    detail::QuadSurfaces original_quad_surface_;
     std::map<std::int32_t, std::string> block_names_, surface_names_;
     bool had_surface_tags_ = false;
 
