@@ -35,6 +35,23 @@ void check_indices(const HexMesh& mesh, Index nodes_before) {
                                  std::to_string(n) + " nodes");
 }
 
+HexMesh joined(const HexMesh& first, const HexMesh& rest) {
+    HexMesh m;
+    m.points.reserve(first.points.size() + rest.points.size());
+    m.points.assign(first.points.begin(), first.points.end());
+    m.points.insert(m.points.end(), rest.points.begin(), rest.points.end());
+    m.hexes.reserve(first.hexes.size() + rest.hexes.size());
+    m.hexes.assign(first.hexes.begin(), first.hexes.end());
+    m.hexes.insert(m.hexes.end(), rest.hexes.begin(), rest.hexes.end());
+    m.block.reserve(m.hexes.size());
+    m.block.assign(first.block.begin(), first.block.end());
+    m.block.insert(m.block.end(), rest.block.begin(), rest.block.end());
+    m.surface_quads = rest.surface_quads;
+    m.block_names = rest.block_names;
+    m.surface_names = rest.surface_names;
+    return m;
+}
+
 std::string id_list(const std::vector<Index>& ids, std::size_t shown) {
     std::string out;
     for (std::size_t i = 0; i < ids.size() && i < shown; ++i)

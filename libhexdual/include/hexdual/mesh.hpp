@@ -94,6 +94,10 @@ void check_indices(const HexMesh& mesh);
 // node ids go up to nodes_before + its own nodes; messages give the ids as they are.
 void check_indices(const HexMesh& mesh, Index nodes_before);
 
+// One mesh of first's nodes, hexes and blocks followed by rest's (whose node ids count on from
+// first's), with rest's surface quads and names: what io::write(first, rest) writes.
+HexMesh joined(const HexMesh& first, const HexMesh& rest);
+
 // "3, 7, 12" for messages: the first `shown` ids, then " and N more".
 std::string id_list(const std::vector<Index>& ids, std::size_t shown = 10);
 

@@ -70,7 +70,7 @@ QualityStats scaled_jacobian_stats(const HexMesh& mesh);
 std::vector<double> scaled_jacobians(const HexMesh& mesh);
 
 // out[i]: scaled_jacobian() of hex hexes[i], NaN if it is degenerate; bit for bit the same, but
-// four hexes at a time. `out` has room for hexes.size() values.
+// two hexes at a time. `out` has room for hexes.size() values.
 void scaled_jacobians(const HexMesh& mesh, std::span<const Index> hexes, std::span<double> out);
 
 } // namespace hexdual

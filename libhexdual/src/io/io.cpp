@@ -114,13 +114,8 @@ void write(const HexMesh& mesh, const fs::path& file, const WriteOptions& option
 
 void write(const HexMesh& first, const HexMesh& rest, const fs::path& file,
            const WriteOptions& options) {
-    if (format_of(file) != Format::vtu) {
-        HexMesh whole = rest;
-        whole.points.insert(whole.points.begin(), first.points.begin(), first.points.end());
-        whole.hexes.insert(whole.hexes.begin(), first.hexes.begin(), first.hexes.end());
-        whole.block.insert(whole.block.begin(), first.block.begin(), first.block.end());
-        return write(whole, file, options);
-    }
+    if (format_of(file) != Format::vtu)
+        return write(joined(first, rest), file, options);
     if (options.msh_version != 2.2 && options.msh_version != 4.1)
         throw InputError("Gmsh format version must be 2.2 or 4.1");
     check_indices(first);

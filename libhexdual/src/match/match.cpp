@@ -2299,7 +2299,7 @@ int region_layers(const Side& s, const MatchOptions& o) {
 SideQuality side_quality(const Side& s, bool region) {
     SideQuality sq;
     const HexMesh& in = *s.input;
-    // (In batches, four hexes at a time; a degenerate hex counts as -1.)
+    // (In batches, measured two hexes at a time; a degenerate hex counts as -1.)
     constexpr std::size_t batch = 256;
     std::array<Index, batch> hs;
     std::array<double, batch> qs;
@@ -3824,23 +3824,7 @@ MatchResult match_interface(const HexMesh& a, const HexMesh& b, const MatchOptio
 }
 
 HexMesh joined(const MatchResult& r) {
-    if (!r.left_out)
-        return r.mesh;
-    const HexMesh& first = *r.left_out;
-    HexMesh m;
-    m.points.reserve(first.points.size() + r.mesh.points.size());
-    m.points.assign(first.points.begin(), first.points.end());
-    m.points.insert(m.points.end(), r.mesh.points.begin(), r.mesh.points.end());
-    m.hexes.reserve(first.hexes.size() + r.mesh.hexes.size());
-    m.hexes.assign(first.hexes.begin(), first.hexes.end());
-    m.hexes.insert(m.hexes.end(), r.mesh.hexes.begin(), r.mesh.hexes.end());
-    m.block.reserve(m.hexes.size());
-    m.block.assign(first.block.begin(), first.block.end());
-    m.block.insert(m.block.end(), r.mesh.block.begin(), r.mesh.block.end());
-    m.surface_quads = r.mesh.surface_quads;
-    m.block_names = r.mesh.block_names;
-    m.surface_names = r.mesh.surface_names;
-    return m;
+    return r.left_out ? joined(*r.left_out, r.mesh) : r.mesh;
 }
 
 MatchResult match_blocks(const HexMesh& model, std::int32_t block_a, std::int32_t block_b,
