@@ -87,21 +87,35 @@ struct NodeSectors {
     int outside = -1; // boundary pillowing: the sector of the outside of the mesh, if at the node
 };
 
-// The nodes of the set, ascending, each with its sectors: a sorted table (looked up by binary
-// search) in place of a tree of a few hundred nodes.
+// The nodes of the set, ascending, each with its sectors and the quads of the set at it: a
+// sorted table (looked up by binary search) in place of a tree of a few hundred nodes.
 class NodeTable {
 public:
     explicit NodeTable(const std::vector<SidedQuad>& quads) {
-        std::vector<Index> ids;
-        ids.reserve(4 * quads.size());
-        for (const auto& q : quads)
-            ids.insert(ids.end(), q.nodes.begin(), q.nodes.end());
-        std::sort(ids.begin(), ids.end());
-        ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-        entries_.resize(ids.size());
-        for (std::size_t k = 0; k < ids.size(); ++k)
-            entries_[k].first = ids[k];
-        ids_ = std::move(ids);
+        std::vector<std::pair<Index, int>> at; // (node, quad), by node
+        at.reserve(4 * quads.size());
+        for (int i = 0; i < static_cast<int>(quads.size()); ++i)
+            for (Index v : quads[i].nodes)
+                at.emplace_back(v, i);
+        std::sort(at.begin(), at.end());
+        quads_.reserve(at.size());
+        for (std::size_t k = 0; k < at.size(); ++k) {
+            if (k == 0 || at[k].first != at[k - 1].first) {
+                ids_.push_back(at[k].first);
+                start_.push_back(quads_.size());
+            }
+            quads_.push_back(at[k].second);
+        }
+        start_.push_back(quads_.size());
+        entries_.resize(ids_.size());
+        for (std::size_t k = 0; k < ids_.size(); ++k)
+            entries_[k].first = ids_[k];
+    }
+    std::size_t size() const { return ids_.size(); }
+    std::pair<Index, NodeSectors>& entry(std::size_t k) { return entries_[k]; }
+    // The quads of the set that have the k-th node (a quad with the node twice comes twice).
+    std::span<const int> quads_at(std::size_t k) const {
+        return {quads_.data() + start_[k], start_[k + 1] - start_[k]};
     }
     auto begin() { return entries_.begin(); }
     auto end() { return entries_.end(); }
@@ -119,6 +133,8 @@ private:
     }
     std::vector<Index> ids_; // (searched: the entries themselves are large)
     std::vector<std::pair<Index, NodeSectors>> entries_;
+    std::vector<std::size_t> start_; // per node: where its quads begin in quads_
+    std::vector<int> quads_;
 };
 
 // The quads of the set at each of its edges, edges ascending by key and each edge's quads in the
@@ -182,11 +198,15 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
     if (quads.empty())
         return Refusal{what + ": there are no quads to inflate", {}};
 
-    // The set's quads by their sorted nodes: a sorted table, searched.
+    // The set's quads by their sorted nodes, and a sorted table of them, searched.
+    std::vector<PackedQuad> packed;
+    packed.reserve(quads.size());
+    for (const auto& q : quads)
+        packed.emplace_back(q.nodes);
     std::vector<std::pair<PackedQuad, int>> qindex;
     qindex.reserve(quads.size());
     for (int i = 0; i < static_cast<int>(quads.size()); ++i)
-        qindex.emplace_back(PackedQuad(quads[i].nodes), i);
+        qindex.emplace_back(packed[i], i);
     std::sort(qindex.begin(), qindex.end());
     {
         // (The quad named is the first one given again, in the set's order.)
@@ -266,7 +286,13 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
         return std::find(in.outside_surfaces.begin(), in.outside_surfaces.end(), s) !=
                in.outside_surfaces.end();
     };
-    for (auto& [v, ns] : nodes) {
+    for (std::size_t kn = 0; kn < nodes.size(); ++kn) {
+        auto& [v, ns] = nodes.entry(kn);
+        // A face at v is in the set if one of the set's few quads at v is that face.
+        const auto here = nodes.quads_at(kn);
+        auto in_set = [&](const PackedQuad& key) {
+            return std::any_of(here.begin(), here.end(), [&](int i) { return packed[i] == key; });
+        };
         const auto& hs = mesh.hexes_of_node(v);
         const int outside = static_cast<int>(hs.size()); // (its element in the union-find)
         bool outside_here = false;
@@ -299,15 +325,15 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
                 ++e;
             if (e == k + 1) {
                 // (A boundary face of the set is not one the copies stay on: they leave it.)
-                const bool in_set = with_outside && quad_index(at_node[k].key) >= 0;
+                const bool of_set = with_outside && in_set(at_node[k].key);
                 if (with_outside && on_outside_surface(at_node[k].q)) {
                     outside_here = true;
-                    if (!in_set)
+                    if (!of_set)
                         sector_dsu.unite(at_node[k].hex, outside);
                 }
-                if (!in_set)
+                if (!of_set)
                     ns.boundary.emplace_back(hs[at_node[k].hex], at_node[k].q);
-            } else if (e == k + 2 && quad_index(at_node[k].key) < 0) {
+            } else if (e == k + 2 && !in_set(at_node[k].key)) {
                 sector_dsu.unite(at_node[k].hex, at_node[k + 1].hex);
             }
             k = e;
