@@ -1,10 +1,13 @@
 // Scaled Jacobian (Verdict's definition) on hexes whose value is known in closed form.
 #include "hexdual/quality.hpp"
 
+#include "hexdual/hex_tables.hpp"
+
 #include "meshes.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -169,6 +172,51 @@ TEST(MovingCorner, IsHexJacobiansOfTheMovedHexBitForBit) {
     EXPECT_EQ(MovingCorner(d, 0).away(), -1.0);
 }
 
+// Two positions of the moving corner at once (a smoother's central differences): each lane is
+// at() of its position alone, bit for bit; a degenerate kept frame counts in both lanes.
+TEST(MovingCorner, AtTwoPositionsIsAtEachBitForBit) {
+    std::mt19937 rng(14);
+    std::uniform_real_distribution<double> jitter(-0.3, 0.3), far(-1.5, 1.5);
+    auto same = [](double x, double y) {
+        return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+    };
+    int inverted = 0, degenerate = 0;
+    for (int n = 0; n < 400; ++n) {
+        auto c = jittered_cube(rng, jitter);
+        const int k = n % 8;
+        if (n % 41 == 7) // a kept frame degenerate: corner j's, which does not hold corner k
+            for (int j = 0; j < 8; ++j) {
+                const auto& f = hex::corner_frames[j];
+                if (j != k && std::find(f.begin(), f.end(), k) == f.end()) {
+                    c[f[0]] = c[j];
+                    break;
+                }
+            }
+        const MovingCorner moving(c, k);
+        for (int m = 0; m < 5; ++m) {
+            const Vec3 x0 = shifted(c[k], rng, far), x1 = shifted(c[k], rng, far);
+            const auto two = moving.at(x0, x1);
+            const std::array<HexJacobians, 2> alone{moving.at(x0), moving.at(x1)};
+            for (int l = 0; l < 2; ++l) {
+                EXPECT_TRUE(same(two[l].min_corner, alone[l].min_corner)) << n << " " << m;
+                ASSERT_EQ(two[l].scaled.has_value(), alone[l].scaled.has_value()) << n << " " << m;
+                if (alone[l].scaled) {
+                    EXPECT_TRUE(same(*two[l].scaled, *alone[l].scaled)) << n << " " << m;
+                }
+                inverted += alone[l].min_corner <= 0;
+                degenerate += !alone[l].scaled;
+            }
+        }
+    }
+    auto d = unit_cube();
+    d[6] = d[7]; // frames away from corner 0 degenerate: every position is
+    const auto two = MovingCorner(d, 0).at(d[0], Vec3{0.1, 0.1, 0.1});
+    EXPECT_FALSE(two[0].scaled.has_value());
+    EXPECT_FALSE(two[1].scaled.has_value());
+    EXPECT_GT(inverted, 100);
+    EXPECT_GT(degenerate, 0);
+}
+
 // The batch measures two hexes per instruction; each must come out exactly as scaled_jacobian()
 // gives it alone: the same bits, inverted and degenerate hexes included, in either lane, and for
 // the odd one at the end.
@@ -224,4 +272,44 @@ TEST(ScaledJacobians, InBatchesAreScaledJacobianBitForBit) {
     EXPECT_EQ(st.measured, 1001 - 23);
     std::vector<double> too_small(3);
     EXPECT_THROW(scaled_jacobians(m, ids, too_small), std::invalid_argument);
+}
+
+// Two hexes at once (what a smoother's guard asks of a node's hexes): each lane is hex_jacobians()
+// of its hex alone, bit for bit, the smallest corner determinant as well as the scaled Jacobian,
+// with inverted and degenerate hexes in either lane.
+TEST(HexJacobians, InPairsAreHexJacobiansBitForBit) {
+    std::mt19937 rng(12);
+    Offset jitter(-0.6, 0.6);
+    std::vector<std::array<Vec3, 8>> hexes;
+    for (int n = 0; n < 400; ++n) {
+        auto c = jittered_cube(rng, jitter);
+        if (n % 37 == 4)
+            c[2] = c[1]; // degenerate
+        hexes.push_back(c);
+    }
+    auto same = [](double x, double y) {
+        return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+    };
+    int inverted = 0, degenerate = 0;
+    for (std::size_t i = 0; i + 1 < hexes.size(); ++i) { // each hex in both lanes
+        const auto pair = hex_jacobians(hexes[i], hexes[i + 1]);
+        for (std::size_t l = 0; l < 2; ++l) {
+            const HexJacobians alone = hex_jacobians(hexes[i + l]);
+            EXPECT_TRUE(same(alone.min_corner, pair[l].min_corner))
+                << "hex " << i + l << ": " << alone.min_corner << " alone, " << pair[l].min_corner
+                << " in lane " << l;
+            ASSERT_EQ(alone.scaled.has_value(), pair[l].scaled.has_value()) << "hex " << i + l;
+            if (alone.scaled) {
+                EXPECT_TRUE(same(*alone.scaled, *pair[l].scaled))
+                    << "hex " << i + l << ": " << *alone.scaled << " alone, " << *pair[l].scaled
+                    << " in lane " << l;
+            }
+            if (l == 0) {
+                degenerate += !alone.scaled;
+                inverted += alone.min_corner <= 0;
+            }
+        }
+    }
+    EXPECT_EQ(degenerate, 11); // n % 37 == 4 below 399
+    EXPECT_GT(inverted, 20);   // both signs are compared
 }

@@ -154,6 +154,51 @@ inline M2 smaller2(const Frame2& x, const Frame2& y) {
     return sx * y.lengths < sy * x.lengths;
 }
 
+// The frames of two hexes, one per lane: the worst scaled frame, whether one is degenerate, and
+// the smallest corner determinant (jacobians_of(), lane by lane).
+struct Worst2 {
+    Frame2 worst;
+    M2 degenerate;
+    D2 low;
+};
+
+// `corner(k)`: corner k's frames, computed or kept (MovingCorner), as in jacobians_of().
+template <class CornerFrame2>
+inline Worst2 worst_pair(const std::array<P2, 8>& p, CornerFrame2&& corner) {
+    std::array<P2, 3> axis{};
+    for (int e = 0; e < 12; ++e)
+        axis[hex::edge_class(e)] =
+            axis[hex::edge_class(e)] + (p[hex::edges[e][1]] - p[hex::edges[e][0]]);
+    Worst2 r{frame2(axis[0], axis[1], axis[2]), {}, D2{} + std::numeric_limits<double>::infinity()};
+    r.degenerate = r.worst.degenerate;
+    for (int k = 0; k < 8; ++k) {
+        const Frame2 fr = corner(k);
+        r.degenerate |= fr.degenerate;
+        r.low = pick(fr.det < r.low, fr.det, r.low); // std::min(low, det)
+        const M2 s = smaller2(fr, r.worst);
+        r.worst.det = pick(s, fr.det, r.worst.det);
+        r.worst.lengths = pick(s, fr.lengths, r.worst.lengths);
+    }
+    return r;
+}
+
+inline Worst2 worst_pair(const std::array<P2, 8>& p) {
+    return worst_pair(p, [&p](int k) {
+        const auto& f = hex::corner_frames[k];
+        return frame2(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
+    });
+}
+
+std::array<HexJacobians, 2> unpack(const Worst2& w) {
+    std::array<HexJacobians, 2> r;
+    for (int l = 0; l < 2; ++l) {
+        r[l].min_corner = w.low[l];
+        if (!w.degenerate[l])
+            r[l].scaled = w.worst.det[l] / std::sqrt(w.worst.lengths[l]);
+    }
+    return r;
+}
+
 // scaled_jacobian() of hexes h0 and h1 into out[0] and out[1], NaN for a degenerate one.
 void scaled_pair(const Vec3* points, const Hex& h0, const Hex& h1, double* out) {
     std::array<P2, 8> p;
@@ -161,26 +206,38 @@ void scaled_pair(const Vec3* points, const Hex& h0, const Hex& h1, double* out) 
         const Vec3 &u = points[h0[i]], &v = points[h1[i]];
         p[i] = {D2{u.x, v.x}, D2{u.y, v.y}, D2{u.z, v.z}};
     }
-    std::array<P2, 3> axis{};
-    for (int e = 0; e < 12; ++e)
-        axis[hex::edge_class(e)] =
-            axis[hex::edge_class(e)] + (p[hex::edges[e][1]] - p[hex::edges[e][0]]);
-    Frame2 worst = frame2(axis[0], axis[1], axis[2]);
-    M2 degenerate = worst.degenerate;
-    for (int k = 0; k < 8; ++k) {
-        const auto& f = hex::corner_frames[k];
-        const Frame2 fr = frame2(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
-        degenerate |= fr.degenerate;
-        const M2 s = smaller2(fr, worst);
-        worst.det = pick(s, fr.det, worst.det);
-        worst.lengths = pick(s, fr.lengths, worst.lengths);
-    }
+    const Worst2 w = worst_pair(p);
     for (int l = 0; l < 2; ++l)
-        out[l] = degenerate[l] ? std::numeric_limits<double>::quiet_NaN()
-                               : worst.det[l] / std::sqrt(worst.lengths[l]);
+        out[l] = w.degenerate[l] ? std::numeric_limits<double>::quiet_NaN()
+                                 : w.worst.det[l] / std::sqrt(w.worst.lengths[l]);
 }
 
 } // namespace
+
+std::array<HexJacobians, 2> hex_jacobians(const std::array<Vec3, 8>& c0,
+                                          const std::array<Vec3, 8>& c1) {
+    std::array<P2, 8> p;
+    for (int i = 0; i < 8; ++i)
+        p[i] = {D2{c0[i].x, c1[i].x}, D2{c0[i].y, c1[i].y}, D2{c0[i].z, c1[i].z}};
+    return unpack(worst_pair(p));
+}
+
+std::array<HexJacobians, 2> MovingCorner::at(Vec3 x0, Vec3 x1) const {
+    std::array<P2, 8> p;
+    for (int i = 0; i < 8; ++i)
+        p[i] = {D2{p_[i].x, p_[i].x}, D2{p_[i].y, p_[i].y}, D2{p_[i].z, p_[i].z}};
+    p[corner_] = {D2{x0.x, x1.x}, D2{x0.y, x1.y}, D2{x0.z, x1.z}};
+    return unpack(worst_pair(p, [&](int k) {
+        if (moves_[k]) {
+            const auto& f = hex::corner_frames[k];
+            return frame2(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
+        }
+        const M2 degenerate = M2{} - (fixed_[k].degenerate ? 1 : 0); // (all ones when true)
+        // (Copied into both lanes: 0 + x would turn a -0 into +0.)
+        const Fixed& fx = fixed_[k];
+        return Frame2{D2{fx.det, fx.det}, D2{fx.lengths, fx.lengths}, degenerate};
+    }));
+}
 
 void scaled_jacobians(const HexMesh& mesh, std::span<const Index> hexes, std::span<double> out) {
     if (out.size() < hexes.size())

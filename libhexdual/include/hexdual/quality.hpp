@@ -28,6 +28,9 @@ struct HexJacobians {
     double min_corner = 0;
 };
 HexJacobians hex_jacobians(const std::array<Vec3, 8>& corners);
+// Two hexes at once (a lane each of the same vector operations): each bit for bit the above.
+std::array<HexJacobians, 2> hex_jacobians(const std::array<Vec3, 8>& corners0,
+                                          const std::array<Vec3, 8>& corners1);
 
 // One corner of a hex moving, the other seven fixed (a smoother trying positions for a node):
 // at(x) is hex_jacobians() of the hex with that corner at x, bit for bit, without computing
@@ -36,6 +39,8 @@ class MovingCorner {
 public:
     MovingCorner(const std::array<Vec3, 8>& corners, int corner);
     HexJacobians at(Vec3 x) const;
+    // at(x0) and at(x1) at once (a lane each), bit for bit.
+    std::array<HexJacobians, 2> at(Vec3 x0, Vec3 x1) const;
     // scaled_jacobian_away_from(corners, corner), bit for bit, from the fixed frames.
     double away() const;
 

@@ -35,13 +35,34 @@ struct Smoother {
           fresh(qh.size(), 0) {}
 
     double hex_quality(Index h) {
-        if (!fresh[h]) {
-            const HexJacobians j = hex_jacobians(mesh.corners(h));
-            qh[h] = quality(j.scaled);
-            inverted[h] = !(j.min_corner > 0);
-            fresh[h] = 1;
-        }
+        if (!fresh[h])
+            keep(h, hex_jacobians(mesh.corners(h)));
         return qh[h];
+    }
+
+    // hex_quality() of each of `hs` not up to date, two at a time: the same values.
+    void refresh(std::span<const Index> hs) {
+        Index pending = -1;
+        for (Index h : hs) {
+            if (fresh[h] || !mesh.alive(h))
+                continue;
+            if (pending < 0) {
+                pending = h;
+                continue;
+            }
+            const auto j = hex_jacobians(mesh.corners(pending), mesh.corners(h));
+            keep(pending, j[0]);
+            keep(h, j[1]);
+            pending = -1;
+        }
+        if (pending >= 0)
+            hex_quality(pending);
+    }
+
+    void keep(Index h, const HexJacobians& j) {
+        qh[h] = quality(j.scaled);
+        inverted[h] = !(j.min_corner > 0);
+        fresh[h] = 1;
     }
 
     bool is_inverted(Index h) {
@@ -88,6 +109,7 @@ struct Smoother {
 
     // Smallest scaled Jacobian of the hexes at v as they are.
     double local(Index v, Index* worst = nullptr) {
+        refresh(mesh.hexes_of_node(v));
         double m = 2;
         for (Index h : mesh.hexes_of_node(v)) {
             const double q = hex_quality(h);
@@ -104,21 +126,36 @@ struct Smoother {
     // the first that does not, trying hex `first` (v's worst, the likeliest to fail) before the
     // others.
     // (`first_moving`: hex `first` with v free, if at hand.)
+    // (The others are measured two at a time, and taken in order: the same hexes recorded, and
+    // the same answer, as one at a time.)
     bool all_above(Index v, Vec3 p, double floor, Index first, Measured& out,
                    const MovingCorner* first_moving) const {
         out.count = 0;
-        auto above = [&](Index h) {
-            const HexJacobians j =
-                h == first && first_moving ? first_moving->at(p) : jacobians_with(h, v, p);
+        auto above = [&](Index h, const HexJacobians& j) {
             out.add(h, j);
             return quality(j.scaled) > floor;
         };
-        if (first >= 0 && !above(first))
+        if (first >= 0 &&
+            !above(first, first_moving ? first_moving->at(p) : jacobians_with(first, v, p)))
             return false;
-        for (Index h : mesh.hexes_of_node(v))
-            if (h != first && !above(h))
+        const auto hs = mesh.hexes_of_node(v);
+        Index pending = -1; // a hex waiting for a second one
+        for (Index h : hs) {
+            if (h == first)
+                continue;
+            if (pending < 0) {
+                pending = h;
+                continue;
+            }
+            auto c0 = mesh.corners(pending), c1 = mesh.corners(h);
+            c0[mesh.local_corner(pending, v)] = p;
+            c1[mesh.local_corner(h, v)] = p;
+            const auto j = hex_jacobians(c0, c1);
+            if (!above(pending, j[0]) || !above(h, j[1]))
                 return false;
-        return true;
+            pending = -1;
+        }
+        return pending < 0 || above(pending, jacobians_with(pending, v, p));
     }
 
     void move(Index v, Vec3 p) {
@@ -244,10 +281,12 @@ struct Smoother {
         if (!(L > 0))
             return false;
         const double h = 1e-4 * L;
-        auto q = [&](Vec3 x) { return quality(wm.at(x).scaled); };
-        const Vec3 g{(q(p + Vec3{h, 0, 0}) - q(p - Vec3{h, 0, 0})) / (2 * h),
-                     (q(p + Vec3{0, h, 0}) - q(p - Vec3{0, h, 0})) / (2 * h),
-                     (q(p + Vec3{0, 0, h}) - q(p - Vec3{0, 0, h})) / (2 * h)};
+        // (Central differences, both sides of an axis at once.)
+        auto slope = [&](Vec3 d) {
+            const auto j = wm.at(p + d, p - d);
+            return (quality(j[0].scaled) - quality(j[1].scaled)) / (2 * h);
+        };
+        const Vec3 g{slope({h, 0, 0}), slope({0, h, 0}), slope({0, 0, h})};
         const double gn = norm(g);
         if (!(gn > 0))
             return false;
@@ -552,6 +591,7 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
     Smoother s{mesh};
     // (From the cache: a hex is measured again only after one of its nodes has moved.)
     auto measure = [&](double& mn, Index& inverted, Index* first_bad = nullptr) {
+        s.refresh(hexes);
         mn = 2;
         inverted = 0;
         for (Index h : hexes) {
@@ -656,6 +696,7 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
                         put(candidate, w, 1);
             };
             std::fill(candidate.begin(), candidate.end(), 0);
+            s.refresh(hexes);
             for (Index h : hexes)
                 if (mesh.alive(h))
                     nominate(h);
@@ -771,13 +812,21 @@ void finish_operation(EditableMesh& mesh, EditResult& r, const OpOptions& option
                 }
         std::sort(around.begin(), around.end());
         worst = 2;
-        for (Index h : around) {
-            const HexJacobians j = hex_jacobians(mesh.corners(h));
+        auto bad = [&](const HexJacobians& j) {
             const double q = quality(j.scaled);
             worst = std::min(worst, q);
-            if (!(j.min_corner > 0 && q > 0))
-                return h;
+            return !(j.min_corner > 0 && q > 0);
+        };
+        std::size_t k = 0;
+        for (; k + 2 <= around.size(); k += 2) { // (two at a time, taken in order)
+            const auto j = hex_jacobians(mesh.corners(around[k]), mesh.corners(around[k + 1]));
+            if (bad(j[0]))
+                return around[k];
+            if (bad(j[1]))
+                return around[k + 1];
         }
+        if (k < around.size() && bad(hex_jacobians(mesh.corners(around[k]))))
+            return around[k];
         return Index{-1};
     };
     if (options.smooth) {
