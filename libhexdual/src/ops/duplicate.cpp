@@ -92,30 +92,36 @@ struct NodeSectors {
 class NodeTable {
 public:
     explicit NodeTable(const std::vector<SidedQuad>& quads) {
-        std::vector<std::pair<Index, int>> at; // (node, quad), by node
+        std::vector<std::pair<Index, int>> at; // (node, corner 4 i + k of the set's quads), by node
         at.reserve(4 * quads.size());
         for (int i = 0; i < static_cast<int>(quads.size()); ++i)
-            for (Index v : quads[i].nodes)
-                at.emplace_back(v, i);
+            for (int k = 0; k < 4; ++k)
+                at.emplace_back(quads[i].nodes[k], 4 * i + k);
         std::sort(at.begin(), at.end());
-        quads_.reserve(at.size());
+        corners_.reserve(at.size());
+        entry_of_.resize(at.size());
         for (std::size_t k = 0; k < at.size(); ++k) {
             if (k == 0 || at[k].first != at[k - 1].first) {
                 ids_.push_back(at[k].first);
-                start_.push_back(quads_.size());
+                start_.push_back(corners_.size());
             }
-            quads_.push_back(at[k].second);
+            corners_.push_back(at[k].second);
+            entry_of_[static_cast<std::size_t>(at[k].second)] = ids_.size() - 1;
         }
-        start_.push_back(quads_.size());
+        start_.push_back(corners_.size());
         entries_.resize(ids_.size());
         for (std::size_t k = 0; k < ids_.size(); ++k)
             entries_[k].first = ids_[k];
     }
     std::size_t size() const { return ids_.size(); }
     std::pair<Index, NodeSectors>& entry(std::size_t k) { return entries_[k]; }
-    // The quads of the set that have the k-th node (a quad with the node twice comes twice).
-    std::span<const int> quads_at(std::size_t k) const {
-        return {quads_.data() + start_[k], start_[k + 1] - start_[k]};
+    // The corners 4 i + k of the set's quads at the k-th node (quad i's node k is that node).
+    std::span<const int> corners_at(std::size_t k) const {
+        return {corners_.data() + start_[k], start_[k + 1] - start_[k]};
+    }
+    // Quad i's node k, without a search.
+    NodeSectors& of_corner(int i, int k) {
+        return entries_[entry_of_[static_cast<std::size_t>(4 * i + k)]].second;
     }
     auto begin() { return entries_.begin(); }
     auto end() { return entries_.end(); }
@@ -133,8 +139,9 @@ private:
     }
     std::vector<Index> ids_; // (searched: the entries themselves are large)
     std::vector<std::pair<Index, NodeSectors>> entries_;
-    std::vector<std::size_t> start_; // per node: where its quads begin in quads_
-    std::vector<int> quads_;
+    std::vector<std::size_t> start_; // per node: where its corners begin in corners_
+    std::vector<int> corners_;
+    std::vector<std::size_t> entry_of_; // per corner 4 i + k: its node's entry
 };
 
 // The quads of the set at each of its edges, edges ascending by key and each edge's quads in the
@@ -289,9 +296,10 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
     for (std::size_t kn = 0; kn < nodes.size(); ++kn) {
         auto& [v, ns] = nodes.entry(kn);
         // A face at v is in the set if one of the set's few quads at v is that face.
-        const auto here = nodes.quads_at(kn);
+        const auto here = nodes.corners_at(kn);
         auto in_set = [&](const PackedQuad& key) {
-            return std::any_of(here.begin(), here.end(), [&](int i) { return packed[i] == key; });
+            return std::any_of(here.begin(), here.end(),
+                               [&](int corner) { return packed[corner / 4] == key; });
         };
         const auto& hs = mesh.hexes_of_node(v);
         const int outside = static_cast<int>(hs.size()); // (its element in the union-find)
@@ -793,8 +801,9 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
     for (int i = 0; i < static_cast<int>(quads.size()); ++i) {
         if (!doubled[patches.find(i)])
             continue;
-        for (Index v : quads[i].nodes) {
-            auto& ns = nodes.at(v);
+        for (int k = 0; k < 4; ++k) {
+            const Index v = quads[i].nodes[k];
+            auto& ns = nodes.of_corner(i, k);
             if (ns.middle >= 0)
                 continue;
             ns.middle = base + static_cast<Index>(plan.new_nodes.size());
@@ -834,7 +843,7 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
         const auto& q = quads[i];
         std::array<Index, 4> s0, s1, mid;
         for (int k = 0; k < 4; ++k) {
-            const auto& ns = nodes.at(q.nodes[k]);
+            const auto& ns = nodes.of_corner(i, k);
             s0[k] = ns.instance[ns.of.at(q.h0)];
             s1[k] = ns.instance[ns.of.at(q.h1)];
             mid[k] = ns.middle;
