@@ -416,11 +416,23 @@ std::vector<Vec3> carry_in(EditableMesh& m, Smoother& s, const std::vector<Index
                     seen[h] = 1;
                     around.push_back(h);
                 }
-    auto worst = [&] {
+    auto worst = [&] { // (two hexes at a time: the same minimum)
         double q = 2;
-        for (Index h : around)
-            if (m.alive(h))
-                q = std::min(q, quality(scaled_jacobian(m.corners(h))));
+        Index pending = -1;
+        for (Index h : around) {
+            if (!m.alive(h))
+                continue;
+            if (pending < 0) {
+                pending = h;
+                continue;
+            }
+            const auto j = hex_jacobians(m.corners(pending), m.corners(h));
+            q = std::min(q, quality(j[0].scaled));
+            q = std::min(q, quality(j[1].scaled));
+            pending = -1;
+        }
+        if (pending >= 0)
+            q = std::min(q, quality(scaled_jacobian(m.corners(pending))));
         return q;
     };
     // The displacement spreads by edges: each node takes the mean of its neighbours'. Where that
@@ -549,6 +561,7 @@ std::vector<Vec3> carry_in(EditableMesh& m, Smoother& s, const std::vector<Index
             s.move(movable[i], target[i]);
         const auto [q0, q1] = in_halves(around.size(), [&](std::size_t from, std::size_t to) {
             double q = 2;
+            s.refresh(std::span(around).subspan(from, to - from));
             for (std::size_t k = from; k < to; ++k)
                 if (m.alive(around[k]))
                     q = std::min(q, s.hex_quality(around[k]));
