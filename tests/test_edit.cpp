@@ -227,11 +227,12 @@ TEST(Edit, TheHexesAtANodeKeepTheirOrderInPlaceAndPastEight) {
     EXPECT_EQ(std::vector<Index>(back.begin(), back.end()), std::vector<Index>{0});
 }
 
-// The table of the original quads' surfaces (EditableMesh::quad_surface's first look-up): a quad
-// is found by its nodes in any order, the first surface given for it stays, a quad never added
-// is not found, and it keeps every quad when it grows past the room reserved.
-TEST(QuadSurfaces, FindsEachQuadByItsNodesInAnyOrderAndKeepsTheFirstSurface) {
-    detail::QuadSurfaces t;
+// The table of the original quads' surfaces (EditableMesh::quad_surface's first look-up) and of
+// the boundary quads' ids (classify()): a quad is found by its nodes in any order, the first
+// value given for it stays, a quad never added is not found, and it keeps every quad when it
+// grows past the room reserved.
+TEST(QuadTable, FindsEachQuadByItsNodesInAnyOrderAndKeepsTheFirstValue) {
+    detail::QuadTable t;
     EXPECT_EQ(t.find(QuadKey({0, 1, 2, 3})), nullptr); // (empty: no room yet)
     t.reserve(10);
     for (Index i = 0; i < 1000; ++i) // far past the room reserved

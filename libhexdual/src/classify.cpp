@@ -1,6 +1,7 @@
 #include "hexdual/classify.hpp"
 
 #include "hexdual/detail/disjoint_sets.hpp"
+#include "hexdual/edit.hpp" // detail::QuadTable
 
 #include <algorithm>
 #include <numbers>
@@ -62,31 +63,29 @@ std::vector<std::array<Index, 2>> boundary_edge_quads(const Topology& topo) {
 
 using detail::DisjointSets;
 
-Quad sorted(Quad q) {
-    std::sort(q.begin(), q.end());
-    return q;
-}
-
 // Surfaces: the file's tags, then feature-angle regions over the quads it left untagged.
 void assign_surfaces(const HexMesh& mesh, const Topology& topo, double cos_feature,
                      const std::vector<std::array<Index, 2>>& edge_quads, Classification& c) {
     c.quad_surface.assign(static_cast<std::size_t>(topo.num_quads()), -1);
     std::vector<bool> tagged(c.quad_surface.size(), false);
     std::int32_t next_id = 1;
-    // The tags are looked up among the boundary quads, sorted by their sorted nodes: a binary
-    // search each, where Topology::find_quad() would compare the quads of every hex at a node.
-    std::vector<std::pair<std::array<Index, 4>, Index>> boundary;
-    if (!mesh.surface_quads.empty())
+    // The tags are looked up among the boundary quads by their nodes, in a hash table (the
+    // lowest-numbered of quads with the same nodes, as a search of them sorted would find),
+    // where Topology::find_quad() would compare the quads of every hex at a node.
+    detail::QuadTable boundary;
+    if (!mesh.surface_quads.empty()) {
+        std::size_t n = 0;
+        for (Index q = 0; q < topo.num_quads(); ++q)
+            n += topo.is_boundary_quad(q) ? 1 : 0;
+        boundary.reserve(n);
         for (Index q = 0; q < topo.num_quads(); ++q)
             if (topo.is_boundary_quad(q))
-                boundary.emplace_back(sorted(topo.quad_nodes(q)), q);
-    std::sort(boundary.begin(), boundary.end());
+                boundary.emplace(QuadKey(topo.quad_nodes(q)), q);
+    }
     for (const auto& sq : mesh.surface_quads) {
-        const std::pair<std::array<Index, 4>, Index> key{sorted(sq.nodes), -1};
-        const auto it = std::lower_bound(boundary.begin(), boundary.end(), key);
-        if (it != boundary.end() && it->first == key.first) {
-            c.quad_surface[it->second] = sq.surface;
-            tagged[it->second] = true;
+        if (const std::int32_t* q = boundary.find(QuadKey(sq.nodes))) {
+            c.quad_surface[*q] = sq.surface;
+            tagged[*q] = true;
         }
         next_id = std::max(next_id, sq.surface + 1);
     }

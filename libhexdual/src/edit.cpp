@@ -188,7 +188,7 @@ bool EditableMesh::is_boundary_edge(Index a, Index b) const {
     return false;
 }
 
-void detail::QuadSurfaces::reserve(std::size_t n) {
+void detail::QuadTable::reserve(std::size_t n) {
     std::size_t capacity = 16;
     int bits = 4;
     while (capacity < 2 * n) {
@@ -204,11 +204,11 @@ void detail::QuadSurfaces::reserve(std::size_t n) {
     for (const Slot& s : old)
         if (s.n[0] >= 0) {
             QuadKey k(s.n); // (already sorted: the network leaves it as it is)
-            emplace(k, s.surface);
+            emplace(k, s.value);
         }
 }
 
-void detail::QuadSurfaces::emplace(const QuadKey& k, std::int32_t surface) {
+void detail::QuadTable::emplace(const QuadKey& k, std::int32_t value) {
     if (2 * (size_ + 1) > slots_.size())
         reserve(2 * (size_ + 1));
     const std::size_t mask = slots_.size() - 1;
@@ -216,7 +216,7 @@ void detail::QuadSurfaces::emplace(const QuadKey& k, std::int32_t surface) {
         Slot& s = slots_[i];
         if (s.n[0] < 0) {
             s.n = k.n;
-            s.surface = surface;
+            s.value = value;
             ++size_;
             return;
         }
@@ -225,7 +225,7 @@ void detail::QuadSurfaces::emplace(const QuadKey& k, std::int32_t surface) {
     }
 }
 
-const std::int32_t* detail::QuadSurfaces::find(const QuadKey& k) const {
+const std::int32_t* detail::QuadTable::find(const QuadKey& k) const {
     if (slots_.empty())
         return nullptr;
     const std::size_t mask = slots_.size() - 1;
@@ -234,7 +234,7 @@ const std::int32_t* detail::QuadSurfaces::find(const QuadKey& k) const {
         if (s.n[0] < 0)
             return nullptr;
         if (s.n == k.n)
-            return &s.surface;
+            return &s.value;
     }
 }
 

@@ -56,22 +56,22 @@ struct QuadKeyHash {
     }
 };
 namespace detail {
-// Quads' surfaces by their sorted nodes, in a flat table with open addressing: looked up for
-// every face a scan of the interface or a pillow plan meets (a hash map's node per quad and its
-// bucket division cost more), and never iterated.
-class QuadSurfaces {
+// A number per quad (a surface, a quad id) by its sorted nodes, in a flat table with open
+// addressing: looked up for every face a scan of the interface or a pillow plan meets (a hash
+// map's node per quad and its bucket division cost more), and never iterated.
+class QuadTable {
 public:
     // Room for n quads (the table stays at most half full).
     void reserve(std::size_t n);
-    // Adds k's surface, unless k is in already (then the first stays, as with emplace()).
-    void emplace(const QuadKey& k, std::int32_t surface);
-    // k's surface, or null.
+    // Adds k's value, unless k is in already (then the first stays, as with emplace()).
+    void emplace(const QuadKey& k, std::int32_t value);
+    // k's value, or null.
     const std::int32_t* find(const QuadKey& k) const;
 
 private:
     struct Slot {
         std::array<Index, 4> n{-1, -1, -1, -1}; // n[0] < 0: empty (node ids are not negative)
-        std::int32_t surface = -1;
+        std::int32_t value = -1;
     };
     std::size_t home(const QuadKey& k) const {
         return (QuadKeyHash{}(k)*0x9e3779b97f4a7c15ull) >> shift_;
@@ -276,7 +276,7 @@ private:
     std::vector<Entity> entity_;
     Classification cls_;
     std::unique_ptr<BoundaryGeometry> geometry_;
-    detail::QuadSurfaces original_quad_surface_;
+    detail::QuadTable original_quad_surface_;
     std::map<std::int32_t, std::string> block_names_, surface_names_;
     bool had_surface_tags_ = false;
 

@@ -47,7 +47,9 @@ void build_region(Side& side, int layers) {
             for (Index v : sq.nodes)
                 mark[v] = 1;
     side.in_region.assign(nh, 0);
-    std::vector<int> layer_of(nh, 0);
+    // The region's hexes with their layers, ascending: each layer's come ascending from its scan
+    // and are merged in (no per-hex table of layers over the whole input, nor a last scan).
+    std::vector<std::pair<Index, int>> reached;
     side.exhausted = false;
     for (int layer = 0; layer < layers; ++layer) {
         std::vector<Index> fresh;
@@ -64,13 +66,15 @@ void build_region(Side& side, int layers) {
             side.exhausted = true;
             break;
         }
+        const auto before = static_cast<std::ptrdiff_t>(reached.size());
         for (Index h : fresh) {
             side.in_region[h] = 1;
-            layer_of[h] = layer + 1;
+            reached.emplace_back(h, layer + 1);
             for (Index v : in.hexes[h])
                 if (mark[v] == 0)
                     mark[v] = 2;
         }
+        std::inplace_merge(reached.begin(), reached.begin() + before, reached.end());
         for (Index h : fresh)
             for (Index v : in.hexes[h])
                 if (mark[v] == 2)
@@ -78,11 +82,12 @@ void build_region(Side& side, int layers) {
     }
     side.region.clear();
     side.hex_layer.clear();
-    for (Index h = 0; h < nh; ++h)
-        if (side.in_region[h]) {
-            side.region.push_back(h);
-            side.hex_layer.push_back(layer_of[h]);
-        }
+    side.region.reserve(reached.size());
+    side.hex_layer.reserve(reached.size());
+    for (const auto& [h, layer] : reached) {
+        side.region.push_back(h);
+        side.hex_layer.push_back(layer);
+    }
 
     HexMesh sub;
     std::vector<Index> to_sub(nn, -1);
