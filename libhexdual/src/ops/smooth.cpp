@@ -22,6 +22,30 @@ double quality(const std::optional<double>& q) {
     return q ? *q : -1.0;
 }
 
+// Measures the hexes of `hs` that `take` accepts two at a time (hex_jacobians() of a pair, each
+// bit for bit its hex's alone), in their order, `corners(h)` giving each one's corners: `use(h,
+// jacobians)` takes them one by one and returns false to stop there, and then so does this.
+// (Inlined: the smoothing calls it for every node it tries, and as a call, with its corners
+// passed through memory, it made the smoothing 6-18 % slower.)
+template <class Take, class Corners, class Use>
+[[gnu::always_inline]] inline bool measure_in_pairs(std::span<const Index> hs, Take&& take,
+                                                    Corners&& corners, Use&& use) {
+    Index pending = -1; // a hex waiting for a second one
+    for (Index h : hs) {
+        if (!take(h))
+            continue;
+        if (pending < 0) {
+            pending = h;
+            continue;
+        }
+        const auto j = hex_jacobians(corners(pending), corners(h));
+        if (!use(pending, j[0]) || !use(h, j[1]))
+            return false;
+        pending = -1;
+    }
+    return pending < 0 || use(pending, hex_jacobians(corners(pending)));
+}
+
 struct Smoother {
     EditableMesh& mesh;
     std::vector<Index> nb; // scratch: the edge neighbours of the node being moved
@@ -42,21 +66,13 @@ struct Smoother {
 
     // hex_quality() of each of `hs` not up to date, two at a time: the same values.
     void refresh(std::span<const Index> hs) {
-        Index pending = -1;
-        for (Index h : hs) {
-            if (fresh[h] || !mesh.alive(h))
-                continue;
-            if (pending < 0) {
-                pending = h;
-                continue;
-            }
-            const auto j = hex_jacobians(mesh.corners(pending), mesh.corners(h));
-            keep(pending, j[0]);
-            keep(h, j[1]);
-            pending = -1;
-        }
-        if (pending >= 0)
-            hex_quality(pending);
+        measure_in_pairs(
+            hs, [&](Index h) { return !fresh[h] && mesh.alive(h); },
+            [&](Index h) { return mesh.corners(h); },
+            [&](Index h, const HexJacobians& j) {
+                keep(h, j);
+                return true;
+            });
     }
 
     void keep(Index h, const HexJacobians& j) {
@@ -138,24 +154,14 @@ struct Smoother {
         if (first >= 0 &&
             !above(first, first_moving ? first_moving->at(p) : jacobians_with(first, v, p)))
             return false;
-        const auto hs = mesh.hexes_of_node(v);
-        Index pending = -1; // a hex waiting for a second one
-        for (Index h : hs) {
-            if (h == first)
-                continue;
-            if (pending < 0) {
-                pending = h;
-                continue;
-            }
-            auto c0 = mesh.corners(pending), c1 = mesh.corners(h);
-            c0[mesh.local_corner(pending, v)] = p;
-            c1[mesh.local_corner(h, v)] = p;
-            const auto j = hex_jacobians(c0, c1);
-            if (!above(pending, j[0]) || !above(h, j[1]))
-                return false;
-            pending = -1;
-        }
-        return pending < 0 || above(pending, jacobians_with(pending, v, p));
+        return measure_in_pairs(
+            mesh.hexes_of_node(v), [&](Index h) { return h != first; },
+            [&](Index h) {
+                auto c = mesh.corners(h);
+                c[mesh.local_corner(h, v)] = p;
+                return c;
+            },
+            above);
     }
 
     void move(Index v, Vec3 p) {
@@ -416,23 +422,14 @@ std::vector<Vec3> carry_in(EditableMesh& m, Smoother& s, const std::vector<Index
                     seen[h] = 1;
                     around.push_back(h);
                 }
-    auto worst = [&] { // (two hexes at a time: the same minimum)
+    auto worst = [&] {
         double q = 2;
-        Index pending = -1;
-        for (Index h : around) {
-            if (!m.alive(h))
-                continue;
-            if (pending < 0) {
-                pending = h;
-                continue;
-            }
-            const auto j = hex_jacobians(m.corners(pending), m.corners(h));
-            q = std::min(q, quality(j[0].scaled));
-            q = std::min(q, quality(j[1].scaled));
-            pending = -1;
-        }
-        if (pending >= 0)
-            q = std::min(q, quality(scaled_jacobian(m.corners(pending))));
+        measure_in_pairs(
+            around, [&](Index h) { return m.alive(h); }, [&](Index h) { return m.corners(h); },
+            [&](Index, const HexJacobians& j) {
+                q = std::min(q, quality(j.scaled));
+                return true;
+            });
         return q;
     };
     // The displacement spreads by edges: each node takes the mean of its neighbours'. Where that
@@ -825,22 +822,17 @@ void finish_operation(EditableMesh& mesh, EditResult& r, const OpOptions& option
                 }
         std::sort(around.begin(), around.end());
         worst = 2;
-        auto bad = [&](const HexJacobians& j) {
-            const double q = quality(j.scaled);
-            worst = std::min(worst, q);
-            return !(j.min_corner > 0 && q > 0);
-        };
-        std::size_t k = 0;
-        for (; k + 2 <= around.size(); k += 2) { // (two at a time, taken in order)
-            const auto j = hex_jacobians(mesh.corners(around[k]), mesh.corners(around[k + 1]));
-            if (bad(j[0]))
-                return around[k];
-            if (bad(j[1]))
-                return around[k + 1];
-        }
-        if (k < around.size() && bad(hex_jacobians(mesh.corners(around[k]))))
-            return around[k];
-        return Index{-1};
+        Index bad = -1;
+        measure_in_pairs(
+            around, [](Index) { return true; }, [&](Index h) { return mesh.corners(h); },
+            [&](Index h, const HexJacobians& j) {
+                const double q = quality(j.scaled);
+                worst = std::min(worst, q);
+                if (!(j.min_corner > 0 && q > 0))
+                    bad = h;
+                return bad < 0;
+            });
+        return bad;
     };
     if (options.smooth) {
         // The smoother measures the same hexes last; its figures are taken as they are.
