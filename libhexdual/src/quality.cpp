@@ -154,6 +154,12 @@ inline M2 smaller2(const Frame2& x, const Frame2& y) {
     return sx * y.lengths < sy * x.lengths;
 }
 
+// Corner k's frame of both hexes (corner_frame(), lane by lane).
+inline Frame2 corner_frame2(const std::array<P2, 8>& p, int k) {
+    const auto& f = hex::corner_frames[k];
+    return frame2(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
+}
+
 // The frames of two hexes, one per lane: the worst scaled frame, whether one is degenerate, and
 // the smallest corner determinant (jacobians_of(), lane by lane).
 struct Worst2 {
@@ -183,10 +189,7 @@ inline Worst2 worst_pair(const std::array<P2, 8>& p, CornerFrame2&& corner) {
 }
 
 inline Worst2 worst_pair(const std::array<P2, 8>& p) {
-    return worst_pair(p, [&p](int k) {
-        const auto& f = hex::corner_frames[k];
-        return frame2(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
-    });
+    return worst_pair(p, [&p](int k) { return corner_frame2(p, k); });
 }
 
 std::array<HexJacobians, 2> unpack(const Worst2& w) {
@@ -228,10 +231,8 @@ std::array<HexJacobians, 2> MovingCorner::at(Vec3 x0, Vec3 x1) const {
         p[i] = {D2{p_[i].x, p_[i].x}, D2{p_[i].y, p_[i].y}, D2{p_[i].z, p_[i].z}};
     p[corner_] = {D2{x0.x, x1.x}, D2{x0.y, x1.y}, D2{x0.z, x1.z}};
     return unpack(worst_pair(p, [&](int k) {
-        if (moves_[k]) {
-            const auto& f = hex::corner_frames[k];
-            return frame2(p[f[0]] - p[k], p[f[1]] - p[k], p[f[2]] - p[k]);
-        }
+        if (moves_[k])
+            return corner_frame2(p, k);
         const M2 degenerate = M2{} - (fixed_[k].degenerate ? 1 : 0); // (all ones when true)
         // (Copied into both lanes: 0 + x would turn a -0 into +0.)
         const Fixed& fx = fixed_[k];
