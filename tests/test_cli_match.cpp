@@ -124,9 +124,9 @@ TEST(CliMatch, CannotMatchExitsThreeAndWritesNothing) {
 // until B is changed through (depth 4: its region is all of it), then by ones with two, three
 // and four times the derived gamma. The message lists them, and advises only what was not tried:
 // A alone.
-// Every attempt leaves 12 chords unpaired but the second: B alone would give up all 14 of its
-// extra chords within its region of 5 layers, a layer sheet each, so it stops at once. The first
-// is the one reported.
+// Every attempt leaves 12 chords unpaired but the second: B alone gives up its extra chords
+// within its region, two at a time through one layer sheet (two column collapses and one
+// extraction, the two operations allowed), and leaves 10. That one is reported.
 TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
     Dir dir;
     const auto r = run("match " + (resources / "plate-21x24.msh").string() + " " +
@@ -134,12 +134,12 @@ TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
                        " --modify both --max-operations 2 --report " + (dir / "r.json"));
     EXPECT_EQ(r.code, 3) << r.out;
     EXPECT_NE(r.out.find("Attempts: 1: both sides, depth 2, 12 chord(s) unpaired; 2: B only, "
-                         "depth 2, 14 chord(s) unpaired; 3: B only, depth 4, 12 chord(s) "
+                         "depth 2, 10 chord(s) unpaired; 3: B only, depth 4, 12 chord(s) "
                          "unpaired (changed through); 4: B only, depth 4, gamma 1.14, 12 "
                          "chord(s) unpaired (changed through); 5: B only, depth 4, gamma 1.71, "
                          "12 chord(s) unpaired (changed through); 6: B only, depth 4, gamma "
                          "2.29, 12 chord(s) unpaired (changed through). The chords above are "
-                         "attempt 1's"),
+                         "attempt 2's, which left the fewest unpaired."),
               std::string::npos)
         << r.out;
     EXPECT_NE(r.out.find("Try --modify a (the retries changed only B), or a --gamma larger than "
@@ -158,9 +158,10 @@ TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
     // No dice left as many chords unpaired as before it, so no attempt is made without them.
     for (const auto& a : j["attempts"])
         EXPECT_TRUE(a["repeat_fruitless_dice"].get<bool>());
-    EXPECT_EQ(j["attempt_reported"], 0);
-    EXPECT_EQ(j["modify"], "both");
+    EXPECT_EQ(j["attempt_reported"], 1);
+    EXPECT_EQ(j["modify"], "b");
     EXPECT_EQ(j["depth"], 2);
+    EXPECT_EQ(j["unmatched"].size(), 10u);
 }
 
 // The paved 0.85 face against the mapped 10 x 10 one, no deeper than 4 layers: the retries

@@ -1246,38 +1246,89 @@ TEST(Match, AGradedPlateStillGetsExactlyTheMissingChords) {
     }
 }
 
-// Only the stiffener changing, it must give up 8 + 6 chords. At depth 2 its region (5 of its 6
-// layers) is not all of it, and each chord would go through a layer sheet of its own (Figure
-// 17), a layer of the interface's quads diced in for it: 14 of them turned 5,220 hexes into
-// 12,684 at a minimum of 0.017. Such an attempt stops before any operation, saying why; the
-// next, at depth 4, takes the 14 sheets out whole.
-TEST(Match, AMappedSideGivingUpMoreChordsThanItsRegionHasLayersGoesDeeper) {
-    const HexMesh plate = io::read(resources / "plate-21x24.msh");
-    const HexMesh stiffener = io::read(resources / "stiffener-29x30.msh");
-    try {
-        (void)match_interface(plate, stiffener, one_attempt(modify(Modify::b)));
-        ADD_FAILURE() << "matched within 2 layers";
-    } catch (const MatchError& e) {
-        EXPECT_TRUE(e.operations().empty());
-        ASSERT_EQ(e.report().unmatched.size(), 14u);
-        for (const auto& u : e.report().unmatched) {
-            EXPECT_EQ(u.side, 'B');
-            EXPECT_NE(u.reason.find("would take a layer sheet each"), std::string::npos)
-                << u.reason;
-        }
+// The hexes of `side` in the output whose corners all lie at or below z (or at or above it, with
+// `above`): hex_positions() of those only.
+std::vector<std::array<double, 24>> beyond(const HexMesh& m, const std::vector<char>* origin,
+                                           char side, double z, bool above) {
+    std::vector<std::array<double, 24>> out;
+    for (const auto& p : hex_positions(m, origin, side)) {
+        bool all = true;
+        for (int k = 0; k < 8; ++k)
+            all = all && (above ? p[3 * k + 2] >= z - 1e-9 : p[3 * k + 2] <= z + 1e-9);
+        if (all)
+            out.push_back(p);
     }
-    const MatchResult r = match_interface(plate, stiffener, modify(Modify::b));
+    return out;
+}
+
+// Figure 17 for two chords at once. A 6 x 6 face ten layers deep must give up two of its six
+// chords along y to match a 4 x 6 face, and its sheets run through all ten layers, below the
+// region matching may change at depth 2 (five layers). Made local one at a time, each chord
+// would take a layer sheet of its own (the column collapse gives it half of one, and the other
+// half joins the sheet below). The two chords do not cross, so they share one: the column where
+// the first's sheet crosses a layer sheet is collapsed toward the second, the column where the
+// second's crosses it toward the first, and the two sheets above the layer and the strip of it
+// between them are one local sheet, extracted. Each collapse removes a column of 6 hexes; the
+// extraction removes both chords' 6 hexes above the layer and the strip's rows of 6.
+TEST(Match, TwoChordsThatDoNotCrossGoLocallyThroughOneLayerSheet) {
+    const HexMesh a = block(6, 6, 10, 6, 6, 1, -10, 1);
+    const HexMesh b = block(4, 6, 2, 6, 6, 1, 0, 2);
+    const MatchResult r = match_interface(a, b, one_attempt(modify(Modify::a)));
     const MatchReport& rep = r.report;
     ASSERT_TRUE(rep.conforming);
-    ASSERT_EQ(rep.attempts.size(), 2u);
-    EXPECT_EQ(rep.attempts[0].operations, 0);
-    EXPECT_EQ(rep.attempts[1].depth, 4);
+    EXPECT_EQ(rep.extracted_a, 2);
+    EXPECT_EQ(rep.inserted_a, 0);
+    EXPECT_EQ(rep.quads_after, 4 * 6);
+    ASSERT_EQ(r.operations.size(), 3u);
+    EXPECT_EQ(r.operations[0].kind, "column_collapse");
+    EXPECT_EQ(r.operations[1].kind, "column_collapse");
+    EXPECT_EQ(r.operations[2].kind, "extract");
+    EXPECT_EQ(r.operations[0].hexes_before, 6 * 6 * 5); // (the region's hexes: its 5 layers)
+    for (int k = 0; k < 2; ++k)
+        EXPECT_EQ(r.operations[k].hexes_before - r.operations[k].hexes_after, 6) << k;
+    const Index taken = r.operations[2].hexes_before - r.operations[2].hexes_after;
+    EXPECT_GE(taken, 2 * 6);
+    EXPECT_EQ(taken % 6, 0);
+    EXPECT_EQ(rep.after.elements_a, 360 - 2 * 6 - taken);
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.5872);
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(b, nullptr, 'B'));
+    expect_conforming(r.mesh, 0.0, 6, 6);
+    EXPECT_NEAR(volume(r.mesh), 6.0 * 6.0 * 12, 1e-10 * (6.0 * 6.0 * 12));
+    // Below the region (z <= -5) A is as it was.
+    EXPECT_EQ(beyond(r.mesh, &r.origin, 'A', -5, false), beyond(a, nullptr, 'A', -5, false));
+    EXPECT_EQ(beyond(a, nullptr, 'A', -5, false).size(), 6u * 6u * 5u);
+}
+
+// Only the stiffener changing, it must give up 8 + 6 chords, and at depth 2 its region (5 of
+// its 6 layers) is not all of it: its sheets leave the region. A layer sheet of its own for
+// each (Figure 17), 14 of them diced in, turned 5,220 hexes into 12,684 at a minimum of 0.017.
+// The chords of a family do not cross, and two at a time share one layer sheet: the one attempt
+// at depth 2 matches with 7 extractions, each after 2 column collapses, and nothing inserted.
+// The stiffener's layer beyond the region is as it was, and the minimum is above the paper's
+// Table 2.
+TEST(Match, AMappedSideGivesUpItsChordsTwoAtATimeWithinTheDepth) {
+    const HexMesh plate = io::read(resources / "plate-21x24.msh");
+    const HexMesh stiffener = io::read(resources / "stiffener-29x30.msh");
+    const MatchResult r = match_interface(plate, stiffener, one_attempt(modify(Modify::b)));
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming);
+    ASSERT_EQ(rep.attempts.size(), 1u);
+    EXPECT_FALSE(rep.attempts[0].whole);
+    EXPECT_EQ(rep.depth, 2);
     EXPECT_EQ(rep.extracted_b, 8 + 6);
-    EXPECT_EQ(rep.operations.at("column_collapse"), 0);
-    EXPECT_EQ(rep.after.elements_b, 21 * 24 * 6);
+    EXPECT_EQ(rep.inserted_b, 0);
+    EXPECT_EQ(rep.operations.at("extract"), 7);
+    EXPECT_EQ(rep.operations.at("column_collapse"), 14);
+    EXPECT_EQ(
+        rep.operations.at("dice") + rep.operations.at("pillow") + rep.operations.at("inflate"), 0);
+    EXPECT_EQ(rep.quads_after, 21 * 24);
+    EXPECT_LT(rep.after.elements_b, stiffener.num_hexes());
     EXPECT_GE(rep.after.min_scaled_jacobian, 0.5872);
     EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'A'), hex_positions(plate, nullptr, 'A'));
     expect_conforming(r.mesh, 0.0, 21, 24);
+    EXPECT_NEAR(volume(r.mesh), volume(plate) + volume(stiffener), 1e-10 * volume(r.mesh));
+    EXPECT_EQ(beyond(r.mesh, &r.origin, 'B', 5, true), beyond(stiffener, nullptr, 'B', 5, true));
+    EXPECT_EQ(beyond(stiffener, nullptr, 'B', 5, true).size(), 29u * 30u);
 }
 
 // The same plate 8 layers deep: the plate's sheets now reach below the region matching may

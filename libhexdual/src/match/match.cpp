@@ -1575,12 +1575,239 @@ std::string flat_or_inverted(const Side& side, const std::unordered_set<Index>& 
     return "an inverted hex at " + fmt(c);
 }
 
+// A hex of the column under a chord's first quad: h, its face f toward the interface, and a, b
+// the nodes of f below the chord's first edge (at the top hex, the edge's own).
+struct ColumnHex {
+    Index h = -1;
+    int f = -1;
+    Index a = -1, b = -1;
+};
+
+// Down the column under the chord's first quad, the top hex first (d = 0), to the first hex for
+// which take(x, d) is true (at most 64 down); nullopt if the column ends before.
+template <class F>
+std::optional<ColumnHex> down_column(const EditableMesh& m, const InterfaceMesh& I, const IChord& c,
+                                     F&& take) {
+    ColumnHex x{I.hexes[c.quads.front()], -1, c.edges.front()[0], c.edges.front()[1]};
+    if (!m.alive(x.h))
+        return std::nullopt;
+    x.f = m.local_face(x.h, I.quads[c.quads.front()]);
+    for (int d = 0; d < 64 && x.h >= 0 && x.f >= 0; ++d) {
+        if (take(x, d))
+            return x;
+        x.a = across(m, x.h, x.f, x.a);
+        x.b = across(m, x.h, x.f, x.b);
+        const Quad back = m.face_nodes(x.h, hex::opposite_face(x.f));
+        const Index next = other_hex(m, x.h, back);
+        x.f = next >= 0 ? m.local_face(next, back) : -1;
+        x.h = next;
+    }
+    return std::nullopt;
+}
+
+// The face of x.h through x.a, x.b and the nodes across the hex from them: where the chord's
+// sheet crosses the layer sheet of x.h, the quad of the column that a collapse there merges.
+std::optional<Quad> column_face(const EditableMesh& m, const ColumnHex& x) {
+    const Index a2 = across(m, x.h, x.f, x.a), b2 = across(m, x.h, x.f, x.b);
+    for (int g = 0; g < 6; ++g) {
+        const Quad fq = m.face_nodes(x.h, g);
+        int hits = 0;
+        for (Index v : fq)
+            hits += v == x.a || v == x.b || v == a2 || v == b2;
+        if (hits == 4)
+            return fq;
+    }
+    return std::nullopt;
+}
+
+// The interface nodes on the side of chord c where its first edge's first node lies: those
+// reachable from it without crossing the chord.
+std::unordered_set<Index> side_of_chord(const InterfaceMesh& I, const IChord& c) {
+    std::unordered_set<std::uint64_t> crossed;
+    for (const auto& x : c.edges)
+        crossed.insert(edge_key(x[0], x[1]));
+    std::unordered_map<Index, std::vector<Index>> adj;
+    for (const auto& [key, qs] : I.edge_quads) {
+        if (crossed.count(key))
+            continue;
+        const Index u = static_cast<Index>(key >> 32), w = static_cast<Index>(key & 0xffffffffu);
+        adj[u].push_back(w);
+        adj[w].push_back(u);
+    }
+    const Index start = c.edges.front()[0];
+    std::unordered_set<Index> side{start};
+    for (std::vector<Index> stack{start}; !stack.empty();) {
+        const Index v = stack.back();
+        stack.pop_back();
+        for (Index w : adj[v])
+            if (side.insert(w).second)
+                stack.push_back(w);
+    }
+    return side;
+}
+
+// After column collapses and an extraction done without smoothing (`edits`: their
+// EditResult::region): if a hex around them is inverted, they are smoothed. Then what is still
+// inverted, for a refusal (flat_or_inverted()), or empty if nothing is.
+std::string inverted_after(const Side& side, std::initializer_list<const EditResult*> edits,
+                           const MatchOptions& o) {
+    EditableMesh& m = *side.mesh;
+    std::unordered_set<Index> around;
+    for (const EditResult* r : edits)
+        for (Index v : r->region)
+            if (v < m.num_nodes())
+                around.insert(m.hexes_of_node(v).begin(), m.hexes_of_node(v).end());
+    auto inverted = [&] {
+        for (Index hx : around)
+            if (m.alive(hx)) {
+                const auto qj = m.scaled_jacobian(hx);
+                if (!qj || *qj <= 0)
+                    return true;
+            }
+        return false;
+    };
+    if (inverted() && o.smooth) {
+        std::vector<Index> nodes;
+        for (Index hx : around)
+            for (Index v : m.hex(hx))
+                nodes.push_back(v);
+        std::sort(nodes.begin(), nodes.end());
+        nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+        smooth(m, nodes, {4});
+    }
+    return inverted() ? flat_or_inverted(side, around) : std::string();
+}
+
+// Figure 17 for two chords at once. A chord's sheet S is made local by collapsing the column
+// where it crosses a layer sheet L: S above L joins half of L, which the extraction takes away,
+// and the other half joins S below L, so that L is used up. Two chords c and p that do not cross
+// can share L: the column where c's sheet crosses L is collapsed toward p, then the column where
+// p's sheet crosses what that made, toward c. Then c's sheet above L, the strip of L between the
+// two chords and p's sheet above L are one local sheet, U-shaped, and its extraction takes both
+// chords and only that strip of L. What is left of L on either side, joined to a sheet below it,
+// still has a local half toward the chords beyond, for the next pair. The layer sheets tried are
+// those crossing c's column below its top hex, nearest first, up to `layers` of them.
+Attempt extract_pair(Side& side, const InterfaceMesh& I, const IChord& c, const IChord& p,
+                     const MatchOptions& o, MatchReport& rep, std::vector<MatchOperation>& log,
+                     int layers = 3) {
+    Attempt at;
+    EditableMesh& m = *side.mesh;
+    const auto e = c.edges.front(), ep = p.edges.front();
+    const Index top = I.hexes[c.quads.front()];
+    const auto beside_c = side_of_chord(I, c), beside_p = side_of_chord(I, p);
+    // Merging a with b2 joins the sheet above the layer to the layer's part on e[1]'s side,
+    // merging b with a2 to the part on e[0]'s side (as in extract_chord()).
+    auto collapse_toward = [&](const ColumnHex& x, bool first_side) -> EditResult {
+        const auto q = column_face(m, x);
+        if (!q) {
+            EditResult r;
+            r.refusal = Refusal{"no face of the layer sheet lies below the chord", {}, false};
+            return r;
+        }
+        const Index ma = first_side ? x.b : x.a;
+        const Index mb = first_side ? across(m, x.h, x.f, x.a) : across(m, x.h, x.f, x.b);
+        if (auto refusal = ops::check_collapse(m, *q, ma, mb)) {
+            EditResult r;
+            r.refusal = *refusal;
+            return r;
+        }
+        OpOptions step;
+        step.smooth = false;
+        step.refuse_inverted = false;
+        return ops::collapse_column(m, *q, ma, mb, step);
+    };
+    int tried = 0;
+    const auto none = down_column(m, I, c, [&](const ColumnHex& x, int d) {
+        if (d == 0 || touches_cut(side, x.h))
+            return d > 0; // (the column has left the region: stop)
+        const LocalSheet layer = local_sheet(side, x.a, across(m, x.h, x.f, x.a));
+        bool on_interface = false;
+        for (const auto& y : layer.edges)
+            on_interface = on_interface ||
+                           (on_surface(m, y[0], side.surface) && on_surface(m, y[1], side.surface));
+        if (on_interface ||
+            std::find(layer.hexes.begin(), layer.hexes.end(), top) != layer.hexes.end())
+            return false;
+        const Index before = m.num_live_hexes();
+        m.begin_edit();
+        auto fail = [&](std::string why) {
+            m.rollback();
+            if (at.refusal.empty())
+                at.refusal = std::move(why);
+            return ++tried >= layers;
+        };
+        const EditResult c1 = collapse_toward(x, beside_c.count(ep[0]) != 0);
+        if (!c1)
+            return fail("column collapse: " + c1.refusal->reason);
+        const LocalSheet half = local_sheet(side, e[0], e[1]);
+        if (half.stopped)
+            return fail("the layer sheet's part toward the other chord is not local");
+        const std::unordered_set<Index> in_half(half.hexes.begin(), half.hexes.end());
+        const auto y = down_column(
+            m, I, p, [&](const ColumnHex& z, int dz) { return dz > 0 && in_half.count(z.h) != 0; });
+        if (!y)
+            return fail("the other chord's column does not cross the layer sheet");
+        const EditResult c2 = collapse_toward(*y, beside_p.count(e[0]) != 0);
+        if (!c2)
+            return fail("column collapse under the other chord: " + c2.refusal->reason);
+        const LocalSheet u = local_sheet(side, e[0], e[1]);
+        const bool has_p = std::any_of(u.edges.begin(), u.edges.end(), [&](const auto& g) {
+            return (g[0] == ep[0] && g[1] == ep[1]) || (g[0] == ep[1] && g[1] == ep[0]);
+        });
+        if (u.stopped || !has_p)
+            return fail("the two chords' sheets do not make one local sheet");
+        OpOptions step;
+        step.smooth = false;
+        step.refuse_inverted = false;
+        const EditResult ex = ops::extract_sheet(m, e[0], e[1], step);
+        if (!ex)
+            return fail("extract: " + ex.refusal->reason);
+        if (const std::string what = inverted_after(side, {&c1, &c2, &ex}, o); !what.empty())
+            return fail("the column collapses and the extraction would leave " + what);
+        m.commit();
+        rep.operations["column_collapse"] += 2;
+        const Index mid = before - static_cast<Index>(c1.removed_hexes.size());
+        log.push_back({"column_collapse", side.name,
+                       "where a chord's sheet crosses a layer sheet, toward a second chord", before,
+                       mid});
+        log.push_back({"column_collapse", side.name,
+                       "where the second chord's sheet crosses it, joining the two", mid,
+                       mid - static_cast<Index>(c2.removed_hexes.size())});
+        at.done = true;
+        at.kind = "extract";
+        at.detail = "sheet of " + std::to_string(u.hexes.size()) +
+                    " hexes, two chords' joined through a layer sheet";
+        return true;
+    });
+    (void)none;
+    return at;
+}
+
+// How many layer sheets giving up the chords `un` locally takes (Figure 17): those that do not
+// cross one another share one, two at a time (extract_pair()), so as many as the groups of
+// chords that do not cross, taken greedily in order (on a mapped face, one per family).
+std::size_t layer_sheets_needed(const InterfaceMesh& I, const std::vector<int>& un) {
+    std::vector<std::unordered_set<int>> groups; // the quads of each group's chords
+    for (int i : un) {
+        const IChord& c = I.chords[static_cast<std::size_t>(i)];
+        auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& quads) {
+            return std::none_of(c.quads.begin(), c.quads.end(),
+                                [&](int q) { return quads.count(q) != 0; });
+        });
+        if (g == groups.end())
+            g = groups.emplace(groups.end());
+        g->insert(c.quads.begin(), c.quads.end());
+    }
+    return groups.size();
+}
+
 // Extract the chord's sheet from `side` (rules 3.a.i-ii). A sheet S that leaves the region is
 // first made local (paper Figure 17): a fresh layer sheet L goes in below the changed layers,
 // the column where S crosses L is collapsed, which joins S's part above L to L's half on the
 // chord's smaller side, and that local sheet is extracted.
 Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const MatchOptions& o,
-                      MatchReport& rep, std::vector<MatchOperation>& log) {
+                      MatchReport& rep, std::vector<MatchOperation>& log,
+                      const std::vector<const IChord*>& partners = {}) {
     Attempt at;
     EditableMesh& m = *side.mesh;
     const auto e = c.edges.front();
@@ -1604,36 +1831,52 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         at.refusal = "its sheet leaves the region and the chord is closed";
         return at;
     }
+    // With another chord to extract whose sheet leaves the region too, both through one layer
+    // sheet (extract_pair()): the nearest two that do not cross this one, by their mean distance.
+    {
+        std::vector<std::pair<double, const IChord*>> near;
+        std::unordered_set<int> own(c.quads.begin(), c.quads.end());
+        const PolylineDistance dc(c.polyline);
+        for (const IChord* p : partners) {
+            if (p == &c || p->closed ||
+                std::any_of(p->quads.begin(), p->quads.end(),
+                            [&](int q) { return own.count(q) != 0; }) ||
+                !local_sheet(side, p->edges.front()[0], p->edges.front()[1]).stopped)
+                continue;
+            double sum = 0;
+            for (const Vec3& x : p->polyline)
+                sum += dc.distance(x);
+            near.emplace_back(sum / static_cast<double>(p->polyline.size()), p);
+        }
+        std::sort(near.begin(), near.end(),
+                  [](const auto& x, const auto& y) { return x.first < y.first; });
+        for (std::size_t k = 0; k < near.size() && k < 2; ++k)
+            if (Attempt x = extract_pair(side, I, c, *near[k].second, o, rep, log); x.done)
+                return x;
+    }
     // Down the column of the chord's first quad to the first local sheet crossing it there
     // (a layer parallel to the interface, such as a sweep layer), below the top hex.
-    const Quad& q1 = I.quads[c.quads.front()];
     const Index top = I.hexes[c.quads.front()];
     // (With `newer_than` >= 0, only a layer sheet at a hex made after that slot counts.)
     auto down_to_layer = [&](Index& h, int& f, Index& a, Index& b, Index newer_than = -1) {
-        h = top;
-        f = m.local_face(h, q1);
-        a = e[0];
-        b = e[1];
-        for (int d = 0; d < 64 && h >= 0 && f >= 0; ++d) {
-            if (d > 0) {
-                const Index a2 = across(m, h, f, a);
-                const LocalSheet layer = local_sheet(side, a, a2);
-                bool on_interface = false;
-                for (const auto& x : layer.edges)
-                    on_interface = on_interface || (on_surface(m, x[0], side.surface) &&
-                                                    on_surface(m, x[1], side.surface));
-                if (!on_interface && h > newer_than && !layer.stopped &&
-                    std::find(layer.hexes.begin(), layer.hexes.end(), top) == layer.hexes.end())
-                    return true;
-            }
-            a = across(m, h, f, a);
-            b = across(m, h, f, b);
-            const Quad back = m.face_nodes(h, hex::opposite_face(f));
-            const Index next = other_hex(m, h, back);
-            f = next >= 0 ? m.local_face(next, back) : -1;
-            h = next;
+        const auto x = down_column(m, I, c, [&](const ColumnHex& y, int d) {
+            if (d == 0)
+                return false;
+            const LocalSheet layer = local_sheet(side, y.a, across(m, y.h, y.f, y.a));
+            bool on_interface = false;
+            for (const auto& g : layer.edges)
+                on_interface = on_interface || (on_surface(m, g[0], side.surface) &&
+                                                on_surface(m, g[1], side.surface));
+            return !on_interface && y.h > newer_than && !layer.stopped &&
+                   std::find(layer.hexes.begin(), layer.hexes.end(), top) == layer.hexes.end();
+        });
+        if (x) {
+            h = x->h;
+            f = x->f;
+            a = x->a;
+            b = x->b;
         }
-        return false;
+        return x.has_value();
     };
     auto log_op = [&](const Attempt& x, Index before) {
         ++rep.operations[x.kind];
@@ -1677,46 +1920,18 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         return at;
     }
     // The chord's smaller side: the interface nodes reachable from e[0] without crossing it.
-    std::unordered_set<std::uint64_t> crossed;
-    for (const auto& x : c.edges)
-        crossed.insert(edge_key(x[0], x[1]));
-    std::unordered_map<Index, std::vector<Index>> adj;
-    for (const auto& [key, qs] : I.edge_quads) {
-        if (crossed.count(key))
-            continue;
-        const Index u = static_cast<Index>(key >> 32), w = static_cast<Index>(key & 0xffffffffu);
-        adj[u].push_back(w);
-        adj[w].push_back(u);
-    }
-    std::unordered_set<Index> side0{e[0]};
-    for (std::vector<Index> stack{e[0]}; !stack.empty();) {
-        const Index v = stack.back();
-        stack.pop_back();
-        for (Index w : adj[v])
-            if (side0.insert(w).second)
-                stack.push_back(w);
-    }
+    const auto side0 = side_of_chord(I, c);
     const bool e0_small = 2 * side0.size() <= I.nodes.size();
     // Through the layer sheet crossing the column at hex h (face f, nodes a and b below e):
     auto through_layer = [&] {
         const Index a2 = across(m, h, f, a), b2 = across(m, h, f, b);
-        Quad q{};
-        bool found = false;
-        for (int g = 0; g < 6 && !found; ++g) {
-            const Quad fq = m.face_nodes(h, g);
-            int hits = 0;
-            for (Index v : fq)
-                hits += v == a || v == b || v == a2 || v == b2;
-            if (hits == 4) {
-                q = fq;
-                found = true;
-            }
-        }
-        if (!found) {
+        const auto face = column_face(m, ColumnHex{h, f, a, b});
+        if (!face) {
             Attempt r;
             r.refusal = "no face of the layer sheet lies below the chord's end";
             return r;
         }
+        const Quad q = *face;
         // Merging a with b2 joins S above L to L's half on e[1]'s side (edge a-b becomes b2-b);
         // merging b with a2, to the half on e[0]'s side. Give up the half on the smaller side, so
         // most of L stays for the next extraction.
@@ -1755,31 +1970,7 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
             r.kind = "extract";
             r.detail = "sheet of " + std::to_string(local.hexes.size()) + " hexes, made local";
             // Anything inverted around the column and the extracted sheet?
-            std::unordered_set<Index> around;
-            for (const auto* region : {&col.region, &ex.region})
-                for (Index v : *region)
-                    if (v < m.num_nodes())
-                        around.insert(m.hexes_of_node(v).begin(), m.hexes_of_node(v).end());
-            std::vector<Index> nodes;
-            for (Index hx : around)
-                for (Index v : m.hex(hx))
-                    nodes.push_back(v);
-            auto inverted = [&] {
-                for (Index hx : around)
-                    if (m.alive(hx)) {
-                        const auto qj = m.scaled_jacobian(hx);
-                        if (!qj || *qj <= 0)
-                            return true;
-                    }
-                return false;
-            };
-            if (inverted() && o.smooth) {
-                std::sort(nodes.begin(), nodes.end());
-                nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-                smooth(m, nodes, {4});
-            }
-            if (inverted()) {
-                const std::string what = flat_or_inverted(side, around);
+            if (const std::string what = inverted_after(side, {&col, &ex}, o); !what.empty()) {
                 m.rollback();
                 r = {};
                 r.refusal = "the column collapse and extraction would leave " + what;
@@ -2723,8 +2914,10 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
             for (Side* t : {&a, &b}) {
                 const Side& other = t == &a ? b : a;
                 const auto& un = t == &a ? P.un_a : P.un_b;
+                const std::size_t need =
+                    structured ? layer_sheets_needed(t == &a ? ia : ib, un) : un.size();
                 if ((structured || deeper_follows) && t->modifiable && !other.modifiable &&
-                    !t->changed_through() && static_cast<int>(un.size()) > region_layers(*t, o)) {
+                    !t->changed_through() && static_cast<int>(need) > region_layers(*t, o)) {
                     thinned_locally = t->name;
                     stalled = true;
                 }
@@ -3236,9 +3429,20 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                     if (op == 'i' && paved_both)
                         cross = crossings_for(ix, t.chord, sname, sname == 'A' ? ib : ia, P);
                     std::vector<ChordInTheWay> way;
-                    Attempt at = op == 'i' ? insert_chord(y, c.polyline, o, rep.delta, rep.gamma,
-                                                          cross ? &*cross : nullptr, &way)
-                                           : extract_chord(x, ix, c, o, rep, result.operations);
+                    // On two mapped faces, the side's other chords of this round to extract:
+                    // one may go with it (extract_pair()). (On a paved face the chords wind and
+                    // cross too much for it: bench/paved.sh at depth 2 matched no more pairs.)
+                    std::vector<const IChord*> partners;
+                    if (op == 'x' && structured)
+                        for (const Todo& u : todo)
+                            if (u.side == sname && u.chord != t.chord &&
+                                std::find(u.order.begin(), u.order.end(), 'x') != u.order.end() &&
+                                !is_stuck(sname, ix.chords[u.chord]))
+                                partners.push_back(&ix.chords[u.chord]);
+                    Attempt at = op == 'i'
+                                     ? insert_chord(y, c.polyline, o, rep.delta, rep.gamma,
+                                                    cross ? &*cross : nullptr, &way)
+                                     : extract_chord(x, ix, c, o, rep, result.operations, partners);
                     if (cross) {
                         const PolylineDistance dc(c.polyline);
                         std::erase_if(blocked, [&](const Blocked& k) {
