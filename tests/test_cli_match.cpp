@@ -125,8 +125,8 @@ TEST(CliMatch, CannotMatchExitsThreeAndWritesNothing) {
 // and four times the derived gamma. The message lists them, and advises only what was not tried:
 // A alone.
 // Every attempt leaves 12 chords unpaired but the second: B alone gives up its extra chords
-// within its region, two at a time through one layer sheet (two column collapses and one
-// extraction, the two operations allowed), and leaves 10. That one is reported.
+// within its region, two at a time through one layer sheet (two column collapses and an
+// extraction each); the two operations allowed take 4, and leave 10. That one is reported.
 TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
     Dir dir;
     const auto r = run("match " + (resources / "plate-21x24.msh").string() + " " +
@@ -162,6 +162,7 @@ TEST(CliMatch, TheAdviceOnFailureIsWhatWasNotTried) {
     EXPECT_EQ(j["modify"], "b");
     EXPECT_EQ(j["depth"], 2);
     EXPECT_EQ(j["unmatched"].size(), 10u);
+    EXPECT_EQ(j["interface"]["extractions_of_two_chords"], 2);
 }
 
 // The paved 0.85 face against the mapped 10 x 10 one, no deeper than 4 layers: the retries

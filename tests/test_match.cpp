@@ -1299,6 +1299,39 @@ TEST(Match, TwoChordsThatDoNotCrossGoLocallyThroughOneLayerSheet) {
     EXPECT_EQ(beyond(a, nullptr, 'A', -5, false).size(), 6u * 6u * 5u);
 }
 
+// Pairs leave U-shaped transitions under the interface. A 20 x 20 face 8 layers deep giving up
+// half its chords of each family against a 10 x 10 one, two at a time within depth 2 (8 pairs
+// and 4 alone), matches at less than the paper's result for two mapped faces (0.5872, Table 2);
+// so the next attempt follows, at depth 4. With more layers under the changes its pairs reach
+// that figure, and it is the result: still local, A's layer beyond its region as it was.
+TEST(Match, PairsBelowThePapersMappedResultAreFollowedByADeeperAttempt) {
+    const HexMesh a = block(20, 20, 8, 20, 20, 1, -8, 1);
+    const HexMesh b = block(10, 10, 3, 20, 20, 1, 0, 2);
+    const MatchResult local = match_interface(a, b, one_attempt(modify(Modify::a)));
+    ASSERT_TRUE(local.report.conforming);
+    EXPECT_EQ(local.report.paired_extractions, 8);
+    EXPECT_EQ(local.report.extracted_a, 10 + 10);
+    EXPECT_GT(local.report.after.min_scaled_jacobian, 0.3);
+    EXPECT_LT(local.report.after.min_scaled_jacobian, 0.5872);
+    const MatchResult r = match_interface(a, b, modify(Modify::a));
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming);
+    ASSERT_EQ(rep.attempts.size(), 2u);
+    EXPECT_EQ(rep.attempts[0].min_scaled_jacobian, local.report.after.min_scaled_jacobian);
+    EXPECT_EQ(rep.attempts[1].depth, 4);
+    EXPECT_FALSE(rep.attempts[1].whole);
+    EXPECT_EQ(rep.attempt_reported, 1u);
+    EXPECT_GT(rep.paired_extractions, 0);
+    EXPECT_EQ(rep.extracted_a, 10 + 10);
+    EXPECT_EQ(rep.quads_after, 10 * 10);
+    EXPECT_GE(rep.after.min_scaled_jacobian, 0.5872);
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'B'), hex_positions(b, nullptr, 'B'));
+    expect_conforming(r.mesh, 0.0, 20, 20);
+    EXPECT_NEAR(volume(r.mesh), 20.0 * 20.0 * 11, 1e-10 * (20.0 * 20.0 * 11));
+    EXPECT_EQ(beyond(r.mesh, &r.origin, 'A', -7, false), beyond(a, nullptr, 'A', -7, false));
+    EXPECT_EQ(beyond(a, nullptr, 'A', -7, false).size(), 20u * 20u);
+}
+
 // Only the stiffener changing, it must give up 8 + 6 chords, and at depth 2 its region (5 of
 // its 6 layers) is not all of it: its sheets leave the region. A layer sheet of its own for
 // each (Figure 17), 14 of them diced in, turned 5,220 hexes into 12,684 at a minimum of 0.017.

@@ -65,7 +65,9 @@ struct MatchOptions {
     // An attempt that matches but leaves a hex with a scaled Jacobian below `acceptable_quality`
     // (or below the input's own minimum, if that is lower) is kept, and the next attempt made
     // too; so is one with a looser pairing than asked for (step 3) that leaves a hex below the
-    // input's own minimum. The best that matched is returned. A run matched well at the first
+    // input's own minimum, and, on two mapped faces, a local one that gave chords up two at a
+    // time through a layer sheet and leaves a hex below the paper's result for such faces,
+    // 0.5872 (Table 2). The best that matched is returned. A run matched well at the first
     // attempt is unaffected. 0 < max_depth <= depth and one_side_on_failure,
     // relax_gamma_on_failure and stop_fruitless_dice_on_failure all false make exactly one
     // attempt.
@@ -200,6 +202,9 @@ struct MatchReport {
     // Chords each side gained or lost through the operations (a dice into k adds k - 1 chords,
     // a strip pillow two, an edge-string pillow one).
     Index inserted_a = 0, inserted_b = 0, extracted_a = 0, extracted_b = 0;
+    // Extractions that took two chords at once through one layer sheet (Figure 17 twice, on two
+    // mapped faces).
+    Index paired_extractions = 0;
     Index nodes_moved_a = 0, nodes_moved_b = 0; // interface nodes snapped
     // Dices after which no fewer chords were unpaired, or whose copy was extracted again next
     // (MatchOptions::repeat_fruitless_dice).

@@ -1766,6 +1766,7 @@ Attempt extract_pair(Side& side, const InterfaceMesh& I, const IChord& c, const 
             return fail("the column collapses and the extraction would leave " + what);
         m.commit();
         rep.operations["column_collapse"] += 2;
+        ++rep.paired_extractions;
         const Index mid = before - static_cast<Index>(c1.removed_hexes.size());
         log.push_back({"column_collapse", side.name,
                        "where a chord's sheet crosses a layer sheet, toward a second chord", before,
@@ -2897,8 +2898,11 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
             rep.pairs_initial = P.strict;
             rep.pairs_relaxed = static_cast<Index>(P.pairs.size());
             first_unpaired = P.un_a.size() + P.un_b.size();
-            a.layers_wanted = static_cast<int>(P.un_a.size()) + 2;
-            b.layers_wanted = static_cast<int>(P.un_b.size()) + 2;
+            // (On two mapped faces chords go two at a time through one layer sheet, a family
+            // through each: a layer diced thin for a chord that goes alone made the weakest
+            // hexes, 0.31-0.33 where without it 0.57.)
+            a.layers_wanted = structured ? 1 : static_cast<int>(P.un_a.size()) + 2;
+            b.layers_wanted = structured ? 1 : static_cast<int>(P.un_b.size()) + 2;
             stall_after = std::max(32, 2 * static_cast<int>(first_unpaired));
             // On two mapped faces, a side that can only give its unpaired chords up (the other
             // may not change) and is not changed through extracts each through a layer sheet
@@ -3949,9 +3953,17 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
             // looser pairing than asked for is a trade (chords pair that stray further from
             // each other, and the snap moves the interface nodes further): its match must keep
             // the input's own minimum, or the next looser is tried too (the best is kept).
+            // A local match that gave chords up in pairs leaves U-shaped transitions in the
+            // layers under the interface, where a deeper attempt, on two mapped faces, takes the
+            // sheets out whole and leaves them mapped. So below the paper's result for two
+            // mapped faces (Table 2, 21 x 24 against 29 x 30: 0.5872) that is tried too, and the
+            // better kept (giving up half of a family's chords, pairs left 0.32-0.43).
+            constexpr double paper_mapped = 0.5872;
             const double input = r.report.before.min_scaled_jacobian;
-            const bool good = at.min_scaled_jacobian >=
-                              (loosened ? input : std::min(asked.acceptable_quality, input));
+            const double floor = r.report.paired_extractions > 0 && !at.whole
+                                     ? std::max(asked.acceptable_quality, paper_mapped)
+                                     : asked.acceptable_quality;
+            const bool good = at.min_scaled_jacobian >= (loosened ? input : std::min(floor, input));
             if (!best || at.min_scaled_jacobian > best->report.after.min_scaled_jacobian) {
                 best_seconds = at.seconds;
                 best_attempt = attempts.size() - 1;

@@ -66,6 +66,7 @@ std::string report_json(const MatchReport& r, const std::vector<MatchOperation>&
                       {"chords_inserted_b", r.inserted_b},
                       {"chords_extracted_a", r.extracted_a},
                       {"chords_extracted_b", r.extracted_b},
+                      {"extractions_of_two_chords", r.paired_extractions},
                       {"nodes_moved_a", r.nodes_moved_a},
                       {"nodes_moved_b", r.nodes_moved_b},
                       {"chords_given_up_for_crossings", r.crossing_give_ups},
