@@ -1332,6 +1332,34 @@ TEST(Match, PairsBelowThePapersMappedResultAreFollowedByADeeperAttempt) {
     EXPECT_EQ(beyond(a, nullptr, 'A', -7, false).size(), 20u * 20u);
 }
 
+// Giving up more than half of a family's chords, pairs would be neighbours with no chord between
+// them, and their U-shaped sheets crowd one another (30 x 30 against 10 x 10 left chords locally,
+// or matched at 0.010): each would take a layer sheet of its own, 40 of them, more than the
+// region's 5 layers. So the one attempt within depth 2 stops before any operation, saying why,
+// and with the retries the block is changed through: its 20 + 20 sheets go whole.
+TEST(Match, GivingUpMostOfAFamilyLocallyStopsAndGoesDeeper) {
+    const HexMesh a = block(30, 30, 8, 30, 30, 1, -8, 1);
+    const HexMesh b = block(10, 10, 3, 30, 30, 1, 0, 2);
+    try {
+        (void)match_interface(a, b, one_attempt(modify(Modify::a)));
+        ADD_FAILURE() << "matched within 2 layers";
+    } catch (const MatchError& e) {
+        EXPECT_TRUE(e.operations().empty());
+        ASSERT_EQ(e.report().unmatched.size(), 40u);
+        for (const auto& u : e.report().unmatched)
+            EXPECT_NE(u.reason.find("would take a layer sheet each"), std::string::npos)
+                << u.reason;
+    }
+    const MatchResult r = match_interface(a, b, modify(Modify::a));
+    ASSERT_TRUE(r.report.conforming);
+    EXPECT_TRUE(r.report.attempts.back().whole);
+    EXPECT_EQ(r.report.extracted_a, 20 + 20);
+    EXPECT_EQ(r.report.paired_extractions, 0);
+    EXPECT_EQ(r.report.after.elements_a, 10 * 10 * 8);
+    EXPECT_GE(r.report.after.min_scaled_jacobian, 0.5872);
+    expect_conforming(r.mesh, 0.0, 30, 30);
+}
+
 // Only the stiffener changing, it must give up 8 + 6 chords, and at depth 2 its region (5 of
 // its 6 layers) is not all of it: its sheets leave the region. A layer sheet of its own for
 // each (Figure 17), 14 of them diced in, turned 5,220 hexes into 12,684 at a minimum of 0.017.

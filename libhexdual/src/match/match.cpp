@@ -1786,18 +1786,41 @@ Attempt extract_pair(Side& side, const InterfaceMesh& I, const IChord& c, const 
 
 // How many layer sheets giving up the chords `un` locally takes (Figure 17): those that do not
 // cross one another share one, two at a time (extract_pair()), so as many as the groups of
-// chords that do not cross, taken greedily in order (on a mapped face, one per family).
+// chords that do not cross, taken greedily in order (on a mapped face, one per family). A group
+// that is more than half of its family (the chords crossing none of its first) leaves pairs of
+// neighbours with no chord between them, whose U-shaped sheets crowd one another: then one per
+// chord, as alone (on 30 x 30 giving up 20 + 20 against 10 x 10, and 24 x 18 giving up 14 + 8,
+// the local attempts left chords or matched at 0.010, and only taking the sheets out whole did).
 std::size_t layer_sheets_needed(const InterfaceMesh& I, const std::vector<int>& un) {
-    std::vector<std::unordered_set<int>> groups; // the quads of each group's chords
+    struct Group {
+        std::unordered_set<int> quads; // of its chords
+        std::size_t chords = 0;
+        int first = -1;
+    };
+    std::vector<Group> groups;
+    auto crosses = [&](const IChord& c, const std::unordered_set<int>& quads) {
+        return std::any_of(c.quads.begin(), c.quads.end(),
+                           [&](int q) { return quads.count(q) != 0; });
+    };
     for (int i : un) {
         const IChord& c = I.chords[static_cast<std::size_t>(i)];
-        auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& quads) {
-            return std::none_of(c.quads.begin(), c.quads.end(),
-                                [&](int q) { return quads.count(q) != 0; });
-        });
-        if (g == groups.end())
+        auto g = std::find_if(groups.begin(), groups.end(),
+                              [&](const Group& x) { return !crosses(c, x.quads); });
+        if (g == groups.end()) {
             g = groups.emplace(groups.end());
-        g->insert(c.quads.begin(), c.quads.end());
+            g->first = i;
+        }
+        g->quads.insert(c.quads.begin(), c.quads.end());
+        ++g->chords;
+    }
+    for (const Group& g : groups) {
+        const IChord& first = I.chords[static_cast<std::size_t>(g.first)];
+        const std::unordered_set<int> own(first.quads.begin(), first.quads.end());
+        const auto family = static_cast<std::size_t>(
+            std::count_if(I.chords.begin(), I.chords.end(),
+                          [&](const IChord& c) { return !crosses(c, own) || &c == &first; }));
+        if (2 * g.chords > family)
+            return un.size();
     }
     return groups.size();
 }
