@@ -1620,6 +1620,20 @@ std::optional<Quad> column_face(const EditableMesh& m, const ColumnHex& x) {
     return std::nullopt;
 }
 
+// The sheet through the edge of x.h from x.a away from the interface: a layer sheet crossing
+// the column, if it is one below the top hex `top` (it has no edge on the interface and does not
+// hold `top`); nullopt otherwise.
+std::optional<LocalSheet> layer_below(const Side& side, const ColumnHex& x, Index top) {
+    const EditableMesh& m = *side.mesh;
+    LocalSheet layer = local_sheet(side, x.a, across(m, x.h, x.f, x.a));
+    for (const auto& g : layer.edges)
+        if (on_surface(m, g[0], side.surface) && on_surface(m, g[1], side.surface))
+            return std::nullopt;
+    if (std::find(layer.hexes.begin(), layer.hexes.end(), top) != layer.hexes.end())
+        return std::nullopt;
+    return layer;
+}
+
 // The interface nodes on the side of chord c where its first edge's first node lies: those
 // reachable from it without crossing the chord.
 std::unordered_set<Index> side_of_chord(const InterfaceMesh& I, const IChord& c) {
@@ -1717,16 +1731,10 @@ Attempt extract_pair(Side& side, const InterfaceMesh& I, const IChord& c, const 
         return ops::collapse_column(m, *q, ma, mb, step);
     };
     int tried = 0;
-    const auto none = down_column(m, I, c, [&](const ColumnHex& x, int d) {
+    (void)down_column(m, I, c, [&](const ColumnHex& x, int d) {
         if (d == 0 || touches_cut(side, x.h))
             return d > 0; // (the column has left the region: stop)
-        const LocalSheet layer = local_sheet(side, x.a, across(m, x.h, x.f, x.a));
-        bool on_interface = false;
-        for (const auto& y : layer.edges)
-            on_interface = on_interface ||
-                           (on_surface(m, y[0], side.surface) && on_surface(m, y[1], side.surface));
-        if (on_interface ||
-            std::find(layer.hexes.begin(), layer.hexes.end(), top) != layer.hexes.end())
+        if (!layer_below(side, x, top))
             return false;
         const Index before = m.num_live_hexes();
         m.begin_edit();
@@ -1780,7 +1788,6 @@ Attempt extract_pair(Side& side, const InterfaceMesh& I, const IChord& c, const 
                     " hexes, two chords' joined through a layer sheet";
         return true;
     });
-    (void)none;
     return at;
 }
 
@@ -1862,10 +1869,9 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         std::unordered_set<int> own(c.quads.begin(), c.quads.end());
         const PolylineDistance dc(c.polyline);
         for (const IChord* p : partners) {
-            if (p == &c || p->closed ||
-                std::any_of(p->quads.begin(), p->quads.end(),
-                            [&](int q) { return own.count(q) != 0; }) ||
-                !local_sheet(side, p->edges.front()[0], p->edges.front()[1]).stopped)
+            if (p == &c || p->closed || std::any_of(p->quads.begin(), p->quads.end(), [&](int q) {
+                    return own.count(q) != 0;
+                }))
                 continue;
             double sum = 0;
             for (const Vec3& x : p->polyline)
@@ -1874,9 +1880,15 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         }
         std::sort(near.begin(), near.end(),
                   [](const auto& x, const auto& y) { return x.first < y.first; });
-        for (std::size_t k = 0; k < near.size() && k < 2; ++k)
-            if (Attempt x = extract_pair(side, I, c, *near[k].second, o, rep, log); x.done)
+        int tried = 0;
+        for (std::size_t k = 0; k < near.size() && tried < 2; ++k) {
+            const IChord& p = *near[k].second;
+            if (!local_sheet(side, p.edges.front()[0], p.edges.front()[1]).stopped)
+                continue; // (its sheet goes whole, alone)
+            ++tried;
+            if (Attempt x = extract_pair(side, I, c, p, o, rep, log); x.done)
                 return x;
+        }
     }
     // Down the column of the chord's first quad to the first local sheet crossing it there
     // (a layer parallel to the interface, such as a sweep layer), below the top hex.
@@ -1886,13 +1898,8 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         const auto x = down_column(m, I, c, [&](const ColumnHex& y, int d) {
             if (d == 0)
                 return false;
-            const LocalSheet layer = local_sheet(side, y.a, across(m, y.h, y.f, y.a));
-            bool on_interface = false;
-            for (const auto& g : layer.edges)
-                on_interface = on_interface || (on_surface(m, g[0], side.surface) &&
-                                                on_surface(m, g[1], side.surface));
-            return !on_interface && y.h > newer_than && !layer.stopped &&
-                   std::find(layer.hexes.begin(), layer.hexes.end(), top) == layer.hexes.end();
+            const auto layer = layer_below(side, y, top);
+            return layer && y.h > newer_than && !layer->stopped;
         });
         if (x) {
             h = x->h;
