@@ -1701,14 +1701,16 @@ std::string inverted_after(const Side& side, std::initializer_list<const EditRes
 // chords and only that strip of L. What is left of L on either side, joined to a sheet below it,
 // still has a local half toward the chords beyond, for the next pair. The layer sheets tried are
 // those crossing c's column below its top hex, nearest first, up to `layers` of them.
-Attempt extract_pair(Side& side, const InterfaceMesh& I, const IChord& c, const IChord& p,
+// `beside_c`: side_of_chord(I, c).
+Attempt extract_pair(Side& side, const InterfaceMesh& I, const IChord& c,
+                     const std::unordered_set<Index>& beside_c, const IChord& p,
                      const MatchOptions& o, MatchReport& rep, std::vector<MatchOperation>& log,
                      int layers = 3) {
     Attempt at;
     EditableMesh& m = *side.mesh;
     const auto e = c.edges.front(), ep = p.edges.front();
     const Index top = I.hexes[c.quads.front()];
-    const auto beside_c = side_of_chord(I, c), beside_p = side_of_chord(I, p);
+    const auto beside_p = side_of_chord(I, p);
     // Merging a with b2 joins the sheet above the layer to the layer's part on e[1]'s side,
     // merging b with a2 to the part on e[0]'s side (as in extract_chord()).
     auto collapse_toward = [&](const ColumnHex& x, bool first_side) -> EditResult {
@@ -1862,6 +1864,13 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         at.refusal = "its sheet leaves the region and the chord is closed";
         return at;
     }
+    // The interface nodes on e[0]'s side of the chord (side_of_chord()), found when first needed.
+    std::optional<std::unordered_set<Index>> side0;
+    auto beside = [&]() -> const std::unordered_set<Index>& {
+        if (!side0)
+            side0 = side_of_chord(I, c);
+        return *side0;
+    };
     // With another chord to extract whose sheet leaves the region too, both through one layer
     // sheet (extract_pair()): the nearest two that do not cross this one, by their mean distance.
     {
@@ -1886,7 +1895,7 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
             if (!local_sheet(side, p.edges.front()[0], p.edges.front()[1]).stopped)
                 continue; // (its sheet goes whole, alone)
             ++tried;
-            if (Attempt x = extract_pair(side, I, c, p, o, rep, log); x.done)
+            if (Attempt x = extract_pair(side, I, c, beside(), p, o, rep, log); x.done)
                 return x;
         }
     }
@@ -1950,9 +1959,8 @@ Attempt extract_chord(Side& side, const InterfaceMesh& I, const IChord& c, const
         at.refusal = "the column below it crosses no local layer sheet";
         return at;
     }
-    // The chord's smaller side: the interface nodes reachable from e[0] without crossing it.
-    const auto side0 = side_of_chord(I, c);
-    const bool e0_small = 2 * side0.size() <= I.nodes.size();
+    // The chord's smaller side: e[0]'s, if it has at most half of the interface nodes.
+    const bool e0_small = 2 * beside().size() <= I.nodes.size();
     // Through the layer sheet crossing the column at hex h (face f, nodes a and b below e):
     auto through_layer = [&] {
         const Index a2 = across(m, h, f, a), b2 = across(m, h, f, b);
