@@ -1,5 +1,6 @@
 // Constrained smoothing: surface nodes stay on their original surface, curve nodes on their
 // curve, vertices fixed, and no accepted move lowers the region's minimum scaled Jacobian.
+#include "hexdual/ops/pillow.hpp"
 #include "hexdual/smooth.hpp"
 
 #include "meshes.hpp"
@@ -469,4 +470,75 @@ TEST(Smooth, APoorResultIsSmoothedAgainAfterLaplacianSweeps) {
     EXPECT_FALSE(smooth(none.mesh, none.below, o).relaxed);
     for (Index v : once.below)
         EXPECT_EQ(none.mesh.point(v), once.mesh.point(v)) << "node " << v;
+}
+
+TEST(Smooth, WorstHexesInRowsAreSmoothedAgainAroundThemOnly) {
+    // A strip pillow, as matching inserts two chords where dicing would leave the region: the
+    // hexes of an 8 x 8 x 4 grid two columns wide (3 < x < 5) and two layers deep get a new
+    // sheet, left where the pillow put it. Its corner hexes along the strip are rows of equal
+    // hexes at 1/sqrt(2), each node's worst set by corners it does not move: no guarded move
+    // raises any of them, and the rounds stop at once.
+    auto strip_pillowed = [] {
+        EditableMesh m(make_grid(8, 8, 4));
+        std::vector<Index> shrink;
+        for (Index h = 0; h < m.num_hex_slots(); ++h) {
+            Vec3 c{0, 0, 0};
+            for (const Vec3& p : m.corners(h))
+                c = c + 0.125 * p;
+            if (c.x > 3 && c.x < 5 && c.z > 2)
+                shrink.push_back(h);
+        }
+        EXPECT_EQ(shrink.size(), 32u);
+        OpOptions no_smoothing;
+        no_smoothing.smooth = false;
+        EXPECT_TRUE(ops::pillow(m, shrink, no_smoothing));
+        return m;
+    };
+    // The nodes of the top two layers, z >= 2 (the strip's and those beside it).
+    auto top = [](const EditableMesh& m) {
+        std::vector<Index> nodes;
+        for (Index v = 0; v < m.num_nodes(); ++v)
+            if (m.point(v).z >= 2 - 1e-12)
+                nodes.push_back(v);
+        return nodes;
+    };
+    EditableMesh plain = strip_pillowed();
+    const Snapshot pillowed = snapshot(plain);
+    // The sheet's walls at x = 3 and 5 and its floor at z = 2: 16 + 16 + 16 new hexes.
+    EXPECT_EQ(pillowed.hexes, 256 + 48);
+    const SmoothReport stalled = smooth(plain, top(plain));
+    EXPECT_NEAR(stalled.min_before, 1 / std::sqrt(2.0), 1e-9);
+    EXPECT_EQ(stalled.min_after, stalled.min_before);
+    EXPECT_EQ(stalled.patches, 0);
+
+    // Around the worst hexes only: their nodes swept, then they and two rings of edges around
+    // them smoothed again by the guarded rounds; kept as the minimum rises.
+    EditableMesh patched = strip_pillowed();
+    const auto nodes = top(patched);
+    SmoothOptions o;
+    o.patch_below = 1;
+    const SmoothReport again = smooth(patched, nodes, o);
+    EXPECT_GE(again.patches, 1);
+    EXPECT_GT(again.min_after, 0.8);
+    EXPECT_EQ(again.inverted_after, 0);
+    EXPECT_EQ(worst_hex(patched), again.min_after);
+    // Nothing below the region moved, and the mesh is as valid and holds as much as before.
+    for (Index v = 0; v < patched.num_nodes(); ++v) {
+        if (plain.point(v).z < 2 - 1e-12) {
+            EXPECT_EQ(patched.point(v), plain.point(v)) << "node " << v;
+        }
+    }
+    const Snapshot after = snapshot(patched);
+    EXPECT_TRUE(after.problems.empty()) << problems_text(after);
+    EXPECT_EQ(after.hexes, pillowed.hexes);
+    EXPECT_NEAR(after.volume, 8 * 8 * 4, 1e-9);
+
+    // Too many worst hexes for a patch (more than patch_nodes, and than the region's share):
+    // nothing is done.
+    EditableMesh crowded = strip_pillowed();
+    o.patch_nodes = 10;
+    o.patch_share = 1000;
+    const SmoothReport none = smooth(crowded, top(crowded), o);
+    EXPECT_EQ(none.patches, 0);
+    EXPECT_EQ(none.min_after, stalled.min_after);
 }

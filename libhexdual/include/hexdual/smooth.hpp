@@ -57,6 +57,18 @@ struct SmoothOptions {
     //      no single node's move raises its worst hex, and the sweeps move them all together.
     double retry_below = 0;
     int relax_sweeps = 30;
+    // After all that, a result below `patch_below` (0: never) is smoothed again around its
+    // worst hexes only: the nodes of hexes within `focus` of the minimum are swept as in 2.,
+    // and then they and `patch_rings` rings of edges around them are smoothed by the guarded
+    // rounds; kept if the minimum rose, and done again (at most `patches` times) from the new
+    // minimum. Only while those nodes are few: at most max(movable nodes / patch_share,
+    // patch_nodes), so that it costs a fraction of the rounds. The guarded passes stall where
+    // the worst hexes come in rows of equal hexes, each node's worst set by corners it does not
+    // move (the corners of a strip pillow's sheet, 0.42 on the matching benchmark; 0.57 after
+    // one patch, of 284 nodes among 36,088).
+    double patch_below = 0;
+    int patch_rings = 2, patches = 3;
+    std::size_t patch_share = 64, patch_nodes = 2000;
 };
 
 struct SmoothReport {
@@ -69,6 +81,7 @@ struct SmoothReport {
     // The result is that of a second start (retry_below): from the carry, after Laplacian
     // sweeps. moves and rounds count every run; min_before is the first's.
     bool carried_again = false, relaxed = false;
+    int patches = 0; // patches kept (patch_below)
 };
 
 SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,

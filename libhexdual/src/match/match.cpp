@@ -3763,6 +3763,7 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                              : far_snap ? std::max(o.acceptable_quality, input_min())
                                         : o.acceptable_quality;
             so.threads = 2; // (large regions only; the split is the same on any machine)
+            so.patch_below = 1;
             smooth(*s->mesh, nodes, so);
         }
     lap("smooth");

@@ -769,6 +769,17 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
             for (std::size_t i = 0; i < movable.size(); ++i)
                 s.move(movable[i], by_edges[i]);
         });
+    // A plain Laplacian step (unguarded): v to the centre of its edge neighbours, back onto its
+    // entity.
+    auto to_centre = [&](Index v) {
+        const auto nb = s.neighbours(v);
+        if (nb.empty())
+            return;
+        Vec3 c{};
+        for (Index w : nb)
+            c = c + mesh.point(w);
+        s.move(v, s.onto(v, (1.0 / static_cast<double>(nb.size())) * c));
+    };
     // 2. The guarded passes stop where no single node's move raises its worst hex, which can
     // be far from where the nodes should be (1.0 x 15 of bench/paved.sh: four hexes at one node
     // tied at 0.705, where the nodes could give 0.99). Plain Laplacian sweeps (each node to the
@@ -777,16 +788,68 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
     if (poor_result && options.relax_sweeps > 0 && rep.min_after < options.retry_below)
         rep.relaxed = start_again([&] {
             for (int sweep = 0; sweep < options.relax_sweeps; ++sweep)
-                for (Index v : movable) {
-                    const auto nb = s.neighbours(v);
-                    if (nb.empty())
-                        continue;
-                    Vec3 c{};
-                    for (Index w : nb)
-                        c = c + mesh.point(w);
-                    s.move(v, s.onto(v, (1.0 / static_cast<double>(nb.size())) * c));
-                }
+                for (Index v : movable)
+                    to_centre(v);
         });
+    // 3. Around the worst hexes only (SmoothOptions::patch_below), while that raises the minimum
+    // and they are few: plain Laplacian sweeps of their nodes, then the guarded rounds on those
+    // nodes and `patch_rings` rings of edges around them (a smoothing of its own, whose cache
+    // the moves bypass). The region's minimum is measured again, and the patch kept only if it
+    // is higher (and nothing more is inverted).
+    for (int patch_try = 0; patch_try < options.patches && rep.min_after < options.patch_below &&
+                            rep.inverted_after == 0;
+         ++patch_try) {
+        const double floor = rep.min_after + options.focus;
+        std::vector<char> near(nn, 0);
+        std::vector<Index> patch;
+        for (Index h : hexes)
+            if (mesh.alive(h) && s.hex_quality(h) <= floor)
+                for (Index v : mesh.hex(h))
+                    if (in_region[v] && !near[v]) {
+                        near[v] = 1;
+                        patch.push_back(v);
+                    }
+        const std::size_t swept = patch.size();
+        if (swept > std::max(movable.size() / options.patch_share, options.patch_nodes))
+            break;
+        for (int ring = 0; ring < options.patch_rings; ++ring) {
+            const std::size_t n = patch.size();
+            for (std::size_t i = 0; i < n; ++i)
+                for (Index w : s.neighbours(patch[i]))
+                    if (in_region[w] && !near[w]) {
+                        near[w] = 1;
+                        patch.push_back(w);
+                    }
+        }
+        std::vector<Vec3> kept(patch.size());
+        for (std::size_t i = 0; i < patch.size(); ++i)
+            kept[i] = mesh.point(patch[i]);
+        for (int sweep = 0; sweep < options.relax_sweeps; ++sweep)
+            for (std::size_t i = 0; i < swept; ++i)
+                to_centre(patch[i]);
+        SmoothOptions local = options;
+        local.patch_below = local.retry_below = 0;
+        local.carry = nullptr;
+        local.threads = 1;
+        const SmoothReport inner = smooth(mesh, patch, local);
+        for (Index v : patch) // (moved by the inner smoothing, which has its own cache)
+            for (Index h : mesh.hexes_of_node(v))
+                s.fresh[h] = 0;
+        rep.moves += inner.moves;
+        rep.rounds += inner.rounds;
+        SmoothReport again;
+        measure(again.min_after, again.inverted_after, &again.first_bad_after);
+        if (again.inverted_after > rep.inverted_after ||
+            (again.inverted_after == rep.inverted_after && !(again.min_after > rep.min_after))) {
+            for (std::size_t i = 0; i < patch.size(); ++i)
+                s.move(patch[i], kept[i]);
+            break;
+        }
+        rep.min_after = again.min_after;
+        rep.inverted_after = again.inverted_after;
+        rep.first_bad_after = again.first_bad_after;
+        ++rep.patches;
+    }
     return rep;
 }
 
