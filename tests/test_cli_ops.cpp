@@ -158,6 +158,36 @@ TEST(CliOps, SmoothImprovesAPerturbedGridAndKeepsItsCounts) {
               j["before"]["min_scaled_jacobian"].get<double>());
 }
 
+TEST(CliOps, SmoothingRaisesAPillowsCornersThatNoSingleNodeMoveRaises) {
+    // An 8 x 8 x 4 grid's top two layers pillowed along a strip two columns wide, the new nodes
+    // left where the pillow put them: the sheet's corner hexes are rows of equal hexes at
+    // 1/sqrt(2), where the guarded passes stall. The smoothing's patches around them (of
+    // `hexmatch smooth` and of the operators) raise them.
+    Dir d;
+    const std::string in = grid_file(d, 8, 8, 4);
+    {
+        std::ofstream ids(d / "strip.txt");
+        for (Index k = 2; k < 4; ++k)
+            for (Index j = 0; j < 8; ++j)
+                for (Index i = 3; i < 5; ++i)
+                    ids << grid_hex(8, 8, i, j, k) << '\n';
+    }
+    const auto p = json_of("pillow " + in + " -o " + d / "pillowed.vtu" + " --no-smooth --hexes " +
+                           d / "strip.txt");
+    EXPECT_EQ(p["after"]["hexes"], 256 + 48);
+    EXPECT_NEAR(p["after"]["min_scaled_jacobian"].get<double>(), 1 / std::sqrt(2.0), 1e-9);
+    const auto j = json_of("smooth " + d / "pillowed.vtu" + " -o " + d / "out.vtu");
+    EXPECT_EQ(j["after"]["hexes"], 256 + 48);
+    EXPECT_GT(j["after"]["min_scaled_jacobian"].get<double>(), 0.8);
+    const HexMesh out = io::read(d / "out.vtu");
+    EXPECT_NEAR(hexdual::mesh_volume(out), 8 * 8 * 4, 1e-9);
+    // The pillow's own smoothing does the same.
+    const auto smoothed =
+        json_of("pillow " + in + " -o " + d / "smoothed.vtu" + " --hexes " + d / "strip.txt");
+    EXPECT_EQ(smoothed["after"]["hexes"], 256 + 48);
+    EXPECT_GT(smoothed["after"]["min_scaled_jacobian"].get<double>(), 0.8);
+}
+
 TEST(CliOps, NoSmoothLeavesNewNodesWhereTheOperatorPutThem) {
     Dir d;
     const auto in = grid_file(d);

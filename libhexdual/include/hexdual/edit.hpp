@@ -110,6 +110,9 @@ struct Refusal {
 struct OpOptions {
     bool smooth = true; // smooth the changed region afterwards (smooth.hpp)
     int smooth_iterations = 4;
+    // SmoothOptions::patch_below of that smoothing: then around the worst hexes again, while
+    // they are few (a pillow's corners, 1/sqrt(2) without; the tool's operators use 1).
+    double patch_below = 0;
     // Refuse (and roll back) when a hex around the region is left inverted. Off only for a
     // step of a composite edit whose caller checks (and can roll back) the end result.
     bool refuse_inverted = true;

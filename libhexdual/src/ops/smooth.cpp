@@ -899,7 +899,10 @@ void finish_operation(EditableMesh& mesh, EditResult& r, const OpOptions& option
     };
     if (options.smooth) {
         // The smoother measures the same hexes last; its figures are taken as they are.
-        const SmoothReport rep = smooth(mesh, r.region, {options.smooth_iterations});
+        SmoothOptions so;
+        so.iterations = options.smooth_iterations;
+        so.patch_below = options.patch_below;
+        const SmoothReport rep = smooth(mesh, r.region, so);
         r.quality = {true, rep.min_before, rep.min_after, rep.inverted_after};
 #ifndef NDEBUG // (the sanitizer build checks that they are the same)
         if (double worst = 0; options.refuse_inverted && measure(worst) != rep.first_bad_after)

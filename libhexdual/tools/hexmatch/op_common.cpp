@@ -80,6 +80,7 @@ int run_op(const std::string& name, const OpArgs& args, const Operation& op) {
     EditableMesh mesh(std::move(input));
     OpOptions options;
     options.smooth = !args.no_smooth;
+    options.patch_below = 1;
     EditResult r = op(mesh, options);
     if (r.refusal) {
         std::cerr << "hexmatch " << name << ": refused: " << r.refusal->reason << "\n"
