@@ -600,11 +600,12 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
     region_of(mesh, nodes, movable, &hexes);
     Smoother s{mesh};
     // (From the cache: a hex is measured again only after one of its nodes has moved.)
-    auto measure = [&](double& mn, Index& inverted, Index* first_bad = nullptr) {
-        s.refresh(hexes);
+    auto measure_of = [&](std::span<const Index> of, double& mn, Index& inverted,
+                          Index* first_bad) {
+        s.refresh(of);
         mn = 2;
         inverted = 0;
-        for (Index h : hexes) {
+        for (Index h : of) {
             if (!mesh.alive(h))
                 continue;
             const double q = s.hex_quality(h);
@@ -613,8 +614,11 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
             if (first_bad && *first_bad < 0 && (s.is_inverted(h) || !(q > 0)))
                 *first_bad = h; // (hexes ascend)
         }
-        if (hexes.empty())
+        if (of.empty())
             mn = 0;
+    };
+    auto measure = [&](double& mn, Index& inverted, Index* first_bad = nullptr) {
+        measure_of(hexes, mn, inverted, first_bad);
     };
     // Only the region's own nodes move, so only hexes around them can change.
     std::vector<char> in_region(static_cast<std::size_t>(mesh.num_nodes()), 0);
@@ -676,23 +680,40 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
             moves += visit(v);
         return moves;
     };
-    // The rounds, from the nodes' positions as they are, into r (whose min_before is set).
-    auto run = [&](SmoothReport& r) {
+    // A part of the region (step 3 below): the nodes that move, flagged in `moves`, and the
+    // hexes around them.
+    struct Part {
+        std::span<const Index> nodes, hexes;
+        const std::vector<char>* moves;
+    };
+    // The rounds, from the nodes' positions as they are, into r (whose min_before is set): of
+    // the whole region, or only of `part`.
+    auto run = [&](SmoothReport& r, const Part* part = nullptr) {
+        const std::span<const Index> scan = part ? part->hexes : std::span<const Index>(hexes);
+        const std::vector<char>& may_move = part ? *part->moves : in_region;
+        auto visit_all = [&](auto&& visit) {
+            if (!part)
+                return pass(visit);
+            Index moves = 0;
+            for (Index v : part->nodes)
+                moves += visit(v);
+            return moves;
+        };
         double best = r.min_before; // the region's minimum after the best round so far
         int flat = 0;               // rounds in a row that have not raised it
         for (int it = 0; it < options.iterations; ++it) {
             Index moves = 0;
             // 1. Untangle: nodes of inverted hexes first.
-            for (Index h : hexes) {
+            for (Index h : scan) {
                 if (!mesh.alive(h) || !s.is_inverted(h))
                     continue;
                 for (Index v : mesh.hex(h))
-                    if (in_region[v])
+                    if (may_move[v])
                         for (int k = 0; k < 4 && record(-1, v, s.climb(v)); ++k)
                             ++moves;
             }
             // 2. Laplacian, guarded.
-            moves += pass([&](Index v) -> Index {
+            moves += visit_all([&](Index v) -> Index {
                 return !settled(0, v) && record(0, v, s.laplace(v)) ? 1 : 0;
             });
             // 3. Optimisation of the worst hex at each node, where that hex is among the region's
@@ -706,11 +727,11 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
                         put(candidate, w, 1);
             };
             std::fill(candidate.begin(), candidate.end(), 0);
-            s.refresh(hexes);
-            for (Index h : hexes)
+            s.refresh(scan);
+            for (Index h : scan)
                 if (mesh.alive(h))
                     nominate(h);
-            moves += pass([&](Index v) -> Index {
+            moves += visit_all([&](Index v) -> Index {
                 if (!get(candidate, v) || settled(1, v) || !(s.local(v) <= floor))
                     return 0;
                 if (!record(1, v, s.climb(v)))
@@ -725,7 +746,7 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
                 break;
             double mn = 0;
             Index inverted = 0;
-            measure(mn, inverted);
+            measure_of(scan, mn, inverted, nullptr);
             flat = inverted == 0 && mn < best + 1e-4 ? flat + 1 : 0;
             best = std::max(best, mn);
             if (options.patience > 0 && flat >= options.patience)
@@ -793,9 +814,10 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
         });
     // 3. Around the worst hexes only (SmoothOptions::patch_below), while that raises the minimum
     // and they are few: plain Laplacian sweeps of their nodes, then the guarded rounds on those
-    // nodes and `patch_rings` rings of edges around them (a smoothing of its own, whose cache
-    // the moves bypass). The region's minimum is measured again, and the patch kept only if it
-    // is higher (and nothing more is inverted).
+    // nodes and `patch_rings` rings of edges around them, and only on them (the moves of the
+    // whole region's rounds would spread from there through all of it, at as much cost again).
+    // The region's minimum is measured again, and the patch kept only if it is higher (and
+    // nothing more is inverted).
     for (int patch_try = 0; patch_try < options.patches && rep.min_after < options.patch_below &&
                             rep.inverted_after == 0;
          ++patch_try) {
@@ -827,18 +849,23 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
         for (int sweep = 0; sweep < options.relax_sweeps; ++sweep)
             for (std::size_t i = 0; i < swept; ++i)
                 to_centre(patch[i]);
-        SmoothOptions local = options;
-        local.patch_below = local.retry_below = 0;
-        local.carry = nullptr;
-        local.threads = 1;
-        const SmoothReport inner = smooth(mesh, patch, local);
-        for (Index v : patch) // (moved by the inner smoothing, which has its own cache)
+        // The guarded rounds on the patch only, from the swept positions (every flag of theirs
+        // cleared: they have moved).
+        std::vector<Index> around;
+        for (Index v : patch) {
+            record(-1, v, true);
             for (Index h : mesh.hexes_of_node(v))
-                s.fresh[h] = 0;
-        rep.moves += inner.moves;
-        rep.rounds += inner.rounds;
+                around.push_back(h);
+        }
+        std::sort(around.begin(), around.end());
+        around.erase(std::unique(around.begin(), around.end()), around.end());
+        std::vector<char>& moving = near; // (only the patch's nodes are flagged)
+        const Part part{patch, around, &moving};
         SmoothReport again;
-        measure(again.min_after, again.inverted_after, &again.first_bad_after);
+        measure_of(around, again.min_before, again.inverted_before, nullptr);
+        run(again, &part);
+        rep.moves += again.moves;
+        rep.rounds += again.rounds;
         if (again.inverted_after > rep.inverted_after ||
             (again.inverted_after == rep.inverted_after && !(again.min_after > rep.min_after))) {
             for (std::size_t i = 0; i < patch.size(); ++i)
