@@ -314,7 +314,10 @@ Action add_match(CLI::App& app) {
                     "thinner than 0.001 of the interface's mean edge")
         ->default_val(0)
         ->check(CLI::NonNegativeNumber);
-    cmd->add_flag("--no-smooth", args->no_smooth, "do not smooth after the operations");
+    cmd->add_flag("--no-smooth", args->no_smooth,
+                  "do not smooth after the operations (by default the changed layers are "
+                  "smoothed, never lowering the worst hex, and then, where the worst hexes are "
+                  "few, again around them only, while that raises them)");
     add_fix_orientation(cmd, args->fix_orientation);
     cmd->add_flag("-q,--quiet", args->quiet, "print nothing on success");
     cmd->add_option("--msh-version", args->msh_version, "Gmsh format version to write")
