@@ -1392,6 +1392,30 @@ TEST(Match, AMappedSideGivesUpItsChordsTwoAtATimeWithinTheDepth) {
     EXPECT_EQ(beyond(stiffener, nullptr, 'B', 5, true).size(), 29u * 30u);
 }
 
+// 60 x 60 against 42 x 42 (B changing, 6 layers deep: dicing would leave its region), as the
+// benchmark is at 100 x 100 against 70 x 70: B takes 18 + 18 chords from 20 strip pillows. The
+// worst hexes after the guarded smoothing were one row of equal corner hexes where two strips'
+// sheets turn, at 0.4229, which no single node's move raises; the final smoothing's patch
+// around them lifts them.
+TEST(Match, StripPillowsWorstRowIsSmoothedAgainAroundItOnly) {
+    const HexMesh a = block(60, 60, 3, 1, 1, 1.0 / 60, -3.0 / 60, 1);
+    const HexMesh b = block(42, 42, 6, 1, 1, 1.0 / 42, 0, 2);
+    const MatchResult r = match_interface(a, b, modify(Modify::b));
+    const MatchReport& rep = r.report;
+    ASSERT_TRUE(rep.conforming);
+    ASSERT_EQ(rep.attempts.size(), 1u);
+    EXPECT_EQ(rep.operations.at("pillow"), 20);
+    EXPECT_EQ(rep.operations.at("dice") + rep.operations.at("extract") +
+                  rep.operations.at("column_collapse") + rep.operations.at("inflate"),
+              0);
+    EXPECT_EQ(rep.inserted_b, 18 + 18);
+    EXPECT_EQ(rep.quads_after, 60 * 60);
+    EXPECT_GT(rep.after.min_scaled_jacobian, 0.55); // (0.4229 without the patch)
+    EXPECT_EQ(hex_positions(r.mesh, &r.origin, 'A'), hex_positions(a, nullptr, 'A'));
+    expect_conforming(r.mesh, 0.0, 1, 1);
+    EXPECT_NEAR(volume(r.mesh), volume(a) + volume(b), 1e-10 * volume(r.mesh));
+}
+
 // The same plate 8 layers deep: the plate's sheets now reach below the region matching may
 // change (depth 2 + 3 layers), so dicing is out and pairs of chords come from strip pillows.
 TEST(Match, DeepPlateGetsItsChordsFromPillowsWithinTheDepth) {
