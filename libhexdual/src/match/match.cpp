@@ -3762,8 +3762,8 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
             so.retry_below = loosened   ? input_min()
                              : far_snap ? std::max(o.acceptable_quality, input_min())
                                         : o.acceptable_quality;
-            so.threads = 2; // (large regions only; the split is the same on any machine)
-            so.patch_below = 1;
+            so.threads = 2;     // (large regions only; the split is the same on any machine)
+            so.patch_below = 1; // then around the worst hexes, while they are few and rise
             smooth(*s->mesh, nodes, so);
         }
     lap("smooth");

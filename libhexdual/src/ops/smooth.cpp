@@ -680,17 +680,17 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
             moves += visit(v);
         return moves;
     };
-    // A part of the region (step 3 below): the nodes that move, flagged in `moves`, and the
-    // hexes around them.
+    // A part of the region (step 3 below): the nodes that move (also flagged in `flags`) and
+    // the hexes around them.
     struct Part {
         std::span<const Index> nodes, hexes;
-        const std::vector<char>* moves;
+        const std::vector<char>* flags;
     };
     // The rounds, from the nodes' positions as they are, into r (whose min_before is set): of
     // the whole region, or only of `part`.
     auto run = [&](SmoothReport& r, const Part* part = nullptr) {
         const std::span<const Index> scan = part ? part->hexes : std::span<const Index>(hexes);
-        const std::vector<char>& may_move = part ? *part->moves : in_region;
+        const std::vector<char>& may_move = part ? *part->flags : in_region;
         auto visit_all = [&](auto&& visit) {
             if (!part)
                 return pass(visit);
@@ -859,8 +859,7 @@ SmoothReport smooth(EditableMesh& mesh, const std::vector<Index>& nodes,
         }
         std::sort(around.begin(), around.end());
         around.erase(std::unique(around.begin(), around.end()), around.end());
-        std::vector<char>& moving = near; // (only the patch's nodes are flagged)
-        const Part part{patch, around, &moving};
+        const Part part{patch, around, &near}; // (near flags exactly the patch's nodes)
         SmoothReport again;
         measure_of(around, again.min_before, again.inverted_before, nullptr);
         run(again, &part);
