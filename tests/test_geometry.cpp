@@ -149,6 +149,59 @@ TEST(PolylineDistance, HintedDistanceIsTheDistanceWhateverTheHint) {
 }
 
 namespace {
+
+// farthest() walks a polyline's points and cuts searches short where one segment is already no
+// farther than the largest distance so far; its answer is still the largest distance() of the
+// points, to the last bit. Walked here: a chord beside a straight one (every point as far, the
+// case that cuts most searches), a U-turn whose nearest segment jumps from one leg to the other
+// (the walk along the polyline would stop at the wrong leg), a wavy chord, and a one-point
+// polyline; and each stops at the first point at `stop` or farther.
+TEST(PolylineDistance, FarthestIsTheLargestDistanceOfThePointsWalked) {
+    std::vector<Vec3> straight, beside, u_turn, wavy, across;
+    for (int i = 0; i <= 50; ++i) {
+        straight.push_back({0.02 * i, 0, 0});
+        beside.push_back({0.02 * i + 0.003, 0.007, 0});
+        wavy.push_back({0.02 * i, 0.05 * std::sin(0.4 * i), 0.01 * std::cos(0.9 * i)});
+    }
+    for (int i = 0; i <= 20; ++i)
+        u_turn.push_back({0.05 * i, 0, 0});
+    for (int i = 20; i >= 0; --i)
+        u_turn.push_back({0.05 * i, 0.3, 0});
+    for (int i = 0; i <= 30; ++i) // (from y = -0.2, nearest the U's lower leg, to 0.5, its upper)
+        across.push_back({0.5 + 0.01 * i, -0.2 + 0.7 * i / 30.0, 0});
+    const std::vector<Vec3> one{{0.4, 0.1, 0}};
+    using Line = const std::vector<Vec3>*;
+    auto largest = [](const PolylineDistance& d, const std::vector<Vec3>& pts) {
+        double g = 0;
+        for (const Vec3& p : pts)
+            g = std::max(g, d.distance(p));
+        return g;
+    };
+    const double inf = std::numeric_limits<double>::infinity();
+    for (Line line : std::initializer_list<Line>{&straight, &u_turn, &wavy, &one}) {
+        const PolylineDistance d(*line);
+        for (Line pts : std::initializer_list<Line>{&beside, &wavy, &across, &straight, &one}) {
+            const double g = largest(d, *pts);
+            EXPECT_EQ(d.farthest(*pts, 0, inf), g);
+            EXPECT_EQ(d.farthest(*pts, 2 * g + 1, inf), 2 * g + 1); // (a larger start stands)
+            // Stopped at the first point that reaches `stop`: that point's distance.
+            const double stop = 0.5 * g;
+            double first = -1;
+            for (const Vec3& p : *pts)
+                if (const double x = d.distance(p); x >= stop) {
+                    first = x;
+                    break;
+                }
+            if (g > 0) {
+                EXPECT_EQ(d.farthest(*pts, 0, stop), first);
+            }
+        }
+        EXPECT_EQ(d.farthest(std::vector<Vec3>{}, 0.25, inf), 0.25);
+    }
+    // The U-turn: the points across it are nearest the upper leg at the end, 0.2 from it at
+    // most (the first point, below the lower leg, is 0.2 from it).
+    EXPECT_NEAR(PolylineDistance(u_turn).farthest(across, 0, inf), 0.2, 1e-12);
+}
 // A wavy 12x12 quad sheet: its points and quads.
 std::pair<std::vector<Vec3>, std::vector<Quad>> wavy_sheet() {
     const int n = 12;

@@ -196,6 +196,55 @@ double PolylineDistance::distance(Vec3 p, Vec3& hint) const {
     return norm(hint - p);
 }
 
+double PolylineDistance::farthest(std::span<const Vec3> from, double g, double stop) const {
+    if (from.empty())
+        return g;
+    Segments& segs = tree_->segments.items; // (non-const: the tree's ids are its iterators)
+    if (segs.empty()) {
+        for (const Vec3& p : from)
+            if ((g = std::max(g, norm(tree_->single - p))) >= stop)
+                return g;
+        return g;
+    }
+    // The distance to segment k from CGAL's projection onto it, as the tree's search projects:
+    // the point that search finds is never farther. (A tree that no point needs is not built.)
+    const auto project = K().construct_projected_point_3_object();
+    auto onto = [&](std::size_t k, const Point& q) { return project(segs[k], q); };
+    const Vec3 f = from.front();
+    const Vec3 first = to_vec(segs.front().source()), last = to_vec(segs.back().target());
+    std::size_t k = norm(first - f) <= norm(last - f) ? 0 : segs.size() - 1;
+    for (const Vec3& p : from) {
+        const Point q = to_point(p);
+        // Along the polyline from the last point's segment, while that comes nearer: forwards,
+        // or else backwards.
+        Point at = onto(k, q);
+        double dk = norm(to_vec(at) - p);
+        auto nearer = [&](std::size_t next) {
+            const Point a = onto(next, q);
+            const double dn = norm(to_vec(a) - p);
+            if (!(dn < dk))
+                return false;
+            k = next;
+            at = a;
+            dk = dn;
+            return true;
+        };
+        bool forwards = false;
+        while (k + 1 < segs.size() && nearer(k + 1))
+            forwards = true;
+        while (!forwards && k > 0 && nearer(k - 1)) {
+        }
+        if (dk <= g)
+            continue; // (the closest point is no farther: g stands)
+        const auto [c, id] = tree_->segments.tree().closest_point_and_primitive(
+            q, {at, segs.begin() + static_cast<std::ptrdiff_t>(k)});
+        k = static_cast<std::size_t>(id - segs.begin());
+        if ((g = std::max(g, norm(to_vec(c) - p))) >= stop)
+            return g;
+    }
+    return g;
+}
+
 struct QuadSetDistance::Tree {
     Indexed<TriangleTree, Triangles> triangles;
 };

@@ -11,6 +11,7 @@
 #include "hexdual/topology.hpp"
 
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace hexdual {
@@ -54,6 +55,13 @@ public:
     // the faster), which becomes the closest point. Walking a nearby polyline vertex by vertex,
     // each answer is the next query's hint.
     double distance(Vec3 p, Vec3& hint) const;
+    // The largest distance(p) of the points p of `from`, or `g` if that is larger; as soon as
+    // it reaches `stop`, that value (>= stop). The points are walked in order, each search
+    // starting where the last one ended (the first at this polyline's end nearer to the first
+    // point). The same values as distance(p) point by point: a search is cut short only where
+    // one segment is already no farther than `g` (the closest is then too), and that happens
+    // at most points of two nearby chords.
+    double farthest(std::span<const Vec3> from, double g, double stop) const;
 
 private:
     struct Tree;

@@ -299,28 +299,14 @@ std::vector<FrameChord> in_frame(const InterfaceMesh& I, const std::vector<int>&
 
 // Definition 1's distance: the largest distance from a dual vertex of either chord to the
 // other chord.
-// Each polyline is walked vertex by vertex, the last closest point on the other being the next
-// query's hint (the first query's: the other's end nearer to it). Stops once the gap reaches
-// `stop`: then it returns a value >= stop, else the exact gap.
+// Each polyline is walked vertex by vertex (PolylineDistance::farthest()). Stops once the gap
+// reaches `stop`: then it returns a value >= stop, else the exact gap.
 double chord_gap(const std::vector<Vec3>& ci, const PolylineDistance& di,
                  const std::vector<Vec3>& cj, const PolylineDistance& dj, double stop) {
-    double g = 0;
-    auto walk = [&](const std::vector<Vec3>& from, const std::vector<Vec3>& onto_line,
-                    const PolylineDistance& onto) {
-        if (from.empty() || onto_line.empty())
-            return false;
-        const Vec3 f = from.front();
-        Vec3 hint = norm(onto_line.front() - f) <= norm(onto_line.back() - f) ? onto_line.front()
-                                                                              : onto_line.back();
-        for (const Vec3& v : from)
-            if ((g = std::max(g, onto.distance(v, hint))) >= stop)
-                return true;
-        return false;
-    };
-    if (walk(cj, ci, di))
-        return g;
-    walk(ci, cj, dj);
-    return g;
+    if (ci.empty() || cj.empty())
+        return 0;
+    const double g = di.farthest(cj, 0, stop);
+    return g >= stop ? g : dj.farthest(ci, g, stop);
 }
 
 // One step of a family's alignment: a pair, or a chord of one side alone (-1 on the other).
