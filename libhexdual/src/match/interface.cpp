@@ -48,13 +48,13 @@ int local_edge(const Quad& q, Index a, Index b) {
     return -1;
 }
 
-void find_chords(const EditableMesh& m, InterfaceMesh& I) {
+// Per interface quad, the quad across each of its edges (edge k: nodes k, k + 1), -1 on the
+// boundary: InterfaceMesh::edge_quads' other quad, at hand without a search.
+using Across = std::vector<std::array<int, 4>>;
+
+void find_chords(const EditableMesh& m, InterfaceMesh& I, const Across& across) {
     const int n = static_cast<int>(I.quads.size());
     std::vector<std::array<char, 2>> visited(n, {0, 0});
-    auto other = [&](int qi, Index a, Index b) {
-        const auto& qs = I.edge_quads.at(edge_key(a, b));
-        return qs[0] == qi ? qs[1] : qs[0];
-    };
     auto segment_of = [&](Index a, Index b) {
         auto it = I.edge_segment.find(edge_key(a, b));
         return it == I.edge_segment.end() ? -1 : it->second;
@@ -78,7 +78,7 @@ void find_chords(const EditableMesh& m, InterfaceMesh& I) {
             const int k2 = (k + 2) % 4;
             const Index a = q[k2], b = q[(k2 + 1) % 4];
             c.edges.push_back({a, b});
-            const int next = other(qi, a, b);
+            const int next = across[qi][k2];
             if (next < 0) {
                 c.polyline.push_back(midpoint(m.point(a), m.point(b)));
                 c.segment[1] = segment_of(a, b);
@@ -96,23 +96,21 @@ void find_chords(const EditableMesh& m, InterfaceMesh& I) {
         I.chords.push_back(std::move(c));
     };
     for (int qi = 0; qi < n; ++qi)
-        for (int k = 0; k < 4; ++k) {
-            const Quad& q = I.quads[qi];
-            if (!visited[qi][k % 2] && other(qi, q[k], q[(k + 1) % 4]) < 0)
+        for (int k = 0; k < 4; ++k)
+            if (!visited[qi][k % 2] && across[qi][k] < 0)
                 walk(qi, k, true);
-        }
     for (int qi = 0; qi < n; ++qi)
         for (int k = 0; k < 2; ++k)
             if (!visited[qi][k])
                 walk(qi, k, false);
 }
 
-void find_loops(const EditableMesh& m, InterfaceMesh& I) {
+void find_loops(const EditableMesh& m, InterfaceMesh& I, const Across& across) {
     std::unordered_map<Index, Index> next;
-    for (const Quad& q : I.quads)
+    for (std::size_t qi = 0; qi < I.quads.size(); ++qi)
         for (int k = 0; k < 4; ++k)
-            if (I.is_boundary_edge(q[k], q[(k + 1) % 4]))
-                next[q[k]] = q[(k + 1) % 4];
+            if (across[qi][k] < 0)
+                next[I.quads[qi][k]] = I.quads[qi][(k + 1) % 4];
     std::vector<Index> starts;
     for (const auto& [v, w] : next)
         starts.push_back(v);
@@ -181,18 +179,17 @@ InterfaceMesh build_interface(const EditableMesh& mesh, std::int32_t surface) {
     I.surface = surface;
     // Each face is taken up at its smallest node, the first of its nodes the scan reaches, so
     // it is seen once without remembering which faces have been.
+    std::vector<char> on(static_cast<std::size_t>(mesh.num_nodes()), 0); // nodes with hexes on it
+    for (Index v = 0; v < mesh.num_nodes(); ++v)
+        on[v] = !mesh.hexes_of_node(v).empty() && on_surface(mesh, v, surface);
     for (Index v = 0; v < mesh.num_nodes(); ++v) {
-        if (mesh.hexes_of_node(v).empty() || !on_surface(mesh, v, surface))
+        if (!on[v])
             continue;
         for (Index h : mesh.hexes_of_node(v))
             for (const int f : corner_faces[static_cast<std::size_t>(mesh.local_corner(h, v))]) {
                 const Quad q = mesh.face_nodes(h, f);
-                if (*std::min_element(q.begin(), q.end()) != v)
-                    continue;
-                bool all = true;
-                for (Index w : q)
-                    all = all && on_surface(mesh, w, surface);
-                if (!all)
+                if (*std::min_element(q.begin(), q.end()) != v ||
+                    !(on[q[0]] && on[q[1]] && on[q[2]] && on[q[3]]))
                     continue;
                 if (mesh.face_hex_count(q) != 1 || mesh.quad_surface(q) != surface)
                     continue;
@@ -202,14 +199,21 @@ InterfaceMesh build_interface(const EditableMesh& mesh, std::int32_t surface) {
     }
     double length = 0;
     std::vector<char> used(static_cast<std::size_t>(mesh.num_nodes()), 0);
+    Across across(I.quads.size(), {-1, -1, -1, -1});
+    I.edge_quads.reserve(2 * I.quads.size() + 16); // (an edge for every two quad sides or so)
     for (int qi = 0; qi < static_cast<int>(I.quads.size()); ++qi)
         for (int k = 0; k < 4; ++k) {
             const Index a = I.quads[qi][k], b = I.quads[qi][(k + 1) % 4];
             auto [it, fresh] = I.edge_quads.try_emplace(edge_key(a, b), std::array<int, 2>{qi, -1});
-            if (!fresh)
+            if (!fresh) {
+                // (As edge_quads keeps them: the first quad, and the last one to come.)
+                const int first = it->second[0];
                 it->second[1] = qi;
-            else
+                across[qi][k] = first;
+                across[first][local_edge(I.quads[first], a, b)] = qi;
+            } else {
                 length += norm(mesh.point(a) - mesh.point(b));
+            }
             used[a] = 1;
         }
     for (Index v = 0; v < mesh.num_nodes(); ++v)
@@ -217,8 +221,8 @@ InterfaceMesh build_interface(const EditableMesh& mesh, std::int32_t surface) {
             I.nodes.push_back(v);
     if (!I.edge_quads.empty())
         I.mean_edge = length / static_cast<double>(I.edge_quads.size());
-    find_loops(mesh, I);
-    find_chords(mesh, I);
+    find_loops(mesh, I, across);
+    find_chords(mesh, I, across);
     return I;
 }
 
