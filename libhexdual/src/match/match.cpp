@@ -612,11 +612,21 @@ bool crosses_as(const InterfaceMesh& I, const ChordsThrough& through, int c,
 // whose crossings differ from their partners', the most mismatched first.
 std::vector<int> crossing_mismatches(const InterfaceMesh& ia, const InterfaceMesh& ib,
                                      const Pairing& P, char side) {
+    // Per pair of chords that cross (the smaller first), how often: ascending by pair. (A sorted
+    // list: a face has a crossing in every quad, ten thousand on the benchmark.)
+    using Counted = std::vector<std::pair<std::pair<int, int>, int>>;
     auto crossings = [](const InterfaceMesh& I) {
-        std::map<std::pair<int, int>, int> n;
+        std::vector<std::pair<int, int>> all;
         for (const auto& t : chords_through(I))
             if (t[0] >= 0 && t[1] >= 0)
-                ++n[{std::min(t[0], t[1]), std::max(t[0], t[1])}];
+                all.emplace_back(std::min(t[0], t[1]), std::max(t[0], t[1]));
+        std::sort(all.begin(), all.end());
+        Counted n;
+        for (const auto& x : all)
+            if (!n.empty() && n.back().first == x)
+                ++n.back().second;
+            else
+                n.emplace_back(x, 1);
         return n;
     };
     const InterfaceMesh& mine = side == 'A' ? ia : ib;
@@ -625,9 +635,11 @@ std::vector<int> crossing_mismatches(const InterfaceMesh& ia, const InterfaceMes
     for (const auto& [i, j] : P.pairs)
         partner[static_cast<std::size_t>(side == 'A' ? i : j)] = side == 'A' ? j : i;
     const auto n_mine = crossings(mine), n_theirs = crossings(theirs);
-    auto count = [](const std::map<std::pair<int, int>, int>& n, int x, int y) {
-        const auto it = n.find({std::min(x, y), std::max(x, y)});
-        return it == n.end() ? 0 : it->second;
+    auto count = [](const Counted& n, int x, int y) {
+        const std::pair<int, int> key{std::min(x, y), std::max(x, y)};
+        const auto it = std::lower_bound(n.begin(), n.end(), key,
+                                         [](const auto& e, const auto& k) { return e.first < k; });
+        return it == n.end() || it->first != key ? 0 : it->second;
     };
     std::vector<int> blame(mine.chords.size(), 0);
     for (const auto& [key, k] : n_mine) {
@@ -2567,16 +2579,23 @@ std::vector<Index> near_interface(const Side& s, const InterfaceMesh& I, int lay
         seen[v] = 1;
     std::vector<Index> front(I.nodes.begin(), I.nodes.end());
     std::vector<char> taken(seen.size(), 0);
+    // (A hex met again, from another of its nodes, has nothing more to give: all its nodes were
+    // seen the first time.)
+    std::vector<char> met(static_cast<std::size_t>(m.num_hex_slots()), 0);
     for (int l = 0; l < layers; ++l) {
         std::vector<Index> next;
         for (Index v : front)
-            for (Index h : m.hexes_of_node(v))
+            for (Index h : m.hexes_of_node(v)) {
+                if (met[h])
+                    continue;
+                met[h] = 1;
                 for (Index w : m.hex(h))
                     if (!seen[w]) {
                         seen[w] = 1;
                         next.push_back(w);
                         taken[w] = !s.is_cut(w);
                     }
+            }
         front = std::move(next);
     }
     std::vector<Index> out; // ascending
