@@ -1635,27 +1635,51 @@ std::optional<LocalSheet> layer_below(const Side& side, const ColumnHex& x, Inde
 // The interface nodes on the side of chord c where its first edge's first node lies: those
 // reachable from it without crossing the chord.
 std::unordered_set<Index> side_of_chord(const InterfaceMesh& I, const IChord& c) {
-    std::unordered_set<std::uint64_t> crossed;
+    // (A flood fill over the quads' edges, those c crosses left out, in flat arrays: on a
+    // 140 x 140 face the thinning extracts 80 chords, and a hash map of each node's neighbours,
+    // built for every chord, was most of what this cost.)
+    std::vector<std::uint64_t> crossed;
     for (const auto& x : c.edges)
-        crossed.insert(edge_key(x[0], x[1]));
-    std::unordered_map<Index, std::vector<Index>> adj;
-    for (const auto& [key, qs] : I.edge_quads) {
-        if (crossed.count(key))
-            continue;
-        const Index u = static_cast<Index>(key >> 32), w = static_cast<Index>(key & 0xffffffffu);
-        adj[u].push_back(w);
-        adj[w].push_back(u);
-    }
+        crossed.push_back(edge_key(x[0], x[1]));
+    std::sort(crossed.begin(), crossed.end());
     const Index start = c.edges.front()[0];
-    std::unordered_set<Index> side{start};
+    if (I.nodes.empty())
+        return {start};
+    // The quads at each node: those of node v are at[first[v]] .. at[first[v + 1]].
+    const auto n = static_cast<std::size_t>(I.nodes.back()) + 1;
+    std::vector<std::size_t> first(n + 1, 0);
+    for (const Quad& q : I.quads)
+        for (Index v : q)
+            ++first[static_cast<std::size_t>(v) + 1];
+    for (std::size_t k = 1; k < first.size(); ++k)
+        first[k] += first[k - 1];
+    std::vector<int> at(first.back());
+    {
+        std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+        for (std::size_t qi = 0; qi < I.quads.size(); ++qi)
+            for (Index v : I.quads[qi])
+                at[fill[static_cast<std::size_t>(v)]++] = static_cast<int>(qi);
+    }
+    std::vector<char> reached(n, 0);
+    std::vector<Index> side_nodes{start};
+    reached[static_cast<std::size_t>(start)] = 1;
     for (std::vector<Index> stack{start}; !stack.empty();) {
         const Index v = stack.back();
         stack.pop_back();
-        for (Index w : adj[v])
-            if (side.insert(w).second)
-                stack.push_back(w);
+        const auto r = static_cast<std::size_t>(v);
+        for (std::size_t k = first[r]; k < first[r + 1]; ++k) {
+            const Quad& q = I.quads[static_cast<std::size_t>(at[k])];
+            const auto i = static_cast<int>(std::find(q.begin(), q.end(), v) - q.begin());
+            for (Index w : {q[(i + 1) % 4], q[(i + 3) % 4]})
+                if (!reached[static_cast<std::size_t>(w)] &&
+                    !std::binary_search(crossed.begin(), crossed.end(), edge_key(v, w))) {
+                    reached[static_cast<std::size_t>(w)] = 1;
+                    side_nodes.push_back(w);
+                    stack.push_back(w);
+                }
+        }
     }
-    return side;
+    return {side_nodes.begin(), side_nodes.end()};
 }
 
 // After column collapses and an extraction done without smoothing (`edits`: their

@@ -188,9 +188,14 @@ std::variant<MergePlan, Refusal> plan_merge(const EditableMesh& mesh,
     }
     // Faces after the merge: a face holding a merged node can only be shared by affected hexes.
     std::unordered_map<QuadKey, std::vector<Index>, QuadKeyHash> face_hexes;
+    // (Every representative is in plan.rep too, as its own. A flag per node: this is asked for
+    // every face of every affected hex, twice.)
+    std::vector<char> merged_node(static_cast<std::size_t>(mesh.num_nodes()), 0);
+    for (const auto& [v, r] : plan.rep)
+        merged_node[static_cast<std::size_t>(v)] = 1;
     auto has_merged = [&](const Quad& q) {
         for (Index v : q)
-            if (plan.rep.count(v) || plan.position.count(v))
+            if (merged_node[static_cast<std::size_t>(v)])
                 return true;
         return false;
     };
