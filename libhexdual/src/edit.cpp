@@ -324,8 +324,11 @@ LocalSheet EditableMesh::sheet(Index a, Index b, const std::function<bool(Index)
         const auto e = queue.front();
         queue.pop_front();
         s.edges.push_back(e);
-        for (Index h : hexes_of_edge(e[0], e[1])) {
-            const int k = hex::edge_class(local_edge(h, e[0], e[1]));
+        for (Index h : node_hexes_[e[0]].view()) { // (hexes_of_edge(), without its list)
+            const int edge = local_edge(h, e[0], e[1]);
+            if (edge < 0)
+                continue;
+            const int k = hex::edge_class(edge);
             auto [it, fresh] = hex_pos.emplace(h, s.hexes.size());
             if (fresh) {
                 s.hexes.push_back(h);
