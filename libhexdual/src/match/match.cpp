@@ -1661,11 +1661,10 @@ std::unordered_set<Index> side_of_chord(const InterfaceMesh& I, const IChord& c)
                 at[fill[static_cast<std::size_t>(v)]++] = static_cast<int>(qi);
     }
     std::vector<char> reached(n, 0);
-    std::vector<Index> side_nodes{start};
+    std::vector<Index> side_nodes{start}; // (also the queue: those not yet looked around)
     reached[static_cast<std::size_t>(start)] = 1;
-    for (std::vector<Index> stack{start}; !stack.empty();) {
-        const Index v = stack.back();
-        stack.pop_back();
+    for (std::size_t next = 0; next < side_nodes.size(); ++next) {
+        const Index v = side_nodes[next];
         const auto r = static_cast<std::size_t>(v);
         for (std::size_t k = first[r]; k < first[r + 1]; ++k) {
             const Quad& q = I.quads[static_cast<std::size_t>(at[k])];
@@ -1675,7 +1674,6 @@ std::unordered_set<Index> side_of_chord(const InterfaceMesh& I, const IChord& c)
                     !std::binary_search(crossed.begin(), crossed.end(), edge_key(v, w))) {
                     reached[static_cast<std::size_t>(w)] = 1;
                     side_nodes.push_back(w);
-                    stack.push_back(w);
                 }
         }
     }
