@@ -260,3 +260,56 @@ TEST(Pillow, WherePillowAndRingMeetAtACurveTheNodesThereStayOnTheCurve) {
                     ++off_a_surface;
     EXPECT_EQ(off_a_surface, 0);
 }
+
+// Pillows planned together (plan_pillow, on the mesh as it was) and done one after the other
+// give exactly the mesh of planning and doing each in turn, as long as PillowsDone says the
+// later plans are still good.
+TEST(PillowPlan, ShrinkSetsApartPlannedTogetherGiveTheMeshOfPillowingThemInTurn) {
+    const Index n = 8;
+    // Two columns two layers deep under the top, with a column of hexes between them.
+    const auto left = block(n, n, 1, 3, 1, 2, 2, 4), right = block(n, n, 5, 7, 1, 2, 2, 4);
+    EditableMesh in_turn(make_grid(n, n, 4));
+    ASSERT_TRUE(ops::pillow(in_turn, left, unsmoothed()));
+    ASSERT_TRUE(ops::pillow(in_turn, right, unsmoothed()));
+
+    EditableMesh together(make_grid(n, n, 4));
+    const auto first = ops::plan_pillow(together, left);
+    const auto second = ops::plan_pillow(together, right);
+    ops::PillowsDone done;
+    EXPECT_TRUE(done.still_good(together, first));
+    const auto r = ops::pillow(together, first, unsmoothed());
+    ASSERT_TRUE(r) << r.refusal->reason;
+    done.record(together, r);
+    EXPECT_TRUE(done.still_good(together, second));
+    const auto r2 = ops::pillow(together, second, unsmoothed());
+    ASSERT_TRUE(r2) << r2.refusal->reason;
+
+    const auto a = snapshot(in_turn), b = snapshot(together);
+    EXPECT_VALID(b);
+    // Each column has 14 faces against the rest: 2 + 2 across x, 4 + 4 across y, 2 below.
+    EXPECT_EQ(b.hexes, n * n * 4 + 2 * 14);
+    EXPECT_EQ(b.sheets, a.sheets);
+    // Node for node and hex for hex: the second pillow's new nodes are numbered after the
+    // first's although it was planned before them.
+    EXPECT_TRUE(a.mesh.points == b.mesh.points);
+    EXPECT_TRUE(a.mesh.hexes == b.mesh.hexes);
+}
+
+TEST(PillowPlan, APlanNextToAPillowDoneIsNoLongerGoodAndPlannedAgainWorks) {
+    const Index n = 8;
+    // Two columns that share the edge between them: the first pillow copies its nodes.
+    const auto left = block(n, n, 1, 3, 1, 2, 2, 4), next = block(n, n, 3, 5, 1, 2, 2, 4);
+    EditableMesh m(make_grid(n, n, 4));
+    const auto first = ops::plan_pillow(m, left);
+    const auto second = ops::plan_pillow(m, next);
+    ops::PillowsDone done;
+    const auto r = ops::pillow(m, first, unsmoothed());
+    ASSERT_TRUE(r) << r.refusal->reason;
+    done.record(m, r);
+    EXPECT_FALSE(done.still_good(m, second));
+    const auto r2 = ops::pillow(m, ops::plan_pillow(m, next), unsmoothed());
+    ASSERT_TRUE(r2) << r2.refusal->reason;
+    const auto after = snapshot(m);
+    EXPECT_VALID(after);
+    EXPECT_EQ(after.sheets, snapshot(EditableMesh(make_grid(n, n, 4))).sheets + 2);
+}

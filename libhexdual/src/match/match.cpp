@@ -3146,37 +3146,18 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                              [](const auto& x, const auto& y) { return x.size() < y.size(); });
             // Nodes of strips pillowed in this round (interface nodes: ids from before them).
             std::vector<char> touched(static_cast<std::size_t>(t->mesh->num_nodes()), 0);
-            for (const auto& strip : strips) {
-                bool apart = true;
+            auto apart = [&](const std::vector<int>& strip, const std::vector<char>& near) {
                 for (int qi : strip)
                     for (Index v : it.quads[qi])
-                        apart = apart && !touched[v];
-                if (!apart)
-                    continue;
-                const auto shrink = behind(*t->mesh, it, strip, o.depth);
-                bool local = true;
-                for (Index sh : shrink)
-                    for (Index v : t->mesh->hex(sh))
-                        local = local && !t->is_cut(v);
-                if (!local)
-                    continue;
-                const Index before = t->mesh->num_live_hexes();
-                auto r =
-                    carry(o, [&](const OpOptions& x) { return ops::pillow(*t->mesh, shrink, x); });
-                if (!r)
-                    continue;
-                ++rep.operations["pillow"];
-                result.operations.push_back(
-                    {"pillow", t->name,
-                     "strip of " + std::to_string(strip.size()) +
-                         " quads, for two chords (dicing would leave the region)",
-                     before, t->mesh->num_live_hexes()});
-                ++ops_done;
-                progressed = true;
-                // Strips apart from each other do not disturb each other: do them all now.
+                        if (near[v])
+                            return false;
+                return true;
+            };
+            // Strips apart from each other do not disturb each other: all are done in this round.
+            auto touch = [&](const std::vector<int>& strip, std::vector<char>& near) {
                 for (int qi : strip)
                     for (Index v : it.quads[qi])
-                        touched[v] = 1;
+                        near[v] = 1;
                 // ... including the nodes next to them, which the pillow may have copied.
                 for (int qi : strip)
                     for (int k = 0; k < 4; ++k) {
@@ -3185,8 +3166,82 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
                         for (int nq : qs)
                             if (nq >= 0)
                                 for (Index v : it.quads[nq])
-                                    touched[v] = 1;
+                                    near[v] = 1;
                     }
+            };
+            // The shrink set of a strip, unless it reaches the cut.
+            auto shrink_of = [&](const std::vector<int>& strip) {
+                auto shrink = behind(*t->mesh, it, strip, o.depth);
+                for (Index sh : shrink)
+                    for (Index v : t->mesh->hex(sh))
+                        if (t->is_cut(v))
+                            return std::vector<Index>{};
+                return shrink;
+            };
+            // The pillows of the strips this round does if every one succeeds, planned first, on
+            // two threads (planning only reads the mesh; it is most of a pillow's cost). A plan
+            // made ahead is done only if the pillows done before it in the round, each without
+            // smoothing, left what it read as it was; otherwise the strip is planned again.
+            std::vector<std::optional<ops::PillowPlan>> ahead(strips.size());
+            {
+                std::vector<char> would = touched;
+                std::vector<std::pair<std::size_t, std::vector<Index>>> todo;
+                for (std::size_t i = 0; i < strips.size(); ++i)
+                    if (apart(strips[i], would))
+                        if (auto shrink = shrink_of(strips[i]); !shrink.empty()) {
+                            todo.emplace_back(i, std::move(shrink));
+                            touch(strips[i], would);
+                        }
+                auto plan_every_other = [&](std::size_t from) {
+                    for (std::size_t k = from; k < todo.size(); k += 2)
+                        ahead[todo[k].first] = ops::plan_pillow(*t->mesh, todo[k].second);
+                };
+                if (todo.size() >= 2) {
+                    auto other = std::async(std::launch::async, plan_every_other, 1);
+                    plan_every_other(0);
+                    other.get();
+                }
+            }
+            ops::PillowsDone done; // this round's pillows
+            // Whether the plans ahead may be stale: a pillow was smoothed, or done and undone
+            // (refused for an inverted hex; the undo may list the hexes at a node in another
+            // order, and plans number their new nodes in that order).
+            bool stale = false;
+            for (std::size_t i = 0; i < strips.size(); ++i) {
+                const auto& strip = strips[i];
+                if (!apart(strip, touched))
+                    continue;
+                const auto shrink = shrink_of(strip);
+                if (shrink.empty())
+                    continue;
+                std::optional<ops::PillowPlan> plan;
+                if (ahead[i] && !stale && ahead[i]->shrink() == shrink &&
+                    done.still_good(*t->mesh, *ahead[i]))
+                    plan = std::move(ahead[i]);
+                else
+                    plan = ops::plan_pillow(*t->mesh, shrink);
+                int tries = 0;
+                const Index before = t->mesh->num_live_hexes();
+                auto r = carry(o, [&](const OpOptions& x) {
+                    // (Tried again after an undo: planned again, as the undo may have listed the
+                    // hexes at a node in another order.)
+                    if (tries++ > 0)
+                        plan = ops::plan_pillow(*t->mesh, shrink);
+                    return ops::pillow(*t->mesh, *plan, x);
+                });
+                stale = stale || tries > 1 || (!r && r.refusal->inverted);
+                if (!r)
+                    continue;
+                done.record(*t->mesh, r);
+                ++rep.operations["pillow"];
+                result.operations.push_back(
+                    {"pillow", t->name,
+                     "strip of " + std::to_string(strip.size()) +
+                         " quads, for two chords (dicing would leave the region)",
+                     before, t->mesh->num_live_hexes()});
+                ++ops_done;
+                progressed = true;
+                touch(strip, touched);
             }
         }
         if (!progressed && !out_of_ops()) {

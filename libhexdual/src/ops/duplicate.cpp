@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <span>
 #include <stdexcept>
@@ -640,7 +641,7 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
 
     // Copies: decide which sector keeps the node and which get new ones.
     DuplicatePlan plan;
-    const Index base = mesh.num_nodes();
+    const Index base = plan.base = mesh.num_nodes();
     auto centre = [&](std::span<const Index> hs) {
         Vec3 c{};
         for (Index h : hs)
@@ -912,7 +913,28 @@ std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
     return plan;
 }
 
-EditResult apply_duplicate(EditableMesh& mesh, const DuplicatePlan& plan) {
+DuplicatePlan rebased(DuplicatePlan plan, Index base) {
+    const Index shift = base - plan.base;
+    if (shift == 0)
+        return plan;
+    auto renumber = [&](Index& v) {
+        if (v >= plan.base)
+            v += shift;
+    };
+    for (auto& [h, hx] : plan.changed)
+        std::for_each(hx.begin(), hx.end(), renumber);
+    for (auto& [hx, blk] : plan.hexes)
+        std::for_each(hx.begin(), hx.end(), renumber);
+    std::for_each(plan.sheet_edge.begin(), plan.sheet_edge.end(), renumber);
+    plan.base = base;
+    return plan;
+}
+
+EditResult apply_duplicate(EditableMesh& mesh, const DuplicatePlan& planned) {
+    std::optional<DuplicatePlan> renumbered;
+    if (planned.base != mesh.num_nodes())
+        renumbered = rebased(planned, mesh.num_nodes());
+    const DuplicatePlan& plan = renumbered ? *renumbered : planned;
     EditResult r;
     for (const auto& nn : plan.new_nodes)
         r.created_nodes.push_back(mesh.add_node(nn.p, nn.e));

@@ -28,18 +28,26 @@ struct DuplicateInput {
     std::string what; // "pillowing the shrink set", "inflating the quad set"
 };
 
-// Everything decided, nothing changed. New node k gets id mesh.num_nodes() + k when applied.
+// Everything decided, nothing changed. New node k gets id mesh.num_nodes() + k when applied;
+// the plan names it base + k (base: the mesh's node count when it was planned), and
+// apply_duplicate() renumbers those ids if nodes were added in between.
 struct DuplicatePlan {
     struct NewNode {
         Vec3 p;
         Entity e;
+        friend bool operator==(const NewNode&, const NewNode&) = default;
     };
     std::vector<NewNode> new_nodes;
     std::vector<std::pair<Index, NewNode>> moved;    // existing nodes that move (and re-associate)
     std::vector<std::pair<Index, Hex>> changed;      // existing hexes that take copies
     std::vector<std::pair<Hex, std::int32_t>> hexes; // new hexes and their block
     std::array<Index, 2> sheet_edge{-1, -1};
+    Index base = 0;
+    friend bool operator==(const DuplicatePlan&, const DuplicatePlan&) = default;
 };
+
+// The plan with its new nodes numbered from `base` instead.
+DuplicatePlan rebased(DuplicatePlan plan, Index base);
 
 std::variant<DuplicatePlan, Refusal> plan_duplicate(const EditableMesh& mesh,
                                                     const DuplicateInput& in);

@@ -4,6 +4,7 @@
 #include "planned.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 
@@ -116,6 +117,78 @@ EditResult pillow_boundary(EditableMesh& mesh, const std::vector<Index>& shrink,
 
 EditResult pillow(EditableMesh& mesh, const std::vector<Index>& shrink, const OpOptions& options) {
     return pillow_boundary(mesh, shrink, {}, options);
+}
+
+struct PillowPlan::Impl {
+    std::vector<Index> shrink;
+    Index base = 0; // the mesh's nodes when it was planned
+    std::variant<detail::DuplicatePlan, Refusal> plan;
+};
+
+const std::vector<Index>& PillowPlan::shrink() const {
+    return impl_->shrink;
+}
+
+PillowPlan plan_pillow(const EditableMesh& mesh, const std::vector<Index>& shrink) {
+    auto impl = std::make_shared<PillowPlan::Impl>();
+    impl->shrink = shrink;
+    impl->base = mesh.num_nodes();
+    std::unordered_set<Index> set;
+    impl->plan = plan(mesh, shrink, set, {});
+    PillowPlan out;
+    out.impl_ = std::move(impl);
+    return out;
+}
+
+void PillowsDone::record(const EditableMesh& mesh, const EditResult& done) {
+    near_.resize(static_cast<std::size_t>(mesh.num_nodes()), 0);
+    // (Each node of the new hexes visited once: flagged 2 when its hexes have been.)
+    for (Index h : done.created_hexes)
+        for (Index v : mesh.hex(h)) {
+            if (near_[v] == 2)
+                continue;
+            for (Index g : mesh.hexes_of_node(v))
+                for (Index w : mesh.hex(g))
+                    near_[w] = std::max<char>(near_[w], 1);
+            near_[v] = 2;
+        }
+}
+
+bool PillowsDone::still_good(const EditableMesh& mesh, const PillowPlan& plan) const {
+    for (Index h : plan.impl_->shrink) {
+        if (h < 0 || h >= mesh.num_hex_slots() || !mesh.alive(h))
+            continue; // (the plan refuses it, as planning now would)
+        for (Index v : mesh.hex(h))
+            if (v >= plan.impl_->base || (v < static_cast<Index>(near_.size()) && near_[v]))
+                return false;
+    }
+    return true;
+}
+
+EditResult pillow(EditableMesh& mesh, const PillowPlan& planned, const OpOptions& options) {
+    auto plan = planned.impl_->plan;
+#ifndef NDEBUG
+    {
+        std::unordered_set<Index> set;
+        auto now = ops::plan(mesh, planned.impl_->shrink, set, {});
+        auto* p = std::get_if<detail::DuplicatePlan>(&plan);
+        auto* q = std::get_if<detail::DuplicatePlan>(&now);
+        const bool same =
+            p && q ? detail::rebased(*p, q->base) == *q
+                   : !p && !q && std::get<Refusal>(plan).reason == std::get<Refusal>(now).reason;
+        if (!same)
+            throw std::logic_error("pillow: the plan of the shrink set of " +
+                                   std::to_string(planned.impl_->shrink.size()) +
+                                   " hexes differs from what planning it now gives: the mesh "
+                                   "changed where it read since it was planned");
+    }
+#endif
+    return detail::carry_out(
+        mesh, std::move(plan),
+        [](EditableMesh& m, const detail::DuplicatePlan& p) {
+            return detail::apply_duplicate(m, p);
+        },
+        options, "pillowing the shrink set");
 }
 
 } // namespace hexdual::ops

@@ -11,12 +11,53 @@
 
 #include "hexdual/edit.hpp"
 
+#include <memory>
+
 namespace hexdual::ops {
 
 std::optional<Refusal> check_pillow(const EditableMesh& mesh, const std::vector<Index>& shrink);
 
 EditResult pillow(EditableMesh& mesh, const std::vector<Index>& shrink,
                   const OpOptions& options = {});
+
+// A pillow decided and not yet done. plan_pillow() only reads the mesh, so the pillows of
+// several shrink sets can be planned at once, on several threads, and done afterwards one by
+// one with pillow(mesh, plan): each exactly as planning it then would have, provided that what
+// was done to the mesh since the plan was made changed nothing it read. PillowsDone tells: it
+// holds when every edit since was a pillow recorded there, each done without smoothing and
+// kept, and nothing else changed the mesh. (An edit undone counts as a change: the undo may
+// list the hexes at a node in another order, and a plan numbers its new nodes in that order.)
+// The sanitizer build plans again and throws std::logic_error where a plan done differs from
+// the one planning would give.
+class PillowPlan {
+public:
+    const std::vector<Index>& shrink() const;
+
+private:
+    struct Impl;
+    std::shared_ptr<const Impl> impl_;
+    friend class PillowsDone;
+    friend PillowPlan plan_pillow(const EditableMesh&, const std::vector<Index>&);
+    friend EditResult pillow(EditableMesh&, const PillowPlan&, const OpOptions&);
+};
+
+PillowPlan plan_pillow(const EditableMesh& mesh, const std::vector<Index>& shrink);
+EditResult pillow(EditableMesh& mesh, const PillowPlan& plan, const OpOptions& options = {});
+
+// The pillows done from plans made together, and whether another of those plans is still good.
+// A plan reads the hexes at the nodes of its shrink set and their corners; a pillow changes the
+// hexes at the nodes of its new hexes. So a plan is still good when no node of its shrink set
+// shares a hex with one of those, and none is newer than the plan. (Conservative: a pillow
+// next to a plan, but not in its way, may count.)
+class PillowsDone {
+public:
+    // A pillow `done` (without smoothing) to `mesh`, as it is afterwards.
+    void record(const EditableMesh& mesh, const EditResult& done);
+    bool still_good(const EditableMesh& mesh, const PillowPlan& plan) const;
+
+private:
+    std::vector<char> near_; // per node: shares a hex with a node of a pillow's new hexes
+};
 
 // Boundary pillowing: the same, and the shrink set's faces on the given boundary surfaces get a
 // new hex each too, between the face, which stays where it is, and the set, whose nodes there are
