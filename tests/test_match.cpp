@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <random>
 #include <set>
 #include <unordered_map>
 
@@ -1836,6 +1837,82 @@ TEST(Match, TwoBlocksOfOneModel) {
     EXPECT_NEAR(volume(r.mesh), 4.0 * 4.0 * 2.0, 1e-10 * (4.0 * 4.0 * 2.0));
     std::set<std::int32_t> blocks(r.mesh.block.begin(), r.mesh.block.end());
     EXPECT_EQ(blocks, (std::set<std::int32_t>{7, 9}));
+}
+
+// ---- B made ahead (prepare_b) ---------------------------------------------------------------
+
+// B's checks, region and measures made before A is there (as the CLI does while A is still
+// being read) change nothing in the result, whichever side may change; a B made with other
+// options is not used.
+TEST(Match, BPreparedAheadGivesExactlyTheSameMatch) {
+    const HexMesh a = block(10, 10, 2, 5, 5, 0.5, -1, 1);
+    // B 8 layers deep, deeper than its region, its inside nodes moved a little, most in the
+    // deepest layers: its worst hex lies outside the region.
+    HexMesh b = block(14, 13, 8, 5, 5, 0.5, 0, 2);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> d(-1, 1);
+    for (Vec3& p : b.points)
+        if (p.x > 1e-9 && p.x < 5 - 1e-9 && p.y > 1e-9 && p.y < 5 - 1e-9 && p.z > 1e-9 &&
+            p.z < 4 - 1e-9) {
+            const double amount = p.z > 3.2 ? 0.08 : 0.03;
+            p = p + amount * Vec3{d(rng), d(rng), d(rng)};
+        }
+    MatchOptions given;
+    given.surface_a = "6";
+    given.surface_b = "5";
+    for (Modify which : {Modify::a, Modify::b, Modify::both}) {
+        MatchOptions o = given;
+        o.modify = which;
+        const MatchResult plain = match_interface(a, b, o);
+        const MatchResult ahead = match_interface(a, b, o, prepare_b(b, o));
+        MatchOptions deeper = o;
+        deeper.depth = 3;
+        const MatchResult other = match_interface(a, b, o, prepare_b(b, deeper));
+        for (const MatchResult* r : {&ahead, &other}) {
+            EXPECT_TRUE(r->mesh.points == plain.mesh.points) << modify_name(which);
+            EXPECT_TRUE(r->mesh.hexes == plain.mesh.hexes) << modify_name(which);
+            EXPECT_EQ(r->operations.size(), plain.operations.size());
+            EXPECT_EQ(r->report.before.min_scaled_jacobian,
+                      plain.report.before.min_scaled_jacobian);
+            EXPECT_EQ(r->report.after.min_scaled_jacobian, plain.report.after.min_scaled_jacobian);
+        }
+        EXPECT_GT(plain.operations.size(), 0u); // (chords were inserted: 14 x 13 against 10 x 10)
+    }
+}
+
+// What preparing B finds wrong is raised by match_interface, as it would have been: after A's
+// own errors of the same step, and with the same message.
+TEST(Match, BPreparedAheadRaisesItsErrorsWhereTheyWouldHaveBeen) {
+    const HexMesh a = block(4, 4, 2, 2, 2, 0.5, -1, 1);
+    HexMesh b = block(6, 6, 2, 2, 2, 0.5, 0, 2);
+    auto error_of = [](const std::function<void()>& run) -> std::string {
+        try {
+            run();
+        } catch (const std::exception& e) {
+            return e.what();
+        }
+        return "";
+    };
+    MatchOptions o;
+    o.surface_a = "6";
+    o.surface_b = "no-such-surface";
+    auto same_error = [&](const HexMesh& with_b, const MatchOptions& opt) {
+        PreparedSide ready;
+        EXPECT_NO_THROW(ready = prepare_b(with_b, opt));
+        const std::string plain = error_of([&] { match_interface(a, with_b, opt); });
+        const std::string ahead =
+            error_of([&] { match_interface(a, with_b, opt, std::move(ready)); });
+        EXPECT_FALSE(plain.empty());
+        EXPECT_EQ(ahead, plain);
+        return plain;
+    };
+    EXPECT_NE(same_error(b, o).find("no-such-surface"), std::string::npos);
+    o.surface_a = "no-such-surface-either"; // both wrong: A's is the one given
+    EXPECT_NE(same_error(b, o).find("no-such-surface-either"), std::string::npos);
+    o.surface_a = "6";
+    o.surface_b = "5";
+    std::swap(b.hexes[7][0], b.hexes[7][6]); // an inverted hex of B, in its region
+    EXPECT_NE(same_error(b, o).find("B has 1 inverted or degenerate hex(es)"), std::string::npos);
 }
 
 // ---- what is refused -----------------------------------------------------------------------

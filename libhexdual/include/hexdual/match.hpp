@@ -30,6 +30,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -281,6 +282,30 @@ InterfaceChords interface_chords(const HexMesh& a, const HexMesh& b,
 // A and B are two meshes. Throws InputError when the inputs do not meet 4.1 (the message names
 // the surface, loop or corner that differs), MatchError when they cannot be matched.
 MatchResult match_interface(const HexMesh& a, const HexMesh& b, const MatchOptions& options = {});
+
+// What matching does with B alone, done ahead: B's checks, and, when the options name B's
+// interface surface, its region cut out and all its hexes measured. match_interface(a, b,
+// options, prepared) starts from it and gives exactly what match_interface(a, b, options)
+// would, so a caller can prepare B while A is still being read. It throws nothing: the errors
+// it meets are raised by match_interface, where and in the order they would have been. (B
+// must stay where it is until then; with other options or another B, it is not used.)
+class PreparedSide {
+public:
+    PreparedSide();
+    PreparedSide(PreparedSide&&) noexcept;
+    PreparedSide& operator=(PreparedSide&&) noexcept;
+    ~PreparedSide();
+    struct Impl;
+
+private:
+    std::unique_ptr<Impl> impl_;
+    friend PreparedSide prepare_b(const HexMesh&, const MatchOptions&);
+    friend MatchResult match_interface(const HexMesh&, const HexMesh&, const MatchOptions&,
+                                       PreparedSide);
+};
+PreparedSide prepare_b(const HexMesh& b, const MatchOptions& options = {});
+MatchResult match_interface(const HexMesh& a, const HexMesh& b, const MatchOptions& options,
+                            PreparedSide prepared_b);
 
 // Two blocks of one mesh (which do not share nodes with each other); other blocks are carried
 // through unchanged, but must not share nodes with either.

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <functional>
 #include <future>
 #include <limits>
@@ -29,6 +30,7 @@
 #include <sstream>
 #include <tuple>
 #include <unordered_set>
+#include <utility>
 
 namespace hexdual {
 
@@ -2770,15 +2772,82 @@ HexMesh block_mesh(const HexMesh& model, std::int32_t block, std::vector<Index>*
     return out;
 }
 
+// B as find_interface() and build_region() leave it, made ahead (prepare_b()).
+struct PreparedSide::Impl {
+    const HexMesh* input = nullptr;
+    Modify modify = Modify::both;
+    std::string surface_option;
+    Side side;
+    double mean_edge = 0;
+    int layers = 0; // of the region, when it was cut out
+    bool has_region = false;
+    SideQuality region_quality, outside_quality;
+    // The error met, if one was, and at which step: 0 the indices, 1 the tags, 2 the surface,
+    // 3 the region. (The steps before it were done.)
+    std::exception_ptr failed;
+    int failed_at = -1;
+    void raise_at(int step) const {
+        if (failed && failed_at == step)
+            std::rethrow_exception(failed);
+    }
+};
+
+PreparedSide::PreparedSide() = default;
+PreparedSide::PreparedSide(PreparedSide&&) noexcept = default;
+PreparedSide& PreparedSide::operator=(PreparedSide&&) noexcept = default;
+PreparedSide::~PreparedSide() = default;
+
+PreparedSide prepare_b(const HexMesh& b_in, const MatchOptions& o) {
+    PreparedSide out;
+    out.impl_ = std::make_unique<PreparedSide::Impl>();
+    PreparedSide::Impl& p = *out.impl_;
+    p.input = &b_in;
+    p.modify = o.modify;
+    p.surface_option = o.surface_b;
+    Side& b = p.side;
+    b.name = 'B';
+    b.input = &b_in;
+    b.modifiable = o.modify != Modify::a;
+    int step = 0;
+    try {
+        check_indices(b_in);
+        step = 1;
+        b.tags = tags_of(b_in);
+        p.mean_edge = mean_edge(b_in, b.tags);
+        step = 2;
+        if (!o.surface_b.empty())
+            b.surface = find_surface(b, o.surface_b);
+        step = 3;
+        if (b.surface >= 0 && o.depth >= 1) {
+            p.layers = region_layers(b, o);
+            build_region(b, p.layers);
+            p.region_quality = side_quality(b, true);
+            p.outside_quality = side_quality(b, false);
+            p.has_region = true;
+        }
+    } catch (...) {
+        p.failed = std::current_exception();
+        p.failed_at = step;
+    }
+    return out;
+}
+
 namespace {
 
 // The two sides and their interface surfaces (given, or found); tolerance beta.
+// With `ready` (prepare_b()), B is taken from it as it left B, its errors raised where B's
+// own steps would have raised them.
 void find_interface(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& o, Side& a,
-                    Side& b, MatchReport& rep) {
+                    Side& b, MatchReport& rep, PreparedSide::Impl* ready = nullptr) {
     if (o.depth < 1)
         throw InputError("--depth must be at least 1 (got " + std::to_string(o.depth) + ")");
     check_indices(a_in);
-    check_indices(b_in);
+    if (ready) {
+        ready->raise_at(0);
+        b = std::move(ready->side);
+    } else {
+        check_indices(b_in);
+    }
     a.name = 'A';
     b.name = 'B';
     a.input = &a_in;
@@ -2786,12 +2855,18 @@ void find_interface(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions
     a.modifiable = o.modify != Modify::b;
     b.modifiable = o.modify != Modify::a;
     a.tags = tags_of(a_in);
-    b.tags = tags_of(b_in);
-    const double h0 = std::min(mean_edge(a_in, a.tags), mean_edge(b_in, b.tags));
+    if (ready)
+        ready->raise_at(1);
+    else
+        b.tags = tags_of(b_in);
+    const double h0 =
+        std::min(mean_edge(a_in, a.tags), ready ? ready->mean_edge : mean_edge(b_in, b.tags));
     rep.beta = o.beta > 0 ? o.beta : 0.1 * h0;
     if (!o.surface_a.empty())
         a.surface = find_surface(a, o.surface_a);
-    if (!o.surface_b.empty())
+    if (ready)
+        ready->raise_at(2);
+    else if (!o.surface_b.empty())
         b.surface = find_surface(b, o.surface_b);
     if (a.surface < 0 || b.surface < 0)
         detect_surfaces(a, b, rep.beta, rep);
@@ -3888,7 +3963,8 @@ void match_regions(Side& a, Side& b, const MatchOptions& o, bool one_model, bool
 }
 
 MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& o,
-                      bool one_model, bool loosened, bool deeper_follows, bool& whole) {
+                      bool one_model, bool loosened, bool deeper_follows, bool& whole,
+                      PreparedSide::Impl* ready = nullptr) {
     const auto t_start = Clock::now();
     MatchResult result;
     MatchReport& rep = result.report;
@@ -3904,7 +3980,14 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     if (o.progress)
         o.progress("reading surfaces", 0);
     Side a, b;
-    find_interface(a_in, b_in, o, a, b, rep);
+    // B made ahead, if it was made as this attempt would make it (its region, if cut out, as
+    // deep: with B's surface given, find_interface() keeps it).
+    if (ready && (ready->input != &b_in || ready->modify != o.modify ||
+                  ready->surface_option != o.surface_b ||
+                  (ready->has_region && ready->layers != region_layers(ready->side, o))))
+        ready = nullptr;
+    const bool b_cut = ready && ready->has_region;
+    find_interface(a_in, b_in, o, a, b, rep, ready);
     rep.before.elements_a = a_in.num_hexes();
     rep.before.elements_b = b_in.num_hexes();
     rep.before.elements = a_in.num_hexes() + b_in.num_hexes();
@@ -3913,24 +3996,31 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     if (o.progress)
         o.progress("cutting out the interface regions", 0);
     build_region(a, region_layers(a, o));
-    build_region(b, region_layers(b, o));
+    if (ready)
+        ready->raise_at(3);
+    if (!b_cut)
+        build_region(b, region_layers(b, o));
     whole = true; // (deeper would change nothing)
     for (const Side* s : {&a, &b})
         whole = whole && (!s->modifiable || s->changed_through());
     const Side* fixed = !a.modifiable ? &a : !b.modifiable ? &b : nullptr;
-    std::future<Outside> pending = std::async(std::launch::async, [&a, &b, fixed, &o] {
-        Outside r{side_quality(a, false), side_quality(b, false), {}};
-        if (fixed && r.a.bad.empty() && r.b.bad.empty()) {
-            // Room for the other side: its input, and the region several times over.
-            const Side& other = fixed == &a ? b : a;
-            const auto grown = 4 * static_cast<Index>(other.region.size()) + 1024;
-            r.started = verbatim(*fixed, other.input->num_hexes() + grown,
-                                 other.input->num_points() + grown, o.copy_kept_side);
-        }
-        return r;
-    });
+    std::future<Outside> pending =
+        std::async(std::launch::async, [&a, &b, fixed, &o, b_cut, ready] {
+            Outside r{side_quality(a, false),
+                      b_cut ? std::move(ready->outside_quality) : side_quality(b, false),
+                      {}};
+            if (fixed && r.a.bad.empty() && r.b.bad.empty()) {
+                // Room for the other side: its input, and the region several times over.
+                const Side& other = fixed == &a ? b : a;
+                const auto grown = 4 * static_cast<Index>(other.region.size()) + 1024;
+                r.started = verbatim(*fixed, other.input->num_hexes() + grown,
+                                     other.input->num_points() + grown, o.copy_kept_side);
+            }
+            return r;
+        });
     // The regions' own hexes are measured at once: matching edits them, so they must be valid.
-    const SideQuality ra = side_quality(a, true), rb = side_quality(b, true);
+    const SideQuality ra = side_quality(a, true),
+                      rb = b_cut ? std::move(ready->region_quality) : side_quality(b, true);
     std::optional<Outside> outside;
     auto join = [&]() -> Outside& {
         if (!outside) {
@@ -3973,7 +4063,7 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
 // until an attempt matches with a good enough minimum scaled Jacobian; the best attempt that
 // matched is returned, and the report says what each attempt did.
 MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOptions& asked,
-                         bool one_model) {
+                         bool one_model, PreparedSide::Impl* ready = nullptr) {
     const auto t_start = Clock::now();
     MatchOptions o = asked;
     std::vector<MatchAttempt> attempts;
@@ -4064,7 +4154,9 @@ MatchResult run_attempts(const HexMesh& a_in, const HexMesh& b_in, const MatchOp
         try {
             const bool loosened = gamma_factor > 1 && o.gamma != asked.gamma;
             const bool deeper_follows = asked.max_depth <= 0 || o.depth < asked.max_depth;
-            MatchResult r = run_match(a_in, b_in, o, one_model, loosened, deeper_follows, at.whole);
+            // (B made ahead serves the first attempt only: it takes B from it.)
+            MatchResult r = run_match(a_in, b_in, o, one_model, loosened, deeper_follows, at.whole,
+                                      std::exchange(ready, nullptr));
             at.matched = true;
             at.operations = static_cast<Index>(r.operations.size());
             at.min_scaled_jacobian = r.report.after.min_scaled_jacobian;
@@ -4158,6 +4250,11 @@ const char* sides_name(Modify m) {
 
 MatchResult match_interface(const HexMesh& a, const HexMesh& b, const MatchOptions& options) {
     return run_attempts(a, b, options, false);
+}
+
+MatchResult match_interface(const HexMesh& a, const HexMesh& b, const MatchOptions& options,
+                            PreparedSide prepared_b) {
+    return run_attempts(a, b, options, false, prepared_b.impl_.get());
 }
 
 HexMesh joined(const MatchResult& r) {

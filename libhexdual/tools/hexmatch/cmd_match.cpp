@@ -149,11 +149,16 @@ int run(const MatchArgs& args) {
                     std::to_string(args.block_b);
             match([&] { return match_blocks(model, args.block_a, args.block_b, o); });
         } else {
-            // Both at once, B on another thread. (If both fail, A's error is the one given: the
-            // future waits for B's read before A's exception leaves this block.)
-            auto read_b = std::async(std::launch::async, read, args.inputs[1]);
+            // Both at once, B on another thread, which then does what matching does with B
+            // alone while A is still being read (B is mostly the smaller). (If both fail, A's
+            // error is the one given: the future waits for B's read before A's exception leaves
+            // this block; and prepare_b() throws nothing, match_interface() raises its errors.)
+            auto read_b = std::async(std::launch::async, [&] {
+                b = read(args.inputs[1]);
+                return prepare_b(b, o);
+            });
             a = read(args.inputs[0]);
-            b = read_b.get();
+            PreparedSide b_ready = read_b.get();
             lap("read");
             label = args.inputs[0] + " + " + args.inputs[1];
             // The side that may not change comes first in the output, as it was read: its
@@ -165,7 +170,7 @@ int run(const MatchArgs& args) {
                 });
                 o.copy_kept_side = false;
             }
-            match([&] { return match_interface(a, b, o); });
+            match([&] { return match_interface(a, b, o, std::move(b_ready)); });
         }
     } catch (const MatchError& e) {
         bar.finish();
