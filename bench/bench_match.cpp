@@ -61,17 +61,22 @@ void read_write(benchmark::State& state, const Files& f) {
 
 void match_files(benchmark::State& state, const Files& f) {
     for (auto _ : state) {
-        // As hexmatch match does: B read on a second thread while A is, and the .vtu blocks of
-        // A (which may not change, and comes first in the output as it was) compressed while
-        // the match runs; A is not copied into the result, and the write joins the two.
-        auto read_b = std::async(std::launch::async, [&f] { return io::read(f.b); });
+        // As hexmatch match does: B read on a second thread while A is, and B's own matching
+        // work done there (prepare_b) while A is still being read; the .vtu blocks of A (which
+        // may not change, and comes first in the output as it was) compressed while the match
+        // runs; A is not copied into the result, and the write joins the two.
+        MatchOptions o = options();
+        HexMesh b;
+        auto read_b = std::async(std::launch::async, [&] {
+            b = io::read(f.b);
+            return prepare_b(b, o);
+        });
         const HexMesh a = io::read(f.a);
-        const HexMesh b = read_b.get();
+        PreparedSide b_ready = read_b.get();
         auto ahead =
             std::async(std::launch::async, [&a] { return std::make_unique<io::WriteAhead>(a); });
-        MatchOptions o = options();
         o.copy_kept_side = false;
-        const MatchResult r = match_interface(a, b, o);
+        const MatchResult r = match_interface(a, b, o, std::move(b_ready));
         const auto made = ahead.get();
         io::write(*r.left_out, r.mesh, f.out, {4.1, made.get()});
         state.counters["ops"] = r.report.operations.at("dice") + r.report.operations.at("pillow") +
