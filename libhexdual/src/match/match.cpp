@@ -2779,7 +2779,7 @@ struct PreparedSide::Impl {
     std::string surface_option;
     Side side;
     double mean_edge = 0;
-    int layers = 0; // of the region, when it was cut out
+    int layers = 0; // of the region, once cutting it out was begun
     bool has_region = false;
     SideQuality region_quality, outside_quality;
     // The error met, if one was, and at which step: 0 the indices, 1 the tags, 2 the surface,
@@ -3980,11 +3980,11 @@ MatchResult run_match(const HexMesh& a_in, const HexMesh& b_in, const MatchOptio
     if (o.progress)
         o.progress("reading surfaces", 0);
     Side a, b;
-    // B made ahead, if it was made as this attempt would make it (its region, if cut out, as
-    // deep: with B's surface given, find_interface() keeps it).
+    // B made ahead, if it was made as this attempt would make it (its region, if cut out or
+    // begun, as deep: with B's surface given, find_interface() keeps it).
     if (ready && (ready->input != &b_in || ready->modify != o.modify ||
                   ready->surface_option != o.surface_b ||
-                  (ready->has_region && ready->layers != region_layers(ready->side, o))))
+                  (ready->layers > 0 && ready->layers != region_layers(ready->side, o))))
         ready = nullptr;
     const bool b_cut = ready && ready->has_region;
     find_interface(a_in, b_in, o, a, b, rep, ready);
