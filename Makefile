@@ -48,7 +48,7 @@ fuzz-build: deps
 	  -DHEXDUAL_WERROR=$(WERROR)
 	cmake --build $(FUZZ_BUILD) -j$(JOBS)
 
-# The smoke run: deterministic (seed 1, a fixed number of inputs per target, ~30 s each).
+# The smoke run: seed 1, a fixed number of inputs per target, ~30 s each (nearly repeatable: see run.sh).
 test-fuzz: fuzz-build
 	tests/fuzz/run.sh $(FUZZ_BUILD)
 

@@ -10,6 +10,7 @@
 #include <vtk_exodusII.h>
 
 #include <filesystem>
+#include <string>
 #include <unistd.h>
 #include <vector>
 
@@ -91,4 +92,32 @@ TEST(Exodus, AnInt64StatusAttributeClaimingThe64BitApiDoesNotOverflowTheReader) 
     for (Index h = 0; h < want.num_hexes(); ++h)
         EXPECT_EQ(got.hexes[h], want.hexes[h]) << "hex " << h;
     EXPECT_EQ(got.surface_quads.size(), want.surface_quads.size());
+}
+
+// exodusII reads int64_status (and the version, word sizes, name length) into one int on its
+// stack; netCDF writes all the values an attribute has. A damaged file whose int64_status has 257
+// values (the fuzzer found one) smashed ex_open()'s stack. Refused, by name, before exodusII
+// opens the file.
+TEST(Exodus, AnInt64StatusAttributeWithManyValuesIsRefusedByName) {
+    const fs::path dir = fs::temp_directory_path() / ("hexdual-exoatt-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    const fs::path file = dir / "att.exo";
+    io::write(make_grid(2, 2, 2), file);
+    int nc = -1;
+    ASSERT_EQ(nc_open(file.c_str(), NC_WRITE, &nc), NC_NOERR);
+    ASSERT_EQ(nc_redef(nc), NC_NOERR);
+    const std::vector<int> values(257, 0);
+    ASSERT_EQ(nc_put_att_int(nc, NC_GLOBAL, "int64_status", NC_INT, values.size(), values.data()),
+              NC_NOERR);
+    ASSERT_EQ(nc_close(nc), NC_NOERR);
+    const auto size_before = fs::file_size(file);
+    try {
+        (void)io::read(file);
+        ADD_FAILURE() << "a file whose int64_status has 257 values was read";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("'int64_status' has 257 values"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(fs::file_size(file), size_before); // the input is left as it was
+    fs::remove_all(dir);
 }

@@ -38,7 +38,7 @@ TEST(FuzzRegressions, EveryCrashInputIsReadOrRefused) {
             ++replayed;
         }
     }
-    EXPECT_GE(replayed, 27); // the inputs of the crashes fixed so far are all still here
+    EXPECT_GE(replayed, 28); // the inputs of the crashes fixed so far are all still here
 }
 
 } // namespace

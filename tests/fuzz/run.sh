@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of the fuzzing build for a bounded time (issue #6).
 #   tests/fuzz/run.sh BUILD_DIR [SECONDS]     (default: the smoke run)
-# The smoke run (what `make test` does) is deterministic: a fixed seed and a fixed number of
-# runs per target (about 30 s each on a 2-core VM), so that it passes or fails the same way on
-# every machine. With SECONDS, each target fuzzes that long with a random seed.
+# The smoke run (what `make test` does) has a fixed seed and a fixed number of runs per target
+# (about 30 s each on a 2-core VM). It is not quite repeatable: libFuzzer also mutates with the
+# bytes its targets compare, and those include addresses and the scratch file's name (the
+# process id), so another machine may reach an input this one did not (CI found the Exodus
+# int64_status crash so). With SECONDS, each target fuzzes that long with a random seed.
 # Each target first replays its regression inputs (tests/fuzz/regressions/TARGET/, every crash
 # found so far), then fuzzes from seeds made from small meshes and the examples in resources/.
 # A crash, sanitizer report, leak or timeout fails the run; the input is left in
@@ -63,6 +65,7 @@ for f in "$here"/seeds/msh/*; do
 done
 
 status=0
+failed=()
 # fuzz_vtu and fuzz_vtu_vtk are the same .vtu reader, from hexdual's own layout and from the
 # layouts VTK writes (ASCII, base64, big-endian, other compressors) respectively.
 declare -A smoke_runs=([vtk]=50000 [vtu]=50000 [vtu_vtk]=50000 [msh]=40000 [exo]=25000 [match]=250)
@@ -74,6 +77,7 @@ for target in "${targets[@]}"; do
     echo "fuzz_$target: replaying $(ls "$regressions" | wc -l) regression input(s)"
     if ! "$exe" "$regressions"/* > "$work/$target-regressions.log" 2>&1; then
       echo "fuzz_$target: a regression input fails again; see $work/$target-regressions.log" >&2
+      failed+=("$target-regressions")
       status=1
       continue
     fi
@@ -93,9 +97,22 @@ for target in "${targets[@]}"; do
        -artifact_prefix="$artifacts/$target-" > "$work/$target.log" 2>&1; then
     grep -E "stat::number_of_executed_units|cov:" "$work/$target.log" | tail -2 | sed "s/^/  /"
   else
-    echo "fuzz_$target: FAILED; the input is in $artifacts, the log in $work/$target.log:" >&2
-    grep -E "ERROR|SUMMARY|==.*==|fuzz_match:" "$work/$target.log" | head -20 >&2 || true
+    echo "fuzz_$target: FAILED; the input is in $artifacts, the log in $work/$target.log" >&2
+    failed+=("$target")
     status=1
   fi
+done
+
+# What libFuzzer and the sanitizers said, at the end where a CI log's tail shows it. The
+# exodusII library prints its own messages on every file it cannot open (tab-indented lines,
+# and a "Warning/Error" heading); they are normal for a fuzzer's inputs and are left out.
+for target in "${failed[@]}"; do
+  log="$work/$target.log"
+  echo "fuzz_$target: why it failed ($log, without the readers' own messages):" >&2
+  grep -vE $'^\t|^Exodus Library Warning/Error' "$log" |
+    grep -E "==[0-9]+==|SUMMARY|Sanitizer|^\*\*\* |deadly signal|Test unit written|out-of-memory|timeout|runtime error|leak|libFuzzer|^MS:" |
+    head -25 | sed "s/^/  /" >&2 || true
+  echo "  last lines:" >&2
+  grep -vE $'^\t|^Exodus Library Warning/Error|^$' "$log" | tail -8 | sed "s/^/  /" >&2 || true
 done
 exit $status

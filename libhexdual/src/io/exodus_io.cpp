@@ -188,18 +188,37 @@ private:
     }
 };
 
+// exodusII reads a few global attributes (the file's version, word sizes, int64 status, name
+// length, ...) with nc_get_att_*() into a single variable on its stack, and netCDF writes
+// every value the attribute has: one with 257 values smashed ex_open()'s stack (the fuzzer
+// found it). An attribute of these names must hold exactly one value.
+void check_scalar_attributes(int nc) {
+    static constexpr std::array<const char*, 9> scalars = {"version",
+                                                           "api_version",
+                                                           "api version",
+                                                           "floating_point_word_size",
+                                                           "floating point word size",
+                                                           "file_size",
+                                                           "maximum_name_length",
+                                                           "int64_status",
+                                                           "last_written_time"};
+    for (const char* name : scalars) {
+        std::size_t len = 0;
+        if (nc_inq_attlen(nc, NC_GLOBAL, name, &len) == NC_NOERR && len != 1)
+            throw InputError(std::string("not a readable Exodus II file: its global attribute '") +
+                             name + "' has " + std::to_string(len) +
+                             " values where Exodus II stores one");
+    }
+}
+
 // exodusII's id lookup frees its list of ids, but keeps the pointer, when an object type's
 // status array cannot be read, and frees it again in ex_close() (a double free the fuzzer
 // found). So the status and id arrays it looks up are read here first, through netCDF as it
 // reads them; one that cannot be read is refused by name.
-void check_lookup_arrays(const std::filesystem::path& file) {
-    int nc = -1;
-    if (nc_open(file.c_str(), NC_NOWRITE, &nc) != NC_NOERR)
-        return; // ex_open() fails on it too, and says so
-    std::string bad;
+std::string unreadable_lookup_array(int nc) {
     int nvars = 0;
     nc_inq_nvars(nc, &nvars);
-    for (int v = 0; v < nvars && bad.empty(); ++v) {
+    for (int v = 0; v < nvars; ++v) {
         char name[NC_MAX_NAME + 1] = {};
         int ndims = 0;
         int dims[NC_MAX_VAR_DIMS] = {};
@@ -215,16 +234,26 @@ void check_lookup_arrays(const std::filesystem::path& file) {
             nc_inq_dimlen(nc, dims[d], &len);
             values *= len;
         }
-        if (values > (std::size_t{1} << 26)) {
-            bad = n;
-            break;
-        }
+        if (values > (std::size_t{1} << 26))
+            return n;
         std::vector<int> buffer(std::max<std::size_t>(values, 1));
         if (nc_get_var_int(nc, v, buffer.data()) != NC_NOERR)
-            bad = n;
+            return n;
     }
-    nc_close(nc);
-    if (!bad.empty())
+    return {};
+}
+
+// What exodusII trusts without checking, checked through netCDF before ex_open() sees the file.
+void check_what_exodus_trusts(const std::filesystem::path& file) {
+    int nc = -1;
+    if (nc_open(file.c_str(), NC_NOWRITE, &nc) != NC_NOERR)
+        return; // ex_open() fails on it too, and says so
+    struct Close {
+        int id;
+        ~Close() { nc_close(id); }
+    } close{nc};
+    check_scalar_attributes(nc);
+    if (const std::string bad = unreadable_lookup_array(nc); !bad.empty())
         throw InputError("not a readable Exodus II file: its array '" + bad +
                          "' (object ids or status) cannot be read as integers");
 }
@@ -254,7 +283,7 @@ HexMesh read_exo(const std::filesystem::path& file, ReadReport& /*report*/) {
     ex_opts(0); // no messages on stderr: every failure becomes an InputError
     int cpu_ws = 8, io_ws = 0;
     float version = 0;
-    check_lookup_arrays(file);
+    check_what_exodus_trusts(file);
     ExodusFile exo(ex_open(file.c_str(), EX_READ, &cpu_ws, &io_ws, &version));
     if (exo.id() < 0)
         throw InputError("not a readable Exodus II file");
