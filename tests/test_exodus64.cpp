@@ -121,3 +121,28 @@ TEST(Exodus, AnInt64StatusAttributeWithManyValuesIsRefusedByName) {
     EXPECT_EQ(fs::file_size(file), size_before); // the input is left as it was
     fs::remove_all(dir);
 }
+
+// ex_get_block() reads an element block's type name into MAX_STR_LENGTH + 1 characters: for a
+// longer one it warns that it will truncate, then reads it whole into that buffer. Refused first.
+TEST(Exodus, AnElementTypeNameLongerThanExodusAllowsIsRefusedByName) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("hexdual-exotype-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    const fs::path file = dir / "type.exo";
+    io::write(make_grid(2, 2, 2), file);
+    int nc = -1, conn = -1;
+    ASSERT_EQ(nc_open(file.c_str(), NC_WRITE, &nc), NC_NOERR);
+    ASSERT_EQ(nc_inq_varid(nc, "connect1", &conn), NC_NOERR);
+    ASSERT_EQ(nc_redef(nc), NC_NOERR);
+    const std::string type = "HEX8" + std::string(300, 'X');
+    ASSERT_EQ(nc_put_att_text(nc, conn, "elem_type", type.size(), type.c_str()), NC_NOERR);
+    ASSERT_EQ(nc_close(nc), NC_NOERR);
+    try {
+        (void)io::read(file);
+        ADD_FAILURE() << "a block whose type name has 304 characters was read";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("'connect1' has 304 characters"), std::string::npos)
+            << e.what();
+    }
+    fs::remove_all(dir);
+}

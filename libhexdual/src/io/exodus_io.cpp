@@ -211,6 +211,24 @@ void check_scalar_attributes(int nc) {
     }
 }
 
+// ex_get_block() reads an element block's type name (the connectivity variable's attribute
+// elem_type) into a buffer of MAX_STR_LENGTH + 1 characters; for a longer name it warns that it
+// will truncate, and then reads the whole attribute into that buffer all the same.
+void check_type_names(int nc) {
+    int nvars = 0;
+    nc_inq_nvars(nc, &nvars);
+    for (int v = 0; v < nvars; ++v) {
+        std::size_t len = 0;
+        if (nc_inq_attlen(nc, v, "elem_type", &len) != NC_NOERR || len <= MAX_STR_LENGTH + 1)
+            continue;
+        char name[NC_MAX_NAME + 1] = {};
+        nc_inq_varname(nc, v, name);
+        throw InputError("not a readable Exodus II file: the element type name of '" +
+                         std::string(name) + "' has " + std::to_string(len) +
+                         " characters, more than Exodus II's " + std::to_string(MAX_STR_LENGTH));
+    }
+}
+
 // exodusII's id lookup frees its list of ids, but keeps the pointer, when an object type's
 // status array cannot be read, and frees it again in ex_close() (a double free the fuzzer
 // found). So the status and id arrays it looks up are read here first, through netCDF as it
@@ -253,6 +271,7 @@ void check_what_exodus_trusts(const std::filesystem::path& file) {
         ~Close() { nc_close(id); }
     } close{nc};
     check_scalar_attributes(nc);
+    check_type_names(nc);
     if (const std::string bad = unreadable_lookup_array(nc); !bad.empty())
         throw InputError("not a readable Exodus II file: its array '" + bad +
                          "' (object ids or status) cannot be read as integers");
