@@ -202,6 +202,20 @@ TEST_F(Hostile, EmptyFilesOfEveryFormatAreRefused) {
     }
 }
 
+// A damaged Exodus II file that netCDF cannot open: refused with netCDF's reason and what to do,
+// and none of exodusII's own report of the failure (eight lines on stderr) shown.
+TEST_F(Hostile, ExodusFilesNetCdfCannotOpenAreRefusedWithItsReasonOnly) {
+    const std::string f = dir / "damaged.exo";
+    std::ofstream(f, std::ios::binary)
+        << std::string("\x89HDF\r\n\x1a\n", 8) << std::string(300, '\x07');
+    expect_refused(match(f, b), 2,
+                   {"damaged.exo", "netCDF cannot open it (NetCDF: HDF error)", "write it again"});
+    const Result r = run("info " + f);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(r.out.find("Exodus Library"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("failed to open"), std::string::npos) << r.out;
+}
+
 // A header that declares two billion points in a file of a few hundred bytes is refused without
 // trying to allocate them.
 TEST_F(Hostile, HugeDeclaredSizesInTinyFilesAreRefused) {

@@ -10,6 +10,7 @@
 #include <vtk_exodusII.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -145,4 +146,58 @@ TEST(Exodus, AnElementTypeNameLongerThanExodusAllowsIsRefusedByName) {
             << e.what();
     }
     fs::remove_all(dir);
+}
+
+// A file with the HDF5 signature that netCDF cannot open (damaged, or cut short). ex_open() would
+// print eight lines of its own on stderr, whatever ex_opts() says, and the error said only "not
+// readable". Refused with netCDF's reason, and with nothing on stderr.
+TEST(Exodus, AFileNetCdfCannotOpenIsRefusedWithItsReasonAndNothingOnStderr) {
+    const fs::path dir = fs::temp_directory_path() / ("hexdual-exohdf-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    const fs::path file = dir / "cut.exo";
+    std::ofstream(file, std::ios::binary)
+        << std::string("\x89HDF\r\n\x1a\n", 8) << std::string(200, '\x07');
+    testing::internal::CaptureStderr();
+    std::string what;
+    try {
+        (void)io::read(file);
+    } catch (const InputError& e) {
+        what = e.what();
+    }
+    const std::string said = testing::internal::GetCapturedStderr();
+    fs::remove_all(dir);
+    EXPECT_NE(what.find("netCDF cannot open it (NetCDF: "), std::string::npos) << what;
+    EXPECT_NE(what.find("write it again"), std::string::npos) << what;
+    EXPECT_EQ(said, "");
+}
+
+// A netCDF file that is not an Exodus II one (any other netCDF data, named .exo) is refused as
+// such, naming what it lacks and what to do.
+TEST(Exodus, ANetCdfFileThatIsNotExodusIsRefusedAsSuch) {
+    const fs::path dir = fs::temp_directory_path() / ("hexdual-exonot-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    const fs::path file = dir / "field.exo";
+    int nc = -1, dim = -1, var = -1;
+    ASSERT_EQ(nc_create(file.c_str(), NC_CLOBBER, &nc), NC_NOERR);
+    ASSERT_EQ(nc_def_dim(nc, "n", 3, &dim), NC_NOERR);
+    ASSERT_EQ(nc_def_var(nc, "temperature", NC_DOUBLE, 1, &dim, &var), NC_NOERR);
+    ASSERT_EQ(nc_enddef(nc), NC_NOERR);
+    const double t[3] = {290, 300, 310};
+    ASSERT_EQ(nc_put_var_double(nc, var, t), NC_NOERR);
+    ASSERT_EQ(nc_close(nc), NC_NOERR);
+    testing::internal::CaptureStderr();
+    std::string what;
+    try {
+        (void)io::read(file);
+    } catch (const InputError& e) {
+        what = e.what();
+    }
+    const std::string said = testing::internal::GetCapturedStderr();
+    fs::remove_all(dir);
+    EXPECT_NE(what.find("a netCDF file, but not an Exodus II one: it has no global attribute "
+                        "'version'"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("as .vtu"), std::string::npos) << what;
+    EXPECT_EQ(said, "");
 }

@@ -261,15 +261,39 @@ std::string unreadable_lookup_array(int nc) {
     return {};
 }
 
+// A netCDF file that is not an Exodus II one: ex_open() needs the database version and the
+// stored word size (under either of the names Exodus II has used), and fails without them.
+void check_exodus_signature(int nc) {
+    const auto has = [nc](const char* name) {
+        return nc_inq_att(nc, NC_GLOBAL, name, nullptr, nullptr) == NC_NOERR;
+    };
+    const char* missing = !has("version") ? "version"
+                          : !has("floating_point_word_size") && !has("floating point word size")
+                              ? "floating_point_word_size"
+                              : nullptr;
+    if (missing)
+        throw InputError(std::string("a netCDF file, but not an Exodus II one: it has no global "
+                                     "attribute '") +
+                         missing +
+                         "'; export the mesh from its program as Exodus II, or as .vtu, .vtk or "
+                         ".msh");
+}
+
 // What exodusII trusts without checking, checked through netCDF before ex_open() sees the file.
+// A file netCDF cannot open is refused here with netCDF's reason: ex_open() would fail on it
+// too, and print a report of the failure on stderr whatever ex_opts() says.
 void check_what_exodus_trusts(const std::filesystem::path& file) {
     int nc = -1;
-    if (nc_open(file.c_str(), NC_NOWRITE, &nc) != NC_NOERR)
-        return; // ex_open() fails on it too, and says so
+    if (const int rc = nc_open(file.c_str(), NC_NOWRITE, &nc); rc != NC_NOERR)
+        throw InputError(std::string("not a readable Exodus II file: netCDF cannot open it (") +
+                         nc_strerror(rc) +
+                         "); it is damaged or truncated, so write it again from the program "
+                         "that made it");
     struct Close {
         int id;
         ~Close() { nc_close(id); }
     } close{nc};
+    check_exodus_signature(nc);
     check_scalar_attributes(nc);
     check_type_names(nc);
     if (const std::string bad = unreadable_lookup_array(nc); !bad.empty())
@@ -299,13 +323,16 @@ HexMesh read_exo(const std::filesystem::path& file, ReadReport& /*report*/) {
         in.read(head.data(), static_cast<std::streamsize>(head.size()));
         ClassicHeader(head).check();
     }
-    ex_opts(0); // no messages on stderr: every failure becomes an InputError
+    // No messages on stderr: every failure becomes an InputError. (ex_open() reports a file it
+    // cannot open even so; check_what_exodus_trusts() refuses those first.)
+    ex_opts(0);
     int cpu_ws = 8, io_ws = 0;
     float version = 0;
     check_what_exodus_trusts(file);
     ExodusFile exo(ex_open(file.c_str(), EX_READ, &cpu_ws, &io_ws, &version));
     if (exo.id() < 0)
-        throw InputError("not a readable Exodus II file");
+        throw InputError("not a readable Exodus II file: netCDF opens it, but exodusII does not "
+                         "(its header is damaged)");
     // Every buffer below holds 32-bit ints. A file written through the 64-bit API (SEACAS tools
     // do this, and so may damage) carries an int64_status attribute that ex_open() turns into a
     // 64-bit API for this handle: ids, maps and connectivity would then be written as 8 bytes
