@@ -216,6 +216,18 @@ TEST_F(Hostile, ExodusFilesNetCdfCannotOpenAreRefusedWithItsReasonOnly) {
     EXPECT_EQ(r.out.find("failed to open"), std::string::npos) << r.out;
 }
 
+// An Exodus II file cut short (a copy that stopped): netCDF would read the missing bytes as zeros.
+TEST_F(Hostile, ExodusFilesCutShortAreRefusedAsSuch) {
+    const std::string whole = dir / "whole.exo", f = dir / "cut.exo";
+    hexdual::io::write(lower(), whole);
+    const std::string all = bytes(whole);
+    std::ofstream(f, std::ios::binary) << all.substr(0, all.size() - 16);
+    expect_refused(match(f, b), 2,
+                   {"cut.exo", "not a whole Exodus II file",
+                    "but the file has " + std::to_string(all.size() - 16) + " bytes",
+                    "copy it again"});
+}
+
 // A header that declares two billion points in a file of a few hundred bytes is refused without
 // trying to allocate them.
 TEST_F(Hostile, HugeDeclaredSizesInTinyFilesAreRefused) {

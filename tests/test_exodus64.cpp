@@ -201,3 +201,95 @@ TEST(Exodus, ANetCdfFileThatIsNotExodusIsRefusedAsSuch) {
     EXPECT_NE(what.find("as .vtu"), std::string::npos) << what;
     EXPECT_EQ(said, "");
 }
+
+namespace {
+
+std::string file_bytes(const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The message io::read() refuses `file` with, or "" when it reads it.
+std::string refusal(const fs::path& file) {
+    try {
+        (void)io::read(file);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return {};
+}
+
+} // namespace
+
+// netCDF reads the bytes missing from a file cut short as zeros: such a file read as a mesh whose
+// last elements or side sets held zeros, or with the last byte gone, as if nothing were wrong.
+// Refused wherever it is cut, naming a variable whose data runs past the end, and what to do.
+TEST(Exodus, AFileCutShortIsRefusedWhereverItIsCut) {
+    const fs::path dir = fs::temp_directory_path() / ("hexdual-exocut-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    const fs::path whole = dir / "whole.exo", cut = dir / "cut.exo";
+    const HexMesh m = make_grid(4, 3, 2);
+    io::write(m, whole);
+    const std::string bytes = file_bytes(whole);
+    EXPECT_EQ(io::read(whole).num_hexes(), m.num_hexes());
+    int refused = 0;
+    for (const std::size_t keep : {bytes.size() - 1, bytes.size() - 8, bytes.size() * 3 / 4,
+                                   bytes.size() / 2, std::size_t{2000}}) {
+        std::ofstream(cut, std::ios::binary | std::ios::trunc) << bytes.substr(0, keep);
+        const std::string why = refusal(cut);
+        EXPECT_NE(why.find("not a whole Exodus II file: its header puts data up to byte " +
+                           std::to_string(bytes.size()) + " (the end of '"),
+                  std::string::npos)
+            << "cut to " << keep << " of " << bytes.size() << " bytes: " << why;
+        EXPECT_NE(why.find("but the file has " + std::to_string(keep) + " bytes"),
+                  std::string::npos)
+            << why;
+        EXPECT_NE(why.find("copy it again"), std::string::npos) << why;
+        refused += !why.empty();
+    }
+    EXPECT_EQ(refused, 5);
+    fs::remove_all(dir);
+}
+
+// Record variables (time steps of results) are laid out record by record, interleaved: a whole
+// file with three time steps of two nodal results reads, and the same file short of its last
+// bytes is refused, naming a record variable.
+TEST(Exodus, AFileWithTimeStepsReadsWholeAndIsRefusedCutShort) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("hexdual-exostep-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    const fs::path whole = dir / "steps.exo", cut = dir / "cut.exo";
+    const HexMesh m = make_grid(3, 2, 2);
+    io::write(m, whole);
+    {
+        int cpu_ws = 8, io_ws = 0;
+        float version = 0;
+        const int id = ex_open(whole.c_str(), EX_WRITE, &cpu_ws, &io_ws, &version);
+        ASSERT_GE(id, 0);
+        ASSERT_EQ(ex_put_variable_param(id, EX_NODAL, 2), 0);
+        std::vector<double> values(static_cast<std::size_t>(m.num_points()));
+        for (int step = 1; step <= 3; ++step) {
+            const double t = 0.5 * step;
+            ASSERT_EQ(ex_put_time(id, step, &t), 0);
+            for (int var = 1; var <= 2; ++var) {
+                for (std::size_t i = 0; i < values.size(); ++i)
+                    values[i] = step * 100.0 + var * 10.0 + static_cast<double>(i);
+                ASSERT_EQ(ex_put_var(id, step, EX_NODAL, var, 1,
+                                     static_cast<int64_t>(values.size()), values.data()),
+                          0);
+            }
+        }
+        ASSERT_EQ(ex_close(id), 0);
+    }
+    const HexMesh got = io::read(whole);
+    EXPECT_EQ(got.num_points(), m.num_points());
+    EXPECT_EQ(got.num_hexes(), m.num_hexes());
+    const std::string bytes = file_bytes(whole);
+    std::ofstream(cut, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 4);
+    const std::string why = refusal(cut);
+    // (the last record's last variable ends the file exactly)
+    EXPECT_NE(why.find("up to byte " + std::to_string(bytes.size()) + " (the end of 'vals_nod_var"),
+              std::string::npos)
+        << why;
+    fs::remove_all(dir);
+}

@@ -1,6 +1,8 @@
 // Every input with which fuzzing once crashed a reader (tests/fuzz/regressions/FORMAT/) is read
 // again in the ordinary test suite, under the release and the sanitizer builds alike: it must be
-// refused with InputError, or read into a mesh whose indices are valid. Never a crash.
+// refused with InputError, or read into a mesh whose indices are valid. Never a crash. (An input
+// named ...-whole is a fuzzer's input that was cut short, padded with the zeros netCDF read in
+// place of the missing bytes: cut short, it is now refused before the code it once crashed.)
 #include "hexdual/io.hpp"
 
 #include <gtest/gtest.h>
@@ -38,7 +40,7 @@ TEST(FuzzRegressions, EveryCrashInputIsReadOrRefused) {
             ++replayed;
         }
     }
-    EXPECT_GE(replayed, 28); // the inputs of the crashes fixed so far are all still here
+    EXPECT_GE(replayed, 29); // the inputs of the crashes fixed so far are all still here
 }
 
 } // namespace

@@ -90,9 +90,15 @@ void check_fits(long long count, long long bytes_each, std::uintmax_t capacity, 
 // gigabytes. This walks the header of a CDF-1/2/5 file (magic, record count, dimensions,
 // global attributes, variables with their attributes) and refuses any length that runs past
 // the file. netCDF-4 (HDF5) files are left to the HDF5 library.
+//
+// It also finds a file cut short (a copy or a transfer that stopped, a full disk): netCDF
+// reads the missing bytes as zeros, so such a file read as a mesh with node 0 in its last
+// elements, or with zeros in its side sets. Every variable's data must end within the file.
 class ClassicHeader {
 public:
-    explicit ClassicHeader(const std::string& bytes) : b_(bytes) {}
+    // `bytes`: the file's first bytes, the whole header at least; `file_size`: the whole file's.
+    ClassicHeader(const std::string& bytes, std::uintmax_t file_size)
+        : b_(bytes), file_size_(file_size) {}
     void check() {
         if (b_.size() < 4 || b_.compare(0, 3, "CDF") != 0)
             return;
@@ -100,12 +106,14 @@ public:
         if (version_ != 1 && version_ != 2 && version_ != 5)
             fail("unknown netCDF version");
         pos_ = 4;
-        count(); // numrecs
+        const std::uint64_t numrecs = count();
         std::vector<std::uint64_t> dims;
         list(0x0A, [&] { name(), dims.push_back(count()); }); // dimensions
         list(0x0C, [&] { attribute(); });                     // global attributes
-        list(0x0B, [&] {                                      // variables
-            name();
+        std::vector<Extent> vars;
+        list(0x0B, [&] { // variables
+            Extent v;
+            v.name = name();
             const std::uint64_t ndims = count();
             need(ndims, version_ == 5 ? 8 : 4);
             for (std::uint64_t d = 0; d < ndims; ++d) {
@@ -117,23 +125,84 @@ public:
                     fail("a variable names a dimension that does not exist");
                 if (dims[id] == 0 && d > 0)
                     fail("a variable has the record dimension other than first");
+                if (dims[id] == 0)
+                    v.record = true;
+                else
+                    v.bytes = times(v.bytes, dims[id]);
             }
             list(0x0C, [&] { attribute(); });
             const std::uint64_t type = word32();
             if (type == 0 || type > (version_ == 5 ? 11u : 6u))
                 fail("a variable has an unknown type");
-            count(); // vsize
-            if (version_ == 1)
-                word32();
-            else
-                word64(); // begin
+            v.bytes = times(v.bytes, type_size(type));
+            v.vsize = count();
+            v.begin = version_ == 1 ? word32() : word64();
+            vars.push_back(std::move(v));
         });
+        check_extents(vars, numrecs);
     }
 
 private:
+    struct Extent {
+        std::string name;
+        bool record = false;
+        std::uint64_t bytes = 1; // of its data, or of one record of it
+        std::uint64_t vsize = 0; // as the header gives it: padded to 4
+        std::uint64_t begin = 0;
+    };
+    static constexpr std::uint64_t too_big = ~std::uint64_t{0};
+
     const std::string& b_;
+    std::uintmax_t file_size_;
     std::size_t pos_ = 0;
     int version_ = 1;
+
+    static std::uint64_t type_size(std::uint64_t type) {
+        static constexpr int size[] = {0, 1, 1, 2, 4, 4, 8, 1, 2, 4, 8, 8};
+        return static_cast<std::uint64_t>(size[type]);
+    }
+    static std::uint64_t times(std::uint64_t a, std::uint64_t b) {
+        std::uint64_t r = 0;
+        return __builtin_mul_overflow(a, b, &r) ? too_big : r;
+    }
+    static std::uint64_t plus(std::uint64_t a, std::uint64_t b) {
+        std::uint64_t r = 0;
+        return __builtin_add_overflow(a, b, &r) ? too_big : r;
+    }
+    // A record variable's records are interleaved with the others': record r of it starts at
+    // begin + r * recsize, recsize the sum of their padded sizes (unpadded if there is one).
+    // Refused naming the variable whose data ends last, so the message gives the whole size.
+    void check_extents(const std::vector<Extent>& vars, std::uint64_t numrecs) const {
+        const bool streaming = version_ != 5 && numrecs == 0xFFFFFFFFu; // (length not known)
+        std::uint64_t recsize = 0;
+        std::size_t records = 0;
+        for (const Extent& v : vars)
+            if (v.record) {
+                recsize = plus(recsize, v.vsize);
+                ++records;
+            }
+        std::uint64_t last = 0;
+        const Extent* ends_last = nullptr;
+        for (const Extent& v : vars) {
+            if (v.record && (streaming || numrecs == 0))
+                continue;
+            const std::uint64_t step = records == 1 ? v.bytes : recsize;
+            const std::uint64_t end = v.record
+                                          ? plus(v.begin, plus(times(numrecs - 1, step), v.bytes))
+                                          : plus(v.begin, v.bytes);
+            if (end > last) {
+                last = end;
+                ends_last = &v;
+            }
+        }
+        if (ends_last && last > file_size_)
+            throw InputError(
+                "not a whole Exodus II file: its header puts data up to byte " +
+                (last == too_big ? std::string("2^64") : std::to_string(last)) + " (the end of '" +
+                ends_last->name + "'), but the file has " + std::to_string(file_size_) +
+                " bytes (cut short by a copy or a write that stopped?); copy it again, or write "
+                "it again from the program that made it");
+    }
 
     [[noreturn]] static void fail(const std::string& why) {
         throw InputError("not a readable Exodus II file: its netCDF header is damaged (" + why +
@@ -163,16 +232,20 @@ private:
         need(padded, 1);
         pos_ += static_cast<std::size_t>(padded);
     }
-    void name() { skip(count()); }
+    std::string name() {
+        const std::uint64_t n = count();
+        const std::size_t at = pos_;
+        skip(n);
+        return b_.substr(at, static_cast<std::size_t>(n));
+    }
     void attribute() {
         name();
         const std::uint64_t type = word32();
-        static constexpr int size[] = {0, 1, 1, 2, 4, 4, 8, 1, 2, 4, 8, 8};
         if (type == 0 || type > 11)
             fail("unknown attribute type");
         const std::uint64_t n = count();
-        need(n, static_cast<std::uint64_t>(size[type]));
-        skip(n * static_cast<std::uint64_t>(size[type]));
+        need(n, type_size(type));
+        skip(n * type_size(type));
     }
     template <class Item>
     void list(std::uint64_t tag, Item item) {
@@ -321,7 +394,7 @@ HexMesh read_exo(const std::filesystem::path& file, ReadReport& /*report*/) {
                              std::filesystem::file_size(file), std::uintmax_t{16} << 20)),
                          '\0');
         in.read(head.data(), static_cast<std::streamsize>(head.size()));
-        ClassicHeader(head).check();
+        ClassicHeader(head, std::filesystem::file_size(file)).check();
     }
     // No messages on stderr: every failure becomes an InputError. (ex_open() reports a file it
     // cannot open even so; check_what_exodus_trusts() refuses those first.)
