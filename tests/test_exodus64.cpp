@@ -21,11 +21,12 @@ namespace fs = std::filesystem;
 namespace {
 
 // A 2 x 1 x 1 grid (12 nodes, 2 hexes) in element block 5, with side set 3 on the two x- and
-// x+ faces, all ids and connectivity stored and passed as 64-bit ints.
-void write_int64_exodus(const fs::path& file) {
+// x+ faces, all ids and connectivity stored and passed as 64-bit ints. `format`: 0 (netCDF's
+// classic 64-bit-offset format) or EX_NETCDF4 (HDF5).
+void write_int64_exodus(const fs::path& file, int format = 0) {
     int cpu_ws = 8, io_ws = 8;
-    const int id =
-        ex_create(file.c_str(), EX_CLOBBER | EX_ALL_INT64_DB | EX_ALL_INT64_API, &cpu_ws, &io_ws);
+    const int id = ex_create(file.c_str(), EX_CLOBBER | EX_ALL_INT64_DB | EX_ALL_INT64_API | format,
+                             &cpu_ws, &io_ws);
     ASSERT_GE(id, 0);
     ASSERT_EQ(ex_int64_status(id) & EX_ALL_INT64_API, EX_ALL_INT64_API);
     ASSERT_EQ(ex_put_init(id, "int64", 3, 12, 2, 1, 0, 1), 0);
@@ -292,4 +293,30 @@ TEST(Exodus, AFileWithTimeStepsReadsWholeAndIsRefusedCutShort) {
               std::string::npos)
         << why;
     fs::remove_all(dir);
+}
+
+// Recent SEACAS tools and Cubit write Exodus II as netCDF-4 (HDF5). Such a file reads like a
+// classic one; cut short, it is refused with netCDF's reason (HDF5 finds it, not the classic
+// header walk), and nothing on stderr.
+TEST(Exodus, AFileStoredAsNetCdf4ReadsLikeAnyOtherAndCutShortIsRefused) {
+    const fs::path dir = fs::temp_directory_path() / ("hexdual-exonc4-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    const fs::path file = dir / "hdf5.exo", cut = dir / "cut.exo";
+    write_int64_exodus(file, EX_NETCDF4);
+    const std::string bytes = file_bytes(file);
+    ASSERT_EQ(bytes.compare(0, 4, "\x89HDF"), 0) << "not written as netCDF-4";
+    const HexMesh m = io::read(file);
+    ASSERT_EQ(m.num_points(), 12);
+    ASSERT_EQ(m.num_hexes(), 2);
+    EXPECT_EQ(m.block[1], 5);
+    EXPECT_EQ(m.hexes[1], (Hex{1, 2, 5, 4, 7, 8, 11, 10}));
+    ASSERT_EQ(m.surface_quads.size(), 2u);
+    EXPECT_EQ(m.surface_quads[0].surface, 3);
+    std::ofstream(cut, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
+    testing::internal::CaptureStderr();
+    const std::string why = refusal(cut);
+    const std::string said = testing::internal::GetCapturedStderr();
+    fs::remove_all(dir);
+    EXPECT_NE(why.find("netCDF cannot open it (NetCDF: "), std::string::npos) << why;
+    EXPECT_EQ(said, "");
 }
