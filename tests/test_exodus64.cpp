@@ -1,7 +1,9 @@
-// Exodus II files with 64-bit integers. A file stored with 64-bit ids and connectivity reads
-// like any other; and a file whose int64_status attribute claims the 64-bit *API* (a damaged
-// file the fuzzer found, which made ex_open() write ids as 8 bytes into hexdual's 4-byte
-// buffers: a heap overflow) reads with 32-bit buffers all the same.
+// Exodus II files as other tools write them, and as damage leaves them. A file stored with 64-bit
+// ids and connectivity, or as netCDF-4, reads like any other; a file whose int64_status attribute
+// claims the 64-bit *API* (a damaged file the fuzzer found, which made ex_open() write ids as 8
+// bytes into hexdual's 4-byte buffers: a heap overflow) reads with 32-bit buffers all the same.
+// What exodusII would overflow on, a file netCDF cannot open, netCDF data that is not Exodus II
+// and a file cut short are refused, each with a message that says so.
 #include "hexdual/io.hpp"
 #include "meshes.hpp"
 
