@@ -229,44 +229,30 @@ Action add_match(CLI::App& app) {
         "match", "make a non-conforming interface between two hex meshes conforming");
     cmd->description(
         "Make the interface between two hex meshes conforming (Staten, Shepherd, Shimada, "
-        "Section 4): the quads of the two touching surfaces are made identical by changing the "
-        "hex topology next to them -- sheet insertion (dicing, pillowing), sheet extraction -- "
-        "and then merged into one all-hex mesh. Sheets are inserted --depth layers deep; only "
-        "hexes within --depth + 3 layers of the interface are ever touched (smoothing, local "
-        "extractions), and the rest of each mesh is copied as it is.\n\n"
-        "When the interface cannot be matched so (chords are left unpaired), matching tries "
-        "again from the inputs: with --modify both, with only one side changing (a paved one, "
-        "with irregular interface nodes, against a mapped one; when both are alike, the one "
-        "with more chords); then with "
-        "the depth doubled, up to --max-depth, until the side that changes is changed through; "
-        "then, unless --gamma is given, as deep with two, three and four times the derived gamma "
-        "(looser pairings); last, when the side is changed through, as the attempt before and "
-        "then with the gamma asked for, "
-        "each without repeating a dice whose copies paired with nothing (a paved face's "
-        "winding chord diced again and again) or were extracted again next. "
-        "So it does, too, after a result whose minimum scaled Jacobian is below "
-        "--acceptable-quality, or, with a looser pairing than asked for, below the input's own "
-        "minimum, or, on two mapped faces, after a local one that gave chords up two at a time "
-        "(Figure 17 through one layer sheet) below the paper's 0.5872 for such faces; the best "
-        "result is kept. The report lists every attempt; when "
-        "none matches, the chords listed are those of the first that left the fewest "
-        "unpaired. --no-retry makes exactly one. Against a paved face, a side that "
-        "changes alone and is changed through (paved too, or mapped: --modify b keeps a paved "
-        "A as it is) first takes the other face whole (a ring of "
-        "quads along its boundary, every chord of the other face, each crossing the others as "
-        "there, then its own chords out); if one step cannot be done, that is taken back (the "
-        "message says which step and why) and "
-        "the chords are paired, inserted and extracted one by one.\n\n"
+        "Section 4). The quads of the two touching surfaces are made identical by changing the "
+        "hex topology next to them (dicing, pillowing, sheet extraction, column collapse, sheet "
+        "inflation); the two meshes are then merged into one all-hex mesh, each hex keeping its "
+        "block id, and the changed layers are smoothed without lowering the worst hex. A table "
+        "of elements and minimum scaled Jacobian before and after is printed (--report: JSON).\n\n"
         "The interface surfaces are found automatically (the boundary surfaces of A and B that "
-        "lie on each other within --beta) unless named. Chords (rows of quads) are paired "
-        "across the interface; unpaired ones are inserted into the other side or extracted. "
+        "lie on each other within --beta) unless named with --surface-a and --surface-b. "
         "Tolerances default to fractions of the interface's mean edge length h: delta 0.2 h, "
-        "gamma 0.75 h, beta 0.1 h (on a curved interface, if that is too tight, the sum of "
-        "the two surfaces' sags: flat quads cut across a curve). The output keeps each hex's "
-        "block. A side that may not "
-        "change comes first in it, exactly as it was: its nodes and hexes keep their numbers "
-        "(with --modify both, A comes first). The second side's block and surface ids are "
-        "shifted if they collide with the first's.");
+        "gamma 0.75 h, beta 0.1 h (on a curved interface, if that is too tight, the sum of the "
+        "two surfaces' sags: flat quads cut across a curve).\n\n"
+        "The changes start within --depth layers of the interface (smoothing and local "
+        "extractions reach 3 more), and the rest of each mesh is copied as it is. When chords are "
+        "left unpaired, or the result's minimum scaled Jacobian is below --acceptable-quality, "
+        "matching starts again from the inputs: with one side changing (a paved one against a "
+        "mapped one; between alike faces, the one with more chords), then deeper (--depth "
+        "doubled up to --max-depth; by default until the side that changes is changed through "
+        "all its layers), then, unless --gamma is given, with looser pairings (two to four "
+        "times gamma). The best result is kept; the report lists every attempt, and when none "
+        "matches, the unpaired chords of the closest. --no-retry makes exactly one attempt. "
+        "A paved face against a mapped one is matched well only so, changed through (README: "
+        "'Matching an interface' explains every attempt).\n\n"
+        "A side that may not change (--modify) comes first in the output, exactly as it was: "
+        "its nodes and hexes keep their numbers (with --modify both, A comes first). The "
+        "second side's block and surface ids are shifted if they collide with the first's.");
     cmd->add_option("A B", args->inputs, "the two meshes (or one MODEL with --block-a/--block-b)")
         ->required()
         ->expected(1, 2);
@@ -285,11 +271,9 @@ Action add_match(CLI::App& app) {
         ->default_val(0)
         ->check(CLI::Range(0, 1000));
     cmd->add_option("--acceptable-quality", args->acceptable_quality,
-                    "a result whose minimum scaled Jacobian is below this is first smoothed "
-                    "again, from the snap carried down the layers if that carry was undone, "
-                    "and after plain Laplacian sweeps; if still below (and below the input's "
-                    "own minimum), it does not end the retries: the next attempt is made too, "
-                    "and the best result kept")
+                    "a result whose minimum scaled Jacobian is below this is smoothed again; "
+                    "if it is still below (and below the input's own), the next attempt is "
+                    "made too, and the best result kept")
         ->default_val(0.3)
         ->check(CLI::Range(0.0, 1.0));
     cmd->add_flag("--no-retry", args->no_retry,
@@ -312,17 +296,17 @@ Action add_match(CLI::App& app) {
     cmd->add_option("--block-b", args->block_b, "with one MODEL: the block id of B");
     cmd->add_option("--report", args->report, "write the report as JSON to this file");
     cmd->add_option("--max-operations", args->max_operations,
-                    "give up after this many sheet operations; 0: 4 per chord of both sides + "
-                    "16, and sooner once 2 x the chords unpaired at the start (at least 32) "
-                    "operations have not brought the unpaired chords below their fewest so far, "
-                    "or once a sheet diced again and again within --depth would be diced "
-                    "thinner than 0.001 of the interface's mean edge")
+                    "give an attempt up after this many sheet operations; 0: 4 per chord of "
+                    "both sides + 16, and sooner when operations stop bringing the unpaired "
+                    "chords down (2 x their number at the start, at least 32, without a new "
+                    "fewest) or would dice a sheet thinner than 0.001 h; a number given turns "
+                    "those rules off")
         ->default_val(0)
         ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--no-smooth", args->no_smooth,
                   "do not smooth after the operations (by default the changed layers are "
-                  "smoothed, never lowering the worst hex, and then, where the worst hexes are "
-                  "few, again around them only, while that raises them)");
+                  "smoothed, never lowering the worst hex, then again around the worst hexes "
+                  "while that raises them)");
     add_fix_orientation(cmd, args->fix_orientation);
     cmd->add_flag("-q,--quiet", args->quiet, "print nothing on success");
     cmd->add_option("--msh-version", args->msh_version, "Gmsh format version to write")
