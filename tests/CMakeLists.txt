@@ -58,6 +58,7 @@ hexdual_test(test_atomic_output hexdual::io)
 add_dependencies(test_atomic_output hexmatch)
 hexdual_test(test_fuzz_regressions hexdual::io)
 hexdual_test(test_exodus64 hexdual::io VTK::exodusII ${HEXDUAL_NETCDF_LIBRARY})
+hexdual_test(test_quadratic hexdual::io)
 
 # The ParaView plugin (issue #5): pvpython scripts that compare the plugin with the CLI, and the
 # GUI under Xvfb. The CLI is the reference, so the tests need it built.

@@ -280,6 +280,30 @@ TEST(CliMatch, BadInputExitsTwoAndMeshesApartThree) {
     EXPECT_FALSE(fs::exists(dir / "o.vtu"));
 }
 
+// The paper's plate meshed with 20-node hexes: refused without --linear (exit 2, naming the
+// type and the flag); with it, matched on its corners into the very file the linear plate gives.
+TEST(CliMatch, AQuadraticPlateMatchesWithLinearAsTheLinearPlateDoes) {
+    Dir dir;
+    const std::string hex20 = (resources / "plate-21x24-hex20.msh").string();
+    const std::string plate = (resources / "plate-21x24.msh").string();
+    const std::string stiffener = (resources / "stiffener-29x30.msh").string();
+    const auto refused = run("match " + hex20 + " " + stiffener + " -o " + (dir / "q.vtu"));
+    EXPECT_EQ(refused.code, 2) << refused.out;
+    EXPECT_NE(refused.out.find("2016 Hexahedron 20"), std::string::npos) << refused.out;
+    EXPECT_NE(refused.out.find("--linear"), std::string::npos) << refused.out;
+    EXPECT_FALSE(fs::exists(dir / "q.vtu"));
+    const auto q =
+        run("match " + hex20 + " " + stiffener + " -o " + (dir / "q.vtu") + " --modify a --linear");
+    ASSERT_EQ(q.code, 0) << q.out;
+    EXPECT_NE(q.out.find("note: " + hex20 + ": read 2016 Hexahedron 20 as linear hexes"),
+              std::string::npos)
+        << q.out;
+    const auto l =
+        run("match " + plate + " " + stiffener + " -o " + (dir / "l.vtu") + " --modify a");
+    ASSERT_EQ(l.code, 0) << l.out;
+    EXPECT_TRUE(contents(dir / "q.vtu") == contents(dir / "l.vtu"));
+}
+
 TEST(CliMatch, HelpTeaches) {
     const auto r = run("match --help");
     EXPECT_EQ(r.code, 0);

@@ -22,6 +22,22 @@ namespace fs = std::filesystem;
 
 namespace {
 
+struct Coordinates {
+    std::vector<double> x, y, z;
+};
+// The 12 nodes of a 2 x 1 x 1 grid of unit cubes, x fastest.
+Coordinates grid_nodes() {
+    Coordinates c;
+    for (int k = 0; k < 2; ++k)
+        for (int j = 0; j < 2; ++j)
+            for (int i = 0; i < 3; ++i) {
+                c.x.push_back(i);
+                c.y.push_back(j);
+                c.z.push_back(k);
+            }
+    return c;
+}
+
 // A 2 x 1 x 1 grid (12 nodes, 2 hexes) in element block 5, with side set 3 on the two x- and
 // x+ faces, all ids and connectivity stored and passed as 64-bit ints. `format`: 0 (netCDF's
 // classic 64-bit-offset format) or EX_NETCDF4 (HDF5).
@@ -32,14 +48,8 @@ void write_int64_exodus(const fs::path& file, int format = 0) {
     ASSERT_GE(id, 0);
     ASSERT_EQ(ex_int64_status(id) & EX_ALL_INT64_API, EX_ALL_INT64_API);
     ASSERT_EQ(ex_put_init(id, "int64", 3, 12, 2, 1, 0, 1), 0);
-    std::vector<double> x, y, z;
-    for (int k = 0; k < 2; ++k)
-        for (int j = 0; j < 2; ++j)
-            for (int i = 0; i < 3; ++i) {
-                x.push_back(i);
-                y.push_back(j);
-                z.push_back(k);
-            }
+    Coordinates c = grid_nodes();
+    auto& [x, y, z] = c;
     ASSERT_EQ(ex_put_coord(id, x.data(), y.data(), z.data()), 0);
     ASSERT_EQ(ex_put_block(id, EX_ELEM_BLOCK, 5, "HEX8", 2, 8, 0, 0, 0), 0);
     auto n = [](int i, int j, int k) { return std::int64_t{1} + i + 3 * (j + 2 * k); };
@@ -321,4 +331,60 @@ TEST(Exodus, AFileStoredAsNetCdf4ReadsLikeAnyOtherAndCutShortIsRefused) {
     fs::remove_all(dir);
     EXPECT_NE(why.find("netCDF cannot open it (NetCDF: "), std::string::npos) << why;
     EXPECT_EQ(said, "");
+}
+
+// An Exodus II block of HEX20 (Cubit and SEACAS write them for quadratic models): refused by
+// default, naming it; on its corners (the first 8 of each element's 20 nodes), the 2 x 1 x 1
+// grid with its side set, the 30 other nodes dropped.
+TEST(Exodus, AHex20BlockReadsOnItsCornersWithItsSideSet) {
+    const fs::path dir = fs::temp_directory_path() / ("hexdual-exo20-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    const fs::path file = dir / "hex20.exo";
+    {
+        int cpu_ws = 8, io_ws = 8;
+        const int id = ex_create(file.c_str(), EX_CLOBBER, &cpu_ws, &io_ws);
+        ASSERT_GE(id, 0);
+        const int corners = 12, mids = 2 * 12 + 6; // (each hex's own mid nodes, and 6 unused)
+        ASSERT_EQ(ex_put_init(id, "hex20", 3, corners + mids, 2, 1, 0, 1), 0);
+        Coordinates c = grid_nodes();
+        auto& [x, y, z] = c;
+        for (int m = 0; m < mids; ++m) {
+            x.push_back(0.5);
+            y.push_back(0.5);
+            z.push_back(0.01 * m);
+        }
+        ASSERT_EQ(ex_put_coord(id, x.data(), y.data(), z.data()), 0);
+        ASSERT_EQ(ex_put_block(id, EX_ELEM_BLOCK, 9, "HEX20", 2, 20, 0, 0, 0), 0);
+        auto n = [](int i, int j, int k) { return 1 + i + 3 * (j + 2 * k); };
+        std::vector<int> conn;
+        for (int i = 0; i < 2; ++i) {
+            for (const int v : {n(i, 0, 0), n(i + 1, 0, 0), n(i + 1, 1, 0), n(i, 1, 0), n(i, 0, 1),
+                                n(i + 1, 0, 1), n(i + 1, 1, 1), n(i, 1, 1)})
+                conn.push_back(v);
+            for (int m = 0; m < 12; ++m)
+                conn.push_back(corners + 1 + 12 * i + m);
+        }
+        ASSERT_EQ(ex_put_conn(id, EX_ELEM_BLOCK, 9, conn.data(), nullptr, nullptr), 0);
+        ASSERT_EQ(ex_put_set_param(id, EX_SIDE_SET, 3, 2, 0), 0);
+        const std::vector<int> elems{1, 2}, sides{4, 2}; // Exodus hex faces: 4 x-, 2 x+
+        ASSERT_EQ(ex_put_set(id, EX_SIDE_SET, 3, elems.data(), sides.data()), 0);
+        ASSERT_EQ(ex_close(id), 0);
+    }
+    const std::string why = refusal(file);
+    EXPECT_NE(why.find("quadratic hexahedra (2 HEX20 (20 nodes))"), std::string::npos) << why;
+    io::ReadOptions corners;
+    corners.quadratic = io::Quadratic::corners;
+    io::ReadReport rep;
+    const HexMesh m = io::read(file, &rep, corners);
+    fs::remove_all(dir);
+    ASSERT_EQ(m.num_points(), 12);
+    ASSERT_EQ(m.num_hexes(), 2);
+    EXPECT_EQ(m.block[1], 9);
+    EXPECT_EQ(m.hexes[1], (Hex{1, 2, 5, 4, 7, 8, 11, 10}));
+    EXPECT_EQ(m.points[11].x, 2);
+    ASSERT_EQ(m.surface_quads.size(), 2u);
+    EXPECT_EQ(m.surface_quads[0].surface, 3);
+    ASSERT_EQ(rep.warnings.size(), 1u);
+    EXPECT_NE(rep.warnings[0].find("30 nodes no hex uses were dropped"), std::string::npos)
+        << rep.warnings[0];
 }

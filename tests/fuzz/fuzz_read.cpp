@@ -42,8 +42,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::fclose(f);
     }
     try {
-        const hexdual::HexMesh m =
-            hexdual::io::read(scratch(), nullptr, {hexdual::io::Mirrored::fix});
+        // (quadratic hexes taken on their corners: the renumbering after it is fuzzed too)
+        const hexdual::HexMesh m = hexdual::io::read(
+            scratch(), nullptr, {hexdual::io::Mirrored::fix, hexdual::io::Quadratic::corners});
         hexdual::check_indices(m); // what read promises
     } catch (const hexdual::InputError&) {
         // refused with a message: fine

@@ -8,6 +8,7 @@
 #include "hexdual/mesh.hpp"
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +24,9 @@ const char* supported_extensions(); // for messages and --help
 struct ReadReport {
     std::vector<Index> reoriented_hexes; // mirrored hexes flipped to positive orientation
     std::vector<std::string> warnings;   // e.g. lower-dimensional cells that were skipped
+    // Quadratic hexes (20 or 27 nodes) by type name as the format calls it, and their count:
+    // read on their corner nodes (see ReadOptions::quadratic).
+    std::map<std::string, long long> quadratic_hexes;
 };
 
 // Mirrored hexes: all eight corner Jacobians negative, i.e. the file lists the corners in the
@@ -31,8 +35,16 @@ struct ReadReport {
 // `hexmatch info` reports them).
 enum class Mirrored { refuse, fix, keep };
 
+// Quadratic hexes (20 or 27 nodes: Gmsh's Hexahedron 20/27, VTK's QuadraticHexahedron and
+// TriQuadraticHexahedron, Exodus HEX20/HEX27) and quadratic quads. `refuse` throws InputError
+// naming them; `corners` reads each as the linear hex (quad) of its eight (four) corner nodes,
+// which every format lists first, and drops the nodes no hex uses then (the mid-edge, mid-face
+// and centre nodes), numbering the others on in their order. A warning says so.
+enum class Quadratic { refuse, corners };
+
 struct ReadOptions {
     Mirrored mirrored = Mirrored::refuse;
+    Quadratic quadratic = Quadratic::refuse;
 };
 
 // The compressed .vtu blocks of a mesh, made ahead of writing another mesh that begins as this

@@ -60,10 +60,10 @@ std::string entity_name(int exo, ex_entity_type type, ex_entity_id id) {
     return name;
 }
 
-bool is_hex8(std::string type, int nodes_per_elem) {
+bool is_hex(std::string type) {
     std::transform(type.begin(), type.end(), type.begin(),
                    [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-    return nodes_per_elem == 8 && type.rfind("HEX", 0) == 0;
+    return type.rfind("HEX", 0) == 0;
 }
 
 // Exodus II files are netCDF (classic, 64-bit offset or CDF5) or netCDF-4/HDF5 files. The
@@ -384,7 +384,7 @@ bool looks_like_netcdf(const std::filesystem::path& file) {
            m == std::string("\x89HDF\r\n\x1a\n", 8);
 }
 
-HexMesh read_exo(const std::filesystem::path& file, ReadReport& /*report*/) {
+HexMesh read_exo(const std::filesystem::path& file, ReadReport& report) {
     if (!looks_like_netcdf(file))
         throw InputError("not an Exodus II file (no netCDF or HDF5 signature)");
     {
@@ -437,7 +437,7 @@ HexMesh read_exo(const std::filesystem::path& file, ReadReport& /*report*/) {
     std::vector<int> block_ids(static_cast<std::size_t>(par.num_elem_blk));
     if (!block_ids.empty())
         check(ex_get_ids(exo.id(), EX_ELEM_BLOCK, block_ids.data()), "reading element block ids");
-    std::map<std::string, long long> unsupported;
+    std::map<std::string, long long> unsupported, quadratic;
     for (const ex_entity_id b : block_ids) {
         char type[MAX_STR_LENGTH + 1] = {};
         int num_el = 0, per_el = 0, ne = 0, nf = 0, na = 0;
@@ -446,15 +446,19 @@ HexMesh read_exo(const std::filesystem::path& file, ReadReport& /*report*/) {
         if (num_el <= 0)
             continue;
         check_fits(num_el, 32, capacity, "elements in a block");
-        if (!is_hex8(type, static_cast<int>(per_el))) {
+        // HEX20 and HEX27 list their corner nodes first, as HEX8 does.
+        if (!is_hex(type) || (per_el != 8 && per_el != 20 && per_el != 27)) {
             unsupported[std::string(type) + " (" + std::to_string(per_el) + " nodes)"] += num_el;
             continue;
         }
+        if (per_el != 8)
+            quadratic[std::string(type) + " (" + std::to_string(per_el) + " nodes)"] += num_el;
         if (num_el > par.num_elem)
             throw InputError("element block " + std::to_string(b) +
                              " claims more elements than "
                              "the file header");
-        std::vector<int> conn(static_cast<std::size_t>(num_el * 8));
+        const auto per = static_cast<std::size_t>(per_el);
+        std::vector<int> conn(static_cast<std::size_t>(num_el) * per);
         check(ex_get_partial_conn(exo.id(), EX_ELEM_BLOCK, b, 1, num_el, conn.data(), nullptr,
                                   nullptr),
               "reading hex connectivity");
@@ -463,7 +467,8 @@ HexMesh read_exo(const std::filesystem::path& file, ReadReport& /*report*/) {
             for (int k = 0; k < 8; ++k) {
                 // Exodus numbers nodes from 1; anything outside 1..num_nodes is refused here,
                 // before it can overflow an index.
-                const long long node = conn[static_cast<std::size_t>(8 * e + k)];
+                const long long node =
+                    conn[per * static_cast<std::size_t>(e) + static_cast<std::size_t>(k)];
                 if (node < 1 || node > par.num_nodes)
                     throw InputError("element " + std::to_string(e + 1) + " of element block " +
                                      std::to_string(b) + " refers to node " + std::to_string(node) +
@@ -477,6 +482,7 @@ HexMesh read_exo(const std::filesystem::path& file, ReadReport& /*report*/) {
             mesh.block_names[static_cast<std::int32_t>(b)] = name;
     }
     refuse_non_hex(unsupported);
+    report.quadratic_hexes.insert(quadratic.begin(), quadratic.end());
     check_indices(mesh);
     const auto file_order_hexes = mesh.hexes; // in Exodus element order, for the side sets
 

@@ -70,6 +70,15 @@ private:
 
 std::string vtk_cell_name(int vtk_type);
 
+// VTK's quadratic hexes and quads (corner nodes first, as in the linear ones), and how many
+// nodes each has; 0 for any other type.
+inline int vtk_quadratic_hex_nodes(long long type) {
+    return type == 25 ? 20 : type == 29 ? 27 : 0; // QuadraticHexahedron, TriQuadraticHexahedron
+}
+inline int vtk_quadratic_quad_nodes(long long type) {
+    return type == 23 ? 8 : type == 28 ? 9 : 0; // QuadraticQuad, BiQuadraticQuad
+}
+
 // The dimension of a VTK cell type (0 to 3), or -1 for an id VTK does not define. (Not VTK's
 // vtkCellTypes::GetDimension, which builds a cell and logs an error for an unknown id.)
 int vtk_cell_dimension(long long type);

@@ -30,6 +30,50 @@ Format format_of(const fs::path& file) {
                      supported_extensions());
 }
 
+namespace {
+
+// A mesh whose quadratic hexes the reader took on their corner nodes: refused, or (with
+// Quadratic::corners) rid of the nodes no hex uses, the rest numbered on in their order.
+void linear_on_corners(HexMesh& mesh, ReadReport& rep, const ReadOptions& options,
+                       const fs::path& file) {
+    std::string what;
+    for (const auto& [name, count] : rep.quadratic_hexes)
+        what += (what.empty() ? "" : ", ") + std::to_string(count) + " " + name;
+    if (options.quadratic == Quadratic::refuse)
+        throw InputError(file.string() + ": the mesh holds quadratic hexahedra (" + what +
+                         "); hexmatch works on linear 8-node hexes. Rerun with --linear to read "
+                         "each on its 8 corner nodes, its other nodes dropped (library: "
+                         "io::ReadOptions::quadratic = Quadratic::corners)");
+    std::vector<Index> renumbered(mesh.points.size(), -1);
+    for (const Hex& h : mesh.hexes)
+        for (const Index v : h)
+            renumbered[static_cast<std::size_t>(v)] = 0;
+    Index kept = 0;
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+        if (renumbered[v] == 0) {
+            mesh.points[static_cast<std::size_t>(kept)] = mesh.points[v];
+            renumbered[v] = kept++;
+        }
+    const auto dropped = static_cast<Index>(mesh.points.size()) - kept;
+    mesh.points.resize(static_cast<std::size_t>(kept));
+    for (Hex& h : mesh.hexes)
+        for (Index& v : h)
+            v = renumbered[static_cast<std::size_t>(v)];
+    // A surface quad on a hex's face has only corner nodes; one that is not is dropped.
+    std::erase_if(mesh.surface_quads, [&](SurfaceQuad& q) {
+        for (Index& v : q.nodes) {
+            v = renumbered[static_cast<std::size_t>(v)];
+            if (v < 0)
+                return true;
+        }
+        return false;
+    });
+    rep.warnings.push_back("read " + what + " as linear hexes on their corner nodes; " +
+                           std::to_string(dropped) + " nodes no hex uses were dropped");
+}
+
+} // namespace
+
 HexMesh read(const fs::path& file, ReadReport* report, const ReadOptions& options) {
     const Format format = format_of(file);
     std::error_code ec;
@@ -70,6 +114,8 @@ HexMesh read(const fs::path& file, ReadReport* report, const ReadOptions& option
         throw InputError(file.string() + ": the file declares a size no container can hold "
                                          "(a corrupt or hostile header?)");
     }
+    if (!rep.quadratic_hexes.empty())
+        linear_on_corners(mesh, rep, options, file);
     if (options.mirrored == Mirrored::refuse) {
         if (const auto m = mirrored_hexes(mesh); !m.empty()) {
             throw InputError(file.string() + ": " + std::to_string(m.size()) + " of " +

@@ -413,14 +413,18 @@ HexMesh read_legacy_vtk(const std::filesystem::path& file, ReadReport& report) {
             return static_cast<Index>(v);
         };
         const auto type = static_cast<int>(types[c]);
-        if ((type == 12 || type == 11) && n == 8) {
+        const int quadratic = vtk_quadratic_hex_nodes(type);
+        if (((type == 12 || type == 11) && n == 8) || (quadratic > 0 && n == quadratic)) {
             Hex h;
             for (int k = 0; k < 8; ++k)
                 h[k] = id(k);
             if (type == 11)
                 h = {h[0], h[1], h[3], h[2], h[4], h[5], h[7], h[6]};
             mesh.add_hex(h, block_ids.empty() ? 1 : static_cast<std::int32_t>(block_ids[c]));
-        } else if (type == 9 && n == 4) {
+            if (quadratic > 0)
+                ++report.quadratic_hexes[vtk_cell_name(type)];
+        } else if ((type == 9 && n == 4) ||
+                   (vtk_quadratic_quad_nodes(type) > 0 && n == vtk_quadratic_quad_nodes(type))) {
             mesh.surface_quads.push_back(
                 {{id(0), id(1), id(2), id(3)},
                  entity.empty() ? 1 : static_cast<std::int32_t>(entity[c])});

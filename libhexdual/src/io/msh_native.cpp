@@ -26,6 +26,8 @@ namespace hexdual::io::detail {
 namespace {
 
 constexpr int msh_quad4 = 3, msh_hex8 = 5;
+// Quadratic hexes and quads, their corner nodes first as in the linear ones.
+constexpr int msh_hex20 = 17, msh_hex27 = 12, msh_quad8 = 16, msh_quad9 = 10;
 
 struct ElementType {
     int dim, nodes;
@@ -226,6 +228,7 @@ struct Model {
     std::vector<std::pair<unsigned long long, Vec3>> nodes; // tag, position
     std::map<int, std::vector<RawElement>> hexes, quads;    // by volume / surface entity
     std::map<std::string, long long> unsupported;           // volume cells, by name
+    std::map<std::string, long long> quadratic;             // hexes taken on their corners
     std::map<std::pair<int, long long>, long long> skipped; // (surface, type): count
     std::map<int, int> volumes, surfaces;                   // entities seen: tag -> 1
 };
@@ -386,7 +389,9 @@ void add_element(Model& m, int dim, int entity, long long t, unsigned long long 
                  const unsigned long long* nodes, const ElementType& et) {
     if (dim == 3) {
         m.volumes[entity] = 1;
-        if (t != msh_hex8) {
+        if (t == msh_hex20 || t == msh_hex27) {
+            ++m.quadratic[et.name];
+        } else if (t != msh_hex8) {
             ++m.unsupported[et.name];
             return;
         }
@@ -395,7 +400,7 @@ void add_element(Model& m, int dim, int entity, long long t, unsigned long long 
         m.hexes[entity].push_back(e);
     } else if (dim == 2) {
         m.surfaces[entity] = 1;
-        if (t != msh_quad4) {
+        if (t != msh_quad4 && t != msh_quad8 && t != msh_quad9) {
             ++m.skipped[{entity, t}];
             return;
         }
@@ -577,6 +582,7 @@ HexMesh read_msh_native(const std::filesystem::path& file, ReadReport& report) {
         return static_cast<Index>(it - m.nodes.begin());
     };
     refuse_non_hex(m.unsupported);
+    report.quadratic_hexes.insert(m.quadratic.begin(), m.quadratic.end());
 
     // Hexes in the order of their tags, each in its entity's block.
     struct TaggedHex {

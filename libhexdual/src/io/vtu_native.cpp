@@ -1102,14 +1102,19 @@ HexMesh read_vtu_native(const std::filesystem::path& file, ReadReport& report) {
                                      std::to_string(v) + " of " + std::to_string(np));
                 return static_cast<Index>(base + static_cast<std::size_t>(v));
             };
-            if ((type == vtk_hexahedron || type == vtk_voxel) && n == 8) {
+            const int quadratic = vtk_quadratic_hex_nodes(type);
+            if (((type == vtk_hexahedron || type == vtk_voxel) && n == 8) ||
+                (quadratic > 0 && n == quadratic)) {
                 Hex h;
                 for (int k = 0; k < 8; ++k)
                     h[k] = id(k);
                 if (type == vtk_voxel)
                     h = {h[0], h[1], h[3], h[2], h[4], h[5], h[7], h[6]};
                 mesh.add_hex(h, block.empty() ? 1 : static_cast<std::int32_t>(block[cell]));
-            } else if (type == vtk_quad && n == 4) {
+                if (quadratic > 0)
+                    ++report.quadratic_hexes[vtk_cell_name(static_cast<int>(type))];
+            } else if ((type == vtk_quad && n == 4) || (vtk_quadratic_quad_nodes(type) > 0 &&
+                                                        n == vtk_quadratic_quad_nodes(type))) {
                 mesh.surface_quads.push_back(
                     {{id(0), id(1), id(2), id(3)},
                      entity.empty() ? 1 : static_cast<std::int32_t>(entity[cell])});

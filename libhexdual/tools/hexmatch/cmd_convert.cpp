@@ -13,7 +13,7 @@ namespace {
 struct ConvertArgs {
     std::string in, out;
     double msh_version = 4.1;
-    bool fix_orientation = false;
+    InputOptions input;
 };
 } // namespace
 
@@ -27,10 +27,10 @@ Action add_convert(CLI::App& app) {
     cmd->add_option("--msh-version", args->msh_version, "Gmsh format version to write")
         ->default_val(4.1)
         ->check(CLI::IsMember({2.2, 4.1}));
-    add_fix_orientation(cmd, args->fix_orientation);
+    add_input_options(cmd, args->input);
     return [args] {
         hexdual::io::check_output(args->out);
-        const auto mesh = read_input(args->in, args->fix_orientation);
+        const auto mesh = read_input(args->in, args->input);
         hexdual::io::write(mesh, args->out, {args->msh_version});
         std::cerr << "wrote " << args->out << ": " << mesh.num_points() << " nodes, "
                   << mesh.num_hexes() << " hexes, " << mesh.surface_quads.size()

@@ -116,9 +116,13 @@ Action add_info(CLI::App& app) {
         ->check(CLI::Range(0.0, 180.0));
     return [args] {
         hexdual::io::ReadReport rep;
-        // Mirrored hexes are kept as they are: info lists them among the problems.
-        const hexdual::HexMesh mesh =
-            hexdual::io::read(args->file, &rep, {hexdual::io::Mirrored::keep});
+        // Mirrored hexes are kept as they are: info lists them among the problems. Quadratic
+        // hexes are shown on their corners (a note says so, and that other commands need
+        // --linear for them).
+        const hexdual::HexMesh mesh = hexdual::io::read(
+            args->file, &rep, {hexdual::io::Mirrored::keep, hexdual::io::Quadratic::corners});
+        if (!rep.quadratic_hexes.empty())
+            rep.warnings.push_back("the other commands read this file with --linear only");
         const auto summary = hexdual::summarize(mesh, {args->feature_angle});
         if (args->json)
             std::cout << to_json(summary, args->file, rep).dump(2) << "\n";

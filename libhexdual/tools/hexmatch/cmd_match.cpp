@@ -28,7 +28,8 @@ struct MatchArgs {
     int depth = 2, max_depth = 0, max_operations = 0;
     double delta = 0, gamma = 0, beta = 0, acceptable_quality = 0.3;
     std::int32_t block_a = -1, block_b = -1;
-    bool no_smooth = false, quiet = false, fix_orientation = false, no_retry = false;
+    bool no_smooth = false, quiet = false, no_retry = false;
+    InputOptions input;
     double msh_version = 4.1;
 };
 
@@ -119,7 +120,7 @@ int run(const MatchArgs& args) {
     io::check_output(args.out); // a bad output path is found before the work, not after
     if (!args.report.empty())
         check_report_path(args.report);
-    auto read = [&](const std::string& f) { return read_input(f, args.fix_orientation); };
+    auto read = [&](const std::string& f) { return read_input(f, args.input); };
     MatchResult result;
     std::string label;
     HexMesh a, b; // (kept to the end: `ahead` refers to one of them)
@@ -307,7 +308,7 @@ Action add_match(CLI::App& app) {
                   "do not smooth after the operations (by default the changed layers are "
                   "smoothed, never lowering the worst hex, then again around the worst hexes "
                   "while that raises them)");
-    add_fix_orientation(cmd, args->fix_orientation);
+    add_input_options(cmd, args->input);
     cmd->add_flag("-q,--quiet", args->quiet, "print nothing on success");
     cmd->add_option("--msh-version", args->msh_version, "Gmsh format version to write")
         ->default_val(4.1)

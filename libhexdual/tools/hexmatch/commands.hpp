@@ -15,10 +15,16 @@ enum Exit : int { ok = 0, internal_error = 1, bad_input = 2, cannot_match = 3 };
 
 using Action = std::function<int()>;
 
-// Adds --fix-orientation to a subcommand that reads meshes.
-void add_fix_orientation(CLI::App* cmd, bool& flag);
-// Reads a mesh: mirrored hexes refused (exit 2) unless fix_orientation; notes on stderr.
-hexdual::HexMesh read_input(const std::string& file, bool fix_orientation);
+// How a subcommand reads its meshes.
+struct InputOptions {
+    bool fix_orientation = false; // re-orient mirrored hexes instead of refusing the mesh
+    bool linear = false;          // quadratic hexes read on their corner nodes
+};
+// Adds --fix-orientation and --linear to a subcommand that reads meshes.
+void add_input_options(CLI::App* cmd, InputOptions& options);
+// Reads a mesh: mirrored hexes refused (exit 2) unless fix_orientation, quadratic hexes unless
+// linear; notes on stderr.
+hexdual::HexMesh read_input(const std::string& file, const InputOptions& options);
 
 Action add_info(CLI::App& app);
 Action add_convert(CLI::App& app);

@@ -30,7 +30,7 @@ void add_op_options(CLI::App* cmd, OpArgs& args) {
     cmd->add_option("--msh-version", args.msh_version, "Gmsh format version to write")
         ->default_val(4.1)
         ->check(CLI::IsMember({2.2, 4.1}));
-    add_fix_orientation(cmd, args.fix_orientation);
+    add_input_options(cmd, args.input);
 }
 
 namespace {
@@ -75,7 +75,7 @@ std::vector<Index> renumber(const std::vector<Index>& ids, const std::vector<Ind
 int run_op(const std::string& name, const OpArgs& args, const Operation& op) {
     const auto t0 = std::chrono::steady_clock::now();
     io::check_output(args.out);
-    HexMesh input = read_input(args.in, args.fix_orientation);
+    HexMesh input = read_input(args.in, args.input);
     const Counts before = count(input);
     EditableMesh mesh(std::move(input));
     OpOptions options;

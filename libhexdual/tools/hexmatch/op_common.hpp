@@ -19,7 +19,7 @@ struct OpArgs {
     bool json = false;
     bool no_smooth = false;
     double msh_version = 4.1;
-    bool fix_orientation = false;
+    InputOptions input;
 };
 
 // Adds IN, -o OUT, --json, --no-smooth and --msh-version to cmd.

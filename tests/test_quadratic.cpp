@@ -1,0 +1,272 @@
+// Quadratic hexes (20 and 27 nodes), as FE analysts' models often hold them. By default every
+// reader refuses them, naming the type and the count and what to do; with
+// io::ReadOptions::quadratic = Quadratic::corners (hexmatch --linear) each is read as the linear
+// hex of its 8 corner nodes, quadratic surface quads as the quads of their 4, and the nodes no
+// hex uses then are dropped, the others numbered on in their order. So the mesh read is the
+// linear mesh on the same corners: exactly the one the linear file gives.
+#include "hexdual/hex_tables.hpp"
+#include "hexdual/io.hpp"
+#include "meshes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+using namespace hexdual;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path resources = HEXDUAL_RESOURCES;
+
+io::ReadOptions on_corners() {
+    io::ReadOptions o;
+    o.quadratic = io::Quadratic::corners;
+    return o;
+}
+
+std::string refusal(const fs::path& file, const io::ReadOptions& options = {}) {
+    try {
+        (void)io::read(file, nullptr, options);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return {};
+}
+
+void expect_same_mesh(const HexMesh& got, const HexMesh& want) {
+    ASSERT_EQ(got.num_points(), want.num_points());
+    ASSERT_EQ(got.num_hexes(), want.num_hexes());
+    for (Index v = 0; v < want.num_points(); ++v) {
+        EXPECT_EQ(got.points[v].x, want.points[v].x) << "node " << v;
+        EXPECT_EQ(got.points[v].y, want.points[v].y) << "node " << v;
+        EXPECT_EQ(got.points[v].z, want.points[v].z) << "node " << v;
+    }
+    for (Index h = 0; h < want.num_hexes(); ++h) {
+        EXPECT_EQ(got.hexes[h], want.hexes[h]) << "hex " << h;
+        EXPECT_EQ(got.block[h], want.block[h]) << "hex " << h;
+    }
+    ASSERT_EQ(got.surface_quads.size(), want.surface_quads.size());
+    for (std::size_t q = 0; q < want.surface_quads.size(); ++q) {
+        EXPECT_EQ(got.surface_quads[q].nodes, want.surface_quads[q].nodes) << "quad " << q;
+        EXPECT_EQ(got.surface_quads[q].surface, want.surface_quads[q].surface) << "quad " << q;
+    }
+    EXPECT_EQ(got.surface_names, want.surface_names);
+    EXPECT_EQ(got.block_names, want.block_names);
+}
+
+// `grid`'s hexes as quadratic cells of VTK type `type` (25: 20 nodes, 29: 27), each with mid
+// nodes of its own after the grid's points (the reader looks at the corners only), and its
+// surface quads as quadratic quads (23: 8 nodes), their surface in CellEntityIds.
+struct QuadraticCells {
+    std::vector<Vec3> points;
+    std::vector<std::vector<Index>> cells;
+    std::vector<int> types, entity;
+
+    QuadraticCells(const HexMesh& grid, int type) : points(grid.points.begin(), grid.points.end()) {
+        const int per = type == 25 ? 20 : 27;
+        for (const Hex& h : grid.hexes) {
+            std::vector<Index> c(h.begin(), h.end());
+            for (int k = 8; k < per; ++k) {
+                c.push_back(static_cast<Index>(points.size()));
+                const Vec3 p = grid.points[h[0]];
+                points.push_back({p.x + 0.01 * k, p.y + 0.02, p.z + 0.03}); // (anywhere)
+            }
+            add(c, type, 1);
+        }
+        for (const SurfaceQuad& q : grid.surface_quads) {
+            std::vector<Index> c(q.nodes.begin(), q.nodes.end());
+            for (int k = 4; k < 8; ++k) {
+                c.push_back(static_cast<Index>(points.size()));
+                points.push_back(grid.points[q.nodes[0]]);
+            }
+            add(c, 23, q.surface);
+        }
+    }
+    void add(std::vector<Index> c, int type, int id) {
+        cells.push_back(std::move(c));
+        types.push_back(type);
+        entity.push_back(id);
+    }
+
+    fs::path write_legacy(const fs::path& file) const {
+        std::ofstream o(file);
+        o.precision(17);
+        o << "# vtk DataFile Version 3.0\nquadratic\nASCII\nDATASET UNSTRUCTURED_GRID\n";
+        o << "POINTS " << points.size() << " double\n";
+        for (const Vec3& p : points)
+            o << p.x << ' ' << p.y << ' ' << p.z << '\n';
+        std::size_t size = 0;
+        for (const auto& c : cells)
+            size += 1 + c.size();
+        o << "CELLS " << cells.size() << ' ' << size << '\n';
+        for (const auto& c : cells) {
+            o << c.size();
+            for (const Index v : c)
+                o << ' ' << v;
+            o << '\n';
+        }
+        o << "CELL_TYPES " << cells.size() << '\n';
+        for (const int t : types)
+            o << t << '\n';
+        o << "CELL_DATA " << cells.size()
+          << "\nSCALARS CellEntityIds int 1\nLOOKUP_TABLE default\n";
+        for (const int e : entity)
+            o << e << '\n';
+        return file;
+    }
+
+    fs::path write_vtu(const fs::path& file) const {
+        std::ofstream o(file);
+        o.precision(17);
+        o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+             "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n"
+          << "<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\"" << cells.size()
+          << "\">\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+             "format=\"ascii\">\n";
+        for (const Vec3& p : points)
+            o << p.x << ' ' << p.y << ' ' << p.z << '\n';
+        o << "</DataArray>\n</Points>\n<Cells>\n"
+             "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+        std::size_t end = 0;
+        for (const auto& c : cells)
+            for (const Index v : c)
+                o << v << ' ';
+        o << "\n</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+        for (const auto& c : cells)
+            o << (end += c.size()) << ' ';
+        o << "\n</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+        for (const int t : types)
+            o << t << ' ';
+        o << "\n</DataArray>\n</Cells>\n<CellData>\n"
+             "<DataArray type=\"Int32\" Name=\"CellEntityIds\" format=\"ascii\">\n";
+        for (const int e : entity)
+            o << e << ' ';
+        o << "\n</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+        return file;
+    }
+};
+
+class QuadraticDir : public ::testing::Test {
+protected:
+    fs::path dir = fs::temp_directory_path() / ("hexdual-quadratic-" + std::to_string(getpid()));
+    void SetUp() override { fs::create_directories(dir); }
+    void TearDown() override { fs::remove_all(dir); }
+};
+
+} // namespace
+
+TEST(Quadratic, AGmshHex20PlateIsRefusedByDefaultNamingTypeCountAndLinear) {
+    const std::string why = refusal(resources / "plate-21x24-hex20.msh");
+    EXPECT_NE(why.find("plate-21x24-hex20.msh: the mesh holds quadratic hexahedra (2016 "
+                       "Hexahedron 20)"),
+              std::string::npos)
+        << why;
+    EXPECT_NE(why.find("Rerun with --linear"), std::string::npos) << why;
+}
+
+// Gmsh numbers a second-order mesh's corner nodes as the first-order mesh's: read on its
+// corners, the 20-node plate is plate-21x24.msh, node for node, hex for hex, surface for surface.
+TEST(Quadratic, AGmshHex20PlateReadOnItsCornersIsTheLinearPlate) {
+    io::ReadReport rep;
+    const HexMesh got = io::read(resources / "plate-21x24-hex20.msh", &rep, on_corners());
+    const HexMesh want = io::read(resources / "plate-21x24.msh");
+    expect_same_mesh(got, want);
+    ASSERT_EQ(rep.quadratic_hexes.size(), 1u);
+    EXPECT_EQ(rep.quadratic_hexes.at("Hexahedron 20"), 2016);
+    // 21 x 24 x 4 hexes have 22 x 25 x 5 corners and 21 x 25 x 5 + 22 x 24 x 5 + 22 x 25 x 4
+    // mid-edge nodes.
+    const int mid = 21 * 25 * 5 + 22 * 24 * 5 + 22 * 25 * 4;
+    ASSERT_EQ(rep.warnings.size(), 1u);
+    EXPECT_EQ(rep.warnings[0], "read 2016 Hexahedron 20 as linear hexes on their corner nodes; " +
+                                   std::to_string(mid) + " nodes no hex uses were dropped");
+}
+
+// Both VTK readers (legacy and XML, each its own code): 20- and 27-node hexes, 8-node quads.
+TEST_F(QuadraticDir, VtkQuadraticAndTriQuadraticHexesReadOnTheirCorners) {
+    HexMesh want = make_grid(3, 2, 2);
+    test::perturb(want, 0.1, 5);
+    want.surface_names.clear(); // (the files have none)
+    want.block_names.clear();
+    want.surface_quads.clear();
+    const Hex& first = want.hexes[0]; // its six faces, as surface 7
+    for (const auto& fn : hex::faces)
+        want.surface_quads.push_back(
+            SurfaceQuad{Quad{first[fn[0]], first[fn[1]], first[fn[2]], first[fn[3]]}, 7});
+    for (const int type : {25, 29}) {
+        const QuadraticCells cells(want, type);
+        for (const fs::path& f :
+             {cells.write_legacy(dir / "q.vtk"), cells.write_vtu(dir / "q.vtu")}) {
+            SCOPED_TRACE(f.filename().string() + ", VTK type " + std::to_string(type));
+            const std::string why = refusal(f);
+            EXPECT_NE(
+                why.find(type == 25 ? "(12 QuadraticHexahedron)" : "(12 TriQuadraticHexahedron)"),
+                std::string::npos)
+                << why;
+            io::ReadReport rep;
+            const HexMesh got = io::read(f, &rep, on_corners());
+            expect_same_mesh(got, want);
+            ASSERT_EQ(rep.warnings.size(), 1u);
+            const int dropped = 12 * (type == 25 ? 12 : 19) + 6 * 4;
+            EXPECT_NE(
+                rep.warnings[0].find(std::to_string(dropped) + " nodes no hex uses were dropped"),
+                std::string::npos)
+                << rep.warnings[0];
+        }
+    }
+}
+
+// A quadratic hex with fewer nodes than its type has is not taken for one.
+TEST_F(QuadraticDir, AQuadraticHexWithTooFewNodesIsStillRefused) {
+    const HexMesh grid = make_grid(1, 1, 1);
+    std::ofstream o(dir / "short.vtk");
+    o << "# vtk DataFile Version 3.0\nshort\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n";
+    for (const Vec3& p : grid.points)
+        o << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    o << "CELLS 1 9\n8";
+    for (const Index v : grid.hexes[0])
+        o << ' ' << v;
+    o << "\nCELL_TYPES 1\n25\n";
+    o.close();
+    const std::string why = refusal(dir / "short.vtk", on_corners());
+    EXPECT_NE(why.find("not linear hexahedra (1 QuadraticHexahedron)"), std::string::npos) << why;
+}
+
+// Gmsh's 27-node hex (type 12) in a MSH 2.2 file: one hex on a 3 x 3 x 3 lattice of nodes, its
+// corners listed first as a linear hex's. Read on them, it is the unit cube's hex, its 8 corners
+// numbered in the order of their tags.
+TEST_F(QuadraticDir, AGmshHex27ReadsOnItsCorners) {
+    std::ofstream o(dir / "hex27.msh");
+    o << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n27\n";
+    auto tag = [](int i, int j, int k) { return 1 + i + 3 * j + 9 * k; };
+    for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 3; ++j)
+            for (int i = 0; i < 3; ++i)
+                o << tag(i, j, k) << ' ' << 0.5 * i << ' ' << 0.5 * j << ' ' << 0.5 * k << '\n';
+    o << "$EndNodes\n$Elements\n1\n1 12 2 4 1";
+    std::vector<int> nodes = {tag(0, 0, 0), tag(2, 0, 0), tag(2, 2, 0), tag(0, 2, 0),
+                              tag(0, 0, 2), tag(2, 0, 2), tag(2, 2, 2), tag(0, 2, 2)};
+    for (int t = 1; t <= 27; ++t)
+        if (std::find(nodes.begin(), nodes.end(), t) == nodes.end())
+            nodes.push_back(t);
+    for (const int t : nodes)
+        o << ' ' << t;
+    o << "\n$EndElements\n";
+    o.close();
+    EXPECT_NE(refusal(dir / "hex27.msh").find("(1 Hexahedron 27)"), std::string::npos);
+    const HexMesh m = io::read(dir / "hex27.msh", nullptr, on_corners());
+    ASSERT_EQ(m.num_points(), 8);
+    ASSERT_EQ(m.num_hexes(), 1);
+    // the corners' tags in order: 1 3 7 9 19 21 25 27 -> 0..7
+    EXPECT_EQ(m.hexes[0], (Hex{0, 1, 3, 2, 4, 5, 7, 6}));
+    EXPECT_EQ(m.points[3].x, 1);
+    EXPECT_EQ(m.points[3].y, 1);
+    EXPECT_EQ(m.points[7].z, 1);
+    EXPECT_EQ(m.block[0], 4);
+}
