@@ -5,7 +5,8 @@
   `hexmatch match` prints for the same two files;
 - the hostile inputs of issue #6, each also given to the CLI (which must exit 2 or 3, write
   nothing and leave its input as it was): a wedge mixed in, a partly inverted hex, a NaN
-  coordinate, an empty mesh, footprints that differ.
+  coordinate, an empty mesh, footprints that differ;
+- quadratic hexes: the message names the way out (`hexmatch convert --linear`), which works.
 """
 import os
 import re
@@ -193,6 +194,43 @@ cli = body(cli_error(plate, half_file, 3), "hexmatch match: ",
 check(mine is not None and mine == cli and "corner" in mine,
       "footprints differ: the plugin's message is the CLI's and names a corner:\n"
       "  plugin: %r\n  CLI:    %r" % (mine, cli))
+
+# Quadratic hexes (20 nodes): refused, naming them and the way out, which then works.
+def quadratic(g):
+    from vtkmodules.vtkCommonCore import vtkPoints
+    edges = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4),
+             (0, 4), (1, 5), (2, 6), (3, 7)]  # VTK's order of a quadratic hex's mid-edge nodes
+    q = vtkUnstructuredGrid()
+    pts = vtkPoints()
+    pts.DeepCopy(g.GetPoints())
+    q.SetPoints(pts)
+    q.Allocate(g.GetNumberOfCells())
+    for c in range(g.GetNumberOfCells()):
+        ids = g.GetCell(c).GetPointIds()
+        nodes = [ids.GetId(k) for k in range(ids.GetNumberOfIds())]
+        if g.GetCellType(c) != 12:
+            q.InsertNextCell(g.GetCellType(c), len(nodes), nodes)
+            continue
+        for a, b in edges:
+            pa, pb = g.GetPoint(nodes[a]), g.GetPoint(nodes[b])
+            nodes.append(pts.InsertNextPoint([(x + y) / 2 for x, y in zip(pa, pb)]))
+        q.InsertNextCell(25, 20, nodes)  # VTK_QUADRATIC_HEXAHEDRON
+    q.GetCellData().ShallowCopy(g.GetCellData())
+    q.GetFieldData().ShallowCopy(g.GetFieldData())
+    g.DeepCopy(q)
+
+
+quad20 = variant("plate-quadratic", quadratic)
+mine = plugin_error(quad20, stiff)
+check("QuadraticHexahedron" in mine and "hexmatch convert --linear" in mine,
+      "quadratic hexes: the plugin names them and `hexmatch convert --linear` (%r)" % mine[-260:])
+linear = os.path.join(common.WORK, "plate-linear.vtu")
+hexmatch("convert", "--linear", quad20, linear)
+check(common.info(linear)["hexes"] == common.info(plate)["hexes"] and
+      common.info(linear)["nodes"] == common.info(plate)["nodes"],
+      "quadratic hexes: `hexmatch convert --linear` gives the plate's nodes and hexes")
+check(fetch(MatchInterface(InputA=reader(linear), InputB=reader(stiff), Modify="A"))
+      .GetNumberOfCells() > 0, "quadratic hexes: the linear mesh matches")
 
 # The filter still works afterwards on good inputs: nothing was left broken.
 good = fetch(MatchInterface(InputA=reader(plate), InputB=reader(stiff), Modify="A"))

@@ -111,11 +111,15 @@ hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what) {
                      vtkCellTypes::GetClassNameFromTypeId(type);
             total += n;
         }
-        throw hexdual::InputError(what + " is not an all-hex mesh: it has " +
-                                  std::to_string(total) +
-                                  " cells that are neither hexahedra nor boundary quads (" + kinds +
-                                  "; the first is cell " + std::to_string(first_other) +
-                                  "). Give Match Interface hexahedral meshes only.");
+        throw hexdual::InputError(
+            what + " is not an all-hex mesh: it has " + std::to_string(total) +
+            " cells that are neither hexahedra nor boundary quads (" + kinds +
+            "; the first is cell " + std::to_string(first_other) +
+            "). Give Match Interface hexahedral meshes only." +
+            (others.count(VTK_QUADRATIC_HEXAHEDRON) || others.count(VTK_TRIQUADRATIC_HEXAHEDRON)
+                 ? " For quadratic hexes, `hexmatch convert --linear IN "
+                   "OUT` writes the linear mesh on their corner nodes."
+                 : ""));
     }
     if (mesh.hexes.empty())
         throw hexdual::InputError(what + " has no hexahedra (" +
