@@ -69,6 +69,32 @@ TEST(Cli, ConvertWritesEveryFormatAndKeepsTheCounts) {
     EXPECT_EQ(v22.code, 0) << v22.out;
 }
 
+// A mesh of 20-node hexes: info shows it on its corners and says so (text and JSON); convert
+// refuses it without --linear, naming the flag, and with it writes the linear mesh.
+TEST(Cli, AQuadraticMeshIsShownOnItsCornersAndConvertedWithLinear) {
+    Dir d;
+    const std::string hex20 = std::string(HEXDUAL_RESOURCES) + "/plate-21x24-hex20.msh";
+    const auto j = nlohmann::json::parse(run_stdout("info --json " + hex20).out);
+    EXPECT_EQ(j["hexes"], 2016);
+    EXPECT_EQ(j["nodes"], 22 * 25 * 5);
+    EXPECT_EQ(j["quadratic_hexes"]["Hexahedron 20"], 2016);
+    EXPECT_TRUE(j["problems"].empty()) << j["problems"].dump();
+    const Result text = run("info " + hex20);
+    EXPECT_EQ(text.code, 0);
+    EXPECT_NE(text.out.find("note: read 2016 Hexahedron 20 as linear hexes"), std::string::npos)
+        << text.out;
+    EXPECT_NE(text.out.find("--linear"), std::string::npos) << text.out;
+    const Result refused = run("convert " + hex20 + " " + d / "p.vtu");
+    EXPECT_EQ(refused.code, 2) << refused.out;
+    EXPECT_NE(refused.out.find("Rerun with --linear"), std::string::npos) << refused.out;
+    EXPECT_FALSE(fs::exists(d / "p.vtu"));
+    const Result linear = run("convert --linear " + hex20 + " " + d / "p.vtu");
+    EXPECT_EQ(linear.code, 0) << linear.out;
+    EXPECT_NE(linear.out.find("wrote " + d / "p.vtu" + ": 2750 nodes, 2016 hexes"),
+              std::string::npos)
+        << linear.out;
+}
+
 TEST(Cli, BadUsageAndBadFilesExitTwoWithAMessage) {
     Dir d;
     EXPECT_EQ(run("").code, 2);

@@ -43,6 +43,8 @@ nlohmann::json to_json(const hexdual::MeshSummary& s, const std::string& file,
     j["worst_hex"] = s.worst_hex;
     j["degenerate_hexes"] = s.degenerate_hexes;
     j["reoriented_hexes"] = rep.reoriented_hexes.size();
+    // {"Hexahedron 20": 2016}: read on their corners (other commands need --linear for them)
+    j["quadratic_hexes"] = rep.quadratic_hexes;
     j["warnings"] = rep.warnings;
     j["surfaces"] = nlohmann::json::array();
     for (const auto& sf : s.surfaces)
