@@ -270,3 +270,22 @@ TEST_F(QuadraticDir, AGmshHex27ReadsOnItsCorners) {
     EXPECT_EQ(m.points[7].z, 1);
     EXPECT_EQ(m.block[0], 4);
 }
+
+// A surface quad on nodes that are no hex's corner (here, on a quadratic hex's mid nodes) has no
+// place in the linear mesh: dropped, and the note counts it.
+TEST_F(QuadraticDir, ASurfaceQuadOnMidNodesIsDroppedAndCounted) {
+    HexMesh grid = make_grid(1, 1, 1);
+    grid.surface_quads.clear();
+    QuadraticCells cells(grid, 25);
+    cells.add({8, 9, 10, 11, 12, 13, 14, 15}, 23, 3); // (the hex's own mid nodes)
+    const fs::path f = cells.write_legacy(dir / "stray.vtk");
+    io::ReadReport rep;
+    const HexMesh got = io::read(f, &rep, on_corners());
+    EXPECT_EQ(got.num_points(), 8);
+    EXPECT_TRUE(got.surface_quads.empty());
+    ASSERT_EQ(rep.warnings.size(), 1u);
+    EXPECT_NE(rep.warnings[0].find("12 nodes no hex uses were dropped, and 1 surface quads on such "
+                                   "nodes"),
+              std::string::npos)
+        << rep.warnings[0];
+}

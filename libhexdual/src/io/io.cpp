@@ -60,7 +60,7 @@ void linear_on_corners(HexMesh& mesh, ReadReport& rep, const ReadOptions& option
         for (Index& v : h)
             v = renumbered[static_cast<std::size_t>(v)];
     // A surface quad on a hex's face has only corner nodes; one that is not is dropped.
-    std::erase_if(mesh.surface_quads, [&](SurfaceQuad& q) {
+    const auto stray = std::erase_if(mesh.surface_quads, [&](SurfaceQuad& q) {
         for (Index& v : q.nodes) {
             v = renumbered[static_cast<std::size_t>(v)];
             if (v < 0)
@@ -69,7 +69,10 @@ void linear_on_corners(HexMesh& mesh, ReadReport& rep, const ReadOptions& option
         return false;
     });
     rep.warnings.push_back("read " + what + " as linear hexes on their corner nodes; " +
-                           std::to_string(dropped) + " nodes no hex uses were dropped");
+                           std::to_string(dropped) + " nodes no hex uses were dropped" +
+                           (stray > 0
+                                ? ", and " + std::to_string(stray) + " surface quads on such nodes"
+                                : std::string()));
 }
 
 } // namespace
