@@ -123,6 +123,12 @@ TEST(Cli, HelpTeachesAndExitsZero) {
     EXPECT_NE(r.out.find("info"), std::string::npos);
     EXPECT_NE(r.out.find("convert"), std::string::npos);
     EXPECT_NE(r.out.find("Exit codes"), std::string::npos);
+    // Each subcommand is listed in one line: match's long explanation is for `match --help`.
+    const auto at = r.out.find("\n  match ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    EXPECT_LT(r.out.find('\n', at + 1) - at, 200u) << r.out.substr(at, 400);
+    EXPECT_NE(run("match --help").out.find("Mesh matching (Staten, Shepherd, Shimada)"),
+              std::string::npos);
     const Result sub = run("info --help");
     EXPECT_EQ(sub.code, 0);
     EXPECT_NE(sub.out.find("--json"), std::string::npos);

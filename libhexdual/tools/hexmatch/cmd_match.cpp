@@ -226,12 +226,14 @@ int run(const MatchArgs& args) {
 
 Action add_match(CLI::App& app) {
     auto args = std::make_shared<MatchArgs>();
+    // (The short description is what `hexmatch --help` lists; the long one ends `match --help`.)
     auto* cmd = app.add_subcommand(
-        "match", "make a non-conforming interface between two hex meshes conforming");
-    cmd->description(
-        "Make the interface between two hex meshes conforming (Staten, Shepherd, Shimada, "
-        "Section 4). The quads of the two touching surfaces are made identical by changing the "
-        "hex topology next to them (dicing, pillowing, sheet extraction, column collapse, sheet "
+        "match", "Make the non-conforming interface between two hex meshes conforming (paper "
+                 "Section 4) and merge them into one all-hex mesh");
+    const std::string about =
+        "Mesh matching (Staten, Shepherd, Shimada): the quads of the two touching surfaces are "
+        "made identical by changing the hex topology next to them (dicing, pillowing, sheet "
+        "extraction, column collapse, sheet "
         "inflation); the two meshes are then merged into one all-hex mesh, each hex keeping its "
         "block id, and the changed layers are smoothed without lowering the worst hex. A table "
         "of elements and minimum scaled Jacobian before and after is printed (--report: JSON).\n\n"
@@ -253,7 +255,7 @@ Action add_match(CLI::App& app) {
         "'Matching an interface' explains every attempt).\n\n"
         "A side that may not change (--modify) comes first in the output, exactly as it was: "
         "its nodes and hexes keep their numbers (with --modify both, A comes first). The "
-        "second side's block and surface ids are shifted if they collide with the first's.");
+        "second side's block and surface ids are shifted if they collide with the first's.";
     cmd->add_option("A B", args->inputs, "the two meshes (or one MODEL with --block-a/--block-b)")
         ->required()
         ->expected(1, 2);
@@ -313,7 +315,8 @@ Action add_match(CLI::App& app) {
     cmd->add_option("--msh-version", args->msh_version, "Gmsh format version to write")
         ->default_val(4.1)
         ->check(CLI::IsMember({2.2, 4.1}));
-    cmd->footer("\nExamples:\n"
+    cmd->footer("\n" + about +
+                "\n\nExamples:\n"
                 "  hexmatch match plate.msh stiffener.msh -o joined.vtu --modify a\n"
                 "  hexmatch match assembly.exo --block-a 1 --block-b 2 -o joined.exo "
                 "--report report.json\n"
