@@ -3,6 +3,7 @@
 #include "hexdual/hex_tables.hpp"
 
 #include <string>
+#include <vector>
 
 namespace hexdual {
 
@@ -33,6 +34,34 @@ void check_indices(const HexMesh& mesh, Index nodes_before) {
                 throw InputError("surface quad " + std::to_string(q) + " refers to node " +
                                  std::to_string(v) + ", but the mesh has only " +
                                  std::to_string(n) + " nodes");
+}
+
+Dropped drop_unused_nodes(HexMesh& mesh) {
+    std::vector<Index> renumbered(mesh.points.size(), -1);
+    for (const Hex& h : mesh.hexes)
+        for (const Index v : h)
+            renumbered[static_cast<std::size_t>(v)] = 0;
+    Index kept = 0;
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+        if (renumbered[v] == 0) {
+            mesh.points[static_cast<std::size_t>(kept)] = mesh.points[v];
+            renumbered[v] = kept++;
+        }
+    Dropped d;
+    d.nodes = mesh.num_points() - kept;
+    mesh.points.resize(static_cast<std::size_t>(kept));
+    for (Hex& h : mesh.hexes)
+        for (Index& v : h)
+            v = renumbered[static_cast<std::size_t>(v)];
+    d.surface_quads = std::erase_if(mesh.surface_quads, [&](SurfaceQuad& q) {
+        for (Index& v : q.nodes) {
+            v = renumbered[static_cast<std::size_t>(v)];
+            if (v < 0)
+                return true;
+        }
+        return false;
+    });
+    return d;
 }
 
 HexMesh joined(const HexMesh& first, const HexMesh& rest) {

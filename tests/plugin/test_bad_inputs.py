@@ -6,7 +6,8 @@
 - the hostile inputs of issue #6, each also given to the CLI (which must exit 2 or 3, write
   nothing and leave its input as it was): a wedge mixed in, a partly inverted hex, a NaN
   coordinate, an empty mesh, footprints that differ;
-- quadratic hexes: the message names the way out (`hexmatch convert --linear`), which works.
+- quadratic hexes: the message names the ways out (Linear, `hexmatch convert --linear`), and
+  both work.
 """
 import os
 import re
@@ -222,15 +223,26 @@ def quadratic(g):
 
 quad20 = variant("plate-quadratic", quadratic)
 mine = plugin_error(quad20, stiff)
-check("QuadraticHexahedron" in mine and "hexmatch convert --linear" in mine,
-      "quadratic hexes: the plugin names them and `hexmatch convert --linear` (%r)" % mine[-260:])
+check("QuadraticHexahedron" in mine and "turn Linear on" in mine and
+      "hexmatch convert --linear" in mine,
+      "quadratic hexes: the plugin names them, Linear and `hexmatch convert --linear` (%r)"
+      % mine[-300:])
 linear = os.path.join(common.WORK, "plate-linear.vtu")
 hexmatch("convert", "--linear", quad20, linear)
 check(common.info(linear)["hexes"] == common.info(plate)["hexes"] and
       common.info(linear)["nodes"] == common.info(plate)["nodes"],
       "quadratic hexes: `hexmatch convert --linear` gives the plate's nodes and hexes")
-check(fetch(MatchInterface(InputA=reader(linear), InputB=reader(stiff), Modify="A"))
-      .GetNumberOfCells() > 0, "quadratic hexes: the linear mesh matches")
+plain = fetch(MatchInterface(InputA=reader(linear), InputB=reader(stiff), Modify="A"))
+check(plain.GetNumberOfCells() > 0, "quadratic hexes: the linear mesh matches")
+# Or in ParaView: Linear takes them on their corners, and the match is the linear plate's.
+on_corners = fetch(MatchInterface(InputA=reader(quad20), InputB=reader(stiff), Modify="A",
+                                  Linear=1))
+check(on_corners.GetNumberOfCells() == plain.GetNumberOfCells() and
+      on_corners.GetNumberOfPoints() == plain.GetNumberOfPoints(),
+      "quadratic hexes: with Linear, the match of the linear plate (%d cells, %d points; "
+      "the linear plate's: %d, %d)" % (on_corners.GetNumberOfCells(),
+                                       on_corners.GetNumberOfPoints(),
+                                       plain.GetNumberOfCells(), plain.GetNumberOfPoints()))
 
 # The filter still works afterwards on good inputs: nothing was left broken.
 good = fetch(MatchInterface(InputA=reader(plate), InputB=reader(stiff), Modify="A"))

@@ -94,6 +94,14 @@ void check_indices(const HexMesh& mesh);
 // node ids go up to nodes_before + its own nodes; messages give the ids as they are.
 void check_indices(const HexMesh& mesh, Index nodes_before);
 
+// Drops the nodes no hex uses, numbering the others on in their order, and the surface quads
+// that lay on a dropped node (what reading quadratic hexes on their corners leaves behind).
+struct Dropped {
+    Index nodes = 0;
+    std::size_t surface_quads = 0;
+};
+Dropped drop_unused_nodes(HexMesh& mesh);
+
 // One mesh of first's nodes, hexes and blocks followed by rest's (whose node ids count on from
 // first's), with rest's surface quads and names: what io::write(first, rest) writes.
 HexMesh joined(const HexMesh& first, const HexMesh& rest);

@@ -33,7 +33,7 @@ Format format_of(const fs::path& file) {
 namespace {
 
 // A mesh whose quadratic hexes the reader took on their corner nodes: refused, or (with
-// Quadratic::corners) rid of the nodes no hex uses, the rest numbered on in their order.
+// Quadratic::corners) rid of the nodes no hex uses (drop_unused_nodes).
 void linear_on_corners(HexMesh& mesh, ReadReport& rep, const ReadOptions& options,
                        const fs::path& file) {
     std::string what;
@@ -44,35 +44,13 @@ void linear_on_corners(HexMesh& mesh, ReadReport& rep, const ReadOptions& option
                          "); hexmatch works on linear 8-node hexes. Rerun with --linear to read "
                          "each on its 8 corner nodes, its other nodes dropped (library: "
                          "io::ReadOptions::quadratic = Quadratic::corners)");
-    std::vector<Index> renumbered(mesh.points.size(), -1);
-    for (const Hex& h : mesh.hexes)
-        for (const Index v : h)
-            renumbered[static_cast<std::size_t>(v)] = 0;
-    Index kept = 0;
-    for (std::size_t v = 0; v < mesh.points.size(); ++v)
-        if (renumbered[v] == 0) {
-            mesh.points[static_cast<std::size_t>(kept)] = mesh.points[v];
-            renumbered[v] = kept++;
-        }
-    const auto dropped = static_cast<Index>(mesh.points.size()) - kept;
-    mesh.points.resize(static_cast<std::size_t>(kept));
-    for (Hex& h : mesh.hexes)
-        for (Index& v : h)
-            v = renumbered[static_cast<std::size_t>(v)];
-    // A surface quad on a hex's face has only corner nodes; one that is not is dropped.
-    const auto stray = std::erase_if(mesh.surface_quads, [&](SurfaceQuad& q) {
-        for (Index& v : q.nodes) {
-            v = renumbered[static_cast<std::size_t>(v)];
-            if (v < 0)
-                return true;
-        }
-        return false;
-    });
-    rep.warnings.push_back("read " + what + " as linear hexes on their corner nodes; " +
-                           std::to_string(dropped) + " nodes no hex uses were dropped" +
-                           (stray > 0
-                                ? ", and " + std::to_string(stray) + " surface quads on such nodes"
-                                : std::string()));
+    const Dropped dropped = drop_unused_nodes(mesh);
+    rep.warnings.push_back(
+        "read " + what + " as linear hexes on their corner nodes; " +
+        std::to_string(dropped.nodes) + " nodes no hex uses were dropped" +
+        (dropped.surface_quads > 0
+             ? ", and " + std::to_string(dropped.surface_quads) + " surface quads on such nodes"
+             : std::string()));
 }
 
 } // namespace

@@ -113,6 +113,13 @@
         listed in reversed order) instead of refusing them (--fix-orientation). Hexes that are
         only partly inverted are still refused.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Linear" command="SetLinear"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Take quadratic hexes (20 or 27 nodes, as ParaView reads a second-order
+        Exodus or Gmsh model) on their 8 corner nodes instead of refusing them (--linear); their
+        other nodes are dropped and the output is linear.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Hex Mesh"/>
       </Hints>

@@ -57,7 +57,7 @@ std::int32_t value(vtkDataArray* a, vtkIdType c, std::int32_t fallback) {
 
 } // namespace
 
-hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what) {
+hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what, bool linear) {
     if (!grid)
         throw hexdual::InputError(what + " is not connected: give Match Interface two hex meshes");
     hexdual::HexMesh mesh;
@@ -75,8 +75,21 @@ hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what) {
     std::map<int, vtkIdType> others; // cell type -> count
     vtkIdType first_other = -1;
     vtkNew<vtkIdList> ids;
+    vtkIdType quadratic = 0;
     for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
-        const int type = grid->GetCellType(c);
+        int type = grid->GetCellType(c);
+        vtkIdType nodes = type == VTK_QUAD ? 4 : 8; // as the cell must have
+        // Quadratic cells list their corner nodes first, as the linear ones do.
+        if (linear) {
+            if (type == VTK_QUADRATIC_HEXAHEDRON || type == VTK_TRIQUADRATIC_HEXAHEDRON) {
+                nodes = type == VTK_QUADRATIC_HEXAHEDRON ? 20 : 27;
+                type = VTK_HEXAHEDRON;
+                ++quadratic;
+            } else if (type == VTK_QUADRATIC_QUAD || type == VTK_BIQUADRATIC_QUAD) {
+                nodes = type == VTK_QUADRATIC_QUAD ? 8 : 9;
+                type = VTK_QUAD;
+            }
+        }
         if (type != VTK_HEXAHEDRON && type != VTK_VOXEL && type != VTK_QUAD) {
             // Vertices and lines (a mesh's feature edges, say) are harmless; volumes and faces of
             // other kinds mean this is not an all-hex mesh.
@@ -90,11 +103,11 @@ hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what) {
         grid->GetCellPoints(c, ids);
         auto id = [&](int k) { return static_cast<Index>(ids->GetId(k)); };
         if (type == VTK_QUAD) {
-            if (ids->GetNumberOfIds() == 4)
+            if (ids->GetNumberOfIds() == nodes)
                 mesh.surface_quads.push_back({{id(0), id(1), id(2), id(3)}, value(entity, c, 1)});
             continue;
         }
-        if (ids->GetNumberOfIds() != 8)
+        if (ids->GetNumberOfIds() != nodes)
             continue;
         hexdual::Hex h;
         for (int k = 0; k < 8; ++k)
@@ -117,14 +130,17 @@ hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what) {
             "; the first is cell " + std::to_string(first_other) +
             "). Give Match Interface hexahedral meshes only." +
             (others.count(VTK_QUADRATIC_HEXAHEDRON) || others.count(VTK_TRIQUADRATIC_HEXAHEDRON)
-                 ? " For quadratic hexes, `hexmatch convert --linear IN "
-                   "OUT` writes the linear mesh on their corner nodes."
+                 ? " For quadratic hexes, turn Linear on (Match Interface's advanced "
+                   "properties), or run `hexmatch convert --linear IN OUT`: either takes them "
+                   "on their corner nodes."
                  : ""));
     }
     if (mesh.hexes.empty())
         throw hexdual::InputError(what + " has no hexahedra (" +
                                   std::to_string(grid->GetNumberOfCells()) +
                                   " cells): give Match Interface two hex meshes");
+    if (quadratic > 0)
+        (void)hexdual::drop_unused_nodes(mesh);
     read_names(grid->GetFieldData(), "BlockNames", mesh.block_names);
     read_names(grid->GetFieldData(), "SurfaceNames", mesh.surface_names);
     try {

@@ -16,8 +16,10 @@ class vtkUnstructuredGrid;
 namespace hexmatch_plugin {
 
 // Throws hexdual::InputError, naming `what` (e.g. "InputA"), for a grid holding cells that are
-// neither hexahedra nor boundary quads (a tetrahedral mesh, say), or no hexahedra at all.
-hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what);
+// neither hexahedra nor boundary quads (a tetrahedral mesh, say), or no hexahedra at all. With
+// `linear`, quadratic hexes and quads are taken on their corner nodes, as hexmatch --linear
+// takes them, and the nodes no hex uses then are dropped (hexdual::drop_unused_nodes).
+hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what, bool linear = false);
 
 // Points and hexes (the surface quads are not written: the output is for viewing and for
 // saving as a volume mesh), `CellEntityIds` = block, and the names as field data.

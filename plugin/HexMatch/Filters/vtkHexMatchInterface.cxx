@@ -39,7 +39,8 @@ void vtkHexMatchInterface::PrintSelf(ostream& os, vtkIndent indent) {
        << indent << "Gamma: " << this->Gamma << "\n"
        << indent << "Beta: " << this->Beta << "\n"
        << indent << "Smooth: " << this->Smooth << "\n"
-       << indent << "FixOrientation: " << this->FixOrientation << "\n";
+       << indent << "FixOrientation: " << this->FixOrientation << "\n"
+       << indent << "Linear: " << this->Linear << "\n";
 }
 
 int vtkHexMatchInterface::FillInputPortInformation(int, vtkInformation* info) {
@@ -60,10 +61,10 @@ int vtkHexMatchInterface::RequestData(vtkInformation*, vtkInformationVector** in
     using namespace hexdual;
     const auto t0 = std::chrono::steady_clock::now();
     try {
-        HexMesh a =
-            hexmatch_plugin::to_hex_mesh(vtkUnstructuredGrid::GetData(inputs[0], 0), "InputA");
-        HexMesh b =
-            hexmatch_plugin::to_hex_mesh(vtkUnstructuredGrid::GetData(inputs[1], 0), "InputB");
+        HexMesh a = hexmatch_plugin::to_hex_mesh(vtkUnstructuredGrid::GetData(inputs[0], 0),
+                                                 "InputA", this->Linear != 0);
+        HexMesh b = hexmatch_plugin::to_hex_mesh(vtkUnstructuredGrid::GetData(inputs[1], 0),
+                                                 "InputB", this->Linear != 0);
         if (this->FixOrientation) {
             fix_mirrored_hexes(a);
             fix_mirrored_hexes(b);

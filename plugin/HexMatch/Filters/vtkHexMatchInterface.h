@@ -52,6 +52,11 @@ public:
     vtkSetMacro(FixOrientation, vtkTypeBool);
     vtkGetMacro(FixOrientation, vtkTypeBool);
     vtkBooleanMacro(FixOrientation, vtkTypeBool);
+    // Take quadratic hexes (20 or 27 nodes) on their corner nodes instead of refusing them (the
+    // CLI's --linear); the output is linear.
+    vtkSetMacro(Linear, vtkTypeBool);
+    vtkGetMacro(Linear, vtkTypeBool);
+    vtkBooleanMacro(Linear, vtkTypeBool);
 
 protected:
     vtkHexMatchInterface();
@@ -73,4 +78,5 @@ private:
     double Beta = 0;
     vtkTypeBool Smooth = 1;
     vtkTypeBool FixOrientation = 0;
+    vtkTypeBool Linear = 0;
 };
