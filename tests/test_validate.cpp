@@ -121,3 +121,34 @@ TEST(CheckIndices, RejectsNonFiniteCoordinates) {
     m.points[3].y = std::numeric_limits<double>::infinity();
     EXPECT_THROW(check_indices(m), InputError);
 }
+
+// drop_unused_nodes: what reading quadratic hexes on their corners leaves (io --linear, the
+// plugin's Linear) is made a mesh of used nodes only, in their order, and valid.
+TEST(DropUnusedNodes, KeepsTheUsedNodesInOrderAndRenumbersHexesAndQuads) {
+    HexMesh m = make_grid(2, 1, 1); // 12 nodes
+    const HexMesh want = m;
+    // Unused nodes before, between and after the used ones: 0 is new, used ones shift by one.
+    m.points.insert(m.points.begin(), Vec3{9, 9, 9});
+    m.points.insert(m.points.begin() + 5, Vec3{8, 8, 8}); // (after the old node 3)
+    m.points.push_back({7, 7, 7});
+    for (Hex& h : m.hexes)
+        for (Index& v : h)
+            v = v + 1 + (v >= 4 ? 1 : 0);
+    for (SurfaceQuad& q : m.surface_quads)
+        for (Index& v : q.nodes)
+            v = v + 1 + (v >= 4 ? 1 : 0);
+    const std::size_t quads = m.surface_quads.size();
+    m.surface_quads.push_back({{0, 5, 14, 1}, 9}); // on dropped nodes
+    const Dropped d = drop_unused_nodes(m);
+    EXPECT_EQ(d.nodes, 3);
+    EXPECT_EQ(d.surface_quads, 1u);
+    ASSERT_EQ(m.num_points(), want.num_points());
+    for (Index v = 0; v < want.num_points(); ++v)
+        EXPECT_EQ(m.points[v].x, want.points[v].x) << v;
+    for (Index h = 0; h < want.num_hexes(); ++h)
+        EXPECT_EQ(m.hexes[h], want.hexes[h]) << h;
+    ASSERT_EQ(m.surface_quads.size(), quads);
+    for (std::size_t q = 0; q < quads; ++q)
+        EXPECT_EQ(m.surface_quads[q].nodes, want.surface_quads[q].nodes) << q;
+    EXPECT_TRUE(problems_of(m).empty());
+}
