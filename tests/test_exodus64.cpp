@@ -65,6 +65,21 @@ void write_int64_exodus(const fs::path& file, int format = 0) {
     ASSERT_EQ(ex_close(id), 0);
 }
 
+std::string file_bytes(const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The message io::read() refuses `file` with, or "" when it reads it.
+std::string refusal(const fs::path& file) {
+    try {
+        (void)io::read(file);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return {};
+}
+
 } // namespace
 
 TEST(Exodus, AFileWrittenThroughThe64BitApiReadsLikeAnyOther) {
@@ -171,12 +186,7 @@ TEST(Exodus, AFileNetCdfCannotOpenIsRefusedWithItsReasonAndNothingOnStderr) {
     std::ofstream(file, std::ios::binary)
         << std::string("\x89HDF\r\n\x1a\n", 8) << std::string(200, '\x07');
     testing::internal::CaptureStderr();
-    std::string what;
-    try {
-        (void)io::read(file);
-    } catch (const InputError& e) {
-        what = e.what();
-    }
+    const std::string what = refusal(file);
     const std::string said = testing::internal::GetCapturedStderr();
     fs::remove_all(dir);
     EXPECT_NE(what.find("netCDF cannot open it (NetCDF: "), std::string::npos) << what;
@@ -199,12 +209,7 @@ TEST(Exodus, ANetCdfFileThatIsNotExodusIsRefusedAsSuch) {
     ASSERT_EQ(nc_put_var_double(nc, var, t), NC_NOERR);
     ASSERT_EQ(nc_close(nc), NC_NOERR);
     testing::internal::CaptureStderr();
-    std::string what;
-    try {
-        (void)io::read(file);
-    } catch (const InputError& e) {
-        what = e.what();
-    }
+    const std::string what = refusal(file);
     const std::string said = testing::internal::GetCapturedStderr();
     fs::remove_all(dir);
     EXPECT_NE(what.find("a netCDF file, but not an Exodus II one: it has no global attribute "
@@ -214,25 +219,6 @@ TEST(Exodus, ANetCdfFileThatIsNotExodusIsRefusedAsSuch) {
     EXPECT_NE(what.find("as .vtu"), std::string::npos) << what;
     EXPECT_EQ(said, "");
 }
-
-namespace {
-
-std::string file_bytes(const fs::path& f) {
-    std::ifstream in(f, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-// The message io::read() refuses `file` with, or "" when it reads it.
-std::string refusal(const fs::path& file) {
-    try {
-        (void)io::read(file);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return {};
-}
-
-} // namespace
 
 // netCDF reads the bytes missing from a file cut short as zeros: such a file read as a mesh whose
 // last elements or side sets held zeros, or with the last byte gone, as if nothing were wrong.
