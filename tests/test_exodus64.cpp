@@ -80,6 +80,18 @@ std::string refusal(const fs::path& file) {
     return {};
 }
 
+// refusal(file), and what reading it printed on stderr (nothing, for any file).
+struct Quiet {
+    std::string why, said;
+};
+Quiet quiet_refusal(const fs::path& file) {
+    testing::internal::CaptureStderr();
+    Quiet q;
+    q.why = refusal(file);
+    q.said = testing::internal::GetCapturedStderr();
+    return q;
+}
+
 } // namespace
 
 TEST(Exodus, AFileWrittenThroughThe64BitApiReadsLikeAnyOther) {
@@ -185,9 +197,7 @@ TEST(Exodus, AFileNetCdfCannotOpenIsRefusedWithItsReasonAndNothingOnStderr) {
     const fs::path file = dir / "cut.exo";
     std::ofstream(file, std::ios::binary)
         << std::string("\x89HDF\r\n\x1a\n", 8) << std::string(200, '\x07');
-    testing::internal::CaptureStderr();
-    const std::string what = refusal(file);
-    const std::string said = testing::internal::GetCapturedStderr();
+    const auto [what, said] = quiet_refusal(file);
     fs::remove_all(dir);
     EXPECT_NE(what.find("netCDF cannot open it (NetCDF: "), std::string::npos) << what;
     EXPECT_NE(what.find("write it again"), std::string::npos) << what;
@@ -208,9 +218,7 @@ TEST(Exodus, ANetCdfFileThatIsNotExodusIsRefusedAsSuch) {
     const double t[3] = {290, 300, 310};
     ASSERT_EQ(nc_put_var_double(nc, var, t), NC_NOERR);
     ASSERT_EQ(nc_close(nc), NC_NOERR);
-    testing::internal::CaptureStderr();
-    const std::string what = refusal(file);
-    const std::string said = testing::internal::GetCapturedStderr();
+    const auto [what, said] = quiet_refusal(file);
     fs::remove_all(dir);
     EXPECT_NE(what.find("a netCDF file, but not an Exodus II one: it has no global attribute "
                         "'version'"),
@@ -311,9 +319,7 @@ TEST(Exodus, AFileStoredAsNetCdf4ReadsLikeAnyOtherAndCutShortIsRefused) {
     ASSERT_EQ(m.surface_quads.size(), 2u);
     EXPECT_EQ(m.surface_quads[0].surface, 3);
     std::ofstream(cut, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
-    testing::internal::CaptureStderr();
-    const std::string why = refusal(cut);
-    const std::string said = testing::internal::GetCapturedStderr();
+    const auto [why, said] = quiet_refusal(cut);
     fs::remove_all(dir);
     EXPECT_NE(why.find("netCDF cannot open it (NetCDF: "), std::string::npos) << why;
     EXPECT_EQ(said, "");
