@@ -228,6 +228,19 @@ TEST_F(Hostile, ExodusFilesCutShortAreRefusedAsSuch) {
                     "copy it again"});
 }
 
+// A .vtu cut short, in its data or only in its closing tags (where an ASCII file cut between two
+// cell arrays loses one of them, and still parses).
+TEST_F(Hostile, VtuFilesCutShortAreRefusedAsSuch) {
+    const std::string whole = dir / "whole.vtu", f = dir / "cut.vtu";
+    hexdual::io::write(lower(), whole);
+    const std::string all = bytes(whole);
+    for (const std::size_t keep : {all.size() / 2, all.size() - 16}) {
+        std::ofstream(f, std::ios::binary) << all.substr(0, keep);
+        expect_refused(match(f, b), 2,
+                       {"cut.vtu", "not a whole .vtu file", "</VTKFile>", "write it again"});
+    }
+}
+
 // A header that declares two billion points in a file of a few hundred bytes is refused without
 // trying to allocate them.
 TEST_F(Hostile, HugeDeclaredSizesInTinyFilesAreRefused) {

@@ -297,6 +297,46 @@ TEST(VtuCompat, CellOffsetsBeyondTheConnectivityAreRefusedByCell) {
     fs::remove(f);
 }
 
+// A copy or a write that stopped can leave an ASCII file whose arrays all parse: cut between
+// its two cell arrays, the one hex and the quad still read, but the surface id (5) is gone and
+// the quad would join an automatic surface. VTK's XML parser refuses such a file; so does
+// hexdual's reader, wherever the file stops short of </VTKFile>.
+TEST(VtuCompat, AFileCutShortOfItsClosingTagIsRefusedThoughItsArraysRead) {
+    std::string whole = one_hex_ascii_vtu("8 12");
+    whole.insert(whole.find("    </Piece>"),
+                 "      <CellData>\n"
+                 "        <DataArray type=\"Int32\" Name=\"block\" format=\"ascii\">7 "
+                 "0</DataArray>\n"
+                 "        <DataArray type=\"Int32\" Name=\"CellEntityIds\" "
+                 "format=\"ascii\">0 5</DataArray>\n"
+                 "      </CellData>\n");
+    const fs::path f = temp("cut.vtu");
+    for (const std::string& end : {std::string("\n"), std::string(""), std::string(" \r\n\n")}) {
+        std::ofstream(f, std::ios::binary) << whole.substr(0, whole.rfind('>') + 1) << end;
+        const HexMesh m = io::read(f);
+        ASSERT_EQ(m.surface_quads.size(), 1u);
+        EXPECT_EQ(m.surface_quads[0].surface, 5);
+        EXPECT_EQ(m.block, (Array<std::int32_t>{7}));
+    }
+    for (const char* stop :
+         {"<DataArray type=\"Int32\" Name=\"CellEntityIds\"", "      </CellData>", "    </Piece>",
+          "  </UnstructuredGrid>", "</VTKFile>", "VTKFile>"}) {
+        const std::size_t at = whole.rfind(stop);
+        ASSERT_NE(at, std::string::npos) << stop;
+        std::ofstream(f, std::ios::binary) << whole.substr(0, at);
+        try {
+            io::read(f);
+            ADD_FAILURE() << "read the file cut before " << stop;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(
+                          "not a whole .vtu file: it ends before its closing </VTKFile> tag"),
+                      std::string::npos)
+                << stop << ": " << e.what();
+        }
+    }
+    fs::remove(f);
+}
+
 // Pieces are joined, each with its own point numbering, as VTK's reader joins them; an empty
 // piece (parallel writers leave those) adds nothing.
 TEST(VtuCompat, PiecesAreJoinedWithTheirOwnPointNumbering) {

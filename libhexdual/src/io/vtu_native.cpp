@@ -901,6 +901,22 @@ void check_structure(const std::vector<Tag>& tags, std::string_view xml, std::si
         throw InputError("the file does not hold one <VTKFile> with a <Piece>");
 }
 
+// A file cut short may still hold every array it needs to be read: an ASCII file cut between
+// two cell arrays loses the second (the surface ids, say) without a sign. VTK's own reader,
+// an XML parser, refuses such a file; so does this one: the file must end with </VTKFile>.
+void check_whole(std::string_view xml) {
+    const std::size_t end = xml.find_last_not_of(" \t\r\n");
+    const std::size_t close = xml.rfind("</VTKFile");
+    const bool whole = close != std::string_view::npos && end != std::string_view::npos &&
+                       xml[end] == '>' &&
+                       xml.substr(close + 9, end - close - 9).find_first_not_of(" \t\r\n") ==
+                           std::string_view::npos;
+    if (!whole)
+        throw InputError("not a whole .vtu file: it ends before its closing </VTKFile> tag, so "
+                         "what followed (cell arrays with the block or surface ids, say) may be "
+                         "lost; copy or write it again");
+}
+
 // Coordinates of any numeric type as Vec3s.
 void read_points(const ArrayDecoder& dec, const ArrayRef& pts, std::size_t np, Vec3* out) {
     if (pts.type == "Float64") {
@@ -934,6 +950,7 @@ HexMesh read_vtu_native(const std::filesystem::path& file, ReadReport& report) {
     const std::string_view view(bytes.data(), bytes.size());
     if (view.find("<VTKFile") == std::string_view::npos)
         throw InputError("not a VTK XML file (no <VTKFile> element)");
+    check_whole(view);
     const auto tags = scan_tags(view);
     if (!tags)
         throw InputError("the XML is malformed (an unterminated tag or attribute)");
