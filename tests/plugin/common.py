@@ -94,6 +94,52 @@ def save(proxy, path):
     return path
 
 
+def make_quadratic(g):
+    """Turns the hexes of the vtkUnstructuredGrid g into 20-node quadratic hexes, a mid-edge
+    node at the middle of each edge (one per hex and edge: nodes no two hexes share, as a
+    reader need not merge them); other cells, cell data and field data are kept."""
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
+    edges = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4),
+             (0, 4), (1, 5), (2, 6), (3, 7)]  # VTK's order of a quadratic hex's mid-edge nodes
+    q = vtkUnstructuredGrid()
+    pts = vtkPoints()
+    pts.DeepCopy(g.GetPoints())
+    q.SetPoints(pts)
+    q.Allocate(g.GetNumberOfCells())
+    for c in range(g.GetNumberOfCells()):
+        ids = g.GetCell(c).GetPointIds()
+        nodes = [ids.GetId(k) for k in range(ids.GetNumberOfIds())]
+        if g.GetCellType(c) != 12:
+            q.InsertNextCell(g.GetCellType(c), len(nodes), nodes)
+            continue
+        for a, b in edges:
+            pa, pb = g.GetPoint(nodes[a]), g.GetPoint(nodes[b])
+            nodes.append(pts.InsertNextPoint([(x + y) / 2 for x, y in zip(pa, pb)]))
+        q.InsertNextCell(25, 20, nodes)  # VTK_QUADRATIC_HEXAHEDRON
+    q.GetCellData().ShallowCopy(g.GetCellData())
+    q.GetFieldData().ShallowCopy(g.GetFieldData())
+    g.DeepCopy(q)
+
+
+def quadratic_vtu(path):
+    """The .vtu at path with its hexes made quadratic (make_quadratic), as WORK/NAME-quadratic.vtu."""
+    from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
+    r = vtkXMLUnstructuredGridReader()
+    r.SetFileName(path)
+    r.Update()
+    g = vtkUnstructuredGrid()
+    g.DeepCopy(r.GetOutput())
+    make_quadratic(g)
+    out = os.path.join(WORK, os.path.splitext(os.path.basename(path))[0] + "-quadratic.vtu")
+    w = vtkXMLUnstructuredGridWriter()
+    w.SetFileName(out)
+    w.SetInputData(g)
+    w.Write()
+    return out
+
+
 class Errors:
     """Collects the error messages a filter reports (what ParaView shows in Output Messages)."""
 

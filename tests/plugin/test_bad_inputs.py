@@ -197,31 +197,7 @@ check(mine is not None and mine == cli and "corner" in mine,
       "  plugin: %r\n  CLI:    %r" % (mine, cli))
 
 # Quadratic hexes (20 nodes): refused, naming them and the way out, which then works.
-def quadratic(g):
-    from vtkmodules.vtkCommonCore import vtkPoints
-    edges = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4),
-             (0, 4), (1, 5), (2, 6), (3, 7)]  # VTK's order of a quadratic hex's mid-edge nodes
-    q = vtkUnstructuredGrid()
-    pts = vtkPoints()
-    pts.DeepCopy(g.GetPoints())
-    q.SetPoints(pts)
-    q.Allocate(g.GetNumberOfCells())
-    for c in range(g.GetNumberOfCells()):
-        ids = g.GetCell(c).GetPointIds()
-        nodes = [ids.GetId(k) for k in range(ids.GetNumberOfIds())]
-        if g.GetCellType(c) != 12:
-            q.InsertNextCell(g.GetCellType(c), len(nodes), nodes)
-            continue
-        for a, b in edges:
-            pa, pb = g.GetPoint(nodes[a]), g.GetPoint(nodes[b])
-            nodes.append(pts.InsertNextPoint([(x + y) / 2 for x, y in zip(pa, pb)]))
-        q.InsertNextCell(25, 20, nodes)  # VTK_QUADRATIC_HEXAHEDRON
-    q.GetCellData().ShallowCopy(g.GetCellData())
-    q.GetFieldData().ShallowCopy(g.GetFieldData())
-    g.DeepCopy(q)
-
-
-quad20 = variant("plate-quadratic", quadratic)
+quad20 = common.quadratic_vtu(plate)
 mine = plugin_error(quad20, stiff)
 check("QuadraticHexahedron" in mine and "turn Linear on" in mine and
       "hexmatch convert --linear" in mine,

@@ -112,6 +112,21 @@ check(out.GetNumberOfLines() == sum(s["chords"] for s in want["surfaces"]),
 one = fetch(InterfaceChords(InputA=reader(plate), SurfaceA=1))
 check(set(cell_array(one, "surface")) == {1}, "SurfaceA = 1 keeps surface 1's chords only")
 
+# ---- Quadratic hexes (20 nodes, as ParaView reads a second-order model): on their corners ---
+quad = common.quadratic_vtu(plate)
+sheets = fetch(HexSheets(Input=reader(quad)))
+check(sheets.GetFieldData().GetArray("sheets").GetValue(0) == want["sheets"] and
+      sheets.GetNumberOfCells() == want["hexes"] and sheets.GetNumberOfPoints() == want["nodes"],
+      "quadratic plate: Hex Sheets shows the linear plate's %d sheets on its %d hexes and %d "
+      "nodes (got %d sheets, %d cells, %d points)"
+      % (want["sheets"], want["hexes"], want["nodes"],
+         sheets.GetFieldData().GetArray("sheets").GetValue(0), sheets.GetNumberOfCells(),
+         sheets.GetNumberOfPoints()))
+chords = fetch(InterfaceChords(InputA=reader(quad)))
+check(cell_array(chords, "surface") == surface,
+      "quadratic plate: Interface Chords gives the linear plate's %d chords, surface by surface"
+      % len(surface))
+
 # ---- Interface Chords, two meshes: paired and unpaired as matching pairs them ---------------
 stiff = as_vtu("stiffener-29x30.msh")
 report = os.path.join(common.WORK, "chords-report.json")
@@ -129,6 +144,9 @@ check(pairs == want["pairs_relaxed"], "pair: %d paired chords of A, the CLI's %d
 strict = sum(1 for s, p in zip(side, cell_array(out, "strict")) if s == 1 and p)
 check(strict == want["pairs_initial"], "pair: %d strict pairs (Definition 1), the CLI's %d"
       % (strict, want["pairs_initial"]))
+quad_pair = fetch(InterfaceChords(InputA=reader(quad), InputB=reader(stiff)))
+check(cell_array(quad_pair, "side") == side and cell_array(quad_pair, "paired") == paired,
+      "pair, the plate quadratic: the same chords, paired alike")
 partner = cell_array(out, "partner")
 chord = cell_array(out, "chord")
 b_of = {chord[i]: partner[i] for i in range(len(side)) if side[i] == 2}

@@ -133,7 +133,8 @@
         array sheet (3 components i, j, k), self_intersecting (1 on hexes where a sheet crosses
         itself), self_touching (1 on hexes of a self-touching sheet). Field data: sheets (the
         count), sheet_closed, sheet_self_intersecting, sheet_self_touching (per sheet id). The
-        counts are those of "hexmatch info".
+        counts are those of "hexmatch info". Quadratic hexes (20 or 27 nodes) are shown on
+        their corner nodes, which alone make the dual.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -164,7 +165,8 @@
         each is a polyline through the centroids of its quads, with cell arrays chord, surface,
         side and closed, and with one input sheet. With a second input, the chords of the two
         interface surfaces and how Match Interface pairs them before any operation: paired,
-        partner (the other side's chord) and strict (within Delta, Definition 1).
+        partner (the other side's chord) and strict (within Delta, Definition 1). Quadratic
+        hexes (20 or 27 nodes) are taken on their corner nodes.
       </Documentation>
       <InputProperty name="InputA" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

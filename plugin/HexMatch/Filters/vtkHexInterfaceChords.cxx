@@ -104,8 +104,9 @@ int vtkHexInterfaceChords::RequestData(vtkInformation*, vtkInformationVector** i
     const bool two = inputs[1]->GetNumberOfInformationObjects() > 0 &&
                      vtkUnstructuredGrid::GetData(inputs[1], 0) != nullptr;
     try {
+        // (quadratic hexes on their corners: the chords are those of the corners' quads)
         const HexMesh a = hexmatch_plugin::to_hex_mesh(vtkUnstructuredGrid::GetData(inputs[0], 0),
-                                                       two ? "InputA" : "Input");
+                                                       two ? "InputA" : "Input", /*linear=*/true);
         Lines L;
         if (!two) {
             const Topology topo(a);
@@ -138,7 +139,8 @@ int vtkHexInterfaceChords::RequestData(vtkInformation*, vtkInformationVector** i
             return 1;
         }
         const HexMesh b =
-            hexmatch_plugin::to_hex_mesh(vtkUnstructuredGrid::GetData(inputs[1], 0), "InputB");
+            hexmatch_plugin::to_hex_mesh(vtkUnstructuredGrid::GetData(inputs[1], 0), "InputB",
+                                         /*linear=*/true);
         MatchOptions o;
         o.delta = this->Delta;
         o.gamma = this->Gamma;

@@ -48,8 +48,9 @@ int vtkHexSheets::RequestData(vtkInformation*, vtkInformationVector** inputs,
     using namespace hexdual;
     auto* out = vtkUnstructuredGrid::GetData(outputs, 0);
     try {
-        HexMesh mesh =
-            hexmatch_plugin::to_hex_mesh(vtkUnstructuredGrid::GetData(inputs[0], 0), "Input");
+        // (quadratic hexes on their corners, which alone make the dual, as hexmatch info does)
+        HexMesh mesh = hexmatch_plugin::to_hex_mesh(vtkUnstructuredGrid::GetData(inputs[0], 0),
+                                                    "Input", /*linear=*/true);
         const Topology topo(mesh);
         this->UpdateProgress(0.3);
         const SheetSet sheets = all_sheets(topo);
