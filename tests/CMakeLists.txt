@@ -67,7 +67,8 @@ if(HEXDUAL_HAVE_PLUGIN)
   find_program(HEXDUAL_PARAVIEW paraview)
   set(_plugin_args ${HEXMATCH_PLUGIN_FILE} $<TARGET_FILE:hexmatch>
                    ${PROJECT_SOURCE_DIR}/resources)
-  foreach(script test_match_interface test_dual_filters test_bad_inputs)
+  foreach(script test_match_interface test_dual_filters test_bad_inputs
+                 test_quadratic_output)
     add_test(NAME plugin.${script}
              COMMAND ${HEXDUAL_PVPYTHON} --force-offscreen-rendering
                      ${CMAKE_CURRENT_SOURCE_DIR}/plugin/${script}.py ${_plugin_args}

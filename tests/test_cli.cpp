@@ -93,6 +93,15 @@ TEST(Cli, AQuadraticMeshIsShownOnItsCornersAndConvertedWithLinear) {
     EXPECT_NE(linear.out.find("wrote " + d / "p.vtu" + ": 2750 nodes, 2016 hexes"),
               std::string::npos)
         << linear.out;
+    // And back to 20-node hexes: as many mid-edge nodes as the Gmsh file had (the plate's edges).
+    const Result back = run("convert --linear --quadratic " + hex20 + " " + d / "q.msh");
+    EXPECT_EQ(back.code, 0) << back.out;
+    EXPECT_NE(back.out.find("wrote " + d / "q.msh" +
+                            ": 10215 nodes (2750 corners, 7465 mid-edge), 2016 20-node hexes"),
+              std::string::npos)
+        << back.out;
+    const auto q = nlohmann::json::parse(run_stdout("info --json " + d / "q.msh").out);
+    EXPECT_EQ(q["quadratic_hexes"]["Hexahedron 20"], 2016);
 }
 
 TEST(Cli, BadUsageAndBadFilesExitTwoWithAMessage) {

@@ -304,6 +304,36 @@ TEST(CliMatch, AQuadraticPlateMatchesWithLinearAsTheLinearPlateDoes) {
     EXPECT_TRUE(contents(dir / "q.vtu") == contents(dir / "l.vtu"));
 }
 
+// --quadratic writes the match with 20-node hexes: read on its corners, that file is the
+// linear match, and it has the merged mesh's mid-edge nodes besides (an Exodus model for a
+// quadratic analysis).
+TEST(CliMatch, QuadraticWritesTheMatchWithTwentyNodeHexes) {
+    Dir dir;
+    const std::string hex20 = (resources / "plate-21x24-hex20.msh").string();
+    const std::string stiffener = (resources / "stiffener-29x30.msh").string();
+    const std::string args = " " + hex20 + " " + stiffener + " --modify a --linear -o ";
+    const auto q = run("match" + args + (dir / "q.exo") + " --quadratic");
+    ASSERT_EQ(q.code, 0) << q.out;
+    EXPECT_NE(q.out.find("(modify a, depth 2; written with 20-node hexes)"), std::string::npos)
+        << q.out;
+    const auto l = run("match" + args + (dir / "l.exo"));
+    ASSERT_EQ(l.code, 0) << l.out;
+    const HexMesh linear = io::read(dir / "l.exo");
+    io::ReadReport rep;
+    const HexMesh corners =
+        io::read(dir / "q.exo", &rep, {io::Mirrored::refuse, io::Quadratic::corners});
+    ASSERT_EQ(rep.quadratic_hexes.size(), 1u);
+    EXPECT_EQ(rep.quadratic_hexes.begin()->second, linear.num_hexes());
+    EXPECT_EQ(corners.points, linear.points);
+    EXPECT_EQ(corners.hexes, linear.hexes);
+    EXPECT_EQ(corners.block, linear.block);
+    ASSERT_EQ(corners.surface_quads.size(), linear.surface_quads.size());
+    const std::size_t mid = mid_edge_nodes(linear).points.size();
+    EXPECT_NE(rep.warnings.at(0).find("; " + std::to_string(mid) + " nodes no hex uses"),
+              std::string::npos)
+        << rep.warnings.at(0);
+}
+
 TEST(CliMatch, HelpTeaches) {
     const auto r = run("match --help");
     EXPECT_EQ(r.code, 0);

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -288,4 +289,69 @@ TEST_F(QuadraticDir, ASurfaceQuadOnMidNodesIsDroppedAndCounted) {
                                    "nodes"),
               std::string::npos)
         << rep.warnings[0];
+}
+
+// Writing 20-node hexes (io::WriteOptions::quadratic, hexmatch --quadratic): one node per edge,
+// at its middle, shared by every hex and surface quad on the edge.
+TEST(Quadratic, MidEdgeNodesAreOnePerEdgeAtItsMiddleSharedByItsCells) {
+    HexMesh grid = make_grid(3, 2, 1);
+    // Two quads of the bottom face, with surface ids, on edges of the hexes.
+    grid.surface_quads = {{{0, 4, 5, 1}, 7}, {{1, 5, 6, 2}, 7}};
+    const MidEdgeNodes mid = mid_edge_nodes(grid);
+    // 3 x 2 x 1 hexes: 3 x 3 x 2 edges along x, 4 x 2 x 2 along y, 4 x 3 x 1 along z.
+    ASSERT_EQ(mid.points.size(), std::size_t{18 + 16 + 12});
+    ASSERT_EQ(mid.hexes.size(), 6u);
+    std::map<std::pair<Index, Index>, Index> node_of_edge;
+    for (Index h = 0; h < grid.num_hexes(); ++h)
+        for (int e = 0; e < 12; ++e) {
+            const Index a = grid.hexes[h][quadratic_hex_edges[e][0]],
+                        b = grid.hexes[h][quadratic_hex_edges[e][1]];
+            const Index m = mid.hexes[h][e];
+            ASSERT_GE(m, grid.num_points());
+            ASSERT_LT(m, grid.num_points() + 46);
+            EXPECT_EQ(mid.points[m - grid.num_points()], 0.5 * (grid.points[a] + grid.points[b]))
+                << "hex " << h << " edge " << e;
+            const auto [it, fresh] = node_of_edge.try_emplace({std::min(a, b), std::max(a, b)}, m);
+            EXPECT_EQ(it->second, m) << "hex " << h << " edge " << e << ": another node";
+        }
+    EXPECT_EQ(node_of_edge.size(), mid.points.size()); // every node on one edge
+    ASSERT_EQ(mid.quads.size(), 2u);
+    for (std::size_t q = 0; q < 2; ++q)
+        for (int e = 0; e < 4; ++e) {
+            const Index a = grid.surface_quads[q].nodes[e],
+                        b = grid.surface_quads[q].nodes[(e + 1) % 4];
+            EXPECT_EQ(mid.quads[q][e], node_of_edge.at({std::min(a, b), std::max(a, b)}))
+                << "quad " << q << " edge " << e;
+        }
+}
+
+// In every format, the 20-node file is refused by default as quadratic, and read on its
+// corners it is the linear file, node for node, hex for hex, surface for surface; the nodes
+// dropped are its mid-edge nodes.
+TEST_F(QuadraticDir, AQuadraticWriteReadsOnItsCornersAsTheLinearWriteInEveryFormat) {
+    const HexMesh plate = io::read(resources / "plate-21x24.msh");
+    const int mid = 21 * 25 * 5 + 22 * 24 * 5 + 22 * 25 * 4; // the plate's edges
+    io::WriteOptions quadratic;
+    quadratic.quadratic = true;
+    for (const auto& [ext, type] :
+         std::vector<std::pair<std::string, std::string>>{{"vtu", "QuadraticHexahedron"},
+                                                          {"vtk", "QuadraticHexahedron"},
+                                                          {"msh", "Hexahedron 20"},
+                                                          {"exo", "HEX20 (20 nodes)"}}) {
+        const fs::path linear = dir / ("linear." + ext), second = dir / ("quadratic." + ext);
+        io::write(plate, linear);
+        io::write(plate, second, quadratic);
+        const std::string why = refusal(second);
+        EXPECT_NE(why.find("quadratic hexahedra (2016 " + type + ")"), std::string::npos)
+            << ext << ": " << why;
+        io::ReadReport rep;
+        const HexMesh got = io::read(second, &rep, on_corners());
+        SCOPED_TRACE(ext);
+        expect_same_mesh(got, io::read(linear));
+        ASSERT_EQ(rep.warnings.size(), 1u);
+        EXPECT_NE(
+            rep.warnings[0].find("; " + std::to_string(mid) + " nodes no hex uses were dropped"),
+            std::string::npos)
+            << rep.warnings[0];
+    }
 }

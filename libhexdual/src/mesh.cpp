@@ -2,6 +2,7 @@
 
 #include "hexdual/hex_tables.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,48 @@ Dropped drop_unused_nodes(HexMesh& mesh) {
         return false;
     });
     return d;
+}
+
+MidEdgeNodes mid_edge_nodes(const HexMesh& mesh) {
+    // Every edge of every hex and surface quad, as (lower node, higher node, slot), sorted: the
+    // slots of one edge are then side by side and get one node, numbered in the sorted order
+    // (so the result depends on the mesh alone).
+    struct Slot {
+        Index lo, hi;
+        std::size_t at; // 12 h + e for hex h's edge e; 12 H + 4 q + e for surface quad q's
+        bool operator<(const Slot& o) const {
+            return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : at < o.at;
+        }
+    };
+    const std::size_t H = mesh.hexes.size(), Q = mesh.surface_quads.size();
+    std::vector<Slot> slots;
+    slots.reserve(12 * H + 4 * Q);
+    auto add = [&](Index a, Index b, std::size_t at) {
+        slots.push_back({std::min(a, b), std::max(a, b), at});
+    };
+    for (std::size_t h = 0; h < H; ++h)
+        for (int e = 0; e < 12; ++e)
+            add(mesh.hexes[h][quadratic_hex_edges[e][0]], mesh.hexes[h][quadratic_hex_edges[e][1]],
+                12 * h + e);
+    for (std::size_t q = 0; q < Q; ++q)
+        for (int e = 0; e < 4; ++e)
+            add(mesh.surface_quads[q].nodes[e], mesh.surface_quads[q].nodes[(e + 1) % 4],
+                12 * H + 4 * q + e);
+    std::sort(slots.begin(), slots.end());
+    MidEdgeNodes m;
+    m.hexes.resize(H);
+    m.quads.resize(Q);
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+        const Slot& s = slots[i];
+        if (i == 0 || s.lo != slots[i - 1].lo || s.hi != slots[i - 1].hi)
+            m.points.push_back(0.5 * (mesh.points[s.lo] + mesh.points[s.hi]));
+        const Index node = mesh.num_points() + static_cast<Index>(m.points.size()) - 1;
+        if (s.at < 12 * H)
+            m.hexes[s.at / 12][s.at % 12] = node;
+        else
+            m.quads[(s.at - 12 * H) / 4][(s.at - 12 * H) % 4] = node;
+    }
+    return m;
 }
 
 HexMesh joined(const HexMesh& first, const HexMesh& rest) {

@@ -75,6 +75,11 @@ struct WriteOptions {
     double msh_version = 4.1; // 2.2 or 4.1
     // .vtu only: blocks compressed ahead (other formats ignore it).
     const WriteAhead* ahead = nullptr;
+    // Second-order elements: 20-node hexes and 8-node surface quads (VTK's
+    // QuadraticHexahedron and QuadraticQuad, Gmsh's Hexahedron 20 and Quadrilateral 8, Exodus
+    // HEX20), each edge's node at its middle (mid_edge_nodes): the corners are the mesh's
+    // nodes, with their ids, and the mid-edge nodes follow them.
+    bool quadratic = false;
 };
 
 // InputError unless `file` could be written: a known extension, an existing folder in which a

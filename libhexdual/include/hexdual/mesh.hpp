@@ -102,6 +102,30 @@ struct Dropped {
 };
 Dropped drop_unused_nodes(HexMesh& mesh);
 
+// The nodes a 20-node (serendipity) hex adds to its eight corners: one at the middle of each
+// straight edge, shared by every hex and surface quad on that edge. Node mesh.num_points() + i
+// is points[i]. A hex's mid-edge nodes are listed in the edge order of VTK's quadratic
+// hexahedron (quadratic_hex_edges); a surface quad's, for its edges (0,1), (1,2), (2,3), (3,0).
+// Writers of HEX20 files (io::WriteOptions::quadratic) reorder them as their format wants.
+inline constexpr std::array<std::array<int, 2>, 12> quadratic_hex_edges = {{{0, 1},
+                                                                            {1, 2},
+                                                                            {2, 3},
+                                                                            {3, 0},
+                                                                            {4, 5},
+                                                                            {5, 6},
+                                                                            {6, 7},
+                                                                            {7, 4},
+                                                                            {0, 4},
+                                                                            {1, 5},
+                                                                            {2, 6},
+                                                                            {3, 7}}};
+struct MidEdgeNodes {
+    Array<Vec3> points;
+    Array<std::array<Index, 12>> hexes;
+    std::vector<std::array<Index, 4>> quads; // one per mesh.surface_quads
+};
+MidEdgeNodes mid_edge_nodes(const HexMesh& mesh);
+
 // One mesh of first's nodes, hexes and blocks followed by rest's (whose node ids count on from
 // first's), with rest's surface quads and names: what io::write(first, rest) writes.
 HexMesh joined(const HexMesh& first, const HexMesh& rest);

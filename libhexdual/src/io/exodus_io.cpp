@@ -13,6 +13,7 @@
 #include <vtk_exodusII.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <fstream>
 #include <map>
@@ -543,7 +544,11 @@ HexMesh read_exo(const std::filesystem::path& file, ReadReport& report) {
     return mesh;
 }
 
-void write_exo(const HexMesh& mesh, const std::filesystem::path& file) {
+// Exodus II's HEX20 lists its mid-edge nodes for the edges (0,1), (1,2), (2,3), (3,0), then the
+// vertical ones (0,4) ... (3,7), then (4,5) ... (7,4): those of quadratic_hex_edges in this order.
+constexpr std::array<int, 12> exodus_hex20_edges = {0, 1, 2, 3, 8, 9, 10, 11, 4, 5, 6, 7};
+
+void write_exo(const HexMesh& mesh, const std::filesystem::path& file, const MidEdgeNodes* mid) {
     ex_opts(0);
     int cpu_ws = 8, io_ws = 8;
     ExodusFile exo(ex_create(file.c_str(), EX_CLOBBER, &cpu_ws, &io_ws));
@@ -570,27 +575,37 @@ void write_exo(const HexMesh& mesh, const std::filesystem::path& file) {
         }
     }
 
-    check(ex_put_init(exo.id(), "hexmatch", 3, mesh.num_points(), mesh.num_hexes(),
+    const std::int64_t nodes = mesh.num_points() + (mid ? std::ssize(mid->points) : 0);
+    check(ex_put_init(exo.id(), "hexmatch", 3, nodes, mesh.num_hexes(),
                       static_cast<int64_t>(blocks.size()), 0, static_cast<int64_t>(sides.size())),
           "writing the header");
     std::vector<double> x, y, z;
-    for (const auto& p : mesh.points) {
-        x.push_back(p.x);
-        y.push_back(p.y);
-        z.push_back(p.z);
-    }
+    x.reserve(static_cast<std::size_t>(nodes));
+    y.reserve(static_cast<std::size_t>(nodes));
+    z.reserve(static_cast<std::size_t>(nodes));
+    for (const Array<Vec3>* pts : {&mesh.points, mid ? &mid->points : nullptr})
+        for (std::size_t i = 0; pts && i < pts->size(); ++i) {
+            x.push_back((*pts)[i].x);
+            y.push_back((*pts)[i].y);
+            z.push_back((*pts)[i].z);
+        }
     check(ex_put_coord(exo.id(), x.data(), y.data(), z.data()), "writing coordinates");
     const char* coord_names[] = {"x", "y", "z"};
     check(ex_put_coord_names(exo.id(), const_cast<char**>(coord_names)), "writing coord names");
     for (const auto& [b, hs] : blocks) {
-        check(ex_put_block(exo.id(), EX_ELEM_BLOCK, b, "HEX8", static_cast<int64_t>(hs.size()), 8,
-                           0, 0, 0),
+        const int per = mid ? 20 : 8;
+        check(ex_put_block(exo.id(), EX_ELEM_BLOCK, b, mid ? "HEX20" : "HEX8",
+                           static_cast<int64_t>(hs.size()), per, 0, 0, 0),
               "writing an element block");
         std::vector<int> conn;
-        conn.reserve(hs.size() * 8);
-        for (Index h : hs)
+        conn.reserve(hs.size() * static_cast<std::size_t>(per));
+        for (Index h : hs) {
             for (Index v : mesh.hexes[h])
                 conn.push_back(v + 1);
+            if (mid)
+                for (int e : exodus_hex20_edges)
+                    conn.push_back(mid->hexes[h][e] + 1);
+        }
         check(ex_put_conn(exo.id(), EX_ELEM_BLOCK, b, conn.data(), nullptr, nullptr),
               "writing connectivity");
         if (auto it = mesh.block_names.find(b); it != mesh.block_names.end())

@@ -11,16 +11,18 @@
 namespace hexdual::io::detail {
 
 HexMesh read_vtk(const std::filesystem::path& file, Format format, ReadReport& report);
+// `mid`, if given, makes the hexes 20-node ones and the quads 8-node ones (every writer).
 void write_vtk(const HexMesh& mesh, const std::filesystem::path& file, Format format,
-               const WriteAhead* ahead = nullptr);
+               const WriteAhead* ahead = nullptr, const MidEdgeNodes* mid = nullptr);
 
 // .vtu, every layout VTK writes, parsed by hexdual itself (vtu_native.cpp).
 HexMesh read_vtu_native(const std::filesystem::path& file, ReadReport& report);
 void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file,
-                      const WriteAhead* ahead = nullptr);
-// The mesh of first's nodes, hexes and blocks followed by mesh's (io::write(first, rest)).
+                      const WriteAhead* ahead = nullptr, const MidEdgeNodes* mid = nullptr);
+// The mesh of first's nodes, hexes and blocks followed by mesh's (io::write(first, rest));
+// `mid` only without `first`.
 void write_vtu_native(const HexMesh* first, const HexMesh& mesh, const std::filesystem::path& file,
-                      const WriteAhead* ahead);
+                      const WriteAhead* ahead, const MidEdgeNodes* mid = nullptr);
 
 // Legacy .vtk, parsed by hexdual itself (legacy_vtk.cpp).
 HexMesh read_legacy_vtk(const std::filesystem::path& file, ReadReport& report);
@@ -35,19 +37,21 @@ HexMesh read_msh_native(const std::filesystem::path& file, ReadReport& report);
 // libhexdual_io.so, which these three load the first time a file of theirs is written (or, for
 // Exodus, read) (modules.cpp). (Built into hexdual_io instead when the libraries are static:
 // HEXDUAL_IO_MODULES_BUILTIN.)
-void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double version);
+void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double version,
+               const MidEdgeNodes* mid);
 
 HexMesh read_exodus(const std::filesystem::path& file, ReadReport& report);
-void write_exodus(const HexMesh& mesh, const std::filesystem::path& file);
+void write_exodus(const HexMesh& mesh, const std::filesystem::path& file, const MidEdgeNodes* mid);
 
 // What the modules export, by the C names hexdual_io_gmsh_module and hexdual_io_exodus_module
 // (declared below, outside the namespace).
 struct MshModule {
-    void (*write)(const HexMesh& mesh, const std::filesystem::path& file, double version);
+    void (*write)(const HexMesh& mesh, const std::filesystem::path& file, double version,
+                  const MidEdgeNodes* mid);
 };
 struct ExodusModule {
     HexMesh (*read)(const std::filesystem::path& file, ReadReport& report);
-    void (*write)(const HexMesh& mesh, const std::filesystem::path& file);
+    void (*write)(const HexMesh& mesh, const std::filesystem::path& file, const MidEdgeNodes* mid);
 };
 
 // A temporary path in the folder of `target`, with the same extension (writers choose their

@@ -7,6 +7,7 @@
 #include <gmsh.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <mutex>
 #include <numeric>
@@ -58,7 +59,14 @@ std::string last_gmsh_error(const std::string& fallback) {
     return err.empty() ? fallback : err;
 }
 
-void write_gmsh(const HexMesh& mesh, const std::filesystem::path& file, double version) {
+// Gmsh's 20-node hexahedron lists its mid-edge nodes for the edges (0,1), (0,3), (0,4), (1,2),
+// (1,5), (2,3), (2,6), (3,7), (4,5), (4,7), (5,6), (6,7): those of quadratic_hex_edges in this
+// order. (Its 8-node quadrangle lists (0,1), (1,2), (2,3), (3,0), as MidEdgeNodes does.)
+constexpr std::array<int, 12> gmsh_hex20_edges = {0, 3, 8, 1, 9, 2, 10, 11, 4, 7, 5, 6};
+constexpr int gmsh_hex20 = 17, gmsh_quad8 = 16;
+
+void write_gmsh(const HexMesh& mesh, const std::filesystem::path& file, double version,
+                const MidEdgeNodes* mid) {
     std::lock_guard lock(gmsh_mutex());
     ensure_gmsh();
     gmsh::clear();
@@ -79,12 +87,15 @@ void write_gmsh(const HexMesh& mesh, const std::filesystem::path& file, double v
             gmsh::model::addDiscreteEntity(3, ent);
             block_entities[runs[r].first].push_back(ent);
         }
-        std::vector<std::size_t> tags(mesh.points.size());
+        std::vector<std::size_t> tags(mesh.points.size() + (mid ? mid->points.size() : 0));
         std::iota(tags.begin(), tags.end(), std::size_t{1});
         std::vector<double> xyz;
-        xyz.reserve(3 * mesh.points.size());
+        xyz.reserve(3 * tags.size());
         for (const auto& p : mesh.points)
             xyz.insert(xyz.end(), {p.x, p.y, p.z});
+        if (mid)
+            for (const auto& p : mid->points)
+                xyz.insert(xyz.end(), {p.x, p.y, p.z});
         gmsh::model::mesh::addNodes(3, 1, tags, xyz);
         for (std::size_t r = 0; r < runs.size(); ++r) {
             std::vector<std::size_t> et, en;
@@ -92,8 +103,12 @@ void write_gmsh(const HexMesh& mesh, const std::filesystem::path& file, double v
                 et.push_back(static_cast<std::size_t>(h) + 1);
                 for (Index v : mesh.hexes[h])
                     en.push_back(static_cast<std::size_t>(v) + 1);
+                if (mid)
+                    for (int e : gmsh_hex20_edges)
+                        en.push_back(static_cast<std::size_t>(mid->hexes[h][e]) + 1);
             }
-            gmsh::model::mesh::addElementsByType(static_cast<int>(r) + 1, gmsh_hex8, et, en);
+            gmsh::model::mesh::addElementsByType(static_cast<int>(r) + 1,
+                                                 mid ? gmsh_hex20 : gmsh_hex8, et, en);
         }
         int next_phys = 1;
         for (const auto& [b, ents] : block_entities) {
@@ -116,14 +131,18 @@ void write_gmsh(const HexMesh& mesh, const std::filesystem::path& file, double v
         next_phys = 1;
         for (const auto& [s, ent] : surface_entity) {
             std::vector<std::size_t> et, en;
-            for (const auto& sq : mesh.surface_quads) {
+            for (std::size_t q = 0; q < mesh.surface_quads.size(); ++q) {
+                const SurfaceQuad& sq = mesh.surface_quads[q];
                 if (sq.surface != s)
                     continue;
                 et.push_back(element_tag++);
                 for (Index v : sq.nodes)
                     en.push_back(static_cast<std::size_t>(v) + 1);
+                if (mid)
+                    for (Index v : mid->quads[q])
+                        en.push_back(static_cast<std::size_t>(v) + 1);
             }
-            gmsh::model::mesh::addElementsByType(ent, gmsh_quad4, et, en);
+            gmsh::model::mesh::addElementsByType(ent, mid ? gmsh_quad8 : gmsh_quad4, et, en);
             const int phys = s > 0 ? s : next_phys;
             next_phys = std::max(next_phys, phys + 1);
             gmsh::model::addPhysicalGroup(2, {ent}, phys);

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <fstream>
 #include <new>
+#include <optional>
 #include <stdexcept>
 
 namespace hexdual::io {
@@ -124,16 +125,20 @@ void write(const HexMesh& mesh, const fs::path& file, const WriteOptions& option
         throw InputError("Gmsh format version must be 2.2 or 4.1");
     check_indices(mesh);
     detail::AtomicFile out(file);
+    std::optional<MidEdgeNodes> mid;
+    if (options.quadratic)
+        mid = mid_edge_nodes(mesh);
+    const MidEdgeNodes* m = mid ? &*mid : nullptr;
     switch (format) {
     case Format::vtu:
     case Format::vtk:
-        detail::write_vtk(mesh, out.temp(), format, options.ahead);
+        detail::write_vtk(mesh, out.temp(), format, options.ahead, m);
         break;
     case Format::msh:
-        detail::write_msh(mesh, out.temp(), options.msh_version);
+        detail::write_msh(mesh, out.temp(), options.msh_version, m);
         break;
     case Format::exodus:
-        detail::write_exodus(mesh, out.temp());
+        detail::write_exodus(mesh, out.temp(), m);
         break;
     }
     out.commit();
@@ -141,7 +146,7 @@ void write(const HexMesh& mesh, const fs::path& file, const WriteOptions& option
 
 void write(const HexMesh& first, const HexMesh& rest, const fs::path& file,
            const WriteOptions& options) {
-    if (format_of(file) != Format::vtu)
+    if (format_of(file) != Format::vtu || options.quadratic)
         return write(joined(first, rest), file, options);
     if (options.msh_version != 2.2 && options.msh_version != 4.1)
         throw InputError("Gmsh format version must be 2.2 or 4.1");

@@ -81,16 +81,17 @@ const ExodusModule& exodus_module() {
 
 } // namespace
 
-void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double version) {
-    msh_module().write(mesh, file, version);
+void write_msh(const HexMesh& mesh, const std::filesystem::path& file, double version,
+               const MidEdgeNodes* mid) {
+    msh_module().write(mesh, file, version, mid);
 }
 
 HexMesh read_exodus(const std::filesystem::path& file, ReadReport& report) {
     return exodus_module().read(file, report);
 }
 
-void write_exodus(const HexMesh& mesh, const std::filesystem::path& file) {
-    exodus_module().write(mesh, file);
+void write_exodus(const HexMesh& mesh, const std::filesystem::path& file, const MidEdgeNodes* mid) {
+    exodus_module().write(mesh, file, mid);
 }
 
 } // namespace hexdual::io::detail

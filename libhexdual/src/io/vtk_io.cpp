@@ -91,26 +91,33 @@ void add_names(vtkFieldData* fd, const char* name, const std::map<std::int32_t, 
     fd->AddArray(arr);
 }
 
-// Offsets and connectivity of all cells, hexes first, in 32- or 64-bit storage.
+// Offsets and connectivity of all cells, hexes first, in 32- or 64-bit storage; with `mid`,
+// each cell's corners and then its mid-edge nodes.
 template <class Array>
-vtkSmartPointer<vtkCellArray> cell_array(const HexMesh& mesh) {
+vtkSmartPointer<vtkCellArray> cell_array(const HexMesh& mesh, const MidEdgeNodes* mid) {
     const vtkIdType nh = mesh.num_hexes();
     const vtkIdType nq = static_cast<vtkIdType>(mesh.surface_quads.size());
     vtkNew<Array> offsets, conn;
     offsets->SetNumberOfValues(nh + nq + 1);
-    conn->SetNumberOfValues(8 * nh + 4 * nq);
+    conn->SetNumberOfValues(mid ? 20 * nh + 8 * nq : 8 * nh + 4 * nq);
     auto* o = offsets->GetPointer(0);
     auto* ids = conn->GetPointer(0);
     vtkIdType at = 0, c = 0;
-    for (const auto& h : mesh.hexes) {
+    for (Index h = 0; h < nh; ++h) {
         o[c++] = static_cast<typename Array::ValueType>(at);
-        for (Index v : h)
+        for (Index v : mesh.hexes[h])
             ids[at++] = v;
+        if (mid)
+            for (Index v : mid->hexes[h])
+                ids[at++] = v;
     }
-    for (const auto& sq : mesh.surface_quads) {
+    for (std::size_t q = 0; q < mesh.surface_quads.size(); ++q) {
         o[c++] = static_cast<typename Array::ValueType>(at);
-        for (Index v : sq.nodes)
+        for (Index v : mesh.surface_quads[q].nodes)
             ids[at++] = v;
+        if (mid)
+            for (Index v : mid->quads[q])
+                ids[at++] = v;
     }
     o[c] = static_cast<typename Array::ValueType>(at);
     auto cells = vtkSmartPointer<vtkCellArray>::New();
@@ -119,13 +126,22 @@ vtkSmartPointer<vtkCellArray> cell_array(const HexMesh& mesh) {
 }
 
 // A grid viewing the mesh's coordinates in place (Vec3 is VTK's x,y,z layout): valid while
-// `mesh` lives, and only ever read (by the writers).
-vtkSmartPointer<vtkUnstructuredGrid> to_grid(const HexMesh& mesh) {
+// `mesh` lives, and only ever read (by the writers). With `mid`, of quadratic cells, the
+// coordinates copied.
+vtkSmartPointer<vtkUnstructuredGrid> to_grid(const HexMesh& mesh, const MidEdgeNodes* mid) {
     static_assert(sizeof(Vec3) == 3 * sizeof(double));
     auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
     vtkNew<vtkDoubleArray> coords;
     coords->SetNumberOfComponents(3);
-    coords->SetArray(const_cast<double*>(&mesh.points.data()->x), 3 * mesh.num_points(), 1);
+    if (mid) {
+        coords->SetNumberOfTuples(mesh.num_points() + static_cast<vtkIdType>(mid->points.size()));
+        vtkIdType i = 0;
+        for (const Array<Vec3>* pts : {&mesh.points, &mid->points})
+            for (const Vec3& p : *pts)
+                coords->SetTypedTuple(i++, &p.x);
+    } else {
+        coords->SetArray(const_cast<double*>(&mesh.points.data()->x), 3 * mesh.num_points(), 1);
+    }
     vtkNew<vtkPoints> points;
     points->SetData(coords);
     grid->SetPoints(points);
@@ -138,16 +154,16 @@ vtkSmartPointer<vtkUnstructuredGrid> to_grid(const HexMesh& mesh) {
     entity->SetName("CellEntityIds");
     entity->SetNumberOfValues(nh + nq);
     for (vtkIdType c = 0; c < nh; ++c) {
-        types->SetValue(c, VTK_HEXAHEDRON);
+        types->SetValue(c, mid ? VTK_QUADRATIC_HEXAHEDRON : VTK_HEXAHEDRON);
         entity->SetValue(c, mesh.block[c]);
     }
     for (vtkIdType q = 0; q < nq; ++q) {
-        types->SetValue(nh + q, VTK_QUAD);
+        types->SetValue(nh + q, mid ? VTK_QUADRATIC_QUAD : VTK_QUAD);
         entity->SetValue(nh + q, mesh.surface_quads[q].surface);
     }
-    const bool fits32 = 8 * nh + 4 * nq < std::numeric_limits<std::int32_t>::max();
-    grid->SetCells(types, fits32 ? cell_array<vtkTypeInt32Array>(mesh)
-                                 : cell_array<vtkTypeInt64Array>(mesh));
+    const bool fits32 = 20 * nh + 8 * nq < std::numeric_limits<std::int32_t>::max();
+    grid->SetCells(types, fits32 ? cell_array<vtkTypeInt32Array>(mesh, mid)
+                                 : cell_array<vtkTypeInt64Array>(mesh, mid));
     grid->GetCellData()->AddArray(entity);
     add_names(grid->GetFieldData(), "BlockNames", mesh.block_names);
     add_names(grid->GetFieldData(), "SurfaceNames", mesh.surface_names);
@@ -205,11 +221,11 @@ HexMesh read_vtk(const std::filesystem::path& file, Format format, ReadReport& r
 }
 
 void write_vtk(const HexMesh& mesh, const std::filesystem::path& file, Format format,
-               const WriteAhead* ahead) {
+               const WriteAhead* ahead, const MidEdgeNodes* mid) {
     if (format == Format::vtu)
-        return write_vtu_native(mesh, file, ahead);
+        return write_vtu_native(mesh, file, ahead, mid);
     silence_vtk();
-    auto grid = to_grid(mesh);
+    auto grid = to_grid(mesh, mid);
     vtkNew<ErrorCollector> errors;
     vtkNew<vtkUnstructuredGridWriter> writer;
     writer->AddObserver(vtkCommand::ErrorEvent, errors);

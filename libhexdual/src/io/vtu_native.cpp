@@ -34,6 +34,7 @@ using Bytes = hexdual::detail::Buffer<char>;
 
 constexpr std::size_t block_size = std::size_t{1} << 20;
 constexpr unsigned char vtk_quad = 9, vtk_hexahedron = 12, vtk_voxel = 11;
+constexpr unsigned char vtk_quadratic_quad = 23, vtk_quadratic_hexahedron = 25;
 
 // ---- writing -------------------------------------------------------------------------------
 
@@ -640,17 +641,23 @@ std::size_t to_size(const std::string& s) {
 } // namespace
 
 void write_vtu_native(const HexMesh& mesh, const std::filesystem::path& file,
-                      const WriteAhead* ahead) {
-    write_vtu_native(nullptr, mesh, file, ahead);
+                      const WriteAhead* ahead, const MidEdgeNodes* mid) {
+    write_vtu_native(nullptr, mesh, file, ahead, mid);
 }
 
 void write_vtu_native(const HexMesh* first, const HexMesh& mesh, const std::filesystem::path& file,
-                      const WriteAhead* ahead) {
+                      const WriteAhead* ahead, const MidEdgeNodes* mid) {
     static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(Hex) == 8 * sizeof(Index));
     static const HexMesh none;
     const HexMesh& f = first ? *first : none;
+    if (mid && first)
+        throw std::logic_error("write_vtu_native: quadratic cells from one mesh only");
+    if (mid)
+        ahead = nullptr; // (blocks made ahead hold linear cells)
+    const std::size_t hex_nodes = mid ? 20 : 8, quad_nodes = mid ? 8 : 4;
     const std::size_t nh = f.hexes.size() + mesh.hexes.size(), nq = mesh.surface_quads.size(),
-                      nc = nh + nq, np = f.points.size() + mesh.points.size();
+                      nc = nh + nq,
+                      np = f.points.size() + mesh.points.size() + (mid ? mid->points.size() : 0);
     AppendedWriter app(np * sizeof(Vec3) + nh * 41 + nq * 25, ahead ? &ahead->impl() : nullptr);
     const std::string block_names = joined_names(mesh.block_names);
     const std::string surface_names = joined_names(mesh.surface_names);
@@ -665,33 +672,47 @@ void write_vtu_native(const HexMesh* first, const HexMesh& mesh, const std::file
         app.add(entity_array, {{f.block.data(), f.block.size() * 4},
                                {mesh.block.data(), mesh.block.size() * 4},
                                {ints.data(), nq * 4}});
-    const std::size_t off_points =
-        app.add(points_array, {{f.points.data(), f.points.size() * sizeof(Vec3)},
-                               {mesh.points.data(), mesh.points.size() * sizeof(Vec3)}});
-    // The hexes' connectivity as it is, then the quads'.
-    std::vector<Index> quads(4 * nq);
-    for (std::size_t q = 0; q < nq; ++q)
-        std::memcpy(quads.data() + 4 * q, mesh.surface_quads[q].nodes.data(), 16);
-    const std::size_t off_conn =
-        app.add(connectivity_array, {{f.hexes.data(), f.hexes.size() * sizeof(Hex)},
-                                     {mesh.hexes.data(), mesh.hexes.size() * sizeof(Hex)},
-                                     {quads.data(), quads.size() * 4}});
-    if (8 * nh + 4 * nq > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    const std::size_t off_points = app.add(
+        points_array,
+        {{f.points.data(), f.points.size() * sizeof(Vec3)},
+         {mesh.points.data(), mesh.points.size() * sizeof(Vec3)},
+         {mid ? mid->points.data() : nullptr, mid ? mid->points.size() * sizeof(Vec3) : 0}});
+    if (hex_nodes * nh + quad_nodes * nq >
+        static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
         throw InputError("the mesh is too large for 32-bit .vtu offsets");
+    // The hexes' connectivity as it is, then the quads'; with mid-edge nodes, each cell's
+    // corners and then its edges' nodes.
+    std::vector<Index> quads(quad_nodes * nq), quadratic_hexes(mid ? 20 * nh : 0);
+    for (std::size_t q = 0; q < nq; ++q) {
+        std::memcpy(quads.data() + quad_nodes * q, mesh.surface_quads[q].nodes.data(), 16);
+        if (mid)
+            std::memcpy(quads.data() + 8 * q + 4, mid->quads[q].data(), 16);
+    }
+    for (std::size_t h = 0; mid && h < nh; ++h) {
+        std::memcpy(quadratic_hexes.data() + 20 * h, mesh.hexes[h].data(), 32);
+        std::memcpy(quadratic_hexes.data() + 20 * h + 8, mid->hexes[h].data(), 48);
+    }
+    const std::size_t off_conn =
+        mid ? app.add(connectivity_array, {{quadratic_hexes.data(), quadratic_hexes.size() * 4},
+                                           {quads.data(), quads.size() * 4}})
+            : app.add(connectivity_array, {{f.hexes.data(), f.hexes.size() * sizeof(Hex)},
+                                           {mesh.hexes.data(), mesh.hexes.size() * sizeof(Hex)},
+                                           {quads.data(), quads.size() * 4}});
     // The first hexes' offsets and types are those of any mesh (8, 16, ...; hexahedra): the ones
     // made ahead serve as they are, and their blocks are taken without comparing them.
     const WriteAhead::Impl* im = ahead ? &ahead->impl() : nullptr;
     const std::size_t same = im ? std::min(nh, im->offsets.size()) : 0;
     ints.resize(nc - same);
     for (std::size_t c = same; c < nh; ++c)
-        ints[c - same] = static_cast<std::int32_t>(8 * (c + 1));
+        ints[c - same] = static_cast<std::int32_t>(hex_nodes * (c + 1));
     for (std::size_t q = 0; q < nq; ++q)
-        ints[nh - same + q] = static_cast<std::int32_t>(8 * nh + 4 * (q + 1));
+        ints[nh - same + q] = static_cast<std::int32_t>(hex_nodes * nh + quad_nodes * (q + 1));
     const std::size_t off_offsets =
         app.add(offsets_array,
                 {{im ? im->offsets.data() : nullptr, same * 4}, {ints.data(), ints.size() * 4}});
-    std::vector<unsigned char> types(nc - same, vtk_hexahedron);
-    std::fill(types.begin() + static_cast<std::ptrdiff_t>(nh - same), types.end(), vtk_quad);
+    std::vector<unsigned char> types(nc - same, mid ? vtk_quadratic_hexahedron : vtk_hexahedron);
+    std::fill(types.begin() + static_cast<std::ptrdiff_t>(nh - same), types.end(),
+              mid ? vtk_quadratic_quad : vtk_quad);
     const std::size_t off_types = app.add(
         types_array, {{im ? im->types.data() : nullptr, same}, {types.data(), types.size()}});
 

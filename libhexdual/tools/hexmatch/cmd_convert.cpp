@@ -12,8 +12,8 @@ namespace hexmatch {
 namespace {
 struct ConvertArgs {
     std::string in, out;
-    double msh_version = 4.1;
     InputOptions input;
+    OutputOptions output;
 };
 } // namespace
 
@@ -24,14 +24,20 @@ Action add_convert(CLI::App& app) {
                                       "The output is written to a temporary file and renamed.");
     cmd->add_option("IN", args->in, "input mesh")->required();
     cmd->add_option("OUT", args->out, "output mesh")->required();
-    cmd->add_option("--msh-version", args->msh_version, "Gmsh format version to write")
-        ->default_val(4.1)
-        ->check(CLI::IsMember({2.2, 4.1}));
     add_input_options(cmd, args->input);
+    add_output_options(cmd, args->output);
     return [args] {
         hexdual::io::check_output(args->out);
         const auto mesh = read_input(args->in, args->input);
-        hexdual::io::write(mesh, args->out, {args->msh_version});
+        hexdual::io::write(mesh, args->out, write_options(args->output));
+        if (args->output.quadratic) {
+            const std::size_t mid = hexdual::mid_edge_nodes(mesh).points.size();
+            std::cerr << "wrote " << args->out << ": " << mesh.num_points() + mid << " nodes ("
+                      << mesh.num_points() << " corners, " << mid << " mid-edge), "
+                      << mesh.num_hexes() << " 20-node hexes, " << mesh.surface_quads.size()
+                      << " 8-node surface quads\n";
+            return Exit::ok;
+        }
         std::cerr << "wrote " << args->out << ": " << mesh.num_points() << " nodes, "
                   << mesh.num_hexes() << " hexes, " << mesh.surface_quads.size()
                   << " surface quads\n";

@@ -30,7 +30,7 @@ struct MatchArgs {
     std::int32_t block_a = -1, block_b = -1;
     bool no_smooth = false, quiet = false, no_retry = false;
     InputOptions input;
-    double msh_version = 4.1;
+    OutputOptions output;
 };
 
 // The report, like a mesh, goes to a temporary file next to the target, renamed when complete.
@@ -196,9 +196,10 @@ int run(const MatchArgs& args) {
         (o.modify == Modify::a ? a : b) = HexMesh{};
     const auto made_ahead = ahead.valid() ? ahead.get() : nullptr;
     if (result.left_out)
-        io::write(*result.left_out, result.mesh, args.out, {args.msh_version, made_ahead.get()});
+        io::write(*result.left_out, result.mesh, args.out,
+                  write_options(args.output, made_ahead.get()));
     else
-        io::write(result.mesh, args.out, {args.msh_version, made_ahead.get()});
+        io::write(result.mesh, args.out, write_options(args.output, made_ahead.get()));
     lap("write");
     bar.finish();
     const double total = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -212,7 +213,7 @@ int run(const MatchArgs& args) {
            << (r.attempts.size() > 1
                    ? ", attempt " + std::to_string(r.attempts.size()) + ": see below"
                    : "")
-           << ")\n";
+           << (args.output.quadratic ? "; written with 20-node hexes" : "") << ")\n";
         os << report_text(r);
         os << "\n  time " << std::setprecision(3) << total << " s:";
         for (const auto& [name, s] : seconds)
@@ -312,9 +313,7 @@ Action add_match(CLI::App& app) {
                   "while that raises them)");
     add_input_options(cmd, args->input);
     cmd->add_flag("-q,--quiet", args->quiet, "print nothing on success");
-    cmd->add_option("--msh-version", args->msh_version, "Gmsh format version to write")
-        ->default_val(4.1)
-        ->check(CLI::IsMember({2.2, 4.1}));
+    add_output_options(cmd, args->output);
     cmd->footer("\n" + about +
                 "\n\nExamples:\n"
                 "  hexmatch match plate.msh stiffener.msh -o joined.vtu --modify a\n"

@@ -26,6 +26,16 @@ void add_input_options(CLI::App* cmd, InputOptions& options);
 // linear; notes on stderr.
 hexdual::HexMesh read_input(const std::string& file, const InputOptions& options);
 
+// How a subcommand writes its mesh.
+struct OutputOptions {
+    double msh_version = 4.1;
+    bool quadratic = false; // 20-node hexes, mid-edge nodes at the middle of each edge
+};
+// Adds --msh-version and --quadratic to a subcommand that writes a mesh.
+void add_output_options(CLI::App* cmd, OutputOptions& options);
+hexdual::io::WriteOptions write_options(const OutputOptions& options,
+                                        const hexdual::io::WriteAhead* ahead = nullptr);
+
 Action add_info(CLI::App& app);
 Action add_convert(CLI::App& app);
 Action add_extract(CLI::App& app);

@@ -27,10 +27,8 @@ void add_op_options(CLI::App* cmd, OpArgs& args) {
     cmd->add_flag("--no-smooth", args.no_smooth,
                   "do not smooth the changed region afterwards (new nodes stay where the "
                   "operator put them)");
-    cmd->add_option("--msh-version", args.msh_version, "Gmsh format version to write")
-        ->default_val(4.1)
-        ->check(CLI::IsMember({2.2, 4.1}));
     add_input_options(cmd, args.input);
+    add_output_options(cmd, args.output);
 }
 
 namespace {
@@ -89,7 +87,7 @@ int run_op(const std::string& name, const OpArgs& args, const Operation& op) {
     }
     EditableMesh::Numbering num;
     const HexMesh out = mesh.compact(&num);
-    io::write(out, args.out, {args.msh_version});
+    io::write(out, args.out, write_options(args.output));
     const Counts after = count(out);
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -18,8 +18,8 @@ struct OpArgs {
     std::string in, out;
     bool json = false;
     bool no_smooth = false;
-    double msh_version = 4.1;
     InputOptions input;
+    OutputOptions output;
 };
 
 // Adds IN, -o OUT, --json, --no-smooth and --msh-version to cmd.

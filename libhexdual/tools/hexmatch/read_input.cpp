@@ -1,5 +1,6 @@
-// How every subcommand reads its input: mirrored hexes are refused unless --fix-orientation is
-// given, quadratic hexes unless --linear is, and what the reader noticed is printed as notes.
+// How every subcommand reads its input (mirrored hexes are refused unless --fix-orientation is
+// given, quadratic hexes unless --linear is, and what the reader noticed is printed as notes)
+// and writes its output.
 #include "commands.hpp"
 
 #include <iostream>
@@ -15,7 +16,27 @@ void add_input_options(CLI::App* cmd, InputOptions& options) {
                   "read quadratic hexes (20 or 27 nodes: Gmsh Hexahedron 20/27, VTK "
                   "QuadraticHexahedron, Exodus HEX20/HEX27) as linear hexes on their 8 corner "
                   "nodes, dropping the mid-edge, mid-face and centre nodes, instead of refusing "
-                  "the mesh; the output is linear");
+                  "the mesh; the output is linear unless --quadratic is given");
+}
+
+void add_output_options(CLI::App* cmd, OutputOptions& options) {
+    cmd->add_option("--msh-version", options.msh_version, "Gmsh format version to write")
+        ->default_val(4.1)
+        ->check(CLI::IsMember({2.2, 4.1}));
+    cmd->add_flag("--quadratic", options.quadratic,
+                  "write 20-node hexes (and 8-node surface quads), each edge's node at the "
+                  "middle of the straight edge, for quadratic elements (Abaqus C3D20, ANSYS "
+                  "SOLID186); the corner nodes keep their ids, the mid-edge nodes follow them. "
+                  "Curved mid-edge nodes of a quadratic input (read with --linear) are not kept");
+}
+
+hexdual::io::WriteOptions write_options(const OutputOptions& options,
+                                        const hexdual::io::WriteAhead* ahead) {
+    hexdual::io::WriteOptions w;
+    w.msh_version = options.msh_version;
+    w.ahead = ahead;
+    w.quadratic = options.quadratic;
+    return w;
 }
 
 hexdual::HexMesh read_input(const std::string& file, const InputOptions& input) {
