@@ -83,6 +83,7 @@ def read(path):
 
 
 hex20 = os.path.join(common.RESOURCES, "plate-21x24-hex20.msh")
+hexmatch("convert", "--linear", "--quadratic", hex20, os.path.join(common.WORK, "hex20.vtu"))
 stiff = os.path.join(common.RESOURCES, "stiffener-29x30.msh")
 linear = os.path.join(common.WORK, "linear.vtu")
 hexmatch("match", hex20, stiff, "--modify", "a", "--linear", "-o", linear, "-q")
@@ -110,5 +111,20 @@ for ext in ("vtu", "vtk", "exo", "msh"):
           % (ext, how, counts.get(VTK_QUADRATIC_QUAD, 0)))
     check(off == 0, "%s as %s reads it: every mid-edge node at the middle of its edge (%d off)"
           % (ext, how, off))
+
+# ---- In ParaView: Match Interface with Linear and Quadratic on --------------------------------
+MatchInterface = common.load_plugin()["MatchInterface"]
+vtu = os.path.join(common.WORK, "quadratic.vtu")
+cli = read(vtu)
+out = fetch(MatchInterface(InputA=simple.OpenDataFile(os.path.join(common.WORK, "hex20.vtu")),
+                           InputB=reader(common.as_vtu("stiffener-29x30.msh")), Modify="A",
+                           Linear=1, Quadratic=1))
+counts, off = tally(out)
+check(counts == {VTK_QUADRATIC_HEXAHEDRON: want["hexes"]} and off == 0,
+      "Match Interface, Quadratic on: %d quadratic hexes, every mid-edge node on its edge (%s, "
+      "%d off)" % (want["hexes"], counts, off))
+check(out.GetNumberOfPoints() == cli.GetNumberOfPoints(),
+      "Match Interface, Quadratic on: the points of `match --quadratic` (%d, the CLI's %d)"
+      % (out.GetNumberOfPoints(), cli.GetNumberOfPoints()))
 
 common.finish()

@@ -118,7 +118,14 @@
         <BooleanDomain name="bool"/>
         <Documentation>Take quadratic hexes (20 or 27 nodes, as ParaView reads a second-order
         Exodus or Gmsh model) on their 8 corner nodes instead of refusing them (--linear); their
-        other nodes are dropped and the output is linear.</Documentation>
+        other nodes are dropped and the output is linear unless Quadratic is on.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Quadratic" command="SetQuadratic"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Output 20-node hexes (QuadraticHexahedron) for a quadratic analysis, a
+        node at the middle of each straight edge (--quadratic): the corner nodes come first, as
+        in the linear output, and the mid-edge nodes follow.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Hex Mesh"/>

@@ -151,14 +151,19 @@ hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what, bool lin
     return mesh;
 }
 
-void to_grid(const hexdual::HexMesh& mesh, vtkUnstructuredGrid* out) {
+void to_grid(const hexdual::HexMesh& mesh, vtkUnstructuredGrid* out, bool quadratic) {
+    hexdual::MidEdgeNodes mid;
+    if (quadratic)
+        mid = hexdual::mid_edge_nodes(mesh);
     vtkNew<vtkDoubleArray> coords;
     coords->SetNumberOfComponents(3);
-    coords->SetNumberOfTuples(mesh.num_points());
+    coords->SetNumberOfTuples(mesh.num_points() + static_cast<vtkIdType>(mid.points.size()));
     for (Index i = 0; i < mesh.num_points(); ++i) {
         const hexdual::Vec3& p = mesh.points[i];
         coords->SetTypedTuple(i, &p.x);
     }
+    for (std::size_t i = 0; i < mid.points.size(); ++i)
+        coords->SetTypedTuple(mesh.num_points() + static_cast<vtkIdType>(i), &mid.points[i].x);
     vtkNew<vtkPoints> points;
     points->SetData(coords);
     out->SetPoints(points);
@@ -167,10 +172,15 @@ void to_grid(const hexdual::HexMesh& mesh, vtkUnstructuredGrid* out) {
     entity->SetName("CellEntityIds");
     entity->SetNumberOfValues(mesh.num_hexes());
     for (Index h = 0; h < mesh.num_hexes(); ++h) {
-        vtkIdType ids[8];
+        vtkIdType ids[20];
         for (int k = 0; k < 8; ++k)
             ids[k] = mesh.hexes[h][k];
-        out->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
+        for (int e = 0; quadratic && e < 12; ++e)
+            ids[8 + e] = mid.hexes[h][e];
+        if (quadratic)
+            out->InsertNextCell(VTK_QUADRATIC_HEXAHEDRON, 20, ids);
+        else
+            out->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
         entity->SetValue(h, mesh.block[h]);
     }
     out->GetCellData()->AddArray(entity);

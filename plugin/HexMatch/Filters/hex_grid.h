@@ -22,7 +22,9 @@ namespace hexmatch_plugin {
 hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what, bool linear = false);
 
 // Points and hexes (the surface quads are not written: the output is for viewing and for
-// saving as a volume mesh), `CellEntityIds` = block, and the names as field data.
-void to_grid(const hexdual::HexMesh& mesh, vtkUnstructuredGrid* out);
+// saving as a volume mesh), `CellEntityIds` = block, and the names as field data. With
+// `quadratic`, 20-node hexes (VTK_QUADRATIC_HEXAHEDRON): the mesh's points, then one at the
+// middle of each edge (hexdual::mid_edge_nodes), as hexmatch --quadratic writes them.
+void to_grid(const hexdual::HexMesh& mesh, vtkUnstructuredGrid* out, bool quadratic = false);
 
 } // namespace hexmatch_plugin

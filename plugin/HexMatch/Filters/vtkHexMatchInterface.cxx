@@ -40,7 +40,8 @@ void vtkHexMatchInterface::PrintSelf(ostream& os, vtkIndent indent) {
        << indent << "Beta: " << this->Beta << "\n"
        << indent << "Smooth: " << this->Smooth << "\n"
        << indent << "FixOrientation: " << this->FixOrientation << "\n"
-       << indent << "Linear: " << this->Linear << "\n";
+       << indent << "Linear: " << this->Linear << "\n"
+       << indent << "Quadratic: " << this->Quadratic << "\n";
 }
 
 int vtkHexMatchInterface::FillInputPortInformation(int, vtkInformation* info) {
@@ -89,7 +90,7 @@ int vtkHexMatchInterface::RequestData(vtkInformation*, vtkInformationVector** in
         const double total =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-        hexmatch_plugin::to_grid(r.mesh, out);
+        hexmatch_plugin::to_grid(r.mesh, out, this->Quadratic != 0);
         const vtkIdType n = r.mesh.num_hexes();
         vtkNew<vtkIntArray> side;
         side->SetName("block");

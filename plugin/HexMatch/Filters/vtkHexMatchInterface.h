@@ -53,10 +53,14 @@ public:
     vtkGetMacro(FixOrientation, vtkTypeBool);
     vtkBooleanMacro(FixOrientation, vtkTypeBool);
     // Take quadratic hexes (20 or 27 nodes) on their corner nodes instead of refusing them (the
-    // CLI's --linear); the output is linear.
+    // CLI's --linear); the output is linear unless Quadratic is on.
     vtkSetMacro(Linear, vtkTypeBool);
     vtkGetMacro(Linear, vtkTypeBool);
     vtkBooleanMacro(Linear, vtkTypeBool);
+    // Output 20-node hexes, a node at the middle of each edge (the CLI's --quadratic).
+    vtkSetMacro(Quadratic, vtkTypeBool);
+    vtkGetMacro(Quadratic, vtkTypeBool);
+    vtkBooleanMacro(Quadratic, vtkTypeBool);
 
 protected:
     vtkHexMatchInterface();
@@ -79,4 +83,5 @@ private:
     vtkTypeBool Smooth = 1;
     vtkTypeBool FixOrientation = 0;
     vtkTypeBool Linear = 0;
+    vtkTypeBool Quadratic = 0;
 };
