@@ -334,6 +334,40 @@ TEST(CliMatch, QuadraticWritesTheMatchWithTwentyNodeHexes) {
         << rep.warnings.at(0);
 }
 
+// The curved shell sector with 20-node hexes, matched with --quadratic: where matching leaves
+// an edge's corners in place, the edge keeps its curved node (the others, on the interface and
+// in the layers smoothed under it, are new edges, straight); no edge gets a node it did not have.
+TEST(CliMatch, QuadraticKeepsTheCurvedEdgesMatchingLeavesInPlace) {
+    Dir dir;
+    const fs::path hex20 = resources / "shell-mapped-a-hex20.msh";
+    const auto r = run("match " + hex20.string() + " " + (resources / "shell-b.msh").string() +
+                       " --modify a --linear --quadratic -o " + (dir / "q.vtu"));
+    ASSERT_EQ(r.code, 0) << r.out;
+    const io::ReadOptions corners{io::Mirrored::refuse, io::Quadratic::corners};
+    io::ReadReport in, out;
+    (void)io::read(hex20, &in, corners);
+    const HexMesh m = io::read(dir / "q.vtu", &out, corners);
+    std::size_t kept = 0;
+    for (const Hex& h : m.hexes)
+        for (const auto& [i, j] : quadratic_hex_edges)
+            if (const Vec3* was = in.curved_edges.find(m.points[h[i]], m.points[h[j]])) {
+                const Vec3* now = out.curved_edges.find(m.points[h[i]], m.points[h[j]]);
+                ASSERT_NE(now, nullptr) << "an edge in place lost its curved node";
+                EXPECT_EQ(*now, *was);
+                ++kept;
+            }
+    std::size_t extra = 0;
+    out.curved_edges.for_each([&](const Vec3& a, const Vec3& b, const Vec3& mid) {
+        const Vec3* was = in.curved_edges.find(a, b);
+        extra += was == nullptr || !(*was == mid);
+    });
+    EXPECT_EQ(extra, 0u);
+    // Most of the 384 are kept (every edge is counted once per hex on it, so kept >= the edges).
+    EXPECT_GT(out.curved_edges.size(), 100u);
+    EXPECT_LT(out.curved_edges.size(), in.curved_edges.size()); // the interface's are new
+    EXPECT_GE(kept, out.curved_edges.size());
+}
+
 TEST(CliMatch, HelpTeaches) {
     const auto r = run("match --help");
     EXPECT_EQ(r.code, 0);

@@ -355,3 +355,35 @@ TEST_F(QuadraticDir, AQuadraticWriteReadsOnItsCornersAsTheLinearWriteInEveryForm
             << rep.warnings[0];
     }
 }
+
+// A curved quadratic model: Gmsh puts the mid-edge nodes of the shell sector's edges around the
+// axis on their circles (on the two cylinder faces, 12 x 11 x 2 edges; on the end faces, whose
+// parametrization is polar, 12 x 5 x 2), and the other edges' at their middle (to within 1e-8
+// of the edge: less than the 1e-6 from which an edge counts as curved). Read on its
+// corners, those 384 curved edges are kept (ReadReport::curved_edges); written with
+// WriteOptions::curved, every format puts each node back where it was, so reading the file
+// again gives the very same curved edges. Without them, the 20-node file's edges are straight.
+TEST_F(QuadraticDir, CurvedMidEdgeNodesAreReadAndWrittenBackWhereTheyWere) {
+    io::ReadReport input;
+    const HexMesh shell = io::read(resources / "shell-mapped-a-hex20.msh", &input, on_corners());
+    ASSERT_EQ(shell.num_hexes(), 12 * 10 * 6);
+    EXPECT_EQ(input.curved_edges.size(), std::size_t{12 * 11 * 2 + 12 * 5 * 2});
+    for (const std::string ext : {"vtu", "vtk", "msh", "exo"}) {
+        SCOPED_TRACE(ext);
+        io::WriteOptions w;
+        w.quadratic = true;
+        w.curved = &input.curved_edges;
+        io::write(shell, dir / ("curved." + ext), w);
+        io::write(shell, dir / ("linear." + ext));
+        io::ReadReport again;
+        expect_same_mesh(io::read(dir / ("curved." + ext), &again, on_corners()),
+                         io::read(dir / ("linear." + ext)));
+        EXPECT_TRUE(again.curved_edges == input.curved_edges)
+            << again.curved_edges.size() << " curved edges read back";
+        w.curved = nullptr;
+        io::write(shell, dir / ("straight." + ext), w);
+        io::ReadReport straight;
+        (void)io::read(dir / ("straight." + ext), &straight, on_corners());
+        EXPECT_EQ(straight.curved_edges.size(), 0u);
+    }
+}

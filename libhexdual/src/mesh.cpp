@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace hexdual {
@@ -65,7 +66,32 @@ Dropped drop_unused_nodes(HexMesh& mesh) {
     return d;
 }
 
-MidEdgeNodes mid_edge_nodes(const HexMesh& mesh) {
+CurvedEdges::Key CurvedEdges::key(const Vec3& a, const Vec3& b) {
+    const bool a_first = std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+    const Vec3& lo = a_first ? a : b;
+    const Vec3& hi = a_first ? b : a;
+    return {lo.x, lo.y, lo.z, hi.x, hi.y, hi.z};
+}
+
+void CurvedEdges::add(const Vec3& a, const Vec3& b, const Vec3& mid) {
+    edges_[key(a, b)] = mid;
+}
+
+void CurvedEdges::note(const Vec3& a, const Vec3& b, const Vec3& mid) {
+    if (norm(mid - 0.5 * (a + b)) > 1e-6 * norm(b - a))
+        add(a, b, mid);
+}
+
+const Vec3* CurvedEdges::find(const Vec3& a, const Vec3& b) const {
+    const auto it = edges_.find(key(a, b));
+    return it == edges_.end() ? nullptr : &it->second;
+}
+
+void CurvedEdges::merge(const CurvedEdges& other) {
+    edges_.insert(other.edges_.begin(), other.edges_.end());
+}
+
+MidEdgeNodes mid_edge_nodes(const HexMesh& mesh, const CurvedEdges* curved) {
     // Every edge of every hex and surface quad, as (lower node, higher node, slot), sorted: the
     // slots of one edge are then side by side and get one node, numbered in the sorted order
     // (so the result depends on the mesh alone).
@@ -96,8 +122,11 @@ MidEdgeNodes mid_edge_nodes(const HexMesh& mesh) {
     m.quads.resize(Q);
     for (std::size_t i = 0; i < slots.size(); ++i) {
         const Slot& s = slots[i];
-        if (i == 0 || s.lo != slots[i - 1].lo || s.hi != slots[i - 1].hi)
-            m.points.push_back(0.5 * (mesh.points[s.lo] + mesh.points[s.hi]));
+        if (i == 0 || s.lo != slots[i - 1].lo || s.hi != slots[i - 1].hi) {
+            const Vec3 *a = &mesh.points[s.lo], *b = &mesh.points[s.hi];
+            const Vec3* kept = curved && !curved->empty() ? curved->find(*a, *b) : nullptr;
+            m.points.push_back(kept ? *kept : 0.5 * (*a + *b));
+        }
         const Index node = mesh.num_points() + static_cast<Index>(m.points.size()) - 1;
         if (s.at < 12 * H)
             m.hexes[s.at / 12][s.at % 12] = node;

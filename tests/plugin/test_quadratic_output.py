@@ -127,4 +127,28 @@ check(out.GetNumberOfPoints() == cli.GetNumberOfPoints(),
       "Match Interface, Quadratic on: the points of `match --quadratic` (%d, the CLI's %d)"
       % (out.GetNumberOfPoints(), cli.GetNumberOfPoints()))
 
+# The curved shell sector with 20-node hexes (its mid-edge nodes on the circles), matched in
+# ParaView and by the CLI, both with Quadratic: the same points, coordinate for coordinate, so
+# the plugin too puts back the curved nodes of the edges matching leaves in place.
+shell20 = os.path.join(common.WORK, "shell-hex20.vtu")
+hexmatch("convert", "--linear", "--quadratic",
+         os.path.join(common.RESOURCES, "shell-mapped-a-hex20.msh"), shell20)
+shell_b = common.as_vtu("shell-b.msh")
+cli_out = os.path.join(common.WORK, "shell-cli.vtu")
+hexmatch("match", shell20, shell_b, "--modify", "a", "--linear", "--quadratic", "-o", cli_out,
+         "-q")
+cli = read(cli_out)
+mine = fetch(MatchInterface(InputA=reader(shell20), InputB=reader(shell_b), Modify="A",
+                            Linear=1, Quadratic=1))
+far = max((max(abs(x - y) for x, y in zip(cli.GetPoint(i), mine.GetPoint(i)))
+           for i in range(cli.GetNumberOfPoints())), default=None) \
+    if cli.GetNumberOfPoints() == mine.GetNumberOfPoints() else None
+check(far == 0, "curved shell: Match Interface's points are the CLI's, coordinate for coordinate "
+      "(%d and %d points; largest difference %s)"
+      % (mine.GetNumberOfPoints(), cli.GetNumberOfPoints(), far))
+counts, off = tally(mine)
+check(counts.get(VTK_QUADRATIC_HEXAHEDRON) == info(cli_out)["hexes"] and off > 0,
+      "curved shell: quadratic hexes, and some mid-edge nodes off the middle of their edge, on "
+      "the circles (%d)" % off)
+
 common.finish()

@@ -27,6 +27,10 @@ struct ReadReport {
     // Quadratic hexes (20 or 27 nodes) by type name as the format calls it, and their count:
     // read on their corner nodes (see ReadOptions::quadratic).
     std::map<std::string, long long> quadratic_hexes;
+    // Read with Quadratic::corners: the mid-edge nodes of those hexes that lie off the middle
+    // of their edge (by more than 1e-6 of its length: a curved edge), by their corners.
+    // positions. Given back to WriteOptions::curved, a 20-node write puts them where they were.
+    CurvedEdges curved_edges;
 };
 
 // Mirrored hexes: all eight corner Jacobians negative, i.e. the file lists the corners in the
@@ -80,6 +84,9 @@ struct WriteOptions {
     // HEX20), each edge's node at its middle (mid_edge_nodes): the corners are the mesh's
     // nodes, with their ids, and the mid-edge nodes follow them.
     bool quadratic = false;
+    // With `quadratic`: the curved edges of the quadratic meshes read (ReadReport::curved_edges),
+    // whose nodes go back where they were on every edge whose corners are still where they were.
+    const CurvedEdges* curved = nullptr;
 };
 
 // InputError unless `file` could be written: a known extension, an existing folder in which a

@@ -124,7 +124,39 @@ struct MidEdgeNodes {
     Array<std::array<Index, 12>> hexes;
     std::vector<std::array<Index, 4>> quads; // one per mesh.surface_quads
 };
-MidEdgeNodes mid_edge_nodes(const HexMesh& mesh);
+
+// The mid-edge nodes of a quadratic mesh that lie off the middle of their edge (on a curved
+// surface, say), by the positions of the edge's two corners. Matching leaves most corners where
+// they were, and an edge whose corners are both where an input edge's were is that very edge:
+// mid_edge_nodes() puts its node back where the input had it.
+class CurvedEdges {
+public:
+    // The node of the edge between the corners at a and b (either way round) lies at `mid`.
+    void add(const Vec3& a, const Vec3& b, const Vec3& mid);
+    // add(), if `mid` lies off the edge's middle by more than 1e-6 of its length (a curved
+    // edge: on an arc, the sag is an eighth of the edge times the angle it turns through).
+    void note(const Vec3& a, const Vec3& b, const Vec3& mid);
+    // Where the node of the edge between a and b lies, if it is one of these.
+    const Vec3* find(const Vec3& a, const Vec3& b) const;
+    void merge(const CurvedEdges& other);
+    std::size_t size() const { return edges_.size(); }
+    // Each edge's corners (the lower by x, y, z first) and its node, in that order.
+    template <class F>
+    void for_each(F&& f) const {
+        for (const auto& [k, mid] : edges_)
+            f(Vec3{k[0], k[1], k[2]}, Vec3{k[3], k[4], k[5]}, mid);
+    }
+    bool empty() const { return edges_.empty(); }
+    friend bool operator==(const CurvedEdges&, const CurvedEdges&) = default;
+
+private:
+    using Key = std::array<double, 6>; // the lower corner (by x, y, z), then the other
+    static Key key(const Vec3& a, const Vec3& b);
+    std::map<Key, Vec3> edges_;
+};
+
+// With `curved`, an edge whose corners are those of one of its edges gets that edge's node.
+MidEdgeNodes mid_edge_nodes(const HexMesh& mesh, const CurvedEdges* curved = nullptr);
 
 // One mesh of first's nodes, hexes and blocks followed by rest's (whose node ids count on from
 // first's), with rest's surface quads and names: what io::write(first, rest) writes.

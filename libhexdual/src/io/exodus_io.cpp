@@ -464,20 +464,26 @@ HexMesh read_exo(const std::filesystem::path& file, ReadReport& report) {
                                   nullptr),
               "reading hex connectivity");
         for (int e = 0; e < num_el; ++e) {
-            Hex h;
-            for (int k = 0; k < 8; ++k) {
+            std::array<Index, 20> nodes; // the corners, and those of a HEX20's or HEX27's edges
+            for (std::size_t k = 0; k < std::min<std::size_t>(per, 20); ++k) {
                 // Exodus numbers nodes from 1; anything outside 1..num_nodes is refused here,
                 // before it can overflow an index.
-                const long long node =
-                    conn[per * static_cast<std::size_t>(e) + static_cast<std::size_t>(k)];
+                const long long node = conn[per * static_cast<std::size_t>(e) + k];
                 if (node < 1 || node > par.num_nodes)
                     throw InputError("element " + std::to_string(e + 1) + " of element block " +
                                      std::to_string(b) + " refers to node " + std::to_string(node) +
                                      ", but the file has " + std::to_string(par.num_nodes) +
                                      " nodes");
-                h[k] = static_cast<Index>(node - 1);
+                nodes[k] = static_cast<Index>(node - 1);
             }
+            Hex h;
+            std::copy_n(nodes.begin(), 8, h.begin());
             mesh.add_hex(h, static_cast<std::int32_t>(b));
+            if (per >= 20) {
+                std::array<Index, 12> mids;
+                std::copy_n(nodes.begin() + 8, 12, mids.begin());
+                note_curved_edges(report, mesh.points, h, mids, exodus_hex20_edges);
+            }
         }
         if (auto name = entity_name(exo.id(), EX_ELEM_BLOCK, b); !name.empty())
             mesh.block_names[static_cast<std::int32_t>(b)] = name;
@@ -543,10 +549,6 @@ HexMesh read_exo(const std::filesystem::path& file, ReadReport& report) {
     }
     return mesh;
 }
-
-// Exodus II's HEX20 lists its mid-edge nodes for the edges (0,1), (1,2), (2,3), (3,0), then the
-// vertical ones (0,4) ... (3,7), then (4,5) ... (7,4): those of quadratic_hex_edges in this order.
-constexpr std::array<int, 12> exodus_hex20_edges = {0, 1, 2, 3, 8, 9, 10, 11, 4, 5, 6, 7};
 
 void write_exo(const HexMesh& mesh, const std::filesystem::path& file, const MidEdgeNodes* mid) {
     ex_opts(0);

@@ -4,11 +4,33 @@
 
 #include "hexdual/io.hpp"
 
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
 
 namespace hexdual::io::detail {
+
+// The edge (of quadratic_hex_edges) of each mid-edge node of a 20- or 27-node hex, as each
+// format lists them (nodes 8 to 19): VTK as quadratic_hex_edges; Gmsh (0,1), (0,3), (0,4),
+// (1,2), (1,5), (2,3), (2,6), (3,7), (4,5), (4,7), (5,6), (6,7); Exodus II the bottom four,
+// then the vertical ones (0,4) ... (3,7), then the top (4,5) ... (7,4).
+constexpr std::array<int, 12> vtk_hex20_edges = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+constexpr std::array<int, 12> gmsh_hex20_edges = {0, 3, 8, 1, 9, 2, 10, 11, 4, 7, 5, 6};
+constexpr std::array<int, 12> exodus_hex20_edges = {0, 1, 2, 3, 8, 9, 10, 11, 4, 5, 6, 7};
+
+// Notes in report.curved_edges the mid-edge nodes of the quadratic hex h (its corners) that lie
+// off their edge's middle: file_mids[i] is the node the file lists 8 + i, on edge order[i].
+// (Inline: the Exodus module, which links hexdual_core only, uses it too.)
+inline void note_curved_edges(ReadReport& report, const Array<Vec3>& points, const Hex& h,
+                              const std::array<Index, 12>& file_mids,
+                              const std::array<int, 12>& order) {
+    for (int i = 0; i < 12; ++i) {
+        const Vec3& a = points[h[quadratic_hex_edges[order[i]][0]]];
+        const Vec3& b = points[h[quadratic_hex_edges[order[i]][1]]];
+        report.curved_edges.note(a, b, points[file_mids[i]]);
+    }
+}
 
 HexMesh read_vtk(const std::filesystem::path& file, Format format, ReadReport& report);
 // `mid`, if given, makes the hexes 20-node ones and the quads 8-node ones (every writer).

@@ -59,10 +59,8 @@ std::string last_gmsh_error(const std::string& fallback) {
     return err.empty() ? fallback : err;
 }
 
-// Gmsh's 20-node hexahedron lists its mid-edge nodes for the edges (0,1), (0,3), (0,4), (1,2),
-// (1,5), (2,3), (2,6), (3,7), (4,5), (4,7), (5,6), (6,7): those of quadratic_hex_edges in this
-// order. (Its 8-node quadrangle lists (0,1), (1,2), (2,3), (3,0), as MidEdgeNodes does.)
-constexpr std::array<int, 12> gmsh_hex20_edges = {0, 3, 8, 1, 9, 2, 10, 11, 4, 7, 5, 6};
+// (Gmsh's 8-node quadrangle lists its edges (0,1), (1,2), (2,3), (3,0), as MidEdgeNodes does;
+// its 20-node hexahedron's are in gmsh_hex20_edges.)
 constexpr int gmsh_hex20 = 17, gmsh_quad8 = 16;
 
 void write_gmsh(const HexMesh& mesh, const std::filesystem::path& file, double version,

@@ -127,7 +127,7 @@ void write(const HexMesh& mesh, const fs::path& file, const WriteOptions& option
     detail::AtomicFile out(file);
     std::optional<MidEdgeNodes> mid;
     if (options.quadratic)
-        mid = mid_edge_nodes(mesh);
+        mid = mid_edge_nodes(mesh, options.curved);
     const MidEdgeNodes* m = mid ? &*mid : nullptr;
     switch (format) {
     case Format::vtu:

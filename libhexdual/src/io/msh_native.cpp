@@ -217,20 +217,23 @@ private:
 struct RawElement {
     unsigned long long tag;
     std::array<unsigned long long, 8> nodes; // (the first 4 of a quad)
+    std::size_t mids = none;                 // a quadratic hex's: Model::mid_tags[mids]
+    static constexpr std::size_t none = ~std::size_t{0};
 };
 
 // What the sections hold, before the node tags are turned into indices.
 struct Model {
     double version = 0;
     bool binary = false;
-    std::map<std::pair<int, int>, std::string> names;       // (dim, physical tag)
-    std::map<std::pair<int, int>, std::vector<int>> groups; // (dim, entity): physical tags
-    std::vector<std::pair<unsigned long long, Vec3>> nodes; // tag, position
-    std::map<int, std::vector<RawElement>> hexes, quads;    // by volume / surface entity
-    std::map<std::string, long long> unsupported;           // volume cells, by name
-    std::map<std::string, long long> quadratic;             // hexes taken on their corners
-    std::map<std::pair<int, long long>, long long> skipped; // (surface, type): count
-    std::map<int, int> volumes, surfaces;                   // entities seen: tag -> 1
+    std::map<std::pair<int, int>, std::string> names;         // (dim, physical tag)
+    std::map<std::pair<int, int>, std::vector<int>> groups;   // (dim, entity): physical tags
+    std::vector<std::pair<unsigned long long, Vec3>> nodes;   // tag, position
+    std::map<int, std::vector<RawElement>> hexes, quads;      // by volume / surface entity
+    std::map<std::string, long long> unsupported;             // volume cells, by name
+    std::map<std::string, long long> quadratic;               // hexes taken on their corners
+    std::vector<std::array<unsigned long long, 12>> mid_tags; // their mid-edge nodes' tags
+    std::map<std::pair<int, long long>, long long> skipped;   // (surface, type): count
+    std::map<int, int> volumes, surfaces;                     // entities seen: tag -> 1
 };
 
 // A size_t of MSH 4.1: 8 bytes in a binary file, a word in an ASCII one.
@@ -397,6 +400,11 @@ void add_element(Model& m, int dim, int entity, long long t, unsigned long long 
         }
         RawElement e{tag, {}};
         std::copy(nodes, nodes + 8, e.nodes.begin());
+        if (t != msh_hex8) {
+            e.mids = m.mid_tags.size();
+            m.mid_tags.emplace_back();
+            std::copy(nodes + 8, nodes + 20, m.mid_tags.back().begin());
+        }
         m.hexes[entity].push_back(e);
     } else if (dim == 2) {
         m.surfaces[entity] = 1;
@@ -589,13 +597,14 @@ HexMesh read_msh_native(const std::filesystem::path& file, ReadReport& report) {
         unsigned long long tag;
         Hex nodes;
         std::int32_t block;
+        std::size_t mids;
     };
     std::vector<TaggedHex> hexes;
     for (const auto& [entity, one] : m.volumes) {
         const std::int32_t block = group_of(m, 3, entity, mesh.block_names);
         if (const auto it = m.hexes.find(entity); it != m.hexes.end())
             for (const RawElement& e : it->second) {
-                TaggedHex h{e.tag, {}, block};
+                TaggedHex h{e.tag, {}, block, e.mids};
                 for (int k = 0; k < 8; ++k)
                     h.nodes[k] = node(e.nodes[k]);
                 hexes.push_back(h);
@@ -610,8 +619,15 @@ HexMesh read_msh_native(const std::filesystem::path& file, ReadReport& report) {
                             }),
                 hexes.end());
     mesh.hexes.reserve(hexes.size());
-    for (const TaggedHex& h : hexes)
+    for (const TaggedHex& h : hexes) {
         mesh.add_hex(h.nodes, h.block);
+        if (h.mids != RawElement::none) {
+            std::array<Index, 12> mids;
+            for (int i = 0; i < 12; ++i)
+                mids[i] = node(m.mid_tags[h.mids][i]);
+            note_curved_edges(report, mesh.points, h.nodes, mids, gmsh_hex20_edges);
+        }
+    }
 
     // Quads entity by entity.
     for (const auto& [entity, one] : m.surfaces) {

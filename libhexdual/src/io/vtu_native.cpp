@@ -1149,8 +1149,13 @@ HexMesh read_vtu_native(const std::filesystem::path& file, ReadReport& report) {
                 if (type == vtk_voxel)
                     h = {h[0], h[1], h[3], h[2], h[4], h[5], h[7], h[6]};
                 mesh.add_hex(h, block.empty() ? 1 : static_cast<std::int32_t>(block[cell]));
-                if (quadratic > 0)
+                if (quadratic > 0) {
                     ++report.quadratic_hexes[vtk_cell_name(static_cast<int>(type))];
+                    std::array<Index, 12> mids;
+                    for (int i = 0; i < 12; ++i)
+                        mids[i] = id(8 + i);
+                    note_curved_edges(report, mesh.points, h, mids, vtk_hex20_edges);
+                }
             } else if ((type == vtk_quad && n == 4) || (vtk_quadratic_quad_nodes(type) > 0 &&
                                                         n == vtk_quadratic_quad_nodes(type))) {
                 mesh.surface_quads.push_back(

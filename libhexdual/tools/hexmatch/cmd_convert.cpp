@@ -28,8 +28,9 @@ Action add_convert(CLI::App& app) {
     add_output_options(cmd, args->output);
     return [args] {
         hexdual::io::check_output(args->out);
-        const auto mesh = read_input(args->in, args->input);
-        hexdual::io::write(mesh, args->out, write_options(args->output));
+        hexdual::CurvedEdges curved;
+        const auto mesh = read_input(args->in, args->input, &curved);
+        hexdual::io::write(mesh, args->out, write_options(args->output, nullptr, &curved));
         if (args->output.quadratic) {
             const std::size_t mid = hexdual::mid_edge_nodes(mesh).points.size();
             std::cerr << "wrote " << args->out << ": " << mesh.num_points() + mid << " nodes ("

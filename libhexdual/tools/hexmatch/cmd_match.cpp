@@ -120,7 +120,11 @@ int run(const MatchArgs& args) {
     io::check_output(args.out); // a bad output path is found before the work, not after
     if (!args.report.empty())
         check_report_path(args.report);
-    auto read = [&](const std::string& f) { return read_input(f, args.input); };
+    // (A quadratic input's curved edges, for a 20-node write: one set per side, read at once.)
+    CurvedEdges curved_a, curved_b;
+    auto read = [&](const std::string& f, CurvedEdges* curved) {
+        return read_input(f, args.input, args.output.quadratic ? curved : nullptr);
+    };
     MatchResult result;
     std::string label;
     HexMesh a, b; // (kept to the end: `ahead` refers to one of them)
@@ -144,7 +148,7 @@ int run(const MatchArgs& args) {
     };
     try {
         if (blocks) {
-            const HexMesh model = read(args.inputs[0]);
+            const HexMesh model = read(args.inputs[0], &curved_a);
             lap("read");
             label = args.inputs[0] + " blocks " + std::to_string(args.block_a) + " + " +
                     std::to_string(args.block_b);
@@ -155,17 +159,19 @@ int run(const MatchArgs& args) {
             // error is the one given: the future waits for B's read before A's exception leaves
             // this block; and prepare_b() throws nothing, match_interface() raises its errors.)
             auto read_b = std::async(std::launch::async, [&] {
-                b = read(args.inputs[1]);
+                b = read(args.inputs[1], &curved_b);
                 return prepare_b(b, o);
             });
-            a = read(args.inputs[0]);
+            a = read(args.inputs[0], &curved_a);
             PreparedSide b_ready = read_b.get();
             lap("read");
             label = args.inputs[0] + " + " + args.inputs[1];
             // The side that may not change comes first in the output, as it was read: its
             // blocks of a .vtu are compressed on another thread while the match runs.
             // Then it is not copied into the result either: the write joins it to the rest.
-            if (o.modify != Modify::both && io::format_of(args.out) == io::Format::vtu) {
+            // (Not for 20-node hexes, which are written from one joined mesh.)
+            if (o.modify != Modify::both && io::format_of(args.out) == io::Format::vtu &&
+                !args.output.quadratic) {
                 ahead = std::async(std::launch::async, [fixed = o.modify == Modify::a ? &b : &a] {
                     return std::make_unique<io::WriteAhead>(*fixed);
                 });
@@ -195,11 +201,12 @@ int run(const MatchArgs& args) {
     else
         (o.modify == Modify::a ? a : b) = HexMesh{};
     const auto made_ahead = ahead.valid() ? ahead.get() : nullptr;
+    curved_a.merge(curved_b);
+    const io::WriteOptions w = write_options(args.output, made_ahead.get(), &curved_a);
     if (result.left_out)
-        io::write(*result.left_out, result.mesh, args.out,
-                  write_options(args.output, made_ahead.get()));
+        io::write(*result.left_out, result.mesh, args.out, w);
     else
-        io::write(result.mesh, args.out, write_options(args.output, made_ahead.get()));
+        io::write(result.mesh, args.out, w);
     lap("write");
     bar.finish();
     const double total = std::chrono::duration<double>(Clock::now() - t0).count();

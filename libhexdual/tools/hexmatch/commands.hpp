@@ -23,8 +23,10 @@ struct InputOptions {
 // Adds --fix-orientation and --linear to a subcommand that reads meshes.
 void add_input_options(CLI::App* cmd, InputOptions& options);
 // Reads a mesh: mirrored hexes refused (exit 2) unless fix_orientation, quadratic hexes unless
-// linear; notes on stderr.
-hexdual::HexMesh read_input(const std::string& file, const InputOptions& options);
+// linear; notes on stderr. `curved`, if given, gets the curved edges of its quadratic hexes
+// (for a 20-node write).
+hexdual::HexMesh read_input(const std::string& file, const InputOptions& options,
+                            hexdual::CurvedEdges* curved = nullptr);
 
 // How a subcommand writes its mesh.
 struct OutputOptions {
@@ -34,7 +36,8 @@ struct OutputOptions {
 // Adds --msh-version and --quadratic to a subcommand that writes a mesh.
 void add_output_options(CLI::App* cmd, OutputOptions& options);
 hexdual::io::WriteOptions write_options(const OutputOptions& options,
-                                        const hexdual::io::WriteAhead* ahead = nullptr);
+                                        const hexdual::io::WriteAhead* ahead = nullptr,
+                                        const hexdual::CurvedEdges* curved = nullptr);
 
 Action add_info(CLI::App& app);
 Action add_convert(CLI::App& app);

@@ -73,7 +73,8 @@ std::vector<Index> renumber(const std::vector<Index>& ids, const std::vector<Ind
 int run_op(const std::string& name, const OpArgs& args, const Operation& op) {
     const auto t0 = std::chrono::steady_clock::now();
     io::check_output(args.out);
-    HexMesh input = read_input(args.in, args.input);
+    CurvedEdges curved;
+    HexMesh input = read_input(args.in, args.input, &curved);
     const Counts before = count(input);
     EditableMesh mesh(std::move(input));
     OpOptions options;
@@ -87,7 +88,7 @@ int run_op(const std::string& name, const OpArgs& args, const Operation& op) {
     }
     EditableMesh::Numbering num;
     const HexMesh out = mesh.compact(&num);
-    io::write(out, args.out, write_options(args.output));
+    io::write(out, args.out, write_options(args.output, nullptr, &curved));
     const Counts after = count(out);
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -27,19 +27,24 @@ void add_output_options(CLI::App* cmd, OutputOptions& options) {
                   "write 20-node hexes (and 8-node surface quads), each edge's node at the "
                   "middle of the straight edge, for quadratic elements (Abaqus C3D20, ANSYS "
                   "SOLID186); the corner nodes keep their ids, the mid-edge nodes follow them. "
-                  "Curved mid-edge nodes of a quadratic input (read with --linear) are not kept");
+                  "Where the input had 20- or 27-node hexes (read with --linear), an edge whose "
+                  "corners are still where they were gets its node back where it was (a curved "
+                  "edge stays curved)");
 }
 
 hexdual::io::WriteOptions write_options(const OutputOptions& options,
-                                        const hexdual::io::WriteAhead* ahead) {
+                                        const hexdual::io::WriteAhead* ahead,
+                                        const hexdual::CurvedEdges* curved) {
     hexdual::io::WriteOptions w;
     w.msh_version = options.msh_version;
     w.ahead = ahead;
     w.quadratic = options.quadratic;
+    w.curved = curved;
     return w;
 }
 
-hexdual::HexMesh read_input(const std::string& file, const InputOptions& input) {
+hexdual::HexMesh read_input(const std::string& file, const InputOptions& input,
+                            hexdual::CurvedEdges* curved) {
     hexdual::io::ReadReport rep;
     hexdual::io::ReadOptions options;
     options.mirrored =
@@ -47,6 +52,8 @@ hexdual::HexMesh read_input(const std::string& file, const InputOptions& input) 
     options.quadratic =
         input.linear ? hexdual::io::Quadratic::corners : hexdual::io::Quadratic::refuse;
     hexdual::HexMesh mesh = hexdual::io::read(file, &rep, options);
+    if (curved)
+        curved->merge(rep.curved_edges);
     // (One write per note: hexmatch match reads its two inputs at once.)
     for (const auto& w : rep.warnings)
         std::cerr << ("hexmatch: note: " + file + ": " + w + "\n");

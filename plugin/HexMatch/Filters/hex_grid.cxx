@@ -57,7 +57,8 @@ std::int32_t value(vtkDataArray* a, vtkIdType c, std::int32_t fallback) {
 
 } // namespace
 
-hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what, bool linear) {
+hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what, bool linear,
+                             hexdual::CurvedEdges* curved) {
     if (!grid)
         throw hexdual::InputError(what + " is not connected: give Match Interface two hex meshes");
     hexdual::HexMesh mesh;
@@ -115,6 +116,11 @@ hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what, bool lin
         if (type == VTK_VOXEL)
             h = {id(0), id(1), id(3), id(2), id(4), id(5), id(7), id(6)};
         mesh.add_hex(h, value(block, c, 1));
+        // (VTK lists a quadratic hex's mid-edge nodes as hexdual::quadratic_hex_edges.)
+        for (int e = 0; curved && nodes >= 20 && e < 12; ++e)
+            curved->note(mesh.points[h[hexdual::quadratic_hex_edges[e][0]]],
+                         mesh.points[h[hexdual::quadratic_hex_edges[e][1]]],
+                         mesh.points[id(8 + e)]);
     }
     if (!others.empty()) {
         std::string kinds;
@@ -151,10 +157,11 @@ hexdual::HexMesh to_hex_mesh(vtkDataSet* grid, const std::string& what, bool lin
     return mesh;
 }
 
-void to_grid(const hexdual::HexMesh& mesh, vtkUnstructuredGrid* out, bool quadratic) {
+void to_grid(const hexdual::HexMesh& mesh, vtkUnstructuredGrid* out, bool quadratic,
+             const hexdual::CurvedEdges* curved) {
     hexdual::MidEdgeNodes mid;
     if (quadratic)
-        mid = hexdual::mid_edge_nodes(mesh);
+        mid = hexdual::mid_edge_nodes(mesh, curved);
     vtkNew<vtkDoubleArray> coords;
     coords->SetNumberOfComponents(3);
     coords->SetNumberOfTuples(mesh.num_points() + static_cast<vtkIdType>(mid.points.size()));

@@ -62,10 +62,13 @@ int vtkHexMatchInterface::RequestData(vtkInformation*, vtkInformationVector** in
     using namespace hexdual;
     const auto t0 = std::chrono::steady_clock::now();
     try {
+        // (Curved edges of quadratic inputs, kept for a quadratic output, as the CLI keeps them.)
+        CurvedEdges curved;
+        CurvedEdges* keep = this->Quadratic ? &curved : nullptr;
         HexMesh a = hexmatch_plugin::to_hex_mesh(vtkUnstructuredGrid::GetData(inputs[0], 0),
-                                                 "InputA", this->Linear != 0);
+                                                 "InputA", this->Linear != 0, keep);
         HexMesh b = hexmatch_plugin::to_hex_mesh(vtkUnstructuredGrid::GetData(inputs[1], 0),
-                                                 "InputB", this->Linear != 0);
+                                                 "InputB", this->Linear != 0, keep);
         if (this->FixOrientation) {
             fix_mirrored_hexes(a);
             fix_mirrored_hexes(b);
@@ -90,7 +93,7 @@ int vtkHexMatchInterface::RequestData(vtkInformation*, vtkInformationVector** in
         const double total =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-        hexmatch_plugin::to_grid(r.mesh, out, this->Quadratic != 0);
+        hexmatch_plugin::to_grid(r.mesh, out, this->Quadratic != 0, &curved);
         const vtkIdType n = r.mesh.num_hexes();
         vtkNew<vtkIntArray> side;
         side->SetName("block");
