@@ -52,6 +52,28 @@ void BM_WriteVtu_hexdual(benchmark::State& state) {
 }
 BENCHMARK(BM_WriteVtu_hexdual)->Unit(benchmark::kMillisecond);
 
+// 20-node hexes (--quadratic): the mid-edge nodes of the million hexes (3,060,300 edges), and
+// the .vtu write with them.
+void BM_MidEdgeNodes(benchmark::State& state) {
+    const HexMesh m = io::read(sample_file());
+    for (auto _ : state) {
+        const MidEdgeNodes mid = mid_edge_nodes(m);
+        benchmark::DoNotOptimize(mid.points.data());
+    }
+}
+BENCHMARK(BM_MidEdgeNodes)->Unit(benchmark::kMillisecond);
+
+void BM_WriteVtuQuadratic_hexdual(benchmark::State& state) {
+    const HexMesh m = io::read(sample_file());
+    const fs::path out = fs::temp_directory_path() / "hexdual-bench-out-quadratic.vtu";
+    io::WriteOptions w;
+    w.quadratic = true;
+    for (auto _ : state)
+        io::write(m, out, w);
+    fs::remove(out);
+}
+BENCHMARK(BM_WriteVtuQuadratic_hexdual)->Unit(benchmark::kMillisecond);
+
 void BM_WriteVtu_VTK(benchmark::State& state) {
     vtkNew<vtkXMLUnstructuredGridReader> r;
     r->SetFileName(sample_file().c_str());

@@ -92,46 +92,61 @@ void CurvedEdges::merge(const CurvedEdges& other) {
 }
 
 MidEdgeNodes mid_edge_nodes(const HexMesh& mesh, const CurvedEdges* curved) {
-    // Every edge of every hex and surface quad, as (lower node, higher node, slot), sorted: the
-    // slots of one edge are then side by side and get one node, numbered in the sorted order
-    // (so the result depends on the mesh alone).
+    // Every edge of every hex and surface quad, as (higher node, slot), bucketed by its lower
+    // node (a counting sort: a million hexes' 12 million slots in one pass, where sorting them
+    // took seconds); within a bucket, sorted by the higher node. The slots of one edge are then
+    // side by side and get one node, numbered by (lower, higher) node: the result depends on
+    // the mesh alone.
     struct Slot {
-        Index lo, hi;
-        std::size_t at; // 12 h + e for hex h's edge e; 12 H + 4 q + e for surface quad q's
-        bool operator<(const Slot& o) const {
-            return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : at < o.at;
-        }
+        Index hi;
+        std::uint32_t e;  // the edge of its cell: 0-11 of a hex, 12-15 of a surface quad
+        std::size_t cell; // the hex, or the surface quad
     };
     const std::size_t H = mesh.hexes.size(), Q = mesh.surface_quads.size();
-    std::vector<Slot> slots;
-    slots.reserve(12 * H + 4 * Q);
-    auto add = [&](Index a, Index b, std::size_t at) {
-        slots.push_back({std::min(a, b), std::max(a, b), at});
+    const std::size_t N = mesh.points.size();
+    auto each = [&](auto&& f) {
+        for (std::size_t h = 0; h < H; ++h)
+            for (std::uint32_t e = 0; e < 12; ++e)
+                f(mesh.hexes[h][quadratic_hex_edges[e][0]],
+                  mesh.hexes[h][quadratic_hex_edges[e][1]], e, h);
+        for (std::size_t q = 0; q < Q; ++q)
+            for (std::uint32_t e = 0; e < 4; ++e)
+                f(mesh.surface_quads[q].nodes[e], mesh.surface_quads[q].nodes[(e + 1) % 4], 12 + e,
+                  q);
     };
-    for (std::size_t h = 0; h < H; ++h)
-        for (int e = 0; e < 12; ++e)
-            add(mesh.hexes[h][quadratic_hex_edges[e][0]], mesh.hexes[h][quadratic_hex_edges[e][1]],
-                12 * h + e);
-    for (std::size_t q = 0; q < Q; ++q)
-        for (int e = 0; e < 4; ++e)
-            add(mesh.surface_quads[q].nodes[e], mesh.surface_quads[q].nodes[(e + 1) % 4],
-                12 * H + 4 * q + e);
-    std::sort(slots.begin(), slots.end());
+    std::vector<std::size_t> start(N + 1, 0);
+    each([&](Index a, Index b, std::uint32_t, std::size_t) {
+        ++start[static_cast<std::size_t>(std::min(a, b)) + 1];
+    });
+    for (std::size_t v = 0; v < N; ++v)
+        start[v + 1] += start[v];
+    std::vector<Slot> slots(start[N]);
+    {
+        std::vector<std::size_t> next(start.begin(), start.end() - 1);
+        each([&](Index a, Index b, std::uint32_t e, std::size_t cell) {
+            slots[next[static_cast<std::size_t>(std::min(a, b))]++] = {std::max(a, b), e, cell};
+        });
+    }
     MidEdgeNodes m;
     m.hexes.resize(H);
     m.quads.resize(Q);
-    for (std::size_t i = 0; i < slots.size(); ++i) {
-        const Slot& s = slots[i];
-        if (i == 0 || s.lo != slots[i - 1].lo || s.hi != slots[i - 1].hi) {
-            const Vec3 *a = &mesh.points[s.lo], *b = &mesh.points[s.hi];
-            const Vec3* kept = curved && !curved->empty() ? curved->find(*a, *b) : nullptr;
-            m.points.push_back(kept ? *kept : 0.5 * (*a + *b));
+    const bool keep = curved && !curved->empty();
+    for (std::size_t lo = 0; lo < N; ++lo) {
+        const auto first = slots.begin() + static_cast<std::ptrdiff_t>(start[lo]);
+        const auto last = slots.begin() + static_cast<std::ptrdiff_t>(start[lo + 1]);
+        std::sort(first, last, [](const Slot& x, const Slot& y) { return x.hi < y.hi; });
+        for (auto s = first; s != last; ++s) {
+            if (s == first || s->hi != (s - 1)->hi) {
+                const Vec3 &a = mesh.points[lo], &b = mesh.points[s->hi];
+                const Vec3* kept = keep ? curved->find(a, b) : nullptr;
+                m.points.push_back(kept ? *kept : 0.5 * (a + b));
+            }
+            const Index node = mesh.num_points() + static_cast<Index>(m.points.size()) - 1;
+            if (s->e < 12)
+                m.hexes[s->cell][s->e] = node;
+            else
+                m.quads[s->cell][s->e - 12] = node;
         }
-        const Index node = mesh.num_points() + static_cast<Index>(m.points.size()) - 1;
-        if (s.at < 12 * H)
-            m.hexes[s.at / 12][s.at % 12] = node;
-        else
-            m.quads[(s.at - 12 * H) / 4][(s.at - 12 * H) % 4] = node;
     }
     return m;
 }
