@@ -8,8 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 using namespace hexdual;
 
@@ -334,6 +338,62 @@ TEST(CliMatch, QuadraticWritesTheMatchWithTwentyNodeHexes) {
         << rep.warnings.at(0);
 }
 
+// The least Jacobian determinant of a 20-node (serendipity) hex over its 27 Gauss points and
+// its 8 corners, the nodes in VTK's order (corners, then the edges of quadratic_hex_edges):
+// positive when the curved element is valid. Written here from the shape functions, apart from
+// the library.
+double least_jacobian_20(const std::array<Vec3, 20>& x) {
+    static const int c[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+    auto position = [&](double u, double v, double w) {
+        Vec3 p{0, 0, 0};
+        for (int k = 0; k < 20; ++k) {
+            double n;
+            if (k < 8) {
+                const double a = u * c[k][0], b = v * c[k][1], d = w * c[k][2];
+                n = (1 + a) * (1 + b) * (1 + d) * (a + b + d - 2) / 8;
+            } else {
+                const auto [i, j] = quadratic_hex_edges[k - 8];
+                double m[3], q = 1;
+                for (int t = 0; t < 3; ++t)
+                    m[t] = (c[i][t] + c[j][t]) / 2.0; // 0 along the edge, +-1 across it
+                for (int t = 0; t < 3; ++t) {
+                    const double s = t == 0 ? u : t == 1 ? v : w;
+                    q *= m[t] == 0 ? 1 - s * s : 1 + s * m[t];
+                }
+                n = q / 4;
+            }
+            p = p + n * x[k];
+        }
+        return p;
+    };
+    const double g = std::sqrt(0.6), h = 1e-6;
+    std::vector<std::array<double, 3>> at;
+    for (const double u : {-g, 0.0, g})
+        for (const double v : {-g, 0.0, g})
+            for (const double w : {-g, 0.0, g})
+                at.push_back({u, v, w});
+    for (const auto& k : c)
+        at.push_back({double(k[0]), double(k[1]), double(k[2])});
+    double least = 1e300;
+    for (const auto& [u, v, w] : at) {
+        // (central differences; at a corner, one-sided inwards)
+        auto diff = [&](int t) {
+            const double s = t == 0 ? u : t == 1 ? v : w;
+            const double lo = std::max(-1.0, s - h), hi = std::min(1.0, s + h);
+            const Vec3 a = t == 0   ? position(lo, v, w)
+                           : t == 1 ? position(u, lo, w)
+                                    : position(u, v, lo);
+            const Vec3 b = t == 0   ? position(hi, v, w)
+                           : t == 1 ? position(u, hi, w)
+                                    : position(u, v, hi);
+            return (1 / (hi - lo)) * (b - a);
+        };
+        least = std::min(least, dot(diff(0), cross(diff(1), diff(2))));
+    }
+    return least;
+}
+
 // The curved shell sector with 20-node hexes, matched with --quadratic: where matching leaves
 // an edge's corners in place, the edge keeps its curved node (the others, on the interface and
 // in the layers smoothed under it, are new edges, straight); no edge gets a node it did not have.
@@ -366,6 +426,41 @@ TEST(CliMatch, QuadraticKeepsTheCurvedEdgesMatchingLeavesInPlace) {
     EXPECT_GT(out.curved_edges.size(), 100u);
     EXPECT_LT(out.curved_edges.size(), in.curved_edges.size()); // the interface's are new
     EXPECT_GE(kept, out.curved_edges.size());
+    // The validator first: a unit cube's 20-node hex has a Jacobian of 1/8 everywhere, its
+    // mirror image -1/8, and with one mid-edge node pulled past the far side, it folds.
+    std::array<Vec3, 20> cube;
+    const HexMesh unit = make_grid(1, 1, 1);
+    for (int k = 0; k < 8; ++k)
+        cube[k] = unit.points[unit.hexes[0][k]];
+    for (int e = 0; e < 12; ++e)
+        cube[8 + e] = 0.5 * (cube[quadratic_hex_edges[e][0]] + cube[quadratic_hex_edges[e][1]]);
+    EXPECT_NEAR(least_jacobian_20(cube), 0.125, 1e-6);
+    std::array<Vec3, 20> mirrored = cube;
+    for (Vec3& p : mirrored)
+        p.x = -p.x;
+    EXPECT_NEAR(least_jacobian_20(mirrored), -0.125, 1e-6);
+    std::array<Vec3, 20> folded = cube;
+    folded[8] = folded[8] + Vec3{0, 1.2, 0}; // edge (0,1)'s node, across the hex
+    EXPECT_LT(least_jacobian_20(folded), 0);
+    // Every 20-node hex of the output is valid: its mid-edge nodes those of the file (curved
+    // where they were kept, else at the middle), its Jacobian positive all through it.
+    std::size_t inverted = 0, curved_hexes = 0;
+    for (const Hex& h : m.hexes) {
+        std::array<Vec3, 20> x;
+        bool curved = false;
+        for (int k = 0; k < 8; ++k)
+            x[k] = m.points[h[k]];
+        for (int e = 0; e < 12; ++e) {
+            const Vec3 &a = x[quadratic_hex_edges[e][0]], &b = x[quadratic_hex_edges[e][1]];
+            const Vec3* mid = out.curved_edges.find(a, b);
+            x[8 + e] = mid ? *mid : 0.5 * (a + b);
+            curved = curved || mid;
+        }
+        curved_hexes += curved;
+        inverted += least_jacobian_20(x) <= 0;
+    }
+    EXPECT_EQ(inverted, 0u);
+    EXPECT_GT(curved_hexes, 100u);
 }
 
 TEST(CliMatch, HelpTeaches) {
