@@ -102,6 +102,13 @@ TEST(Cli, AQuadraticMeshIsShownOnItsCornersAndConvertedWithLinear) {
         << back.out;
     const auto q = nlohmann::json::parse(run_stdout("info --json " + d / "q.msh").out);
     EXPECT_EQ(q["quadratic_hexes"]["Hexahedron 20"], 2016);
+    EXPECT_EQ(q["curved_edges"], 0); // a flat plate
+    // The curved shell sector: its edges around the axis have their nodes on the circles.
+    const std::string shell = std::string(HEXDUAL_RESOURCES) + "/shell-mapped-a-hex20.msh";
+    const auto s = nlohmann::json::parse(run_stdout("info --json " + shell).out);
+    EXPECT_EQ(s["curved_edges"], 384);
+    const Result shown = run("info " + shell);
+    EXPECT_NE(shown.out.find("note: 384 of its edges are curved"), std::string::npos) << shown.out;
 }
 
 TEST(Cli, BadUsageAndBadFilesExitTwoWithAMessage) {

@@ -45,6 +45,8 @@ nlohmann::json to_json(const hexdual::MeshSummary& s, const std::string& file,
     j["reoriented_hexes"] = rep.reoriented_hexes.size();
     // {"Hexahedron 20": 2016}: read on their corners (other commands need --linear for them)
     j["quadratic_hexes"] = rep.quadratic_hexes;
+    // Their edges whose mid-edge node lies off the middle (ReadReport::curved_edges).
+    j["curved_edges"] = rep.curved_edges.size();
     j["warnings"] = rep.warnings;
     j["surfaces"] = nlohmann::json::array();
     for (const auto& sf : s.surfaces)
@@ -125,6 +127,11 @@ Action add_info(CLI::App& app) {
             args->file, &rep, {hexdual::io::Mirrored::keep, hexdual::io::Quadratic::corners});
         if (!rep.quadratic_hexes.empty())
             rep.warnings.push_back("the other commands read this file with --linear only");
+        if (!rep.curved_edges.empty())
+            rep.warnings.push_back(
+                std::to_string(rep.curved_edges.size()) +
+                " of its edges are curved (their mid-edge node lies off the middle): written "
+                "with --quadratic, an edge keeps its node wherever its corners stay in place");
         const auto summary = hexdual::summarize(mesh, {args->feature_angle});
         if (args->json)
             std::cout << to_json(summary, args->file, rep).dump(2) << "\n";
