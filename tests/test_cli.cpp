@@ -139,6 +139,7 @@ TEST(Cli, HelpTeachesAndExitsZero) {
     EXPECT_NE(r.out.find("info"), std::string::npos);
     EXPECT_NE(r.out.find("convert"), std::string::npos);
     EXPECT_NE(r.out.find("Exit codes"), std::string::npos);
+    EXPECT_NE(r.out.find("--linear; --quadratic writes 20-node ones"), std::string::npos);
     // Each subcommand is listed in one line: match's long explanation is for `match --help`.
     const auto at = r.out.find("\n  match ");
     ASSERT_NE(at, std::string::npos) << r.out;

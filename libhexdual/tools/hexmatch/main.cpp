@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
     CLI::App app{
         "hexmatch — inspect, convert and match hexahedral meshes.\n"
         "Formats by extension: .vtu .vtk .msh (Gmsh 2.2/4.1) .exo .e (Exodus II).\n"
+        "Quadratic (20- and 27-node) hexes are read on their corners with --linear; --quadratic "
+        "writes 20-node ones.\n"
         "Node and hex ids are 0-based, in the order of the file (hex ids count hexahedra).\n"
         "Exit codes: 0 success, 2 bad usage or invalid input, 3 interface cannot be "
         "matched or operation refused (nothing written), 1 internal error.",
