@@ -7,6 +7,7 @@
 #include "hexdual/hex_tables.hpp"
 #include "hexdual/io.hpp"
 #include "meshes.hpp"
+#include "serendipity.hpp"
 
 #include <gtest/gtest.h>
 
@@ -385,5 +386,73 @@ TEST_F(QuadraticDir, CurvedMidEdgeNodesAreReadAndWrittenBackWhereTheyWere) {
         io::ReadReport straight;
         (void)io::read(dir / ("straight." + ext), &straight, on_corners());
         EXPECT_EQ(straight.curved_edges.size(), 0u);
+    }
+}
+
+// The library's Jacobian of a 20-node hex (shape functions differentiated by hand) against the
+// tests' own (differentiated numerically), on a cube and on hexes with every node moved at
+// random, some of them folded.
+TEST(Quadratic, TheLeastJacobianOfA20NodeHexIsTheShapeFunctions) {
+    const HexMesh unit = make_grid(1, 1, 1);
+    std::array<Vec3, 20> cube;
+    for (int k = 0; k < 8; ++k)
+        cube[k] = unit.points[unit.hexes[0][k]];
+    for (int e = 0; e < 12; ++e)
+        cube[8 + e] = 0.5 * (cube[quadratic_hex_edges[e][0]] + cube[quadratic_hex_edges[e][1]]);
+    EXPECT_NEAR(least_jacobian_quadratic(cube), 0.125, 1e-12);
+    std::uint32_t seed = 12345;
+    auto jitter = [&] {
+        seed = seed * 1664525u + 1013904223u;
+        return (static_cast<double>(seed >> 8) / (1u << 24) - 0.5) * 0.5; // -0.25 .. 0.25
+    };
+    int folded = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        std::array<Vec3, 20> x = cube;
+        for (Vec3& p : x)
+            p = p + Vec3{jitter(), jitter(), jitter()};
+        const double mine = least_jacobian_quadratic(x);
+        EXPECT_NEAR(mine, testing_support::least_jacobian_20(x), 1e-6) << "trial " << trial;
+        folded += mine <= 0;
+    }
+    EXPECT_GT(folded, 0);   // the random hexes include folded ones
+    EXPECT_LT(folded, 200); // and valid ones
+}
+
+// A curved node that would fold its hex is put at the middle of its edge; a gentler one is
+// kept. (A unit cube's edge (0,1), bent into the cube by 0.1 of its length, then past its far
+// side, by 1.2: a 20-node hex still holds together with the node 0.9 of the way across.)
+TEST(Quadratic, ACurvedNodeThatWouldFoldItsHexIsWrittenStraight) {
+    const HexMesh cube = make_grid(1, 1, 1);
+    const Vec3 a = cube.points[cube.hexes[0][0]], b = cube.points[cube.hexes[0][1]];
+    const Vec3 inward = cube.points[cube.hexes[0][3]] - a; // across the cube
+    for (const auto& [sag, kept] : {std::pair{0.1, true}, std::pair{1.2, false}}) {
+        CurvedEdges curved;
+        const Vec3 bent = 0.5 * (a + b) + sag * inward;
+        curved.add(a, b, bent);
+        const MidEdgeNodes mid = mid_edge_nodes(cube, &curved);
+        const Vec3 got = mid.points[mid.hexes[0][0] - cube.num_points()];
+        EXPECT_EQ(got, kept ? bent : 0.5 * (a + b)) << "sag " << sag;
+        EXPECT_EQ(mid.straightened, kept ? 0u : 1u) << "sag " << sag;
+        std::array<Vec3, 20> x;
+        for (int k = 0; k < 8; ++k)
+            x[k] = cube.points[cube.hexes[0][k]];
+        for (int e = 0; e < 12; ++e)
+            x[8 + e] = mid.points[mid.hexes[0][e] - cube.num_points()];
+        EXPECT_GT(least_jacobian_quadratic(x), 0) << "sag " << sag;
+        x[8] = bent;
+        EXPECT_EQ(least_jacobian_quadratic(x) > 0, kept) << "sag " << sag;
+        // io::write says so, and the file holds the node where mid_edge_nodes put it.
+        const fs::path f =
+            fs::temp_directory_path() / ("hexdual-bent-" + std::to_string(getpid()) + ".vtu");
+        io::WriteOptions w;
+        w.quadratic = true;
+        w.curved = &curved;
+        const io::WriteReport written = io::write(cube, f, w);
+        EXPECT_EQ(written.mid_edge_nodes, 12u);
+        EXPECT_EQ(written.straightened, kept ? 0u : 1u) << "sag " << sag;
+        io::ReadReport back;
+        (void)io::read(f, &back, on_corners());
+        EXPECT_EQ(back.curved_edges.size(), kept ? 1u : 0u) << "sag " << sag;
+        fs::remove(f);
     }
 }

@@ -3,6 +3,8 @@
 #include "hexdual/hex_tables.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -91,6 +93,54 @@ void CurvedEdges::merge(const CurvedEdges& other) {
     edges_.insert(other.edges_.begin(), other.edges_.end());
 }
 
+double least_jacobian_quadratic(const std::array<Vec3, 20>& x) {
+    static constexpr int corner[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                         {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+    static const std::vector<std::array<double, 3>> points = [] {
+        std::vector<std::array<double, 3>> p;
+        const double g = std::sqrt(0.6);
+        for (const double u : {-g, 0.0, g})
+            for (const double v : {-g, 0.0, g})
+                for (const double w : {-g, 0.0, g})
+                    p.push_back({u, v, w});
+        for (const auto& c : corner)
+            p.push_back({double(c[0]), double(c[1]), double(c[2])});
+        return p;
+    }();
+    double least = std::numeric_limits<double>::infinity();
+    for (const auto& s : points) {
+        Vec3 d[3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}; // d x / d s_t
+        for (int k = 0; k < 8; ++k) {
+            const int* c = corner[k];
+            const double f[3] = {1 + c[0] * s[0], 1 + c[1] * s[1], 1 + c[2] * s[2]};
+            const double sum = c[0] * s[0] + c[1] * s[1] + c[2] * s[2];
+            for (int t = 0; t < 3; ++t) {
+                const double others = f[(t + 1) % 3] * f[(t + 2) % 3];
+                d[t] = d[t] + (c[t] * others * (sum - 2 + f[t]) / 8) * x[k];
+            }
+        }
+        for (int e = 0; e < 12; ++e) {
+            const int* a = corner[quadratic_hex_edges[e][0]];
+            const int* b = corner[quadratic_hex_edges[e][1]];
+            int m[3], along = 0;
+            for (int t = 0; t < 3; ++t) {
+                m[t] = (a[t] + b[t]) / 2; // 0 along the edge, -1 or 1 across it
+                if (m[t] == 0)
+                    along = t;
+            }
+            double f[3];
+            for (int t = 0; t < 3; ++t)
+                f[t] = t == along ? 1 - s[t] * s[t] : 1 + m[t] * s[t];
+            for (int t = 0; t < 3; ++t) {
+                const double df = t == along ? -2 * s[t] : m[t];
+                d[t] = d[t] + (df * f[(t + 1) % 3] * f[(t + 2) % 3] / 4) * x[8 + e];
+            }
+        }
+        least = std::min(least, dot(d[0], cross(d[1], d[2])));
+    }
+    return least;
+}
+
 MidEdgeNodes mid_edge_nodes(const HexMesh& mesh, const CurvedEdges* curved) {
     // Every edge of every hex and surface quad, as (higher node, slot), bucketed by its lower
     // node (a counting sort: a million hexes' 12 million slots in one pass, where sorting them
@@ -146,6 +196,44 @@ MidEdgeNodes mid_edge_nodes(const HexMesh& mesh, const CurvedEdges* curved) {
                 m.hexes[s->cell][s->e] = node;
             else
                 m.quads[s->cell][s->e - 12] = node;
+        }
+    }
+    if (!keep)
+        return m;
+    // A curved node kept on an edge of a hex whose other corners matching moved can fold the
+    // hex: its curved nodes are then put at the middle of their edges (which the neighbours on
+    // those edges share), until no hex with a curved node is folded. A 20-node hex of straight
+    // edges is its linear hex, which is valid.
+    const Index n0 = mesh.num_points();
+    auto is_curved = [&](Index node, const Hex& h, int e) {
+        const Vec3 mid = 0.5 * (mesh.points[h[quadratic_hex_edges[e][0]]] +
+                                mesh.points[h[quadratic_hex_edges[e][1]]]);
+        return !(m.points[node - n0] == mid);
+    };
+    for (bool again = true; again;) {
+        again = false;
+        for (std::size_t h = 0; h < H; ++h) {
+            const Hex& c = mesh.hexes[h];
+            bool any = false;
+            for (int e = 0; e < 12 && !any; ++e)
+                any = is_curved(m.hexes[h][e], c, e);
+            if (!any)
+                continue;
+            std::array<Vec3, 20> x;
+            for (int k = 0; k < 8; ++k)
+                x[k] = mesh.points[c[k]];
+            for (int e = 0; e < 12; ++e)
+                x[8 + e] = m.points[m.hexes[h][e] - n0];
+            if (least_jacobian_quadratic(x) > 0)
+                continue;
+            for (int e = 0; e < 12; ++e)
+                if (is_curved(m.hexes[h][e], c, e)) {
+                    m.points[m.hexes[h][e] - n0] =
+                        0.5 * (mesh.points[c[quadratic_hex_edges[e][0]]] +
+                               mesh.points[c[quadratic_hex_edges[e][1]]]);
+                    ++m.straightened;
+                }
+            again = true;
         }
     }
     return m;

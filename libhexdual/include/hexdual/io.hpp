@@ -100,16 +100,24 @@ void check_output(const std::filesystem::path& file);
 // caught: the target is still intact, but a hidden ".NAME.hexmatch-PID-N" file may remain.)
 void clean_up_on_signals();
 
+// What a write did beyond writing the mesh as it is.
+struct WriteReport {
+    std::size_t mid_edge_nodes = 0; // with WriteOptions::quadratic
+    // Curved nodes (WriteOptions::curved) put at the middle of their edge: kept, they would
+    // have folded a hex (MidEdgeNodes::straightened).
+    std::size_t straightened = 0;
+};
+
 HexMesh read(const std::filesystem::path& file, ReadReport* report = nullptr,
              const ReadOptions& options = {});
-void write(const HexMesh& mesh, const std::filesystem::path& file,
-           const WriteOptions& options = {});
+WriteReport write(const HexMesh& mesh, const std::filesystem::path& file,
+                  const WriteOptions& options = {});
 // Writes one mesh in two parts: first's nodes, hexes and blocks, then rest's, whose node ids
 // count on from first's (a node of first keeps its id); the surface quads and the names are
 // rest's. The file is that of write(joined mesh): a .vtu is written from both as they are, any
 // other format from a joined copy. (A match's result that leaves its kept side out,
 // MatchOptions::copy_kept_side, is written so: io::write(*r.left_out, r.mesh, ...).)
-void write(const HexMesh& first, const HexMesh& rest, const std::filesystem::path& file,
-           const WriteOptions& options = {});
+WriteReport write(const HexMesh& first, const HexMesh& rest, const std::filesystem::path& file,
+                  const WriteOptions& options = {});
 
 } // namespace hexdual::io

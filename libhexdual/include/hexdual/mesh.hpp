@@ -123,7 +123,14 @@ struct MidEdgeNodes {
     Array<Vec3> points;
     Array<std::array<Index, 12>> hexes;
     std::vector<std::array<Index, 4>> quads; // one per mesh.surface_quads
+    // Curved nodes (CurvedEdges) put at the middle instead, as kept they would fold a hex.
+    std::size_t straightened = 0;
 };
+
+// The least Jacobian determinant of a 20-node (serendipity) hex, its corners and then its
+// mid-edge nodes in the order of quadratic_hex_edges, over its 27 Gauss points and 8 corners:
+// positive when the element is valid (a unit cube: 1/8).
+double least_jacobian_quadratic(const std::array<Vec3, 20>& nodes);
 
 // The mid-edge nodes of a quadratic mesh that lie off the middle of their edge (on a curved
 // surface, say), by the positions of the edge's two corners. Matching leaves most corners where
@@ -155,7 +162,8 @@ private:
     std::map<Key, Vec3> edges_;
 };
 
-// With `curved`, an edge whose corners are those of one of its edges gets that edge's node.
+// With `curved`, an edge whose corners are those of one of its edges gets that edge's node,
+// unless that folds a hex (MidEdgeNodes::straightened): no 20-node hex made is folded.
 MidEdgeNodes mid_edge_nodes(const HexMesh& mesh, const CurvedEdges* curved = nullptr);
 
 // One mesh of first's nodes, hexes and blocks followed by rest's (whose node ids count on from

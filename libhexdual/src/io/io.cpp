@@ -119,7 +119,7 @@ HexMesh read(const fs::path& file, ReadReport* report, const ReadOptions& option
     return mesh;
 }
 
-void write(const HexMesh& mesh, const fs::path& file, const WriteOptions& options) {
+WriteReport write(const HexMesh& mesh, const fs::path& file, const WriteOptions& options) {
     const Format format = format_of(file);
     if (options.msh_version != 2.2 && options.msh_version != 4.1)
         throw InputError("Gmsh format version must be 2.2 or 4.1");
@@ -142,10 +142,16 @@ void write(const HexMesh& mesh, const fs::path& file, const WriteOptions& option
         break;
     }
     out.commit();
+    WriteReport r;
+    if (m) {
+        r.mid_edge_nodes = m->points.size();
+        r.straightened = m->straightened;
+    }
+    return r;
 }
 
-void write(const HexMesh& first, const HexMesh& rest, const fs::path& file,
-           const WriteOptions& options) {
+WriteReport write(const HexMesh& first, const HexMesh& rest, const fs::path& file,
+                  const WriteOptions& options) {
     if (format_of(file) != Format::vtu || options.quadratic)
         return write(joined(first, rest), file, options);
     if (options.msh_version != 2.2 && options.msh_version != 4.1)
@@ -155,6 +161,7 @@ void write(const HexMesh& first, const HexMesh& rest, const fs::path& file,
     detail::AtomicFile out(file);
     detail::write_vtu_native(&first, rest, out.temp(), options.ahead);
     out.commit();
+    return {};
 }
 
 } // namespace hexdual::io

@@ -30,9 +30,11 @@ Action add_convert(CLI::App& app) {
         hexdual::io::check_output(args->out);
         hexdual::CurvedEdges curved;
         const auto mesh = read_input(args->in, args->input, &curved);
-        hexdual::io::write(mesh, args->out, write_options(args->output, nullptr, &curved));
+        const auto written =
+            hexdual::io::write(mesh, args->out, write_options(args->output, nullptr, &curved));
+        note_straightened(written);
         if (args->output.quadratic) {
-            const std::size_t mid = hexdual::mid_edge_nodes(mesh).points.size();
+            const std::size_t mid = written.mid_edge_nodes;
             std::cerr << "wrote " << args->out << ": " << mesh.num_points() + mid << " nodes ("
                       << mesh.num_points() << " corners, " << mid << " mid-edge), "
                       << mesh.num_hexes() << " 20-node hexes, " << mesh.surface_quads.size()

@@ -203,10 +203,8 @@ int run(const MatchArgs& args) {
     const auto made_ahead = ahead.valid() ? ahead.get() : nullptr;
     curved_a.merge(curved_b);
     const io::WriteOptions w = write_options(args.output, made_ahead.get(), &curved_a);
-    if (result.left_out)
-        io::write(*result.left_out, result.mesh, args.out, w);
-    else
-        io::write(result.mesh, args.out, w);
+    note_straightened(result.left_out ? io::write(*result.left_out, result.mesh, args.out, w)
+                                      : io::write(result.mesh, args.out, w));
     lap("write");
     bar.finish();
     const double total = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -39,6 +39,9 @@ hexdual::io::WriteOptions write_options(const OutputOptions& options,
                                         const hexdual::io::WriteAhead* ahead = nullptr,
                                         const hexdual::CurvedEdges* curved = nullptr);
 
+// A note on stderr if a 20-node write put curved nodes at the middle of their edges.
+void note_straightened(const hexdual::io::WriteReport& written);
+
 Action add_info(CLI::App& app);
 Action add_convert(CLI::App& app);
 Action add_extract(CLI::App& app);

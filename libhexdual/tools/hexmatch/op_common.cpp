@@ -88,7 +88,7 @@ int run_op(const std::string& name, const OpArgs& args, const Operation& op) {
     }
     EditableMesh::Numbering num;
     const HexMesh out = mesh.compact(&num);
-    io::write(out, args.out, write_options(args.output, nullptr, &curved));
+    note_straightened(io::write(out, args.out, write_options(args.output, nullptr, &curved)));
     const Counts after = count(out);
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -32,6 +32,13 @@ void add_output_options(CLI::App* cmd, OutputOptions& options) {
                   "edge stays curved)");
 }
 
+void note_straightened(const hexdual::io::WriteReport& written) {
+    if (written.straightened > 0)
+        std::cerr << "hexmatch: note: " << written.straightened
+                  << " curved mid-edge nodes were written at the middle of their edge: kept "
+                     "curved, they would have folded a hex whose other corners matching moved\n";
+}
+
 hexdual::io::WriteOptions write_options(const OutputOptions& options,
                                         const hexdual::io::WriteAhead* ahead,
                                         const hexdual::CurvedEdges* curved) {
