@@ -122,8 +122,8 @@ def make_quadratic(g):
     g.DeepCopy(q)
 
 
-def quadratic_vtu(path):
-    """The .vtu at path with its hexes made quadratic (make_quadratic), as WORK/NAME-quadratic.vtu."""
+def changed_vtu(path, name, change):
+    """The .vtu at path, changed by `change(grid)` (a vtkUnstructuredGrid), as WORK/name.vtu."""
     from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
     from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
     r = vtkXMLUnstructuredGridReader()
@@ -131,13 +131,19 @@ def quadratic_vtu(path):
     r.Update()
     g = vtkUnstructuredGrid()
     g.DeepCopy(r.GetOutput())
-    make_quadratic(g)
-    out = os.path.join(WORK, os.path.splitext(os.path.basename(path))[0] + "-quadratic.vtu")
+    change(g)
+    out = os.path.join(WORK, name + ".vtu")
     w = vtkXMLUnstructuredGridWriter()
     w.SetFileName(out)
     w.SetInputData(g)
     w.Write()
     return out
+
+
+def quadratic_vtu(path):
+    """The .vtu at path with its hexes made quadratic (make_quadratic), as WORK/NAME-quadratic.vtu."""
+    return changed_vtu(path, os.path.splitext(os.path.basename(path))[0] + "-quadratic",
+                       make_quadratic)
 
 
 class Errors:

@@ -61,24 +61,12 @@ check(re.search(r"do not touch|apart|gap", mine) is not None,
       "no touch: the message says the meshes do not touch")
 
 # ---- Hostile inputs (issue #6): what the plugin says, against what the CLI says -----------
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
-from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid, VTK_WEDGE
+from vtkmodules.vtkCommonDataModel import VTK_WEDGE
 
 
 def variant(name, change):
     """The plate, changed by `change(grid)`, written as WORK/name.vtu."""
-    r = vtkXMLUnstructuredGridReader()
-    r.SetFileName(plate)
-    r.Update()
-    g = vtkUnstructuredGrid()
-    g.DeepCopy(r.GetOutput())
-    change(g)
-    path = os.path.join(common.WORK, name + ".vtu")
-    w = vtkXMLUnstructuredGridWriter()
-    w.SetFileName(path)
-    w.SetInputData(g)
-    w.Write()
-    return path
+    return common.changed_vtu(plate, name, change)
 
 
 def first_hex(g):
